@@ -32,6 +32,12 @@ seeds_for() {
     esac
 }
 
+# The targets write their small files (the MTL under test, a mesh to name) in a private folder
+# under TMPDIR; in memory that costs no disk traffic per execution.
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then
+    export TMPDIR=/dev/shm
+fi
+
 run() {
     local target=$1 corpus=build-fuzz/corpus/$1 artifacts=build-fuzz/artifacts/$1/
     mkdir -p "$corpus" "$artifacts"
