@@ -186,8 +186,8 @@ std::vector<BadInput> badInputs() {
          "{tmp}/scene.json:2:23: mesh {tmp}/mesh.obj: {tmp}/secret.mtl: cannot open: Permission "
          "denied (objects[0].mesh)",
          [](const fs::path& tmp) {
-             writeFile(tmp / "mesh.obj", "mtllib secret.mtl\n" +
-                                             readFile(kInputs / "obj" / "four-triangles.obj"));
+             writeFile(tmp / "mesh.obj",
+                       "mtllib secret.mtl\n" + readFile(kInputs / "obj" / "four-triangles.obj"));
              writeFile(tmp / "secret.mtl", "newmtl red\nKd 1 0 0\n");
              fs::permissions(tmp / "secret.mtl", fs::perms::none);
              meshScene(tmp, "mesh.obj");
@@ -218,6 +218,9 @@ std::vector<BadInput> badInputs() {
         {"OutputIsAFifo", "scenes/sphere.json -o {tmp}/pipe",
          "cannot write {tmp}/pipe: not a regular file",
          [](const fs::path& tmp) { ASSERT_EQ(::mkfifo((tmp / "pipe").c_str(), 0666), 0); }},
+        {"OutputIsTheScene", "{tmp}/scene.json -o {tmp}/scene.json",
+         "the output {tmp}/scene.json is the scene file itself",
+         [](const fs::path& tmp) { meshScene(tmp, "/no/mesh/needed/first.obj"); }},
         {"OutputIsTheMesh", "{tmp}/scene.json -o {tmp}/mesh.obj",
          "the output {tmp}/mesh.obj is one of the scene's inputs ({tmp}/mesh.obj)",
          [](const fs::path& tmp) {
@@ -234,6 +237,15 @@ std::vector<BadInput> badInputs() {
          }},
 
         // Limits, at their defaults and lowered by their flags.
+        {"ImageBeyondTheSideLimit", "scenes/width-beyond-the-limit.json",
+         "the image is 20000 x 100; images larger than 16384 pixels a side need --hsr scanline, "
+         "which streams rows instead of holding the whole image"},
+        {"ImageBeyondTheStreamedLimit", "scenes/width-beyond-the-streamed-limit.json",
+         "scenes/width-beyond-the-streamed-limit.json:2:21: value 100000 is out of range "
+         "[1, 65536] (image.width)"},
+        {"SamplesBeyondTheLimit", "scenes/samples-beyond-the-limit.json",
+         "scenes/samples-beyond-the-limit.json:2:24: value 300 is out of range [1, 256] "
+         "(render.samples)"},
         {"TooManyLights", "scenes/three-lights.json --max-lights 2",
          "scenes/three-lights.json:4:13: more than 2 lights; raise the limit with --max-lights "
          "(lights[2])"},

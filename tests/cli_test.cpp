@@ -28,7 +28,9 @@ struct CliResult {
     std::string out, err;
 };
 
-std::string quote(const std::string& word) { return "'" + word + "'"; }
+std::string quote(const std::string& word) {
+    return "'" + word + "'";
+}
 
 std::string readFile(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -177,9 +179,9 @@ TEST_F(Cli, FailedRunLeavesAnExistingOutputByteForByte) {
     const std::string previous("not a png, but someone's file\n\x00\xff", 32);
     std::string bad = m_dir.write("bad.json", R"({"camera": {"eye": [0, 0, 5]}, "objects": []})");
     // A bad scene, bad flags, and a size the z-buffer refuses only after the scene has loaded.
-    for (const std::string& args : {quote(bad), quote(m_scene) + " --samples 0",
-                                    quote(m_scene) + " --height 70000",
-                                    quote(m_scene) + " --width 20000"}) {
+    for (const std::string& args :
+         {quote(bad), quote(m_scene) + " --samples 0", quote(m_scene) + " --height 70000",
+          quote(m_scene) + " --width 20000"}) {
         SCOPED_TRACE(args);
         m_dir.write("out.png", previous);
         CliResult r = run("render " + args + " -o " + quote(m_output));
@@ -324,7 +326,8 @@ TEST_F(Cli, LimitFlagsRaiseTheirLimits) {
         lights += std::string(i ? ", " : "") + R"({"type": "ambient", "color": [0, 0, 0.001]})";
     const std::string manyLights = m_dir.write("lights.json", R"({
  "image": {"width": 4, "height": 4},
- "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]}, "lights": [)" + lights + R"(],
+ "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]}, "lights": [)" +
+                                                                  lights + R"(],
  "objects": [{"cube": {}}]})");
     CliResult refused = render(manyLights);
     EXPECT_EQ(refused.status, 2);
@@ -336,7 +339,8 @@ TEST_F(Cli, LimitFlagsRaiseTheirLimits) {
     // 64 levels is the default; one more is a file the depth check refuses until raised.
     const std::string deep = m_dir.write("deep.json", R"({
  "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
- "objects": [{"cube": {}}], "x": )" + std::string(64, '[') + std::string(64, ']') + "}");
+ "objects": [{"cube": {}}], "x": )" + std::string(64, '[') +
+                                                          std::string(64, ']') + "}");
     EXPECT_TRUE(contains(render(deep).err, "nesting deeper than 64 levels"));
     CliResult deeper = render(deep, "--max-json-depth 65");
     EXPECT_EQ(deeper.err, "illum: error: " + deep + ":3:29: unknown key \"x\" (x)\n");

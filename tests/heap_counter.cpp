@@ -33,8 +33,12 @@ void release(void* pointer) {
 // Every form that a replaced delete may receive must be replaced too: std::stable_sort's
 // temporary buffer comes from the nothrow new and goes back through the sized delete, which would
 // otherwise step back kHeader bytes from a block that has no header (ASan found it).
-void* operator new(std::size_t size) { return allocate(size); }
-void* operator new[](std::size_t size) { return allocate(size); }
+void* operator new(std::size_t size) {
+    return allocate(size);
+}
+void* operator new[](std::size_t size) {
+    return allocate(size);
+}
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
     try {
         return allocate(size);
@@ -45,17 +49,35 @@ void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
 void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
     return operator new(size, tag);
 }
-void operator delete(void* pointer) noexcept { release(pointer); }
-void operator delete[](void* pointer) noexcept { release(pointer); }
-void operator delete(void* pointer, std::size_t) noexcept { release(pointer); }
-void operator delete[](void* pointer, std::size_t) noexcept { release(pointer); }
-void operator delete(void* pointer, const std::nothrow_t&) noexcept { release(pointer); }
-void operator delete[](void* pointer, const std::nothrow_t&) noexcept { release(pointer); }
+void operator delete(void* pointer) noexcept {
+    release(pointer);
+}
+void operator delete[](void* pointer) noexcept {
+    release(pointer);
+}
+void operator delete(void* pointer, std::size_t) noexcept {
+    release(pointer);
+}
+void operator delete[](void* pointer, std::size_t) noexcept {
+    release(pointer);
+}
+void operator delete(void* pointer, const std::nothrow_t&) noexcept {
+    release(pointer);
+}
+void operator delete[](void* pointer, const std::nothrow_t&) noexcept {
+    release(pointer);
+}
 
 namespace illum::test {
 
-std::size_t heapInUse() { return inUse; }
-std::size_t resetHeapPeak() { return peak = inUse.load(); }
-std::size_t heapPeak() { return peak; }
+std::size_t heapInUse() {
+    return inUse;
+}
+std::size_t resetHeapPeak() {
+    return peak = inUse.load();
+}
+std::size_t heapPeak() {
+    return peak;
+}
 
 } // namespace illum::test

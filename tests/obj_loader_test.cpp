@@ -221,7 +221,8 @@ TEST(ObjLoader, MtlWithoutIllumOrNsIsAnOrdinaryLitMaterial) {
     // leave them out mean a lit surface with the usual highlight.
     test::TempDir dir;
     dir.write("plain.mtl", "newmtl plain\nKd 0.4 0.5 0.6\nKs 0.3 0.3 0.3\n");
-    std::string path = dir.write("plain.obj", "mtllib plain.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl plain\nf 1 2 3\n");
+    std::string path = dir.write(
+        "plain.obj", "mtllib plain.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl plain\nf 1 2 3\n");
     ObjModel model = loadObj(path);
     ASSERT_EQ(model.materials.size(), 1u);
     const Material& plain = model.materials[0];
@@ -270,8 +271,8 @@ TEST(ObjLoader, SceneTakesTheMtlMaterialsUnlessTheObjectNamesOne) {
     dir.write("m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
                        "usemtl a\nf 1 2 3\nusemtl b\nf 1 3 2\n");
     const std::string camera = R"("camera": {"eye": [0, 0, 5], "target": [0, 0, 0]})";
-    Scene fromMtl = test::sceneFromJson(
-        "{" + camera + R"(, "objects": [{"mesh": "m.obj"}]})", dir.path().string());
+    Scene fromMtl = test::sceneFromJson("{" + camera + R"(, "objects": [{"mesh": "m.obj"}]})",
+                                        dir.path().string());
     ASSERT_EQ(fromMtl.meshes.size(), 2u);
     for (const Mesh& mesh : fromMtl.meshes) {
         const Material& m = fromMtl.materials.at(std::size_t(mesh.material));
@@ -281,7 +282,8 @@ TEST(ObjLoader, SceneTakesTheMtlMaterialsUnlessTheObjectNamesOne) {
     EXPECT_NE(fromMtl.meshes[0].material, fromMtl.meshes[1].material);
 
     Scene named = test::sceneFromJson("{" + camera + R"(, "materials": {"grey": {}},
-        "objects": [{"mesh": "m.obj", "material": "grey"}]})", dir.path().string());
+        "objects": [{"mesh": "m.obj", "material": "grey"}]})",
+                                      dir.path().string());
     ASSERT_EQ(named.meshes.size(), 2u);
     for (const Mesh& mesh : named.meshes)
         EXPECT_EQ(named.materials.at(std::size_t(mesh.material)).name, "grey");
@@ -308,7 +310,9 @@ struct BadObj {
     const char* expected; // after "PATH:"
 };
 
-std::ostream& operator<<(std::ostream& out, const BadObj& row) { return out << row.name; }
+std::ostream& operator<<(std::ostream& out, const BadObj& row) {
+    return out << row.name;
+}
 
 const BadObj kBadObjs[] = {
     {"PositiveIndexOutOfRange", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n",
@@ -362,7 +366,10 @@ INSTANTIATE_TEST_SUITE_P(ObjLoader, BadObjTest, testing::ValuesIn(kBadObjs),
 
 TEST(ObjLoader, Utf16WithItsZeroBytesIsRejected) {
     test::TempDir dir;
-    const char text[] = "\xFF\xFEv\0 \0" "0\0 \0" "0\0 \0" "0\0\n\0"; // "v 0 0 0\n", UTF-16LE
+    const char text[] = "\xFF\xFEv\0 \0"
+                        "0\0 \0"
+                        "0\0 \0"
+                        "0\0\n\0"; // "v 0 0 0\n", UTF-16LE
     const std::string utf16(text, sizeof text - 1);
     std::string path = dir.write("wide.obj", utf16);
     EXPECT_EQ(objError(path), path + ": file is UTF-16; save it as UTF-8");
@@ -436,7 +443,8 @@ TEST(ObjLoader, Utf8ByteOrderMarkKeepsTheFirstLine) {
 
 TEST(ObjLoader, Utf8ByteOrderMarkDoesNotShiftColumns) {
     test::TempDir dir;
-    std::string path = dir.write("bom.obj", "\xEF\xBB\xBF" "f 1 2 3\n");
+    std::string path = dir.write("bom.obj", "\xEF\xBB\xBF"
+                                            "f 1 2 3\n");
     EXPECT_EQ(objError(path), path + ":1:3: vertex index 1 is out of range (0 defined)");
 }
 

@@ -291,8 +291,8 @@ TEST(SceneLoader, TransformIsTRzRyRxSWithNormalsByInverseTranspose) {
 TEST(SceneLoader, MirroringScaleReversesWindingSoFrontFacesStayCounterClockwise) {
     for (const char* scale : {"[1, 1, -1]", "[-1, 1, 1]", "[-1, -1, -1]", "-2"}) {
         SCOPED_TRACE(scale);
-        Scene scene = sceneWithObject(std::string(R"({"sphere": {"segments": 8}, "scale": )") +
-                                      scale + "}");
+        Scene scene =
+            sceneWithObject(std::string(R"({"sphere": {"segments": 8}, "scale": )") + scale + "}");
         const Mesh& mesh = scene.meshes.at(0);
         Mesh original = makeSphere(1, 8);
         ASSERT_EQ(mesh.triangles.size(), original.triangles.size());
@@ -348,7 +348,9 @@ struct BadScene {
     std::string expected;
 };
 
-std::ostream& operator<<(std::ostream& out, const BadScene& row) { return out << row.name; }
+std::ostream& operator<<(std::ostream& out, const BadScene& row) {
+    return out << row.name;
+}
 
 // Line 1 of most rows; the error then sits on a later line, whose columns are easy to count.
 const std::string kCamera = R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},)";
@@ -446,9 +448,7 @@ std::vector<BadScene> badScenes() {
         {"MissingCamera",
          {R"({"objects": []})"},
          R"(test.json:1:1: missing required key "camera" (top level))"},
-        {"NotAnObject",
-         {"[1, 2]"},
-         R"(test.json:1:1: a scene must be a JSON object (top level))"},
+        {"NotAnObject", {"[1, 2]"}, R"(test.json:1:1: a scene must be a JSON object (top level))"},
         {"TargetEqualsEye",
          {R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 5]}, "objects": []})"},
          R"(test.json:1:41: target must differ from eye (camera.target))"},

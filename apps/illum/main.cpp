@@ -32,7 +32,8 @@ template <class Enum> std::vector<std::string> keys(const Names<Enum>& names) {
     return out;
 }
 
-template <class Enum> void override(const std::optional<std::string>& flag, const Names<Enum>& names, Enum& field) {
+template <class Enum>
+void override(const std::optional<std::string>& flag, const Names<Enum>& names, Enum& field) {
     for (const auto& [name, e] : names)
         if (flag && *flag == name)
             field = e;
@@ -42,17 +43,27 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr) {
     command->add_option("scene", flags.scene, "Scene file (JSON)")->required();
     command->add_option("-o,--output", flags.output, "Output PNG file")->required();
     const Limits defaults;
-    command->add_option("--width", flags.width, "Image width in pixels")->check(CLI::Range(1, defaults.maxStreamedImageSide));
-    command->add_option("--height", flags.height, "Image height in pixels")->check(CLI::Range(1, defaults.maxStreamedImageSide));
+    command->add_option("--width", flags.width, "Image width in pixels")
+        ->check(CLI::Range(1, defaults.maxStreamedImageSide));
+    command->add_option("--height", flags.height, "Image height in pixels")
+        ->check(CLI::Range(1, defaults.maxStreamedImageSide));
     if (withHsr)
-        command->add_option("--hsr", flags.hsr, "Hidden-surface algorithm")->check(CLI::IsMember(keys(kHsrNames)));
-    command->add_option("--shading", flags.shading, "Shading mode")->check(CLI::IsMember(keys(kShadingNames)));
-    command->add_option("--specular", flags.specular, "Specular model: phong (R.V)^n, blinn (N.H)^n, fast t/(n-nt+t)")
+        command->add_option("--hsr", flags.hsr, "Hidden-surface algorithm")
+            ->check(CLI::IsMember(keys(kHsrNames)));
+    command->add_option("--shading", flags.shading, "Shading mode")
+        ->check(CLI::IsMember(keys(kShadingNames)));
+    command
+        ->add_option("--specular", flags.specular,
+                     "Specular model: phong (R.V)^n, blinn (N.H)^n, fast t/(n-nt+t)")
         ->check(CLI::IsMember(keys(kSpecularNames)));
-    command->add_option("--shadows", flags.shadows, "Shadows")->check(CLI::IsMember(keys(kShadowNames)));
-    command->add_option("--samples", flags.samples, "Samples per pixel")->check(CLI::Range(1, defaults.maxSamples));
-    command->add_option("--threads", flags.threads, "Threads (0: one per core)")->check(CLI::Range(0, 1024));
-    command->add_flag("--stats", flags.stats, "Print what the pipeline did and how long each stage took");
+    command->add_option("--shadows", flags.shadows, "Shadows")
+        ->check(CLI::IsMember(keys(kShadowNames)));
+    command->add_option("--samples", flags.samples, "Samples per pixel")
+        ->check(CLI::Range(1, defaults.maxSamples));
+    command->add_option("--threads", flags.threads, "Threads (0: one per core)")
+        ->check(CLI::Range(0, 1024));
+    command->add_flag("--stats", flags.stats,
+                      "Print what the pipeline did and how long each stage took");
     // The limits (docs/robustness.md). Upper ends: triangle ids hold 65536 chunks of 8192 in 32
     // bits; nlohmann and the duplicate-key scan recurse once per nesting level.
     command->add_option("--max-memory", flags.maxMemoryMiB, "Largest estimated memory, MiB")
@@ -133,7 +144,8 @@ int compareCommand(const SceneFlags& flags, double timeout) {
                         nameOf(kHsrNames, run.hsr).c_str(), run.ms, run.peakBytes / (1 << 20),
                         run.fromZBuffer.differingPixels);
         else
-            std::printf("%-14s failed: %s\n", nameOf(kHsrNames, run.hsr).c_str(), run.error.c_str());
+            std::printf("%-14s failed: %s\n", nameOf(kHsrNames, run.hsr).c_str(),
+                        run.error.c_str());
     }
     writePng(compareSheet(runs), flags.output);
     return 0;
@@ -177,7 +189,8 @@ int benchCommand(const ScalingOptions& options, const std::string& hsrList, cons
 
 int main(int argc, char** argv) {
     CLI::App app{"illum: a software renderer of the classic local illumination model and "
-                 "hidden-surface algorithms.", "illum"};
+                 "hidden-surface algorithms.",
+                 "illum"};
     app.set_version_flag("--version", std::string("illum ") + kVersion);
     app.require_subcommand(1);
 
@@ -188,9 +201,11 @@ int main(int argc, char** argv) {
     SceneFlags compareFlags;
     double timeout = 300;
     CLI::App* compare = app.add_subcommand(
-        "compare", "Render a scene with every hidden-surface algorithm; write a labelled contact sheet");
+        "compare",
+        "Render a scene with every hidden-surface algorithm; write a labelled contact sheet");
     addSceneFlags(compare, compareFlags, false);
-    compare->add_option("--timeout", timeout, "Seconds one algorithm may take")->check(CLI::PositiveNumber);
+    compare->add_option("--timeout", timeout, "Seconds one algorithm may take")
+        ->check(CLI::PositiveNumber);
 
     ScalingOptions scaling;
     std::string hsrList = "all", plot, table;
@@ -199,10 +214,14 @@ int main(int argc, char** argv) {
     bench->add_option("--hsr", hsrList, "Algorithms: all, or a comma-separated list");
     bench->add_option("--plot", plot, "Write the plot to this PNG");
     bench->add_option("--table", table, "Write the table (Markdown) to this file");
-    bench->add_option("--max-triangles", scaling.maxTriangles, "Largest triangle count")->check(CLI::Range(1000, 10000000));
-    bench->add_option("--max-side", scaling.maxSide, "Largest image side")->check(CLI::Range(256, 16384));
-    bench->add_option("--timeout", scaling.timeoutSeconds, "Seconds one run may take")->check(CLI::PositiveNumber);
-    bench->add_option("--threads", scaling.threads, "Threads (0: one per core)")->check(CLI::Range(0, 1024));
+    bench->add_option("--max-triangles", scaling.maxTriangles, "Largest triangle count")
+        ->check(CLI::Range(1000, 10000000));
+    bench->add_option("--max-side", scaling.maxSide, "Largest image side")
+        ->check(CLI::Range(256, 16384));
+    bench->add_option("--timeout", scaling.timeoutSeconds, "Seconds one run may take")
+        ->check(CLI::PositiveNumber);
+    bench->add_option("--threads", scaling.threads, "Threads (0: one per core)")
+        ->check(CLI::Range(0, 1024));
 
     try {
         app.parse(argc, argv);

@@ -23,7 +23,9 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
         throw UsageError("images are at most " + std::to_string(limits.maxStreamedImageSide) +
                          " pixels a side");
     if (options.hsr != Hsr::Scanline && side > limits.maxImageSide)
-        throw UsageError("images larger than " + std::to_string(limits.maxImageSide) +
+        throw UsageError("the image is " + std::to_string(options.width) + " x " +
+                         std::to_string(options.height) + "; images larger than " +
+                         std::to_string(limits.maxImageSide) +
                          " pixels a side need --hsr scanline, "
                          "which streams rows instead of holding the whole image");
     if (options.samples < 1 || options.samples > limits.maxSamples)
@@ -54,7 +56,8 @@ void streamScanline(const Scene& scene, const RenderOptions& options, PngWriter&
                 largest = std::max({largest, row[x].r, row[x].g, row[x].b});
         });
         scale = normalizeScale(largest);
-        stats.addStage("normalize pass", firstPass.stageMs.empty() ? 0 : firstPass.stageMs.back().second);
+        stats.addStage("normalize pass",
+                       firstPass.stageMs.empty() ? 0 : firstPass.stageMs.back().second);
     }
     std::vector<Colour> toned(options.width);
     renderScanline(scene, options, stats, [&](int, const Colour* row) {
@@ -71,11 +74,21 @@ Image render(const Scene& scene, const RenderOptions& options, Stats& stats, con
     checkOptions(scene, options, limits, false);
     Image image;
     switch (options.hsr) {
-    case Hsr::ZBuffer: image = renderZBuffer(scene, options, stats); break;
-    case Hsr::Painter: image = renderPainter(scene, options, stats); break;
-    case Hsr::PainterNaive: image = renderPainterNaive(scene, options, stats); break;
-    case Hsr::Scanline: image = renderScanline(scene, options, stats); break;
-    case Hsr::Raycast: image = renderRaycast(scene, options, stats); break;
+    case Hsr::ZBuffer:
+        image = renderZBuffer(scene, options, stats);
+        break;
+    case Hsr::Painter:
+        image = renderPainter(scene, options, stats);
+        break;
+    case Hsr::PainterNaive:
+        image = renderPainterNaive(scene, options, stats);
+        break;
+    case Hsr::Scanline:
+        image = renderScanline(scene, options, stats);
+        break;
+    case Hsr::Raycast:
+        image = renderRaycast(scene, options, stats);
+        break;
     }
     StageTimer timer;
     applyTone(image, options.tone);

@@ -26,8 +26,9 @@ inline const Names<Hsr> kHsrNames = {{"zbuffer", Hsr::ZBuffer},
                                      {"raycast", Hsr::Raycast}};
 inline const Names<Shading> kShadingNames = {
     {"flat", Shading::Flat}, {"gouraud", Shading::Gouraud}, {"phong", Shading::Phong}};
-inline const Names<SpecularModel> kSpecularNames = {
-    {"phong", SpecularModel::Phong}, {"blinn", SpecularModel::Blinn}, {"fast", SpecularModel::Fast}};
+inline const Names<SpecularModel> kSpecularNames = {{"phong", SpecularModel::Phong},
+                                                    {"blinn", SpecularModel::Blinn},
+                                                    {"fast", SpecularModel::Fast}};
 inline const Names<Shadows> kShadowNames = {
     {"none", Shadows::None}, {"map", Shadows::Map}, {"ray", Shadows::Ray}};
 inline const Names<Tone> kToneNames = {{"clamp", Tone::Clamp}, {"normalize", Tone::Normalize}};

@@ -49,7 +49,7 @@ PngWriter::PngWriter(std::string path, int width, int height, Display display)
     };
     // Only a regular file is ever replaced: renaming over a device or a FIFO (-o /dev/null,
     // run as root) would put a PNG where the device was.
-    if (struct stat info {}; ::stat(m_path.c_str(), &info) == 0 && !S_ISREG(info.st_mode))
+    if (struct stat info{}; ::stat(m_path.c_str(), &info) == 0 && !S_ISREG(info.st_mode))
         throw cannotWrite(S_ISDIR(info.st_mode) ? std::strerror(EISDIR) : "not a regular file");
     int fd = ::open(folderOf(m_path).c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
     if (fd < 0 && noTmpfile(errno)) {

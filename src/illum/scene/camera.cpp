@@ -4,7 +4,9 @@
 
 namespace illum {
 
-Matrix4 Camera::cameraFromWorld() const { return glm::lookAt(eye, target, up); }
+Matrix4 Camera::cameraFromWorld() const {
+    return glm::lookAt(eye, target, up);
+}
 
 Matrix4 Camera::clipFromCamera(float aspect) const {
     return glm::perspective(glm::radians(fov), aspect, near, far);

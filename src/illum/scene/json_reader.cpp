@@ -69,7 +69,8 @@ public:
             }
             return i;
         }
-        while (i < m_text.size() && std::string_view(",]} \t\r\n/").find(m_text[i]) == std::string::npos)
+        while (i < m_text.size() &&
+               std::string_view(",]} \t\r\n/").find(m_text[i]) == std::string::npos)
             ++i;
         return i;
     }
@@ -205,12 +206,18 @@ private:
 
 std::string describe(const json& value) {
     switch (value.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    default: return "a number";
+    case json::value_t::null:
+        return "null";
+    case json::value_t::boolean:
+        return "a boolean";
+    case json::value_t::string:
+        return "a string";
+    case json::value_t::array:
+        return "an array";
+    case json::value_t::object:
+        return "an object";
+    default:
+        return "a number";
     }
 }
 
@@ -262,7 +269,8 @@ JsonDocument::JsonDocument(std::string file, std::string text, int maxDepth)
     } catch (const json::parse_error& e) {
         std::string message = e.what();
         // nlohmann's message repeats its own position; keep the part after "parse error ...: ".
-        if (auto colon = message.find(": ", message.find("parse error")); colon != std::string::npos)
+        if (auto colon = message.find(": ", message.find("parse error"));
+            colon != std::string::npos)
             message = message.substr(colon + 2);
         std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
         throw InputError(illum::locate(m_file, m_text, offset), "invalid JSON: " + message);

@@ -17,20 +17,20 @@ struct Attenuation {
 
 /// How a light's shadow map is made and read (shadow rays need none of it).
 struct ShadowSettings {
-    int resolution = 0;       // texels per side (0: 2048, or 1024 per cube face of a point light)
-    float bias = 0.01f;       // world units: the lookup moves this far toward the light
+    int resolution = 0;        // texels per side (0: 2048, or 1024 per cube face of a point light)
+    float bias = 0.01f;        // world units: the lookup moves this far toward the light
     float normalOffset = 1.5f; // texels: and this far along the normal, scaled by the texel's size
-    int filter = 3;           // percentage-closer filtering kernel, filter x filter texels (1: hard)
+    int filter = 3;            // percentage-closer filter: filter x filter texels (1: hard)
 };
 
 struct Light {
     LightType type = LightType::Point;
-    Colour colour{1.0f};   // Ip (Ia for ambient)
-    Point3 position{0.0f}; // point and spot
+    Colour colour{1.0f};         // Ip (Ia for ambient)
+    Point3 position{0.0f};       // point and spot
     Vector3 direction{0, -1, 0}; // unit; the way the light travels (directional and spot)
-    float angle = 0;       // spot cut-off half-angle, degrees
-    float penumbra = 0;    // spot smooth edge width, degrees, inside the cut-off
-    float exponent = 0;    // spot falloff cos(alpha)^exponent (Warn)
+    float angle = 0;             // spot cut-off half-angle, degrees
+    float penumbra = 0;          // spot smooth edge width, degrees, inside the cut-off
+    float exponent = 0;          // spot falloff cos(alpha)^exponent (Warn)
     Attenuation attenuation;
     ShadowSettings shadow;
 };

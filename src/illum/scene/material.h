@@ -14,12 +14,12 @@ enum class SpecularModel { Phong, Blinn, Fast };
 /// ka, kd, ks are per channel; colour (Od) tints ambient and diffuse, never specular.
 struct Material {
     std::string name;
-    Colour colour{1.0f};   // Od
-    Colour ka{0.2f};       // ambient reflectance
-    Colour kd{0.8f};       // diffuse reflectance
-    Colour ks{0.0f};       // specular reflectance
-    Colour ke{0.0f};       // emission
-    float shininess = 32;  // specular exponent n
+    Colour colour{1.0f};                   // Od
+    Colour ka{0.2f};                       // ambient reflectance
+    Colour kd{0.8f};                       // diffuse reflectance
+    Colour ks{0.0f};                       // specular reflectance
+    Colour ke{0.0f};                       // emission
+    float shininess = 32;                  // specular exponent n
     std::optional<SpecularModel> specular; // overrides render.specular where set
 };
 

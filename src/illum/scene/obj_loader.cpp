@@ -38,11 +38,13 @@ std::uint64_t objLoadBytes(std::uint64_t textBytes, const ObjLines& lines) {
     const std::uint64_t vertices = lines.vertex.size(), normals = lines.normal.size();
     const std::uint64_t texts = lines.weights.empty() ? 2 : 3; // and a copy without weights
     return texts * textBytes +
-           2 * (vertices * (28 + 4) + normals * (12 + 4) + lines.textures * 12) +
-           lines.faces * 96 + lines.corners * (2 * 12 + 2 * 24 + 64) + 2 * lines.triangles * 12;
+           2 * (vertices * (28 + 4) + normals * (12 + 4) + lines.textures * 12) + lines.faces * 96 +
+           lines.corners * (2 * 12 + 2 * 24 + 64) + 2 * lines.triangles * 12;
 }
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+bool isSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\r';
+}
 
 // Checks what tinyobjloader rc10 does not: that every coordinate is a finite number that fits a
 // float, that every face has three or more corners and every index is a whole number that names
@@ -180,8 +182,8 @@ private:
                 fail(at, "unexpected character in a face");
         }
         if (corners < 3)
-            fail(faceStart, "a face needs at least 3 vertices, this one has " +
-                                std::to_string(corners));
+            fail(faceStart,
+                 "a face needs at least 3 vertices, this one has " + std::to_string(corners));
         return corners;
     }
 
@@ -230,7 +232,8 @@ public:
             m_model.warnings.push_back("material file " + name + " cannot be found; ignored");
             return false;
         }
-        auto [inFolder, rest] = std::mismatch(m_folder.begin(), m_folder.end(), path.begin(), path.end());
+        auto [inFolder, rest] =
+            std::mismatch(m_folder.begin(), m_folder.end(), path.begin(), path.end());
         if (inFolder != m_folder.end() || fs::path(name).is_absolute()) {
             m_model.warnings.push_back("material file " + name +
                                        " is outside the model's folder; ignored");
@@ -414,14 +417,19 @@ ObjModel parseObj(const std::string& text, const std::string& path, const Limits
                 std::size_t v = std::size_t(index.vertex_index);
                 if (index.vertex_index < 0 || v >= vertexCount)
                     throw InputError({path, 0, 0, ""}, "face refers to a missing vertex");
-                bool hasNormal = index.normal_index >= 0 && std::size_t(index.normal_index) < normalCount;
-                std::uint64_t key = (std::uint64_t(v) << 32) | std::uint32_t(hasNormal ? index.normal_index : -1);
-                auto [found, inserted] = part.vertexOf.try_emplace(key, std::uint32_t(part.mesh.positions.size()));
+                bool hasNormal =
+                    index.normal_index >= 0 && std::size_t(index.normal_index) < normalCount;
+                std::uint64_t key =
+                    (std::uint64_t(v) << 32) | std::uint32_t(hasNormal ? index.normal_index : -1);
+                auto [found, inserted] =
+                    part.vertexOf.try_emplace(key, std::uint32_t(part.mesh.positions.size()));
                 if (inserted) {
-                    part.mesh.positions.emplace_back(attrib.vertices[3 * v], attrib.vertices[3 * v + 1],
+                    part.mesh.positions.emplace_back(attrib.vertices[3 * v],
+                                                     attrib.vertices[3 * v + 1],
                                                      attrib.vertices[3 * v + 2]);
                     std::size_t n = hasNormal ? std::size_t(index.normal_index) : 0;
-                    part.mesh.normals.push_back(hasNormal ? Normal3(attrib.normals[3 * n], attrib.normals[3 * n + 1],
+                    part.mesh.normals.push_back(hasNormal ? Normal3(attrib.normals[3 * n],
+                                                                    attrib.normals[3 * n + 1],
                                                                     attrib.normals[3 * n + 2])
                                                           : Normal3(0));
                 }

@@ -15,8 +15,8 @@
 namespace illum {
 
 struct ObjModel {
-    std::vector<Mesh> meshes;         // Mesh::material indexes `materials`, or is -1 for none
-    std::vector<Material> materials;  // from the MTL files, mapped as docs/scene-format.md says
+    std::vector<Mesh> meshes;          // Mesh::material indexes `materials`, or is -1 for none
+    std::vector<Material> materials;   // from the MTL files, mapped as docs/scene-format.md says
     std::vector<std::string> warnings; // e.g. a missing MTL file
     std::vector<std::string> files;    // the OBJ and every MTL file read, as opened
 };

@@ -35,7 +35,8 @@ Mesh makeSphere(float radius, int segments) {
         float theta = glm::pi<float>() * float(i) / float(stacks); // from the north pole
         for (int j = 0; j <= slices; ++j) {
             float phi = glm::two_pi<float>() * float(j) / float(slices);
-            Normal3 n(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
+            Normal3 n(std::sin(theta) * std::sin(phi), std::cos(theta),
+                      std::sin(theta) * std::cos(phi));
             mesh.positions.push_back(radius * n);
             mesh.normals.push_back(n);
         }

@@ -48,7 +48,9 @@ Enum pick(const JsonValue& value, const std::vector<std::pair<std::string, Enum>
 const std::vector<std::pair<std::string, Shading>> kShadings = {
     {"flat", Shading::Flat}, {"gouraud", Shading::Gouraud}, {"phong", Shading::Phong}};
 const std::vector<std::pair<std::string, SpecularModel>> kSpeculars = {
-    {"phong", SpecularModel::Phong}, {"blinn", SpecularModel::Blinn}, {"fast", SpecularModel::Fast}};
+    {"phong", SpecularModel::Phong},
+    {"blinn", SpecularModel::Blinn},
+    {"fast", SpecularModel::Fast}};
 
 class Loader {
 public:
@@ -93,7 +95,8 @@ private:
         if (image.has("background"))
             o.background = image["background"].vec3(0, kHuge);
         if (image.has("display"))
-            o.display = pick<Display>(image["display"], {{"linear", Display::Linear}, {"srgb", Display::Srgb}});
+            o.display = pick<Display>(image["display"],
+                                      {{"linear", Display::Linear}, {"srgb", Display::Srgb}});
         image.rejectUnknownKeys();
     }
 
@@ -124,10 +127,11 @@ private:
         Vector3 forward = c.target - c.eye;
         if (glm::length(forward) == 0)
             camera["target"].fail("target must differ from eye");
-        if (glm::length(glm::cross(forward, c.up)) <= 1e-6f * glm::length(forward) * glm::length(c.up))
-        {
+        if (glm::length(glm::cross(forward, c.up)) <=
+            1e-6f * glm::length(forward) * glm::length(c.up)) {
             if (!camera.has("up"))
-                camera.fail("the default up [0, 1, 0] is parallel to the view direction; set \"up\"");
+                camera.fail(
+                    "the default up [0, 1, 0] is parallel to the view direction; set \"up\"");
             camera["up"].fail("up must not be zero or parallel to the view direction");
         }
         camera.rejectUnknownKeys();
@@ -136,18 +140,22 @@ private:
     void readRender(JsonValue render) {
         RenderOptions& o = m_scene.options;
         if (render.has("hsr"))
-            o.hsr = pick<Hsr>(render["hsr"], {{"zbuffer", Hsr::ZBuffer}, {"painter", Hsr::Painter},
+            o.hsr = pick<Hsr>(render["hsr"], {{"zbuffer", Hsr::ZBuffer},
+                                              {"painter", Hsr::Painter},
                                               {"painter-naive", Hsr::PainterNaive},
-                                              {"scanline", Hsr::Scanline}, {"raycast", Hsr::Raycast}});
+                                              {"scanline", Hsr::Scanline},
+                                              {"raycast", Hsr::Raycast}});
         if (render.has("shading"))
             o.shading = pick(render["shading"], kShadings);
         if (render.has("specular"))
             o.specular = pick(render["specular"], kSpeculars);
         if (render.has("shadows"))
-            o.shadows = pick<Shadows>(render["shadows"], {{"none", Shadows::None}, {"map", Shadows::Map},
-                                                          {"ray", Shadows::Ray}});
+            o.shadows = pick<Shadows>(
+                render["shadows"],
+                {{"none", Shadows::None}, {"map", Shadows::Map}, {"ray", Shadows::Ray}});
         if (render.has("tone"))
-            o.tone = pick<Tone>(render["tone"], {{"clamp", Tone::Clamp}, {"normalize", Tone::Normalize}});
+            o.tone = pick<Tone>(render["tone"],
+                                {{"clamp", Tone::Clamp}, {"normalize", Tone::Normalize}});
         if (render.has("samples"))
             o.samples = int(render["samples"].integer(1, m_limits.maxSamples));
         render.rejectUnknownKeys();
@@ -263,7 +271,8 @@ private:
     }
 
     void readObject(JsonValue& object) {
-        int shapes = object.has("mesh") + object.has("sphere") + object.has("plane") + object.has("cube");
+        int shapes =
+            object.has("mesh") + object.has("sphere") + object.has("plane") + object.has("cube");
         if (shapes != 1)
             object.fail("an object needs exactly one of \"mesh\", \"sphere\", \"plane\", \"cube\"");
         std::optional<int> material;
@@ -397,11 +406,10 @@ std::size_t Scene::triangleCount() const {
 Scene parseScene(const std::string& text, const std::string& fileName, const std::string& directory,
                  const Limits& limits) {
     if (std::uint64_t bytes = text.size() * kJsonBytesPerByte; bytes > limits.maxMemoryBytes)
-        throw InputError({fileName, 0, 0, ""}, "parsing it would take about " +
-                                                   std::to_string(bytes / kMiB + 1) +
-                                                   " MiB, more than the limit of " +
-                                                   formatBytes(limits.maxMemoryBytes) +
-                                                   "; raise it with --max-memory");
+        throw InputError({fileName, 0, 0, ""},
+                         "parsing it would take about " + std::to_string(bytes / kMiB + 1) +
+                             " MiB, more than the limit of " + formatBytes(limits.maxMemoryBytes) +
+                             "; raise it with --max-memory");
     JsonDocument document(fileName, text, limits.maxJsonDepth);
     return Loader(document, directory, limits).load();
 }
