@@ -15,13 +15,7 @@
 namespace illum {
 namespace {
 
-constexpr float kEps = 1e-5f;
-
-void expectNear(const glm::vec3& actual, const glm::vec3& expected, float eps = kEps) {
-    EXPECT_NEAR(actual.x, expected.x, eps);
-    EXPECT_NEAR(actual.y, expected.y, eps);
-    EXPECT_NEAR(actual.z, expected.z, eps);
-}
+using test::expectNear;
 
 // The InputError message loading `path` gives, or a note that it loaded.
 std::string objError(const std::string& path, const Limits& limits = {}) {

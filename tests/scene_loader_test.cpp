@@ -14,11 +14,7 @@ namespace {
 
 constexpr float kEps = 1e-5f;
 
-void expectNear(const glm::vec3& actual, const glm::vec3& expected, float eps = kEps) {
-    EXPECT_NEAR(actual.x, expected.x, eps);
-    EXPECT_NEAR(actual.y, expected.y, eps);
-    EXPECT_NEAR(actual.z, expected.z, eps);
-}
+using test::expectNear;
 
 // The index of the material called `name` in scene.materials, or -1.
 int materialIndex(const Scene& scene, const std::string& name) {

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <random>
 
+#include <gtest/gtest.h>
+
 namespace illum::test {
 
 Scene sceneFromJson(const std::string& json, const std::string& directory) {
@@ -69,6 +71,12 @@ std::string TempDir::write(const std::string& name, const std::string& text) con
     std::filesystem::path file = m_path / name;
     std::ofstream(file, std::ios::binary) << text;
     return file.string();
+}
+
+void expectNear(const glm::vec3& actual, const glm::vec3& expected, float eps) {
+    EXPECT_NEAR(actual.x, expected.x, eps);
+    EXPECT_NEAR(actual.y, expected.y, eps);
+    EXPECT_NEAR(actual.z, expected.z, eps);
 }
 
 } // namespace illum::test

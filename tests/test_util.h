@@ -28,6 +28,9 @@ glm::vec2 toScreen(Point4 clip, int width, int height);
 int differencesAwayFromEdges(const Image& a, const Image& b, const ScreenTriangles& edges,
                              int samples, float threshold, float edgeDistance);
 
+/// Expects each coordinate of `actual` within `eps` of `expected`'s.
+void expectNear(const glm::vec3& actual, const glm::vec3& expected, float eps = 1e-5f);
+
 /// A fresh empty folder under the system temp folder, removed when the object dies.
 class TempDir {
 public:

@@ -11,7 +11,6 @@
 
 #include "raster/setup.h"
 #include "raster/tile_renderer.h"
-#include "raster/vertex.h"
 
 namespace illum {
 
@@ -604,9 +603,7 @@ Image renderPainter(const Scene& scene, const RenderOptions& options, Stats& sta
     const SurfaceShader shader(scene, options);
     stats.addStage("shading setup", timer.ms());
 
-    timer = StageTimer();
-    const auto clip = transformVertices(scene, clipFromWorld(scene, options), threadCount(options));
-    stats.addStage("vertex", timer.ms());
+    const auto clip = cameraVertices(scene, options, stats);
 
     const DepthSorted sorted =
         depthSort(clipTriangles(scene, clip), {options.width, options.height}, stats);
@@ -618,9 +615,7 @@ Image renderPainterNaive(const Scene& scene, const RenderOptions& options, Stats
     const SurfaceShader shader(scene, options);
     stats.addStage("shading setup", timer.ms());
 
-    timer = StageTimer();
-    const auto clip = transformVertices(scene, clipFromWorld(scene, options), threadCount(options));
-    stats.addStage("vertex", timer.ms());
+    const auto clip = cameraVertices(scene, options, stats);
 
     timer = StageTimer();
     const Viewport viewport{options.width, options.height};

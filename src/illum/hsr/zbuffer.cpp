@@ -1,7 +1,6 @@
 #include "hsr/zbuffer.h"
 
 #include "raster/tile_renderer.h"
-#include "raster/vertex.h"
 
 namespace illum {
 
@@ -10,9 +9,7 @@ Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& sta
     const SurfaceShader shader(scene, options);
     stats.addStage("shading setup", timer.ms());
 
-    timer = StageTimer();
-    const auto clip = transformVertices(scene, clipFromWorld(scene, options), threadCount(options));
-    stats.addStage("vertex", timer.ms());
+    const auto clip = cameraVertices(scene, options, stats);
 
     timer = StageTimer();
     const Viewport viewport{options.width, options.height};

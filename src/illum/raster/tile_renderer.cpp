@@ -1,6 +1,7 @@
 #include "raster/tile_renderer.h"
 
 #include "core/parallel.h"
+#include "raster/vertex.h"
 
 namespace illum {
 
@@ -38,6 +39,14 @@ Matrix4 clipFromWorld(const Scene& scene, const RenderOptions& options) {
     const Camera& camera = scene.camera;
     return camera.clipFromCamera(float(options.width) / float(options.height)) *
            camera.cameraFromWorld();
+}
+
+std::vector<std::vector<Point4>> cameraVertices(const Scene& scene, const RenderOptions& options,
+                                                Stats& stats) {
+    StageTimer timer;
+    auto clip = transformVertices(scene, clipFromWorld(scene, options), threadCount(options));
+    stats.addStage("vertex", timer.ms());
+    return clip;
 }
 
 Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, DepthTest test,
