@@ -95,11 +95,19 @@ std::vector<BadInput> badInputs() {
          "scenes/integer-beyond-64-bits.json:2:24: value 1e+20 is out of range [1, 256] "
          "(render.samples)"},
         {"NegativeSize", "scenes/negative-size.json",
-         "scenes/negative-size.json:2:32: value -2 is out of range [0, 1e+30] "
+         "scenes/negative-size.json:2:32: value -2 is out of range [0, 1e+12] "
          "(objects[0].cube.size)"},
-        {"ScaleBeyondAFloat", "scenes/scale-beyond-a-float.json",
-         "scenes/scale-beyond-a-float.json:3:14: the transformed object has a coordinate beyond a "
-         "float's range (objects[1])"},
+        {"TransformedBeyondTheLargestCoordinate", "scenes/transformed-beyond-1e12.json",
+         "scenes/transformed-beyond-1e12.json:3:14: the transformed object has a coordinate "
+         "beyond 1e12 in magnitude (objects[1])"},
+        {"CoordinateBeyondTheLargest", "scenes/coordinate-beyond-1e12.json",
+         "scenes/coordinate-beyond-1e12.json:1:27: value 10000000000000.0 is out of range "
+         "[-1e+12, 1e+12] (camera.eye[2])"},
+        // A key is echoed in the message: its control characters are escaped, so the message
+        // stays one line and a NUL does not end it.
+        {"KeyWithControlCharacters", "scenes/key-with-control-characters.json",
+         R"(scenes/key-with-control-characters.json:2:2: unknown key "x\x00y\x1b[31m\nillum: ok" )"
+         R"((x\x00y\x1b[31m\nillum: ok))"},
         {"EmptyScene", "scenes/empty.json",
          "scenes/empty.json:1:1: invalid JSON: syntax error while parsing value - unexpected end "
          "of input; expected '[', '{', or a literal"},

@@ -253,6 +253,35 @@ TEST_F(Cli, OutputThatIsTheSceneExitsTwoAndKeepsTheScene) {
     EXPECT_TRUE(fs::is_symlink(m_dir / "link.png"));
 }
 
+// Writing through a link replaces the file it points to, in the target's folder, and keeps the
+// link; renaming over the link itself would replace it (-o /dev/stdout, as root, would turn the
+// system's link into a PNG).
+TEST_F(Cli, OutputThatIsALinkReplacesItsTargetAndKeepsTheLink) {
+    fs::create_directory(m_dir / "elsewhere");
+    m_dir.write("elsewhere/target.png", "old");
+    fs::create_symlink("elsewhere/target.png", m_dir / "link.png");
+    fs::create_symlink("link.png", m_dir / "link-to-link.png");
+    for (const char* name : {"link.png", "link-to-link.png"}) {
+        SCOPED_TRACE(name);
+        CliResult r = run("render " + quote(m_scene) + " -o " + quote((m_dir / name).string()));
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_TRUE(fs::is_symlink(m_dir / name));
+        EXPECT_EQ(readFile(m_dir / "elsewhere" / "target.png").substr(0, 8), kPngSignature);
+    }
+    fs::create_symlink("loop-b.png", m_dir / "loop-a.png");
+    fs::create_symlink("loop-a.png", m_dir / "loop-b.png");
+    CliResult r = run("render " + quote(m_scene) + " -o " + quote((m_dir / "loop-a.png").string()));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "illum: error: cannot write " + (m_dir / "loop-a.png").string() +
+                         ": Too many levels of symbolic links\n");
+}
+
+TEST_F(Cli, EmptyOutputPathExitsTwoBeforeRendering) {
+    CliResult r = run("render " + quote(m_scene) + " -o ''");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "illum: error: the output path is empty\n");
+}
+
 // The size of the largest file `pid` has open in `folder` (named or not), or -1 if none.
 long long openFileSizeIn(pid_t pid, const fs::path& folder) {
     long long largest = -1;

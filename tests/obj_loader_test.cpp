@@ -2,6 +2,7 @@
 // rc10 lacks (bounds, non-finite numbers, confined material files), with exact locations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -241,12 +242,13 @@ TEST(ObjLoader, VertexWeightsAreIgnoredWhateverTheirNumbers) {
     EXPECT_EQ(model.meshes[0].positions.size(), 3u);
 }
 
-TEST(ObjLoader, MtlValuesMustBeFiniteAndNotNegative) {
+TEST(ObjLoader, MtlValuesMustBeInRange) {
     const std::pair<const char*, const char*> rows[] = {
-        {"Ks 0.9 1e39 0.9", "3:3: Ks of material shiny must be a finite number, not negative"},
-        {"Kd 0.5 -0.2 0.5", "3:3: Kd of material shiny must be a finite number, not negative"},
-        {"Ke 1e39 0 0", "3:3: Ke of material shiny must be a finite number, not negative"},
-        {"Ns -5", "3:3: Ns of material shiny must be a finite number, not negative"},
+        {"Kd 2e9 0 0", "3:3: Kd of material shiny must be a number from 0 to 1e+09"},
+        {"Ks 0.9 1e39 0.9", "3:3: Ks of material shiny must be a number from 0 to 1e+09"},
+        {"Kd 0.5 -0.2 0.5", "3:3: Kd of material shiny must be a number from 0 to 1e+09"},
+        {"Ke 1e39 0 0", "3:3: Ke of material shiny must be a number from 0 to 1e+09"},
+        {"Ns -5", "3:3: Ns of material shiny must be a number from 0 to 1e+12"},
     };
     for (const auto& [statement, expected] : rows) {
         SCOPED_TRACE(statement);
@@ -343,7 +345,48 @@ const BadObj kBadObjs[] = {
      "2:2: a vertex needs at least 3 coordinates, this one has 2"},
     {"TextureWithoutNumbers", "vt\n",
      "1:1: a texture coordinate needs at least 1 number, this one has 0"},
+    // A corner is v, v/t, v//n or v/t/n; tinyobjloader fails on the rest without a position.
+    {"CornerWithOnlyANormal", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf //1 //1 //1\n",
+     "5:3: expected a vertex index"},
+    {"CornerWithOnlyATexture", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 /1 3/1\n",
+     "5:7: expected a vertex index"},
+    {"CornerEndingInASlash", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/ 2/ 3/\n",
+     "4:5: expected a texture coordinate index"},
+    {"CornerEndingInTwoSlashes", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1// 2// 3//\n",
+     "4:6: expected a normal index"},
+    // A lone CR ends a line, as it does for tinyobjloader: the checks see the same lines.
+    {"LoneCrLinesAreLines", "# old Mac\rv 0 0 0\rv nan 0 0\rv 0 1 0\rf 1 2 3\r",
+     "3:3: vertex coordinate nan is not a finite number"},
+    {"LoneCrLinesIndexOutOfRange", "v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 4\r",
+     "4:7: vertex index 4 is out of range (3 defined)"},
 };
+
+TEST(ObjLoader, CommentAfterAFaceIsAComment) {
+    test::TempDir dir;
+    std::string path = dir.write("c.obj", "v 0 0 0 # origin\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                          "f 1 2 3 # first\nf 2 4 3#second\n");
+    ObjModel model = loadObj(path);
+    ASSERT_EQ(model.meshes.size(), 1u);
+    EXPECT_EQ(model.meshes[0].triangles.size(), 2u);
+}
+
+TEST(ObjLoader, LoneCrAndCrLfFilesLoadAsTheLfFile) {
+    const std::string lf = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n";
+    std::string cr = lf, crlf;
+    std::replace(cr.begin(), cr.end(), '\n', '\r');
+    for (char c : lf)
+        crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    test::TempDir dir;
+    const ObjModel expected = loadObj(dir.write("lf.obj", lf));
+    ASSERT_EQ(expected.meshes.size(), 1u);
+    for (const auto& [name, text] : {std::pair{"cr.obj", cr}, std::pair{"crlf.obj", crlf}}) {
+        SCOPED_TRACE(name);
+        const ObjModel model = loadObj(dir.write(name, text));
+        ASSERT_EQ(model.meshes.size(), 1u);
+        EXPECT_EQ(model.meshes[0].positions, expected.meshes[0].positions);
+        EXPECT_EQ(model.meshes[0].triangles, expected.meshes[0].triangles);
+    }
+}
 
 class BadObjTest : public testing::TestWithParam<BadObj> {};
 

@@ -14,8 +14,30 @@ static std::string format(const SourceLocation& where, const std::string& messag
     out << message;
     if (!where.path.empty())
         out << " (" << where.path << ')';
-    return out.str();
+    return printable(out.str());
 }
+
+std::string printable(const std::string& text) {
+    static constexpr char kHex[] = "0123456789abcdef";
+    std::string line;
+    line.reserve(text.size());
+    for (char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte >= 0x20 && byte != 0x7f)
+            line += c;
+        else if (c == '\n')
+            line += "\\n";
+        else if (c == '\r')
+            line += "\\r";
+        else if (c == '\t')
+            line += "\\t";
+        else
+            line += {'\\', 'x', kHex[byte >> 4], kHex[byte & 15]};
+    }
+    return line;
+}
+
+UsageError::UsageError(const std::string& message) : std::runtime_error(printable(message)) {}
 
 InputError::InputError(const SourceLocation& where, const std::string& message)
     : std::runtime_error(format(where, message)), m_where(where), m_message(message) {}

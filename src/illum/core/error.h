@@ -32,8 +32,12 @@ private:
 /// A bad command line or an unsupported option value; also exit status 2.
 class UsageError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit UsageError(const std::string& message);
 };
+
+/// `text` as one printable line: control characters (a NUL or a newline in a JSON key, an escape
+/// sequence in an OBJ token) are written as \n, \r, \t or \xHH; other bytes stay as they are.
+std::string printable(const std::string& text);
 
 /// 1-based line and column of a byte offset in a text.
 SourceLocation locate(const std::string& file, const std::string& text, std::size_t offset);

@@ -29,6 +29,15 @@ struct Limits {
     std::uint64_t maxMtlBytes = 64 * kMiB;      // each MTL file; a larger one is ignored, warned
 };
 
+// Number limits, fixed because a float carries them through the renderer.
+/// The largest magnitude of a number in a scene and of a world coordinate after an object's
+/// transform: a product of three (a cross product's squared length, a ray-triangle determinant)
+/// stays within a float.
+inline constexpr double kLargestCoordinate = 1e12;
+/// The largest colour or reflectance channel (scene or MTL): reflectance x light x colour,
+/// summed over a million lights, stays within a float.
+inline constexpr double kBrightest = 1e9;
+
 /// A size as the limit flags take it: "64 MiB", or "1000 bytes" where it is not whole MiB.
 inline std::string formatBytes(std::uint64_t bytes) {
     return bytes % kMiB == 0 ? std::to_string(bytes / kMiB) + " MiB"

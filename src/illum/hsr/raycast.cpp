@@ -7,10 +7,11 @@
 namespace illum {
 
 PrimaryRay primaryRay(const Camera& camera, int width, int height, float x, float y) {
-    // The frame glm::lookAt builds, and gluPerspective's extent at unit depth.
-    const Vector3 forward = glm::normalize(camera.target - camera.eye);
-    const Vector3 right = glm::normalize(glm::cross(forward, camera.up));
-    const Vector3 up = glm::cross(right, forward);
+    // The frame glm::lookAt builds (in double, as Camera::cameraFromWorld does), and
+    // gluPerspective's extent at unit depth.
+    const glm::dvec3 f = glm::normalize(glm::dvec3(camera.target) - glm::dvec3(camera.eye));
+    const glm::dvec3 r = glm::normalize(glm::cross(f, glm::dvec3(camera.up)));
+    const Vector3 forward(f), right(r), up(glm::cross(r, f));
     const float halfHeight = std::tan(glm::radians(camera.fov) / 2);
     const float halfWidth = halfHeight * float(width) / float(height);
     const float ndcX = 2 * x / float(width) - 1, ndcY = 1 - 2 * y / float(height);

@@ -34,6 +34,19 @@ std::string folderOf(const std::string& path) {
     return folder.empty() ? "." : folder;
 }
 
+// The file `path` names through any symbolic links, as open() would find it. Writing through a
+// link replaces its target and keeps the link, as an editor does; renaming over the link itself
+// would turn -o /dev/stdout into a PNG where that link was.
+std::filesystem::path throughLinks(const std::string& path) {
+    std::filesystem::path file = path;
+    std::error_code error;
+    for (int hops = 0; hops < 40 && std::filesystem::is_symlink(file, error); ++hops) {
+        const std::filesystem::path target = std::filesystem::read_symlink(file, error);
+        file = target.is_absolute() ? target : file.parent_path() / target;
+    }
+    return file;
+}
+
 // The ways open(O_TMPFILE) says the file system or kernel cannot make unnamed files.
 bool noTmpfile(int error) {
     return error == EOPNOTSUPP || error == EISDIR || error == EINVAL;
@@ -42,18 +55,22 @@ bool noTmpfile(int error) {
 } // namespace
 
 PngWriter::PngWriter(std::string path, int width, int height, Display display)
-    : m_path(std::move(path)), m_width(width), m_height(height), m_display(display),
-      m_bytes(std::size_t(width) * 3) {
+    : m_path(std::move(path)), m_target(throughLinks(m_path).string()), m_width(width),
+      m_height(height), m_display(display), m_bytes(std::size_t(width) * 3) {
     auto cannotWrite = [&](const std::string& reason) {
         return UsageError("cannot write " + m_path + ": " + reason);
     };
+    if (m_path.empty())
+        throw UsageError("the output path is empty");
     // Only a regular file is ever replaced: renaming over a device or a FIFO (-o /dev/null,
     // run as root) would put a PNG where the device was.
-    if (struct stat info{}; ::stat(m_path.c_str(), &info) == 0 && !S_ISREG(info.st_mode))
-        throw cannotWrite(S_ISDIR(info.st_mode) ? std::strerror(EISDIR) : "not a regular file");
-    int fd = ::open(folderOf(m_path).c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+    if (struct stat info{}; ::lstat(m_target.c_str(), &info) == 0 && !S_ISREG(info.st_mode))
+        throw cannotWrite(S_ISDIR(info.st_mode)   ? std::strerror(EISDIR)
+                          : S_ISLNK(info.st_mode) ? std::strerror(ELOOP)
+                                                  : "not a regular file");
+    int fd = ::open(folderOf(m_target).c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
     if (fd < 0 && noTmpfile(errno)) {
-        m_tempPath = m_path + ".tmp-" + std::to_string(::getpid());
+        m_tempPath = m_target + ".tmp-" + std::to_string(::getpid());
         fd = ::open(m_tempPath.c_str(), O_CREAT | O_TRUNC | O_WRONLY | O_CLOEXEC, 0666);
     }
     if (fd < 0 || !(m_file = ::fdopen(fd, "wb"))) {
@@ -125,16 +142,17 @@ void PngWriter::commit() {
         // name that is at once renamed over OUT (rename replaces atomically; link cannot). Only
         // a kill between those two calls can leave "OUT.tmp-PID" behind.
         const std::string self = "/proc/self/fd/" + std::to_string(fileno(m_file));
-        placed = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, m_path.c_str(), AT_SYMLINK_FOLLOW) == 0;
+        placed =
+            ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, m_target.c_str(), AT_SYMLINK_FOLLOW) == 0;
         if (!placed && errno == EEXIST) {
-            m_tempPath = m_path + ".tmp-" + std::to_string(::getpid());
+            m_tempPath = m_target + ".tmp-" + std::to_string(::getpid());
             std::remove(m_tempPath.c_str()); // a leftover of an earlier process with this pid
             placed = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, m_tempPath.c_str(),
                               AT_SYMLINK_FOLLOW) == 0 &&
-                     std::rename(m_tempPath.c_str(), m_path.c_str()) == 0;
+                     std::rename(m_tempPath.c_str(), m_target.c_str()) == 0;
         }
     } else {
-        placed = std::rename(m_tempPath.c_str(), m_path.c_str()) == 0;
+        placed = std::rename(m_tempPath.c_str(), m_target.c_str()) == 0;
     }
     std::string reason = placed ? "" : std::strerror(errno);
     if (std::fclose(std::exchange(m_file, nullptr)) != 0 && placed)

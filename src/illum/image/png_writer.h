@@ -14,7 +14,8 @@ namespace illum {
 /// Writes an 8-bit RGB PNG one row at a time; commit() puts it in place. The rows go to an
 /// unnamed file in OUT's folder (O_TMPFILE) that commit() links in, so a render that fails or
 /// is killed (even by SIGKILL) leaves no partial file and OUT as it was. Where the file system
-/// has no O_TMPFILE, a named "OUT.tmp-PID" beside OUT is used, and removed on failure.
+/// has no O_TMPFILE, a named "OUT.tmp-PID" beside OUT is used, and removed on failure. An OUT
+/// that is a symbolic link keeps it: the file it points to is the one replaced.
 class PngWriter {
 public:
     /// Opens the file, so that an output that cannot be written fails before any rendering:
@@ -31,7 +32,9 @@ private:
     struct Png;
     [[noreturn]] void fail();
     void discard();
-    std::string m_path, m_tempPath; // m_tempPath is empty while the file has no name
+    std::string m_path;     // as given, for messages
+    std::string m_target;   // the file it names, through symbolic links
+    std::string m_tempPath; // empty while the file has no name
     int m_width, m_height, m_rowsWritten = 0;
     Display m_display;
     std::FILE* m_file = nullptr;

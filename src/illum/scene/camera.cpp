@@ -4,8 +4,10 @@
 
 namespace illum {
 
+// In double: the loader accepts an eye 1e-30 from its target, whose squared distance a float
+// would round to 0.
 Matrix4 Camera::cameraFromWorld() const {
-    return glm::lookAt(eye, target, up);
+    return Matrix4(glm::lookAt(glm::dvec3(eye), glm::dvec3(target), glm::dvec3(up)));
 }
 
 Matrix4 Camera::clipFromCamera(float aspect) const {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/types.h"
 
 namespace illum {
@@ -56,14 +57,14 @@ public:
     bool isObject() const { return m_value->is_object(); }
     bool isArray() const { return m_value->is_array(); }
 
-    float number(double min = -1e30, double max = 1e30) const;
+    float number(double min = -kLargestCoordinate, double max = kLargestCoordinate) const;
     std::int64_t integer(std::int64_t min, std::int64_t max) const;
     std::string string() const;
     /// One of `choices`; an error listing them otherwise.
     std::string choice(const std::vector<std::string>& choices) const;
-    glm::vec3 vec3(double min = -1e30, double max = 1e30) const;
+    glm::vec3 vec3(double min = -kLargestCoordinate, double max = kLargestCoordinate) const;
     /// An RGB triple, or one number for all three channels.
-    glm::vec3 vec3OrNumber(double min = -1e30, double max = 1e30) const;
+    glm::vec3 vec3OrNumber(double min = -kLargestCoordinate, double max = kLargestCoordinate) const;
 
     /// Errors for the first member that was never read.
     void rejectUnknownKeys() const;

@@ -26,7 +26,8 @@ namespace {
 // and the counts that size what tinyobjloader and the mesh builder will allocate.
 struct ObjLines {
     std::vector<int> vertex, normal;
-    std::vector<std::size_t> weights; // offsets of the "vw" keywords
+    std::vector<std::size_t> weights;      // offsets of the "vw" keywords
+    std::vector<std::size_t> faceComments; // offsets of a "#" after a face's corners
     std::uint64_t textures = 0, faces = 0, corners = 0, triangles = 0;
 };
 
@@ -36,14 +37,20 @@ struct ObjLines {
 // (position, normal), its entry in the vertex map, and the triangles; vectors grow by doubling.
 std::uint64_t objLoadBytes(std::uint64_t textBytes, const ObjLines& lines) {
     const std::uint64_t vertices = lines.vertex.size(), normals = lines.normal.size();
-    const std::uint64_t texts = lines.weights.empty() ? 2 : 3; // and a copy without weights
-    return texts * textBytes +
-           2 * (vertices * (28 + 4) + normals * (12 + 4) + lines.textures * 12) + lines.faces * 96 +
-           lines.corners * (2 * 12 + 2 * 24 + 64) + 2 * lines.triangles * 12;
+    return 2 * textBytes + 2 * (vertices * (28 + 4) + normals * (12 + 4) + lines.textures * 12) +
+           lines.faces * 96 + lines.corners * (2 * 12 + 2 * 24 + 64) + 2 * lines.triangles * 12;
 }
 
 bool isSpace(char c) {
     return c == ' ' || c == '\t' || c == '\r';
+}
+
+// tinyobjloader ends a line at a lone CR (old Mac files) as well as at LF and CRLF; making each
+// lone CR an LF, in place, lets every check below and every reported line see the same lines.
+void endLinesWithLf(std::string& text) {
+    for (std::size_t i = 0; i < text.size(); ++i)
+        if (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n'))
+            text[i] = '\n';
 }
 
 // Checks what tinyobjloader rc10 does not: that every coordinate is a finite number that fits a
@@ -85,7 +92,7 @@ public:
             } else if (keyword == "vw") {
                 lines.weights.push_back(rest - keyword.size());
             } else if (keyword == "f") {
-                std::uint64_t corners = checkFace(rest, seen, totals);
+                std::uint64_t corners = checkFace(rest, seen, totals, lines.faceComments);
                 ++lines.faces;
                 lines.corners += corners;
                 lines.triangles += corners - 2;
@@ -160,25 +167,34 @@ private:
                                      ", this one has " + std::to_string(count));
     }
 
-    // The number of corners of a valid face; an error for any other.
-    int checkFace(std::size_t at, const std::size_t seen[3], const std::size_t totals[3]) const {
+    // The number of corners of a valid face; an error for any other. A comment after the
+    // corners is noted in `comments`: tinyobjloader would read it as a corner.
+    int checkFace(std::size_t at, const std::size_t seen[3], const std::size_t totals[3],
+                  std::vector<std::size_t>& comments) const {
         std::size_t faceStart = at - 1; // the "f", not the space after it
         int corners = 0;
+        auto slash = [&] { return at < m_text.size() && m_text[at] == '/' ? ++at : 0; };
         for (;;) {
             while (at < m_text.size() && isSpace(m_text[at]))
                 ++at;
+            if (at < m_text.size() && m_text[at] == '#')
+                comments.push_back(at);
             if (at >= m_text.size() || m_text[at] == '\n' || m_text[at] == '#')
                 break;
             ++corners;
-            for (int slot = 0; slot < 3 && at < m_text.size(); ++slot) {
-                if (m_text[at] != '/' && !isSpace(m_text[at]) && m_text[at] != '\n')
-                    at = checkIndex(at, slot, seen[slot], totals[slot]);
-                if (at < m_text.size() && m_text[at] == '/')
-                    ++at;
-                else
-                    break;
+            // A corner is v, v/t, v//n or v/t/n.
+            at = checkIndex(at, 0, seen[0], totals[0]);
+            if (slash()) {
+                if (!slash()) {
+                    at = checkIndex(at, 1, seen[1], totals[1]);
+                    if (slash())
+                        at = checkIndex(at, 2, seen[2], totals[2]);
+                } else {
+                    at = checkIndex(at, 2, seen[2], totals[2]);
+                }
             }
-            if (at < m_text.size() && !isSpace(m_text[at]) && m_text[at] != '\n')
+            if (at < m_text.size() && !isSpace(m_text[at]) && m_text[at] != '\n' &&
+                m_text[at] != '#')
                 fail(at, "unexpected character in a face");
         }
         if (corners < 3)
@@ -195,7 +211,8 @@ private:
         auto [end, error] = std::from_chars(first, last, index);
         if (error == std::errc::result_out_of_range)
             fail(at, std::string(kNames[slot]) + " index is out of range");
-        if (error != std::errc() || (end < last && !isSpace(*end) && *end != '/' && *end != '\n'))
+        if (error != std::errc() ||
+            (end < last && !isSpace(*end) && *end != '/' && *end != '\n' && *end != '#'))
             fail(at, std::string("expected a ") + kNames[slot] + " index");
         if (index == 0)
             fail(at, std::string(kNames[slot]) + " index 0 is invalid (OBJ indices start at 1)");
@@ -246,6 +263,7 @@ public:
             return false;
         }
         std::string text = readInputFile(path.string(), m_maxBytes);
+        endLinesWithLf(text);
         m_model.files.push_back(path.string());
         noteStatements(path.string(), text);
         std::istringstream in(text);
@@ -339,8 +357,9 @@ ObjModel loadObj(const std::string& path, const Limits& limits, std::uint64_t tr
     return parseObj(readInputFile(path, limits.maxFileBytes), path, limits, trianglesBefore);
 }
 
-ObjModel parseObj(const std::string& text, const std::string& path, const Limits& limits,
+ObjModel parseObj(std::string text, const std::string& path, const Limits& limits,
                   std::uint64_t trianglesBefore) {
+    endLinesWithLf(text);
     ObjLines lines = FaceChecker(path, text, trianglesBefore, limits.maxTriangles).run();
     if (std::uint64_t bytes = objLoadBytes(text.size(), lines); bytes > limits.maxMemoryBytes)
         throw InputError({path, 0, 0, ""},
@@ -350,14 +369,13 @@ ObjModel parseObj(const std::string& text, const std::string& path, const Limits
 
     // Vertex weights ("vw", tinyobjloader's own extension) are not used by illum, and
     // tinyobjloader casts a joint id it read as a float to int unchecked (undefined for 1e10;
-    // the fuzzer found it): they are made comments before it sees them.
-    std::string withoutWeights;
-    if (!lines.weights.empty()) {
-        withoutWeights = text;
-        for (std::size_t at : lines.weights)
-            withoutWeights[at] = '#';
-    }
-    const std::string& source = lines.weights.empty() ? text : withoutWeights;
+    // the fuzzer found it): they are made comments before it sees them. A comment after a
+    // face's corners becomes spaces. Neither moves a byte, so the lines stay where they were.
+    for (std::size_t at : lines.weights)
+        text[at] = '#';
+    for (std::size_t at : lines.faceComments)
+        for (; at < text.size() && text[at] != '\n'; ++at)
+            text[at] = ' ';
 
     ObjModel model;
     model.files.push_back(path);
@@ -365,10 +383,13 @@ ObjModel parseObj(const std::string& text, const std::string& path, const Limits
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
     std::string warn, err;
-    std::istringstream in(source);
+    std::istringstream in(text);
     ConfinedMaterialReader reader(fs::path(path).parent_path(), limits.maxMtlBytes, model);
-    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &reader, false))
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &reader, false)) {
+        while (!err.empty() && std::isspace(static_cast<unsigned char>(err.back())))
+            err.pop_back();
         throw InputError({path, 0, 0, ""}, "cannot parse OBJ: " + err);
+    }
     checkFinite(attrib.vertices, lines.vertex, path, "vertex");
     checkFinite(attrib.normals, lines.normal, path, "normal");
 
@@ -378,18 +399,19 @@ ObjModel parseObj(const std::string& text, const std::string& path, const Limits
         float shininess = reader.states(m.name, "Ns") ? m.shininess : Material{}.shininess;
         // tinyobjloader reads 1e39 as infinity and "-1" as it is; a reflectance must be a
         // finite number, not negative. Every channel: the fuzzer found an infinite green.
-        auto check = [&](const char* keyword, const float* values, int count) {
+        auto check = [&](const char* keyword, const float* values, int count, double largest) {
+            std::ostringstream range;
+            range << " must be a number from 0 to " << largest;
             for (int i = 0; i < count; ++i)
-                if (!std::isfinite(values[i]) || values[i] < 0)
+                if (!(values[i] >= 0 && values[i] <= largest))
                     throw InputError(reader.where(m.name, keyword, path),
-                                     std::string(keyword) + " of material " + m.name +
-                                         " must be a finite number, not negative");
+                                     std::string(keyword) + " of material " + m.name + range.str());
         };
-        check("Ka", m.ambient, 3);
-        check("Kd", m.diffuse, 3);
-        check("Ks", m.specular, 3);
-        check("Ke", m.emission, 3);
-        check("Ns", &shininess, 1);
+        check("Ka", m.ambient, 3, kBrightest);
+        check("Kd", m.diffuse, 3, kBrightest);
+        check("Ks", m.specular, 3, kBrightest);
+        check("Ke", m.emission, 3, kBrightest);
+        check("Ns", &shininess, 1, kLargestCoordinate);
         model.materials.push_back(materialFromMtl(m.name, m.ambient, m.diffuse, m.specular,
                                                   m.emission, shininess, illum));
     }

@@ -28,7 +28,7 @@ ObjModel loadObj(const std::string& path, const Limits& limits = {},
 
 /// The same from text already in memory: `path` names it in errors, and its folder is the one
 /// MTL files are read from (only from there).
-ObjModel parseObj(const std::string& text, const std::string& path, const Limits& limits = {},
+ObjModel parseObj(std::string text, const std::string& path, const Limits& limits = {},
                   std::uint64_t trianglesBefore = 0);
 
 /// The illum material for an MTL material (Kd -> colour, Ka -> ka, Ks, Ke, Ns, illum 0/1/2).

@@ -15,8 +15,6 @@ namespace illum {
 
 namespace {
 
-inline constexpr double kHuge = 1e30;
-
 // nlohmann's tree of a scene takes about this many bytes per byte of JSON (a 43 MB scene takes
 // 600 MB, mostly small arrays of numbers), so a huge scene is refused before it is parsed.
 inline constexpr std::uint64_t kJsonBytesPerByte = 16;
@@ -26,10 +24,11 @@ std::string triangleLimitMessage(const Limits& limits) {
            " triangles; raise the limit with --max-triangles";
 }
 
-bool finite(const std::vector<Vector3>& values) {
+bool withinLargestNumber(const std::vector<Vector3>& values) {
     for (const Vector3& v : values)
-        if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-            return false;
+        for (int axis = 0; axis < 3; ++axis)
+            if (!(std::abs(v[axis]) <= kLargestCoordinate))
+                return false;
     return true;
 }
 
@@ -93,7 +92,7 @@ private:
         if (image.has("height"))
             o.height = int(image["height"].integer(1, m_limits.maxStreamedImageSide));
         if (image.has("background"))
-            o.background = image["background"].vec3(0, kHuge);
+            o.background = image["background"].vec3(0, kBrightest);
         if (image.has("display"))
             o.display = pick<Display>(image["display"],
                                       {{"linear", Display::Linear}, {"srgb", Display::Srgb}});
@@ -114,21 +113,22 @@ private:
         }
         if (camera.has("near")) {
             JsonValue near = camera["near"];
-            c.near = near.number(0, kHuge);
+            c.near = near.number(0, kLargestCoordinate);
             if (c.near <= 0)
                 near.fail("near must be greater than 0");
         }
         if (camera.has("far")) {
             JsonValue far = camera["far"];
-            c.far = far.number(0, kHuge);
+            c.far = far.number(0, kLargestCoordinate);
             if (!(c.far > c.near))
                 far.fail("far must be greater than near");
         }
-        Vector3 forward = c.target - c.eye;
+        // In double, so that neither a tiny nor a huge vector's squared length leaves the range.
+        const glm::dvec3 forward = glm::dvec3(c.target) - glm::dvec3(c.eye), up(c.up);
         if (glm::length(forward) == 0)
             camera["target"].fail("target must differ from eye");
-        if (glm::length(glm::cross(forward, c.up)) <=
-            1e-6f * glm::length(forward) * glm::length(c.up)) {
+        if (glm::length(up) == 0 ||
+            glm::length(glm::cross(glm::normalize(forward), glm::normalize(up))) <= 1e-6) {
             if (!camera.has("up"))
                 camera.fail(
                     "the default up [0, 1, 0] is parallel to the view direction; set \"up\"");
@@ -163,10 +163,10 @@ private:
 
     void readFog(JsonValue fog) {
         Fog f;
-        f.colour = fog["color"].vec3(0, kHuge);
-        f.zFront = fog["z_front"].number(0, kHuge);
+        f.colour = fog["color"].vec3(0, kBrightest);
+        f.zFront = fog["z_front"].number(0, kLargestCoordinate);
         JsonValue zBack = fog["z_back"];
-        f.zBack = zBack.number(0, kHuge);
+        f.zBack = zBack.number(0, kLargestCoordinate);
         if (f.zBack < f.zFront)
             zBack.fail("z_back must not be less than z_front");
         if (fog.has("s_front"))
@@ -183,15 +183,15 @@ private:
             Material material;
             material.name = name;
             if (m.has("color"))
-                material.colour = m["color"].vec3(0, kHuge);
+                material.colour = m["color"].vec3(0, kBrightest);
             if (m.has("ka"))
-                material.ka = m["ka"].vec3OrNumber(0, kHuge);
+                material.ka = m["ka"].vec3OrNumber(0, kBrightest);
             if (m.has("kd"))
-                material.kd = m["kd"].vec3OrNumber(0, kHuge);
+                material.kd = m["kd"].vec3OrNumber(0, kBrightest);
             if (m.has("ks"))
-                material.ks = m["ks"].vec3OrNumber(0, kHuge);
+                material.ks = m["ks"].vec3OrNumber(0, kBrightest);
             if (m.has("ke"))
-                material.ke = m["ke"].vec3OrNumber(0, kHuge);
+                material.ke = m["ke"].vec3OrNumber(0, kBrightest);
             if (m.has("shininess"))
                 material.shininess = m["shininess"].number(0, 1e6);
             if (m.has("specular"))
@@ -203,10 +203,10 @@ private:
     }
 
     static Vector3 direction(JsonValue value) {
-        Vector3 d = value.vec3();
+        const glm::dvec3 d(value.vec3());
         if (glm::length(d) == 0)
             value.fail("direction must not be zero");
-        return glm::normalize(d);
+        return Vector3(glm::normalize(d));
     }
 
     void readLight(JsonValue& light) {
@@ -216,7 +216,7 @@ private:
                                                  {"point", LightType::Point},
                                                  {"spot", LightType::Spot}});
         if (light.has("color"))
-            l.colour = light["color"].vec3(0, kHuge);
+            l.colour = light["color"].vec3(0, kBrightest);
         if (l.type == LightType::Directional || l.type == LightType::Spot)
             l.direction = direction(light["direction"]);
         if (l.type == LightType::Point || l.type == LightType::Spot) {
@@ -245,7 +245,7 @@ private:
         if (shadow.has("resolution"))
             s.resolution = int(shadow["resolution"].integer(16, 16384));
         if (shadow.has("bias"))
-            s.bias = shadow["bias"].number(0, kHuge);
+            s.bias = shadow["bias"].number(0, kLargestCoordinate);
         if (shadow.has("normal_offset"))
             s.normalOffset = shadow["normal_offset"].number(0, 1000);
         if (shadow.has("filter"))
@@ -264,7 +264,7 @@ private:
         if (!value.isArray())
             value.fail("attenuation must be [c1, c2, c3] or \"inverse-square\"");
         a.kind = Attenuation::Kind::Polynomial;
-        a.coefficients = value.vec3(0, kHuge);
+        a.coefficients = value.vec3(0, kLargestCoordinate);
         if (a.coefficients == glm::vec3(0))
             value.fail("attenuation coefficients must not all be zero");
         return a;
@@ -308,10 +308,9 @@ private:
                 mesh.material = *material;
             mesh.shading = shading;
             transformMesh(mesh, m);
-            // Coordinates up to 1e30 (JSON) or a float's largest (OBJ) can overflow when scaled;
-            // an infinite vertex would reach the rasteriser's fixed-point conversion.
-            if (!finite(mesh.positions) || !finite(mesh.normals))
-                object.fail("the transformed object has a coordinate beyond a float's range");
+            // An OBJ's coordinates may reach a float's largest, and scaling multiplies them.
+            if (!withinLargestNumber(mesh.positions))
+                object.fail("the transformed object has a coordinate beyond 1e12 in magnitude");
             m_triangles += mesh.triangles.size();
             m_scene.meshes.push_back(std::move(mesh));
         }
@@ -328,7 +327,7 @@ private:
             if (!shape.has(key))
                 return fallback;
             JsonValue value = shape[key];
-            float x = value.number(0, kHuge);
+            float x = value.number(0, kLargestCoordinate);
             if (x <= 0)
                 value.fail(std::string(key) + " must be greater than 0");
             return x;

@@ -25,6 +25,13 @@ Vector3 upFor(Vector3 axis) {
     return std::abs(axis.y) > 0.99f ? Vector3(0, 0, axis.y > 0 ? -1 : 1) : Vector3(0, 1, 0);
 }
 
+// A view from `origin` along the unit `axis`. In double: at the coordinates a scene may have
+// (1e12) a float's origin + axis rounds back to the origin.
+Matrix4 lookAlong(Point3 origin, Vector3 axis) {
+    const glm::dvec3 from(origin);
+    return Matrix4(glm::lookAt(from, from + glm::dvec3(axis), glm::dvec3(upFor(axis))));
+}
+
 // The i-th of a box's eight corners.
 Point3 corner(const Bounds& b, int i) {
     return {(i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z};
@@ -81,7 +88,7 @@ View perspectiveView(Point3 origin, Vector3 axis, float fovDegrees, const Bounds
                      int resolution) {
     auto [near, far] = distanceRange(bounds, origin);
     float fov = glm::radians(fovDegrees);
-    return {glm::lookAt(origin, origin + axis, upFor(axis)),
+    return {lookAlong(origin, axis),
             glm::perspective(fov, 1.0f, near, far),
             true,
             2 * std::tan(fov / 2) / float(resolution),
@@ -97,7 +104,7 @@ View directionalView(const Scene& scene, const Light& light, const Bounds& bound
     const Point3 centre = bounds.centre();
     const float radius = std::max(glm::length(bounds.hi - bounds.lo) / 2, 1e-3f);
     const Matrix4 lightFromWorld =
-        glm::lookAt(centre - 2 * radius * light.direction, centre, upFor(light.direction));
+        lookAlong(centre - 2 * radius * light.direction, light.direction);
     Bounds sceneBox, seen;
     for (int i = 0; i < 8; ++i)
         sceneBox.grow(Point3(lightFromWorld * Point4(corner(bounds, i), 1)));
