@@ -90,7 +90,8 @@ std::vector<BadInput> badInputs() {
          "scenes/nan.json:1:59: invalid JSON: syntax error while parsing value - invalid literal; "
          "last read: '\"fov\": N'"},
         {"NumberBeyondADouble", "scenes/number-beyond-a-double.json",
-         "scenes/number-beyond-a-double.json:2:44: number 1e400 is out of range"},
+         "scenes/number-beyond-a-double.json:2:44: number 1e400 is out of range "
+         "(objects[0].translate[1])"},
         {"IntegerBeyond64Bits", "scenes/integer-beyond-64-bits.json",
          "scenes/integer-beyond-64-bits.json:2:24: value 1e+20 is out of range [1, 256] "
          "(render.samples)"},

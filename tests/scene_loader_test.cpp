@@ -512,7 +512,11 @@ std::vector<BadScene> badScenes() {
          R"(test.json:2:38: expected an integer, found 1.5 (objects[0].sphere.segments))"},
         {"NumberTooLargeForADouble",
          {kCameraOpen, R"( "fov": 1e400}, "objects": []})"},
-         "test.json:2:9: number 1e400 is out of range"},
+         "test.json:2:9: number 1e400 is out of range (camera.fov)"},
+        {"NumberTooLargeForADoubleAfterNestedValues",
+         {kCamera, R"( "objects": [{"cube": {}, "rotate": [1, [2], {"a": [3]}]},)",
+          R"( {"sphere": {}, "translate": [0, 0, -1e400]}]})"},
+         "test.json:3:37: number -1e400 is out of range (objects[1].translate[2])"},
     };
 }
 

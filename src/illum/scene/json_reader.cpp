@@ -229,31 +229,66 @@ std::string formatBound(double x) {
 }
 
 // nlohmann reports a number too large for a double (1e400) as out_of_range, with no position;
-// a SAX pass over the same text is told where the parser stood when it gave up.
+// a SAX pass over the same text is told where the parser stood when it gave up, and follows
+// the keys and indices down to it for the JSON path.
 class OverflowLocator : public nlohmann::json_sax<json> {
 public:
-    bool null() override { return true; }
-    bool boolean(bool) override { return true; }
-    bool number_integer(number_integer_t) override { return true; }
-    bool number_unsigned(number_unsigned_t) override { return true; }
-    bool number_float(number_float_t, const string_t&) override { return true; }
-    bool string(string_t&) override { return true; }
-    bool binary(binary_t&) override { return true; }
-    bool start_object(std::size_t) override { return true; }
-    bool key(string_t&) override { return true; }
-    bool end_object() override { return true; }
-    bool start_array(std::size_t) override { return true; }
-    bool end_array() override { return true; }
+    bool null() override { return next(); }
+    bool boolean(bool) override { return next(); }
+    bool number_integer(number_integer_t) override { return next(); }
+    bool number_unsigned(number_unsigned_t) override { return next(); }
+    bool number_float(number_float_t, const string_t&) override { return next(); }
+    bool string(string_t&) override { return next(); }
+    bool binary(binary_t&) override { return next(); }
+    bool start_object(std::size_t) override { return enter(false); }
+    bool key(string_t& name) override {
+        m_levels.back().key = name;
+        return true;
+    }
+    bool end_object() override { return leave(); }
+    bool start_array(std::size_t) override { return enter(true); }
+    bool end_array() override { return leave(); }
     bool parse_error(std::size_t position, const std::string& token,
                      const nlohmann::detail::exception&) override {
         // The position is just past the number; its token is the number as written.
         offset = position >= token.size() ? position - token.size() : 0;
         number = token;
+        for (const Level& level : m_levels) {
+            if (level.array) {
+                path += '[';
+                path += std::to_string(level.index);
+                path += ']';
+            } else {
+                path += path.empty() ? "" : ".";
+                path += level.key;
+            }
+        }
         return false;
     }
 
     std::size_t offset = 0;
-    std::string number;
+    std::string number, path;
+
+private:
+    struct Level {
+        bool array;
+        std::string key;       // in an object: the member being read
+        std::size_t index = 0; // in an array: the element being read
+    };
+    bool next() {
+        if (!m_levels.empty() && m_levels.back().array)
+            ++m_levels.back().index;
+        return true;
+    }
+    bool enter(bool array) {
+        m_levels.push_back({array, "", 0});
+        return true;
+    }
+    bool leave() {
+        m_levels.pop_back();
+        return next();
+    }
+    std::vector<Level> m_levels;
 };
 
 } // namespace
@@ -277,8 +312,9 @@ JsonDocument::JsonDocument(std::string file, std::string text, int maxDepth)
     } catch (const json::out_of_range&) {
         OverflowLocator locator;
         json::sax_parse(m_text, &locator, json::input_format_t::json, true, true);
-        throw InputError(illum::locate(m_file, m_text, locator.offset),
-                         "number " + locator.number + " is out of range");
+        SourceLocation where = illum::locate(m_file, m_text, locator.offset);
+        where.path = locator.path;
+        throw InputError(where, "number " + locator.number + " is out of range");
     }
     if (auto duplicate = Scanner(m_text).duplicateKey()) {
         SourceLocation where = illum::locate(m_file, m_text, duplicate->offset);
