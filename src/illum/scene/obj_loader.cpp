@@ -173,7 +173,11 @@ private:
                   std::vector<std::size_t>& comments) const {
         std::size_t faceStart = at - 1; // the "f", not the space after it
         int corners = 0;
-        auto slash = [&] { return at < m_text.size() && m_text[at] == '/' ? ++at : 0; };
+        auto slash = [&] { // steps over a '/' if one is next
+            const bool found = at < m_text.size() && m_text[at] == '/';
+            at += found;
+            return found;
+        };
         for (;;) {
             while (at < m_text.size() && isSpace(m_text[at]))
                 ++at;
