@@ -50,12 +50,7 @@ std::string replaceAll(std::string text, const std::string& from, const std::str
     return text;
 }
 
-std::string readFile(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return bytes.str();
-}
+using test::readFile;
 
 void writeFile(const fs::path& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
@@ -293,13 +288,7 @@ std::vector<BadInput> badInputs() {
     };
 }
 
-// The word in single quotes for the shell (the corpus has none inside).
-std::string quote(const std::string& word) {
-    std::string quoted(1, '\'');
-    quoted += word;
-    quoted += '\'';
-    return quoted;
-}
+using test::quote;
 
 // The names in a folder with their contents, to see that a failed run changed nothing there.
 std::map<std::string, std::string> snapshot(const fs::path& folder) {

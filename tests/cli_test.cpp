@@ -28,16 +28,8 @@ struct CliResult {
     std::string out, err;
 };
 
-std::string quote(const std::string& word) {
-    return "'" + word + "'";
-}
-
-std::string readFile(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return bytes.str();
-}
+using test::quote;
+using test::readFile;
 
 bool startsWith(const std::string& text, const std::string& prefix) {
     return text.compare(0, prefix.size(), prefix) == 0;

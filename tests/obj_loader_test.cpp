@@ -228,8 +228,6 @@ TEST(ObjLoader, MtlWithoutIllumOrNsIsAnOrdinaryLitMaterial) {
     EXPECT_FLOAT_EQ(plain.shininess, Material{}.shininess);
 }
 
-// tinyobjloader reads 1e39 as infinity and keeps negative values; the loader checks every
-// channel and points at the statement in the MTL file.
 // tinyobjloader casts a vertex weight's joint id to int unchecked (undefined behaviour for
 // 6644444444, which UBSan reports); illum does not use weights and hides them from it.
 TEST(ObjLoader, VertexWeightsAreIgnoredWhateverTheirNumbers) {
@@ -242,6 +240,8 @@ TEST(ObjLoader, VertexWeightsAreIgnoredWhateverTheirNumbers) {
     EXPECT_EQ(model.meshes[0].positions.size(), 3u);
 }
 
+// tinyobjloader reads 1e39 as infinity and keeps negative values; the loader checks every
+// channel against 0 and the colour limit and points at the statement in the MTL file.
 TEST(ObjLoader, MtlValuesMustBeInRange) {
     const std::pair<const char*, const char*> rows[] = {
         {"Kd 2e9 0 0", "3:3: Kd of material shiny must be a number from 0 to 1e+09"},

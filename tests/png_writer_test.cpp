@@ -42,12 +42,7 @@ Decoded readPng(const std::string& path) {
     return decoded;
 }
 
-std::string readFile(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return bytes.str();
-}
+using test::readFile;
 
 // The files in `folder` whose names hold ".tmp-", the writer's files aside.
 std::vector<fs::path> tempFiles(const fs::path& folder) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -71,6 +72,20 @@ std::string TempDir::write(const std::string& name, const std::string& text) con
     std::filesystem::path file = m_path / name;
     std::ofstream(file, std::ios::binary) << text;
     return file.string();
+}
+
+std::string readFile(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+}
+
+std::string quote(const std::string& word) {
+    std::string quoted(1, '\'');
+    quoted += word;
+    quoted += '\'';
+    return quoted;
 }
 
 void expectNear(const glm::vec3& actual, const glm::vec3& expected, float eps) {

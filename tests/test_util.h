@@ -28,6 +28,12 @@ glm::vec2 toScreen(Point4 clip, int width, int height);
 int differencesAwayFromEdges(const Image& a, const Image& b, const ScreenTriangles& edges,
                              int samples, float threshold, float edgeDistance);
 
+/// A file's bytes, or "" if it cannot be read.
+std::string readFile(const std::filesystem::path& path);
+
+/// `word` in single quotes for the shell (it must hold none itself).
+std::string quote(const std::string& word);
+
 /// Expects each coordinate of `actual` within `eps` of `expected`'s.
 void expectNear(const glm::vec3& actual, const glm::vec3& expected, float eps = 1e-5f);
 

@@ -85,13 +85,11 @@ std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& optio
     std::uint64_t bytes = kBaseBytes + (c.vertices + c.triangles) * sizeof(Colour);
     if (options.shadows == Shadows::Map)
         bytes += shadowMapBytes(scene, c, threads);
-    else if (options.shadows == Shadows::Ray)
+    else if (options.shadows == Shadows::Ray && options.hsr != Hsr::Raycast) // it shares one
         bytes += c.triangles * kBvhBytesPerTriangle;
 
     switch (options.hsr) {
-    case Hsr::ZBuffer:
-        bytes += image + rasterBytes(c, width, height, samples, threads);
-        break;
+    case Hsr::ZBuffer: bytes += image + rasterBytes(c, width, height, samples, threads); break;
     case Hsr::Painter:
     case Hsr::PainterNaive:
         // hsr/painter: the clip-space triangles, sorted and split, then drawn in order by the
@@ -105,9 +103,7 @@ std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& optio
         bytes += image + c.vertices * sizeof(Point4) + c.triangles * kScanlineBytesPerTriangle +
                  width * samples * 64;
         break;
-    case Hsr::Raycast:
-        bytes += image + c.triangles * kBvhBytesPerTriangle;
-        break;
+    case Hsr::Raycast: bytes += image + c.triangles * kBvhBytesPerTriangle; break;
     }
     return bytes;
 }

@@ -22,14 +22,14 @@ PrimaryRay primaryRay(const Camera& camera, int width, int height, float x, floa
 
 Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& stats) {
     StageTimer timer;
-    const SurfaceShader shader(scene, options);
-    stats.addStage("shading setup", timer.ms());
-
-    timer = StageTimer();
     const Bvh bvh(scene);
     stats.bvhNodes = std::int64_t(bvh.nodeCount());
     stats.trianglesIn += std::int64_t(bvh.triangleCount());
     stats.addStage("bvh build", timer.ms());
+
+    timer = StageTimer();
+    const SurfaceShader shader(scene, options, &bvh); // shadow rays reuse the BVH
+    stats.addStage("shading setup", timer.ms());
 
     timer = StageTimer();
     const std::vector<SampleOffset> pattern = samplePattern(options.samples);

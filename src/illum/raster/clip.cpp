@@ -7,18 +7,12 @@ namespace {
 // Signed distance-like value of p to plane `plane`: >= 0 is inside.
 float planeDistance(const Point4& p, int plane, float guard) {
     switch (plane) {
-    case 0:
-        return p.z + p.w; // near
-    case 1:
-        return p.w - p.z; // far
-    case 2:
-        return guard * p.w + p.x;
-    case 3:
-        return guard * p.w - p.x;
-    case 4:
-        return guard * p.w + p.y;
-    default:
-        return guard * p.w - p.y;
+    case 0: return p.z + p.w; // near
+    case 1: return p.w - p.z; // far
+    case 2: return guard * p.w + p.x;
+    case 3: return guard * p.w - p.x;
+    case 4: return guard * p.w + p.y;
+    default: return guard * p.w - p.y;
     }
 }
 

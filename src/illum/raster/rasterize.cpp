@@ -58,6 +58,18 @@ void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id,
 
 } // namespace
 
+TileBuffer TileBuffer::of(const TileGrid& grid, int index, Viewport viewport, int samplesPerPixel) {
+    const int tx = index % grid.columns, ty = index / grid.columns;
+    TileBuffer tile{tx * grid.tileSize,
+                    ty * grid.tileSize,
+                    std::min(viewport.width, (tx + 1) * grid.tileSize),
+                    std::min(viewport.height, (ty + 1) * grid.tileSize),
+                    samplesPerPixel,
+                    {}};
+    tile.samples.resize(std::size_t(tile.width()) * (tile.y1 - tile.y0) * samplesPerPixel);
+    return tile;
+}
+
 void rasterizeTile(const BinnedTriangles& binned, int tileIndex,
                    const std::vector<SampleOffset>& pattern, DepthTest test, TileBuffer& tile,
                    RasterCounters& counters) {

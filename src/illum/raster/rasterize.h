@@ -28,6 +28,9 @@ struct TileBuffer {
     int samplesPerPixel;
     std::vector<VisibilitySample> samples;
 
+    /// Tile `index` of `grid` over `viewport`, every sample empty (no triangle, depth 0).
+    static TileBuffer of(const TileGrid& grid, int index, Viewport viewport, int samplesPerPixel);
+
     int width() const { return x1 - x0; }
     std::size_t index(int x, int y, int s) const {
         return (std::size_t(y - y0) * width() + (x - x0)) * samplesPerPixel + s;

@@ -9,27 +9,15 @@ namespace illum {
 namespace {
 
 // Direct3D 11 standard sample positions, in 1/16 pixel from the pixel centre.
+// clang-format off
 const std::vector<std::vector<std::pair<int, int>>> kStandard = {
     {{4, 4}, {-4, -4}},
     {{-2, -6}, {6, -2}, {-6, 2}, {2, 6}},
     {{1, -3}, {-1, 3}, {5, 1}, {-3, -5}, {-5, 5}, {-7, -1}, {3, 7}, {7, -7}},
-    {{1, 1},
-     {-1, -3},
-     {-3, 2},
-     {4, -1},
-     {-5, -2},
-     {2, 5},
-     {5, 3},
-     {3, -5},
-     {-2, 6},
-     {0, -7},
-     {-4, -6},
-     {-6, 4},
-     {-8, 0},
-     {7, -4},
-     {6, 7},
-     {-7, -8}},
+    {{1, 1}, {-1, -3}, {-3, 2}, {4, -1}, {-5, -2}, {2, 5}, {5, 3}, {3, -5},
+     {-2, 6}, {0, -7}, {-4, -6}, {-6, 4}, {-8, 0}, {7, -4}, {6, 7}, {-7, -8}},
 };
+// clang-format on
 
 int toFixed(double unit) {
     return std::clamp(int(std::lround(unit * kSubpixel)), 0, kSubpixel - 1);

@@ -56,14 +56,8 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, DepthTest
     Image image(options.width, options.height, options.background);
     std::vector<RasterCounters> counters(grid.count());
     parallelFor(grid.count(), threadCount(options), [&](int index) {
-        int tx = index % grid.columns, ty = index / grid.columns;
-        TileBuffer tile{tx * grid.tileSize,
-                        ty * grid.tileSize,
-                        std::min(options.width, (tx + 1) * grid.tileSize),
-                        std::min(options.height, (ty + 1) * grid.tileSize),
-                        int(pattern.size()),
-                        {}};
-        tile.samples.resize(std::size_t(tile.width()) * (tile.y1 - tile.y0) * pattern.size());
+        TileBuffer tile =
+            TileBuffer::of(grid, index, {options.width, options.height}, int(pattern.size()));
         rasterizeTile(binned, index, pattern, test, tile, counters[index]);
         shadeAndResolve(tile, binned, pattern, shader, options.background, image);
     });

@@ -206,18 +206,12 @@ private:
 
 std::string describe(const json& value) {
     switch (value.type()) {
-    case json::value_t::null:
-        return "null";
-    case json::value_t::boolean:
-        return "a boolean";
-    case json::value_t::string:
-        return "a string";
-    case json::value_t::array:
-        return "an array";
-    case json::value_t::object:
-        return "an object";
-    default:
-        return "a number";
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array";
+    case json::value_t::object: return "an object";
+    default: return "a number";
     }
 }
 
@@ -225,6 +219,18 @@ std::string describe(const json& value) {
 std::string formatBound(double x) {
     std::ostringstream out;
     out << std::setprecision(7) << x;
+    return out.str();
+}
+
+// Steps as a JSON path: objects[2].material, lights[0].color[1].
+std::string pathOf(const std::vector<JsonDocument::Step>& steps) {
+    std::ostringstream out;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        if (const auto* key = std::get_if<std::string>(&steps[i]))
+            out << (i > 0 ? "." : "") << *key;
+        else
+            out << '[' << std::get<std::size_t>(steps[i]) << ']';
+    }
     return out.str();
 }
 
@@ -253,16 +259,11 @@ public:
         // The position is just past the number; its token is the number as written.
         offset = position >= token.size() ? position - token.size() : 0;
         number = token;
-        for (const Level& level : m_levels) {
-            if (level.array) {
-                path += '[';
-                path += std::to_string(level.index);
-                path += ']';
-            } else {
-                path += path.empty() ? "" : ".";
-                path += level.key;
-            }
-        }
+        std::vector<JsonDocument::Step> steps;
+        for (const Level& level : m_levels)
+            steps.push_back(level.array ? JsonDocument::Step(level.index)
+                                        : JsonDocument::Step(level.key));
+        path = pathOf(steps);
         return false;
     }
 
@@ -332,14 +333,7 @@ JsonValue::JsonValue(const JsonDocument& document, const json& value,
     : m_document(&document), m_value(&value), m_steps(std::move(steps)) {}
 
 std::string JsonValue::path() const {
-    std::ostringstream out;
-    for (std::size_t i = 0; i < m_steps.size(); ++i) {
-        if (const auto* key = std::get_if<std::string>(&m_steps[i]))
-            out << (i > 0 ? "." : "") << *key;
-        else
-            out << '[' << std::get<std::size_t>(m_steps[i]) << ']';
-    }
-    return m_steps.empty() ? "top level" : out.str();
+    return m_steps.empty() ? "top level" : pathOf(m_steps);
 }
 
 void JsonValue::fail(const std::string& message) const {

@@ -24,7 +24,7 @@ std::string triangleLimitMessage(const Limits& limits) {
            " triangles; raise the limit with --max-triangles";
 }
 
-bool withinLargestNumber(const std::vector<Vector3>& values) {
+bool withinLargestCoordinate(const std::vector<Vector3>& values) {
     for (const Vector3& v : values)
         for (int axis = 0; axis < 3; ++axis)
             if (!(std::abs(v[axis]) <= kLargestCoordinate))
@@ -309,7 +309,7 @@ private:
             mesh.shading = shading;
             transformMesh(mesh, m);
             // An OBJ's coordinates may reach a float's largest, and scaling multiplies them.
-            if (!withinLargestNumber(mesh.positions))
+            if (!withinLargestCoordinate(mesh.positions))
                 object.fail("the transformed object has a coordinate beyond 1e12 in magnitude");
             m_triangles += mesh.triangles.size();
             m_scene.meshes.push_back(std::move(mesh));

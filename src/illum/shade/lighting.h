@@ -57,12 +57,9 @@ inline float fastSpecular(Normal3 n, Vector3 toLight, Vector3 toEye, float shini
 inline float specularFactor(SpecularModel model, Normal3 n, Vector3 toLight, Vector3 toEye,
                             float shininess) {
     switch (model) {
-    case SpecularModel::Blinn:
-        return blinnSpecular(n, toLight, toEye, shininess);
-    case SpecularModel::Fast:
-        return fastSpecular(n, toLight, toEye, shininess);
-    default:
-        return phongSpecular(n, toLight, toEye, shininess);
+    case SpecularModel::Blinn: return blinnSpecular(n, toLight, toEye, shininess);
+    case SpecularModel::Fast: return fastSpecular(n, toLight, toEye, shininess);
+    default: return phongSpecular(n, toLight, toEye, shininess);
     }
 }
 
@@ -78,8 +75,7 @@ inline float attenuation(const Attenuation& a, float distance) {
         float d2 = distance * distance;
         return d2 > 1 ? 1 / d2 : 1.0f;
     }
-    default:
-        return 1;
+    default: return 1;
     }
 }
 

@@ -22,13 +22,14 @@ template <class Body> void forEachChunked(std::size_t count, int threads, Body b
 
 } // namespace
 
-SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options) : m_scene(scene) {
+SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options, const Bvh* bvh)
+    : m_scene(scene) {
     const Point3 eye = scene.camera.eye;
     const int threads = threadCount(options);
     if (options.shadows == Shadows::Map)
         m_shadows = std::make_unique<ShadowMaps>(scene, options);
     else if (options.shadows == Shadows::Ray)
-        m_shadows = std::make_unique<ShadowRays>(scene);
+        m_shadows = std::make_unique<ShadowRays>(scene, bvh);
     const LightVisibility* shadows = m_shadows.get();
     for (const Mesh& mesh : scene.meshes) {
         const Material& material = scene.materials[mesh.material];
@@ -71,9 +72,7 @@ Colour SurfaceShader::shade(int mesh, std::uint32_t triangle, glm::vec3 bary, bo
     Colour colour = s.unlit;
     if (frontFacing) {
         switch (s.shading) {
-        case Shading::Flat:
-            colour = s.faceColours[triangle];
-            break;
+        case Shading::Flat: colour = s.faceColours[triangle]; break;
         case Shading::Gouraud:
             colour = bary[0] * s.vertexColours[t[0]] + bary[1] * s.vertexColours[t[1]] +
                      bary[2] * s.vertexColours[t[2]];

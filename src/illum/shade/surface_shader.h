@@ -13,13 +13,16 @@
 
 namespace illum {
 
+class Bvh;
+
 /// Shades points on the scene's triangles. Flat colours (lit once at each triangle's centroid)
 /// and Gouraud colours (lit at each vertex) are computed up front, in parallel; Phong lights
 /// every sample. Every mode calls illuminate(), so modes agree wherever lighting is linear.
-/// With options.shadows set, the shader owns the shadow maps or shadow rays every mode asks.
+/// With options.shadows set, the shader owns the shadow maps or shadow rays every mode asks;
+/// shadow rays trace through `bvh` where the caller has one (the ray caster), else their own.
 class SurfaceShader {
 public:
-    SurfaceShader(const Scene& scene, const RenderOptions& options);
+    SurfaceShader(const Scene& scene, const RenderOptions& options, const Bvh* bvh = nullptr);
     ~SurfaceShader();
 
     /// The colour of triangle `triangle` of mesh `mesh` at barycentrics `bary`.

@@ -56,14 +56,7 @@ DepthMap renderDepth(const Scene& scene, const View& view, int resolution, int t
                           view.perspective ? DepthKey::InverseW : DepthKey::NdcZ);
     const auto centre = samplePattern(1);
     parallelFor(grid.count(), threads, [&](int index) {
-        int tx = index % grid.columns, ty = index / grid.columns;
-        TileBuffer tile{tx * kTileSize,
-                        ty * kTileSize,
-                        std::min(resolution, (tx + 1) * kTileSize),
-                        std::min(resolution, (ty + 1) * kTileSize),
-                        1,
-                        {}};
-        tile.samples.resize(std::size_t(tile.width()) * (tile.y1 - tile.y0));
+        TileBuffer tile = TileBuffer::of(grid, index, viewport, 1);
         RasterCounters counters;
         rasterizeTile(binned, index, centre, DepthTest::Nearer, tile, counters);
         for (int y = tile.y0; y < tile.y1; ++y)
@@ -113,10 +106,10 @@ View directionalView(const Scene& scene, const Light& light, const Bounds& bound
     for (int i = 0; i < 8; ++i)
         far = std::max(far, glm::length(corner(bounds, i) - camera.eye));
     far = std::min(far, camera.far);
-    const Matrix4 worldFromClip =
-        glm::inverse(camera.clipFromCamera(aspect) * camera.cameraFromWorld());
-    const float farNdc = Point4(camera.clipFromCamera(aspect) * Point4(0, 0, -far, 1)).z /
-                         Point4(camera.clipFromCamera(aspect) * Point4(0, 0, -far, 1)).w;
+    const Matrix4 clipFromCamera = camera.clipFromCamera(aspect);
+    const Matrix4 worldFromClip = glm::inverse(clipFromCamera * camera.cameraFromWorld());
+    const Point4 farClip = clipFromCamera * Point4(0, 0, -far, 1);
+    const float farNdc = farClip.z / farClip.w;
     for (int i = 0; i < 8; ++i) {
         Point4 p =
             worldFromClip * Point4((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? farNdc : -1, 1);

@@ -4,7 +4,9 @@
 
 namespace illum {
 
-ShadowRays::ShadowRays(const Scene& scene) : m_scene(scene), m_bvh(scene) {
+ShadowRays::ShadowRays(const Scene& scene, const Bvh* bvh)
+    : m_scene(scene), m_ownBvh(bvh ? nullptr : std::make_unique<const Bvh>(scene)),
+      m_bvh(bvh ? bvh : m_ownBvh.get()) {
     Bounds b = scene.bounds();
     m_offset = b.empty() ? 1e-4f : 1e-4f * glm::length(b.hi - b.lo);
 }
@@ -19,7 +21,7 @@ float ShadowRays::visible(std::size_t index, const SurfacePoint& point) const {
         ray.direction = light.position - ray.origin;
         tMax = 1 - 1e-4f; // up to the light, not beyond it (direction is not normalised)
     }
-    return m_bvh.occluded(ray, 0, tMax) ? 0.0f : 1.0f;
+    return m_bvh->occluded(ray, 0, tMax) ? 0.0f : 1.0f;
 }
 
 } // namespace illum

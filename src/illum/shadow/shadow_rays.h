@@ -3,6 +3,8 @@
 // In: the scene (for its BVH) and a surface point. Out: 1 if the light is seen, else 0.
 #pragma once
 
+#include <memory>
+
 #include "ray/bvh.h"
 #include "scene/scene.h"
 #include "shade/light_visibility.h"
@@ -11,12 +13,15 @@ namespace illum {
 
 class ShadowRays : public LightVisibility {
 public:
-    explicit ShadowRays(const Scene& scene);
+    /// Traces through `bvh` (the ray caster's, which must outlive this) or, without one, through
+    /// a BVH of its own.
+    explicit ShadowRays(const Scene& scene, const Bvh* bvh = nullptr);
     float visible(std::size_t light, const SurfacePoint& point) const override;
 
 private:
     const Scene& m_scene;
-    Bvh m_bvh;
+    std::unique_ptr<const Bvh> m_ownBvh;
+    const Bvh* m_bvh;
     float m_offset; // how far rays start off the surface, relative to the scene's size
 };
 
