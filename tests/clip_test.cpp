@@ -1,18 +1,22 @@
 // Homogeneous clipping: what survives is inside every plane, and the cut is where it should be.
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "raster/clip.h"
 
 namespace illum {
 namespace {
 
+const DepthPlanes kOnZ = DepthPlanes::orthographic();
+
 TEST(Clip, TriangleInsideIsUntouched) {
     std::array<ClipVertex, 3> t = {ClipVertex{{0, 0, 0, 1}, {1, 0, 0}},
                                    ClipVertex{{0.5f, 0, 0, 1}, {0, 1, 0}},
                                    ClipVertex{{0, 0.5f, 0, 1}, {0, 0, 1}}};
-    EXPECT_FALSE(needsClipping(t[0].position, t[1].position, t[2].position, 2));
+    EXPECT_FALSE(needsClipping(t[0].position, t[1].position, t[2].position, 2, kOnZ));
     ClippedPolygon out;
-    ASSERT_EQ(clipTriangle(t, 2, out), 3);
+    ASSERT_EQ(clipTriangle(t, 2, kOnZ, out), 3);
     EXPECT_EQ(out[1].position, t[1].position);
 }
 
@@ -22,7 +26,7 @@ TEST(Clip, NearPlaneCutsOneCornerIntoAQuad) {
                                    ClipVertex{{0, 0, 0, 1}, {0, 1, 0}},
                                    ClipVertex{{0, 1, 0, 1}, {0, 0, 1}}};
     ClippedPolygon out;
-    int n = clipTriangle(t, 2, out);
+    int n = clipTriangle(t, 2, kOnZ, out);
     ASSERT_EQ(n, 4);
     for (int i = 0; i < n; ++i) {
         EXPECT_GE(out[i].position.z + out[i].position.w, -1e-6f);
@@ -45,7 +49,7 @@ TEST(Clip, TriangleBehindTheEyeVanishes) {
                                    ClipVertex{{1, 0, 1, -2}, {0, 1, 0}},
                                    ClipVertex{{0, 1, 1, -1}, {0, 0, 1}}};
     ClippedPolygon out;
-    EXPECT_EQ(clipTriangle(t, 2, out), 0);
+    EXPECT_EQ(clipTriangle(t, 2, kOnZ, out), 0);
 }
 
 TEST(Clip, TriangleThroughTheEyePlaneKeepsOnlyWhatIsInFront) {
@@ -54,7 +58,7 @@ TEST(Clip, TriangleThroughTheEyePlaneKeepsOnlyWhatIsInFront) {
                                    ClipVertex{{-1, 0, 0, 2}, {0, 1, 0}},
                                    ClipVertex{{1, 0.5f, 0, 2}, {0, 0, 1}}};
     ClippedPolygon out;
-    int n = clipTriangle(t, 2, out);
+    int n = clipTriangle(t, 2, kOnZ, out);
     ASSERT_GE(n, 3);
     for (int i = 0; i < n; ++i) {
         EXPECT_GT(out[i].position.w, 0);
@@ -67,13 +71,46 @@ TEST(Clip, SharedEdgeIsCutAtTheSamePointFromBothSides) {
     ClipVertex a{{0.3f, 0.1f, -2.7f, 1.1f}, {1, 0, 0}}, b{{-0.2f, 0.4f, 0.9f, 1.3f}, {0, 1, 0}};
     ClipVertex c{{0.5f, 0.9f, 0.2f, 1.0f}, {0, 0, 1}}, d{{-0.7f, -0.6f, 0.1f, 1.2f}, {0, 0, 1}};
     ClippedPolygon first, second;
-    int n1 = clipTriangle({a, b, c}, 2, first);
-    int n2 = clipTriangle({b, a, d}, 2, second);
+    int n1 = clipTriangle({a, b, c}, 2, kOnZ, first);
+    int n2 = clipTriangle({b, a, d}, 2, kOnZ, second);
     int matches = 0;
     for (int i = 0; i < n1; ++i)
         for (int j = 0; j < n2; ++j)
             matches += first[i].position == second[j].position;
     EXPECT_GE(matches, 2); // b and the cut point on a-b
+}
+
+// A perspective view's planes are where w, the eye-space depth, is near or far: a triangle
+// reaching from w = 50 to w = 200 through far = 100 keeps exactly the part with w <= 100,
+// whatever clip z says. Here z is what glm::perspective gives at near 1e-5, far 100, rounded
+// to float: from z alone the far plane is lost (w - z of a vertex at w = 200 is about 0).
+TEST(Clip, PerspectivePlanesAreTestedOnTheEyeDepth) {
+    const float near = 1e-5f, far = 100;
+    const Matrix4 clipFromCamera = glm::perspective(glm::radians(60.0f), 1.0f, near, far);
+    auto at = [&](float x, float depth, glm::vec3 bary) {
+        return ClipVertex{clipFromCamera * Point4(x, 0, -depth, 1), bary};
+    };
+    const std::array<ClipVertex, 3> t = {at(0, 50, {1, 0, 0}), at(10, 200, {0, 1, 0}),
+                                         at(-10, 200, {0, 0, 1})};
+    const DepthPlanes planes = DepthPlanes::perspective(near, far);
+    EXPECT_TRUE(needsClipping(t[0].position, t[1].position, t[2].position, 2, planes));
+    ClippedPolygon out;
+    int n = clipTriangle(t, 2, planes, out);
+    ASSERT_EQ(n, 3);
+    for (int i = 0; i < n; ++i)
+        EXPECT_LE(out[i].position.w, far * (1 + 1e-6f));
+    // The cut points are a third of the way from w = 50 to w = 200.
+    EXPECT_NEAR(out[1].bary.x, 2.0f / 3, 1e-5f);
+    EXPECT_NEAR(out[1].position.w, far, far * 1e-6f);
+    EXPECT_NEAR(out[2].position.w, far, far * 1e-6f);
+
+    // Wholly beyond far: every vertex has the far bit, so it is rejected at once.
+    const std::array<ClipVertex, 3> beyond = {at(0, 170, {1, 0, 0}), at(10, 230, {0, 1, 0}),
+                                              at(-10, 230, {0, 0, 1})};
+    EXPECT_NE(outcode(beyond[0].position, planes) & outcode(beyond[1].position, planes) &
+                  outcode(beyond[2].position, planes),
+              0u);
+    EXPECT_EQ(clipTriangle(beyond, 2, planes, out), 0);
 }
 
 } // namespace

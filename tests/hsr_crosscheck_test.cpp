@@ -87,6 +87,57 @@ std::string hsrName(const ::testing::TestParamInfo<Hsr>& param) {
 INSTANTIATE_TEST_SUITE_P(Hsr, CrossCheck,
                          ::testing::Values(Hsr::Painter, Hsr::Scanline, Hsr::Raycast), hsrName);
 
+// The far plane holds at any far/near (issue 12): at near 1e-5, far 100 the rasterisers' clip z
+// has rounded the far plane away, and they drew a sphere at depth 170 to 230 that the ray caster
+// rightly did not. Every algorithm must draw nothing beyond far and everything before it: the
+// sphere beyond, none of it; the sphere before, all of it; the floor, up to the row where it
+// crosses depth 100 (y = -10 there: NDC y = -0.1 / tan 30 degrees) and nothing above that row.
+TEST(CrossCheck, FarPlaneHoldsAtAnyRatioOfFarToNear) {
+    Scene scene = sceneFromJson(R"({
+      "image": {"width": 64, "height": 64, "background": [0, 0, 1]},
+      "camera": {"eye": [0, 0, 0], "target": [0, 0, -1], "fov": 60, "near": 1e-5, "far": 100},
+      "materials": {"beyond": {"color": [1, 0, 0], "ka": 1}, "before": {"color": [0, 1, 0], "ka": 1},
+                    "floor": {"color": [1, 1, 1], "ka": 1}},
+      "lights": [{"type": "ambient", "color": [1, 1, 1]}],
+      "objects": [{"sphere": {"radius": 30}, "material": "beyond", "translate": [60, 40, -200]},
+                  {"sphere": {"radius": 20}, "material": "before", "translate": [-25, 15, -60]},
+                  {"plane": {"size": 1200}, "material": "floor", "translate": [0, -10, -600]}]
+    })");
+    const int side = scene.options.width;
+    auto pixel = [side](float ndcX, float ndcY) {
+        return glm::ivec2(int((ndcX * 0.5f + 0.5f) * float(side)),
+                          int((0.5f - ndcY * 0.5f) * float(side)));
+    };
+    const float focal = 1 / std::tan(glm::radians(30.0f));
+    const glm::ivec2 beyond = pixel(60 / 200.0f * focal, 40 / 200.0f * focal);
+    const glm::ivec2 before = pixel(-25 / 60.0f * focal, 15 / 60.0f * focal);
+    const float farRow = (0.5f + 0.5f * 10 / 100.0f * focal) * float(side); // image y of the cut
+    RenderOptions options = scene.options;
+    options.hsr = Hsr::Raycast;
+    const Image reference = renderScene(scene, options);
+    for (const auto& [name, hsr] : kHsrNames) {
+        options.hsr = hsr;
+        const Image image = renderScene(scene, options);
+        EXPECT_EQ(image.at(beyond.x, beyond.y), Colour(0, 0, 1)) << name << ": beyond far";
+        EXPECT_EQ(image.at(before.x, before.y), Colour(0, 1, 0)) << name << ": before far";
+        for (int y = 0; y < side; ++y) {
+            for (int x = 0; x < side; ++x) {
+                if (std::abs(float(y) + 0.5f - farRow) < 1.5f)
+                    continue; // the cut itself: the pixels it crosses may go either way
+                // Away from the cut, the sphere's outline is the only edge; the floor's colour
+                // says which side of the far plane a pixel is.
+                const bool floorRow = float(y) + 0.5f > farRow;
+                if (image.at(x, y) == Colour(1, 1, 1)) {
+                    EXPECT_TRUE(floorRow) << name << ": floor beyond far at " << x << ", " << y;
+                }
+                if (reference.at(x, y) == Colour(1, 1, 1)) {
+                    EXPECT_EQ(image.at(x, y), Colour(1, 1, 1)) << name << ": " << x << ", " << y;
+                }
+            }
+        }
+    }
+}
+
 TEST(CrossCheck, ThreadCountDoesNotChangeAnyAlgorithm) {
     for (Hsr hsr : {Hsr::Painter, Hsr::PainterNaive, Hsr::Scanline, Hsr::Raycast}) {
         Scene scene = crossCheckScene(4);

@@ -41,7 +41,8 @@ std::vector<ClipTriangle> sceneClipTriangles(const Scene& scene) {
 
 DepthSorted sortScene(const Scene& scene) {
     Stats stats;
-    return depthSort(sceneClipTriangles(scene), {scene.options.width, scene.options.height}, stats);
+    return depthSort(sceneClipTriangles(scene), {scene.options.width, scene.options.height},
+                     cameraPlanes(scene), stats);
 }
 
 // Screen positions (pixels) of the corners of every triangle the depth sort draws: the scene's
@@ -142,7 +143,8 @@ Image paintMeshesInOrder(const Scene& scene, const std::vector<int>& order) {
     const TileGrid grid(viewport, kTileSize);
     Stats stats;
     const SurfaceShader shader(scene, options);
-    BinnedTriangles binned = assembleTriangles(ordered, viewport, grid, 1, stats);
+    BinnedTriangles binned =
+        assembleTriangles(ordered, viewport, cameraPlanes(scene), grid, 1, stats);
     return renderTiles(binned, grid, DepthTest::Always, shader, options, stats);
 }
 

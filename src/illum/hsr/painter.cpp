@@ -538,10 +538,10 @@ bool sameCorners(const ClipTriangle& a, const ClipTriangle& b) {
 }
 
 // Clips a scene triangle for setup, counting it as clipped or culled as assembleTriangles would.
-void clipCounted(const ClipTriangle& t, Viewport viewport, std::vector<ClipTriangle>& out,
-                 Stats& stats) {
+void clipCounted(const ClipTriangle& t, Viewport viewport, const DepthPlanes& depth,
+                 std::vector<ClipTriangle>& out, Stats& stats) {
     std::size_t before = out.size();
-    if (!clipForSetup(t, viewport, out)) {
+    if (!clipForSetup(t, viewport, depth, out)) {
         ++stats.trianglesCulled;
         return;
     }
@@ -551,14 +551,15 @@ void clipCounted(const ClipTriangle& t, Viewport viewport, std::vector<ClipTrian
 
 // Draws triangles in the order given, each over the last (DepthTest::Always).
 Image drawInOrder(const std::vector<ClipTriangle>& triangles, std::size_t sceneTriangles,
-                  const SurfaceShader& shader, const RenderOptions& options, Stats& stats) {
+                  const DepthPlanes& depth, const SurfaceShader& shader,
+                  const RenderOptions& options, Stats& stats) {
     StageTimer timer;
     const Viewport viewport{options.width, options.height};
     const TileGrid grid(viewport, kTileSize);
     // The triangles are already clipped (and maybe split): count the scene's triangles as in.
     Stats assembly;
     const BinnedTriangles binned =
-        assembleTriangles(triangles, viewport, grid, threadCount(options), assembly);
+        assembleTriangles(triangles, viewport, depth, grid, threadCount(options), assembly);
     stats.trianglesIn += std::int64_t(sceneTriangles);
     stats.trianglesClipped += assembly.trianglesClipped;
     stats.trianglesCulled += assembly.trianglesCulled;
@@ -569,7 +570,8 @@ Image drawInOrder(const std::vector<ClipTriangle>& triangles, std::size_t sceneT
 
 } // namespace
 
-DepthSorted depthSort(const std::vector<ClipTriangle>& triangles, Viewport viewport, Stats& stats) {
+DepthSorted depthSort(const std::vector<ClipTriangle>& triangles, Viewport viewport,
+                      const DepthPlanes& depth, Stats& stats) {
     StageTimer timer;
     DepthSorter sorter(viewport);
     sorter.reserve(triangles.size() + triangles.size() / 8); // room for a few pieces
@@ -577,7 +579,7 @@ DepthSorted depthSort(const std::vector<ClipTriangle>& triangles, Viewport viewp
     for (const ClipTriangle& t : triangles) {
         pieces.clear();
         Stats counted;
-        clipCounted(t, viewport, pieces, counted);
+        clipCounted(t, viewport, depth, pieces, counted);
         const Plane plane = planeOf(t.corners);
         bool kept = false;
         for (const ClipTriangle& piece : pieces)
@@ -605,9 +607,10 @@ Image renderPainter(const Scene& scene, const RenderOptions& options, Stats& sta
 
     const auto clip = cameraVertices(scene, options, stats);
 
+    const DepthPlanes depth = cameraPlanes(scene);
     const DepthSorted sorted =
-        depthSort(clipTriangles(scene, clip), {options.width, options.height}, stats);
-    return drawInOrder(sorted.triangles, scene.triangleCount(), shader, options, stats);
+        depthSort(clipTriangles(scene, clip), {options.width, options.height}, depth, stats);
+    return drawInOrder(sorted.triangles, scene.triangleCount(), depth, shader, options, stats);
 }
 
 Image renderPainterNaive(const Scene& scene, const RenderOptions& options, Stats& stats) {
@@ -619,9 +622,10 @@ Image renderPainterNaive(const Scene& scene, const RenderOptions& options, Stats
 
     timer = StageTimer();
     const Viewport viewport{options.width, options.height};
+    const DepthPlanes depth = cameraPlanes(scene);
     std::vector<ClipTriangle> triangles;
     for (const ClipTriangle& t : clipTriangles(scene, clip))
-        clipCounted(t, viewport, triangles, stats);
+        clipCounted(t, viewport, depth, triangles, stats);
     stats.addStage("clip", timer.ms());
 
     timer = StageTimer();
@@ -644,7 +648,7 @@ Image renderPainterNaive(const Scene& scene, const RenderOptions& options, Stats
         ordered.push_back(triangles[key.second]);
     stats.addStage("sort", timer.ms());
 
-    return drawInOrder(ordered, scene.triangleCount(), shader, options, stats);
+    return drawInOrder(ordered, scene.triangleCount(), depth, shader, options, stats);
 }
 
 } // namespace illum

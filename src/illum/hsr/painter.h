@@ -38,6 +38,7 @@ struct DepthSorted {
 
 /// Newell, Newell & Sancha's depth sort of clip-space triangles (any w; they are clipped here).
 /// Runs on one thread, so the order never depends on the thread count.
-DepthSorted depthSort(const std::vector<ClipTriangle>& triangles, Viewport viewport, Stats& stats);
+DepthSorted depthSort(const std::vector<ClipTriangle>& triangles, Viewport viewport,
+                      const DepthPlanes& depth, Stats& stats);
 
 } // namespace illum

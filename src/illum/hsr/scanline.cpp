@@ -151,7 +151,7 @@ public:
         for (const ClipTriangle& t : clipTriangles(scene, clip)) {
             ++m_stats.trianglesIn;
             std::size_t before = pieces.size();
-            if (!clipForSetup(t, viewport, pieces))
+            if (!clipForSetup(t, viewport, cameraPlanes(scene), pieces))
                 ++m_stats.trianglesCulled;
             m_stats.trianglesClipped += pieces.size() - before > 1;
         }

@@ -14,8 +14,8 @@ Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& sta
     timer = StageTimer();
     const Viewport viewport{options.width, options.height};
     const TileGrid grid(viewport, kTileSize);
-    const BinnedTriangles binned =
-        assembleTriangles(scene, clip, viewport, grid, threadCount(options), stats);
+    const BinnedTriangles binned = assembleTriangles(scene, clip, viewport, cameraPlanes(scene),
+                                                     grid, threadCount(options), stats);
     stats.addStage("clip, setup, bin", timer.ms());
 
     return renderTiles(binned, grid, DepthTest::Nearer, shader, options, stats);

@@ -32,8 +32,10 @@ float guardBand(Viewport viewport) {
 // Assembles `count` triangles, triangle(i) giving the i-th in draw order, in chunks of kChunk.
 template <class Source>
 BinnedTriangles assemble(std::size_t count, Source triangle, Viewport viewport,
-                         const TileGrid& grid, int threads, Stats& stats, DepthKey key) {
+                         const DepthPlanes& depth, const TileGrid& grid, int threads,
+                         Stats& stats) {
     const float guard = guardBand(viewport);
+    const DepthKey key = depth.onW ? DepthKey::InverseW : DepthKey::NdcZ;
     BinnedTriangles out;
     out.chunks.resize((count + kChunk - 1) / kChunk);
     parallelFor(int(out.chunks.size()), threads, [&](int c) {
@@ -44,7 +46,8 @@ BinnedTriangles assemble(std::size_t count, Source triangle, Viewport viewport,
         for (std::size_t i = first; i < end; ++i) {
             const ClipTriangle t = triangle(i);
             const auto& v = t.corners;
-            if (outcode(v[0].position) & outcode(v[1].position) & outcode(v[2].position)) {
+            if (outcode(v[0].position, depth) & outcode(v[1].position, depth) &
+                outcode(v[2].position, depth)) {
                 ++chunk.culled;
                 continue;
             }
@@ -55,12 +58,12 @@ BinnedTriangles assemble(std::size_t count, Source triangle, Viewport viewport,
                     drawn = true;
                 }
             };
-            if (!needsClipping(v[0].position, v[1].position, v[2].position, guard)) {
+            if (!needsClipping(v[0].position, v[1].position, v[2].position, guard, depth)) {
                 emit(v[0], v[1], v[2]);
             } else {
                 ++chunk.clipped;
                 ClippedPolygon polygon;
-                int n = clipTriangle(v, guard, polygon);
+                int n = clipTriangle(v, guard, depth, polygon);
                 for (int k = 1; k + 1 < n; ++k)
                     emit(polygon[0], polygon[k], polygon[k + 1]);
             }
@@ -88,8 +91,8 @@ ClipTriangle sceneTriangle(const Scene& scene, const std::vector<std::vector<Poi
 } // namespace
 
 BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vector<Point4>>& clip,
-                                  Viewport viewport, const TileGrid& grid, int threads,
-                                  Stats& stats, DepthKey key) {
+                                  Viewport viewport, const DepthPlanes& depth, const TileGrid& grid,
+                                  int threads, Stats& stats) {
     std::vector<std::size_t> firstOfMesh; // global index of each mesh's first triangle
     std::size_t count = 0;
     for (const Mesh& mesh : scene.meshes) {
@@ -103,14 +106,15 @@ BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vec
             1;
         return sceneTriangle(scene, clip, m, std::uint32_t(i - firstOfMesh[m]));
     };
-    return assemble(count, triangle, viewport, grid, threads, stats, key);
+    return assemble(count, triangle, viewport, depth, grid, threads, stats);
 }
 
 BinnedTriangles assembleTriangles(const std::vector<ClipTriangle>& triangles, Viewport viewport,
-                                  const TileGrid& grid, int threads, Stats& stats) {
+                                  const DepthPlanes& depth, const TileGrid& grid, int threads,
+                                  Stats& stats) {
     return assemble(
-        triangles.size(), [&](std::size_t i) { return triangles[i]; }, viewport, grid, threads,
-        stats, DepthKey::InverseW);
+        triangles.size(), [&](std::size_t i) { return triangles[i]; }, viewport, depth, grid,
+        threads, stats);
 }
 
 std::vector<ClipTriangle> clipTriangles(const Scene& scene,
@@ -123,17 +127,19 @@ std::vector<ClipTriangle> clipTriangles(const Scene& scene,
     return out;
 }
 
-bool clipForSetup(const ClipTriangle& triangle, Viewport viewport, std::vector<ClipTriangle>& out) {
+bool clipForSetup(const ClipTriangle& triangle, Viewport viewport, const DepthPlanes& depth,
+                  std::vector<ClipTriangle>& out) {
     const auto& v = triangle.corners;
-    if (outcode(v[0].position) & outcode(v[1].position) & outcode(v[2].position))
+    if (outcode(v[0].position, depth) & outcode(v[1].position, depth) &
+        outcode(v[2].position, depth))
         return false;
     const float guard = guardBand(viewport);
-    if (!needsClipping(v[0].position, v[1].position, v[2].position, guard)) {
+    if (!needsClipping(v[0].position, v[1].position, v[2].position, guard, depth)) {
         out.push_back(triangle);
         return true;
     }
     ClippedPolygon polygon;
-    int n = clipTriangle(v, guard, polygon);
+    int n = clipTriangle(v, guard, depth, polygon);
     for (int k = 1; k + 1 < n; ++k)
         out.push_back({{polygon[0], polygon[k], polygon[k + 1]}, triangle.mesh, triangle.triangle});
     return n > 0;

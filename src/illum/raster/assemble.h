@@ -52,14 +52,16 @@ struct ClipTriangle {
 };
 
 /// Assembles all triangles of all meshes in scene order, in parallel over fixed chunks; the
-/// result does not depend on the thread count.
+/// result does not depend on the thread count. A perspective view's depth test compares 1/w,
+/// an orthographic one's NDC z.
 BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vector<Point4>>& clip,
-                                  Viewport viewport, const TileGrid& grid, int threads,
-                                  Stats& stats, DepthKey key = DepthKey::InverseW);
+                                  Viewport viewport, const DepthPlanes& depth, const TileGrid& grid,
+                                  int threads, Stats& stats);
 
 /// Assembles triangles in the order given (the painter's algorithm draws in this order).
 BinnedTriangles assembleTriangles(const std::vector<ClipTriangle>& triangles, Viewport viewport,
-                                  const TileGrid& grid, int threads, Stats& stats);
+                                  const DepthPlanes& depth, const TileGrid& grid, int threads,
+                                  Stats& stats);
 
 /// Every clip-space triangle of the scene, in scene order, with its corners' barycentrics.
 std::vector<ClipTriangle> clipTriangles(const Scene& scene,
@@ -67,6 +69,7 @@ std::vector<ClipTriangle> clipTriangles(const Scene& scene,
 
 /// Cuts a triangle against near, far and the guard band into triangles ready for setup.
 /// Returns false if the triangle is wholly outside the view volume.
-bool clipForSetup(const ClipTriangle& triangle, Viewport viewport, std::vector<ClipTriangle>& out);
+bool clipForSetup(const ClipTriangle& triangle, Viewport viewport, const DepthPlanes& depth,
+                  std::vector<ClipTriangle>& out);
 
 } // namespace illum

@@ -5,10 +5,10 @@ namespace illum {
 namespace {
 
 // Signed distance-like value of p to plane `plane`: >= 0 is inside.
-float planeDistance(const Point4& p, int plane, float guard) {
+float planeDistance(const Point4& p, int plane, float guard, const DepthPlanes& depth) {
     switch (plane) {
-    case 0: return p.z + p.w; // near
-    case 1: return p.w - p.z; // far
+    case 0: return depth.onW ? p.w - depth.near : p.z + p.w;
+    case 1: return depth.onW ? depth.far - p.w : p.w - p.z;
     case 2: return guard * p.w + p.x;
     case 3: return guard * p.w - p.x;
     case 4: return guard * p.w + p.y;
@@ -24,20 +24,23 @@ ClipVertex cut(const ClipVertex& inside, const ClipVertex& outside, float dInsid
 
 } // namespace
 
-unsigned outcode(Point4 p) {
+unsigned outcode(Point4 p, const DepthPlanes& depth) {
     return unsigned(p.x < -p.w) | unsigned(p.x > p.w) << 1 | unsigned(p.y < -p.w) << 2 |
-           unsigned(p.y > p.w) << 3 | unsigned(p.z < -p.w) << 4 | unsigned(p.z > p.w) << 5;
+           unsigned(p.y > p.w) << 3 | unsigned(planeDistance(p, 0, 0, depth) < 0) << 4 |
+           unsigned(planeDistance(p, 1, 0, depth) < 0) << 5;
 }
 
-bool needsClipping(const Point4& a, const Point4& b, const Point4& c, float guard) {
+bool needsClipping(const Point4& a, const Point4& b, const Point4& c, float guard,
+                   const DepthPlanes& depth) {
     for (int plane = 0; plane < 6; ++plane)
-        if (planeDistance(a, plane, guard) < 0 || planeDistance(b, plane, guard) < 0 ||
-            planeDistance(c, plane, guard) < 0)
+        if (planeDistance(a, plane, guard, depth) < 0 ||
+            planeDistance(b, plane, guard, depth) < 0 || planeDistance(c, plane, guard, depth) < 0)
             return true;
     return false;
 }
 
-int clipTriangle(const std::array<ClipVertex, 3>& triangle, float guard, ClippedPolygon& out) {
+int clipTriangle(const std::array<ClipVertex, 3>& triangle, float guard, const DepthPlanes& depth,
+                 ClippedPolygon& out) {
     ClippedPolygon buffer;
     ClipVertex* from = out.data();
     ClipVertex* to = buffer.data();
@@ -48,8 +51,8 @@ int clipTriangle(const std::array<ClipVertex, 3>& triangle, float guard, Clipped
         for (int i = 0; i < count; ++i) {
             const ClipVertex& a = from[i];
             const ClipVertex& b = from[(i + 1) % count];
-            float da = planeDistance(a.position, plane, guard);
-            float db = planeDistance(b.position, plane, guard);
+            float da = planeDistance(a.position, plane, guard, depth);
+            float db = planeDistance(b.position, plane, guard, depth);
             if (da >= 0)
                 to[kept++] = a;
             if (da >= 0 && db < 0)

@@ -1,6 +1,7 @@
 // Clipping in homogeneous clip space (Sutherland-Hodgman against planes, Blinn & Newell 1978).
-// In: a triangle in clip space. Out: a convex polygon inside the near and far planes and a
-// guard band around the viewport, each vertex carrying its barycentrics in the original triangle.
+// In: a triangle in clip space and the view volume. Out: a convex polygon inside the near and far
+// planes and a guard band around the viewport, each vertex carrying its barycentrics in the
+// original triangle.
 #pragma once
 
 #include <array>
@@ -19,16 +20,31 @@ struct ClipVertex {
 inline constexpr int kMaxClippedVertices = 9;
 using ClippedPolygon = std::array<ClipVertex, kMaxClippedVertices>;
 
-/// Outside bits of a vertex for the view volume -w <= x, y, z <= w; a triangle whose three
-/// vertices share a bit is wholly outside.
-unsigned outcode(Point4 p);
+/// Where the near and far planes are. A perspective projection's clip w is the eye-space depth,
+/// so its planes are tested on w: near <= w <= far, as exact as the depth itself at any far/near.
+/// OpenGL's -w <= z <= w is not: in float, clip z rounds the far plane away once far/near
+/// passes about 1e7 (near 1e-5, far 100 drew a sphere at 200). An orthographic projection
+/// (w = 1) has no such loss and tests -w <= z <= w.
+struct DepthPlanes {
+    bool onW = false;        // tested on w (perspective), else on z (orthographic)
+    float near = 0, far = 0; // eye-space depths of the planes, where onW
+
+    static DepthPlanes perspective(float near, float far) { return {true, near, far}; }
+    static DepthPlanes orthographic() { return {}; }
+};
+
+/// Outside bits of a vertex for the view volume: -w <= x, y <= w and the depth planes; a
+/// triangle whose three vertices share a bit is wholly outside.
+unsigned outcode(Point4 p, const DepthPlanes& depth);
 
 /// True if the triangle reaches outside near, far or the guard band |x|, |y| <= guard * w.
-bool needsClipping(const Point4& a, const Point4& b, const Point4& c, float guard);
+bool needsClipping(const Point4& a, const Point4& b, const Point4& c, float guard,
+                   const DepthPlanes& depth);
 
 /// Clips a triangle against near, far and the guard band; returns the polygon's vertex count
 /// (0 if nothing is left). An edge cut by a plane is cut at the same point whichever triangle
 /// it belongs to, because the cut is always computed from its inside end.
-int clipTriangle(const std::array<ClipVertex, 3>& triangle, float guard, ClippedPolygon& out);
+int clipTriangle(const std::array<ClipVertex, 3>& triangle, float guard, const DepthPlanes& depth,
+                 ClippedPolygon& out);
 
 } // namespace illum

@@ -41,6 +41,10 @@ Matrix4 clipFromWorld(const Scene& scene, const RenderOptions& options) {
            camera.cameraFromWorld();
 }
 
+DepthPlanes cameraPlanes(const Scene& scene) {
+    return DepthPlanes::perspective(scene.camera.near, scene.camera.far);
+}
+
 std::vector<std::vector<Point4>> cameraVertices(const Scene& scene, const RenderOptions& options,
                                                 Stats& stats) {
     StageTimer timer;

@@ -20,6 +20,9 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, DepthTest
 /// clipFromWorld for the scene's camera at the options' aspect ratio.
 Matrix4 clipFromWorld(const Scene& scene, const RenderOptions& options);
 
+/// The scene's camera's near and far planes, for clipping.
+DepthPlanes cameraPlanes(const Scene& scene);
+
 /// The vertex stage for the scene's camera, timed into `stats`: clip-space positions per mesh
 /// and vertex.
 std::vector<std::vector<Point4>> cameraVertices(const Scene& scene, const RenderOptions& options,

@@ -15,7 +15,7 @@ namespace {
 
 struct View {
     Matrix4 cameraFromWorld, clipFromCamera;
-    bool perspective;
+    DepthPlanes depth; // perspective (spot and point lights) or orthographic (directional)
     float texelAtUnitDistance;
     Point3 origin;
     Vector3 axis;
@@ -41,7 +41,7 @@ Point3 corner(const Bounds& b, int i) {
 // z-buffer uses (an orthographic view tests NDC z; a perspective one 1/w).
 DepthMap renderDepth(const Scene& scene, const View& view, int resolution, int threads) {
     DepthMap map{view.clipFromCamera * view.cameraFromWorld,
-                 view.perspective,
+                 view.depth.onW,
                  resolution,
                  view.texelAtUnitDistance,
                  view.origin,
@@ -52,8 +52,7 @@ DepthMap renderDepth(const Scene& scene, const View& view, int resolution, int t
     Stats ignored;
     const auto clip = transformVertices(scene, map.clipFromWorld, threads);
     const BinnedTriangles binned =
-        assembleTriangles(scene, clip, viewport, grid, threads, ignored,
-                          view.perspective ? DepthKey::InverseW : DepthKey::NdcZ);
+        assembleTriangles(scene, clip, viewport, view.depth, grid, threads, ignored);
     const auto centre = samplePattern(1);
     parallelFor(grid.count(), threads, [&](int index) {
         TileBuffer tile = TileBuffer::of(grid, index, viewport, 1);
@@ -83,7 +82,7 @@ View perspectiveView(Point3 origin, Vector3 axis, float fovDegrees, const Bounds
     float fov = glm::radians(fovDegrees);
     return {lookAlong(origin, axis),
             glm::perspective(fov, 1.0f, near, far),
-            true,
+            DepthPlanes::perspective(near, far),
             2 * std::tan(fov / 2) / float(resolution),
             origin,
             axis};
@@ -126,7 +125,7 @@ View directionalView(const Scene& scene, const Light& light, const Bounds& bound
     return {lightFromWorld,
             glm::ortho(lo.x - pad, hi.x + pad, lo.y - pad, hi.y + pad, -sceneBox.hi.z - pad,
                        -sceneBox.lo.z + pad),
-            false,
+            DepthPlanes::orthographic(),
             across / float(resolution),
             centre,
             light.direction};
