@@ -13,12 +13,25 @@ namespace {
 
 struct MemoryCase {
     const char* name;
-    const char* json; // objects, lights and render settings
+    std::string json; // objects, lights and render settings
     int width, height, samples;
+    std::string camera = R"("camera": {"eye": [1, 2, 5], "target": [0, 0, 0]})";
 };
 
 std::ostream& operator<<(std::ostream& out, const MemoryCase& c) {
     return out << c.name;
+}
+
+// Thin strips across the whole width of a wide image, one above the other: each triangle is
+// binned into every tile of its row (the z-buffer's bins once took 4.5 times the estimate
+// for triangles that each touch many tiles).
+std::string stripsAcross(int count) {
+    std::string objects = R"("objects": [)";
+    for (int i = 0; i < count; ++i)
+        objects += std::string(i ? ", " : "") +
+                   R"({"plane": {"size": 1}, "scale": [1200, 1, 0.005], "rotate": [90, 0, 0], )" +
+                   R"("translate": [0, )" + std::to_string(-1.9 + 3.8 * i / count) + ", 0]}";
+    return objects + "]";
 }
 
 const MemoryCase kCases[] = {
@@ -35,6 +48,8 @@ const MemoryCase kCases[] = {
                    {"type": "directional", "direction": [-1, -1, 0],
                     "shadow": {"resolution": 1024}}])",
      256, 256, 1},
+    {"TrianglesEachInManyTiles", stripsAcross(4096), 16384, 64, 1,
+     R"("camera": {"eye": [0, 0, 5], "target": [0, 0, 0]})"},
 };
 
 const Hsr kAlgorithms[] = {Hsr::ZBuffer, Hsr::Painter, Hsr::Scanline, Hsr::Raycast};
@@ -43,8 +58,7 @@ class RenderMemory : public testing::TestWithParam<MemoryCase> {};
 
 TEST_P(RenderMemory, EstimateBoundsWhatEveryAlgorithmAllocates) {
     const MemoryCase& c = GetParam();
-    Scene scene = test::sceneFromJson(
-        std::string(R"({"camera": {"eye": [1, 2, 5], "target": [0, 0, 0]},)") + c.json + "}");
+    Scene scene = test::sceneFromJson("{" + c.camera + ", " + c.json + "}");
     for (Hsr hsr : kAlgorithms) {
         for (Shadows shadows : {Shadows::None, Shadows::Map, Shadows::Ray}) {
             if (scene.lights.empty() && shadows != Shadows::None)

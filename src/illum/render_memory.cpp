@@ -1,6 +1,8 @@
 #include "render_memory.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "raster/assemble.h"
 #include "raster/rasterize.h"
@@ -16,7 +18,9 @@ namespace {
 constexpr std::uint64_t kChunkTriangles = 8192; // raster/assemble.cpp's chunk
 constexpr std::uint64_t kTileListBytes =
     24 + 16; // a std::vector per tile per chunk, and its heap block
-constexpr std::uint64_t kBinBytes = 2 * 2 * 4; // 16-bit indices, doubling, a few tiles each
+// A bin entry is a 16-bit index in a tile's list, which grows by doubling: at most 4 bytes.
+constexpr std::uint64_t kBinEntryBytes = 2 * 2;
+constexpr std::uint64_t kBinEntriesPerTriangle = 4; // shadow passes: a few tiles each, assumed
 constexpr std::uint64_t kBvhBytesPerTriangle = 160;
 constexpr std::uint64_t kScanlineBytesPerTriangle = 1024; // measured about 800
 constexpr std::uint64_t kBaseBytes = 1 << 20; // sample patterns, counters, thread stacks' heap
@@ -39,14 +43,63 @@ std::uint64_t tilesOf(std::uint64_t width, std::uint64_t height) {
     return ((width + kTileSize - 1) / kTileSize) * ((height + kTileSize - 1) / kTileSize);
 }
 
+// The tiles raster/assemble bins a triangle into: every tile its screen box touches, for each
+// piece clipping makes of it. The box is taken from float corners, one pixel wider on each side
+// than setup's snapped one, so this is never fewer.
+std::uint64_t tilesTouched(const ClipTriangle& triangle, Viewport viewport,
+                           std::vector<ClipTriangle>& pieces) {
+    pieces.clear();
+    if (!clipForSetup(triangle, viewport, pieces))
+        return 0;
+    std::uint64_t tiles = 0;
+    const int columns = int(tilesOf(std::uint64_t(viewport.width), 1));
+    const int rows = int(tilesOf(1, std::uint64_t(viewport.height)));
+    for (const ClipTriangle& piece : pieces) {
+        double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
+        for (const ClipVertex& v : piece.corners) {
+            const Point4& p = v.position; // w > 0: clipped to the near plane
+            double x = (double(p.x) / p.w * 0.5 + 0.5) * viewport.width;
+            double y = (0.5 - double(p.y) / p.w * 0.5) * viewport.height;
+            minX = std::min(minX, x), maxX = std::max(maxX, x);
+            minY = std::min(minY, y), maxY = std::max(maxY, y);
+        }
+        auto tile = [](double pixel, int count) {
+            return std::clamp(int(std::floor(pixel / kTileSize)), 0, count - 1);
+        };
+        if (maxX < -1 || maxY < -1 || minX > viewport.width + 1 || minY > viewport.height + 1)
+            continue;
+        tiles += std::uint64_t(tile(maxX + 1, columns) - tile(minX - 1, columns) + 1) *
+                 std::uint64_t(tile(maxY + 1, rows) - tile(minY - 1, rows) + 1);
+    }
+    return tiles;
+}
+
+// The bin entries of the camera's view: each triangle projected as assembly will, without
+// setting it up or keeping anything.
+std::uint64_t cameraBinEntries(const Scene& scene, const RenderOptions& options) {
+    const Matrix4 clipFromWorld = illum::clipFromWorld(scene, options);
+    const Viewport viewport{options.width, options.height};
+    std::vector<ClipTriangle> pieces;
+    std::uint64_t entries = 0;
+    for (const Mesh& mesh : scene.meshes) {
+        for (const auto& t : mesh.triangles) {
+            ClipTriangle triangle{};
+            for (int i = 0; i < 3; ++i)
+                triangle.corners[i].position = clipFromWorld * Point4(mesh.positions[t[i]], 1);
+            entries += tilesTouched(triangle, viewport, pieces);
+        }
+    }
+    return entries;
+}
+
 // raster/vertex + raster/assemble + raster/tile_renderer: clip-space vertices, screen triangles
-// (clipping can cut one into several), per chunk a list per tile, and per thread a tile's
-// visibility buffer.
-std::uint64_t rasterBytes(const Counts& c, std::uint64_t width, std::uint64_t height,
-                          std::uint64_t samples, std::uint64_t threads) {
+// (clipping can cut one into several), their bin entries, per chunk a list per tile, and per
+// thread a tile's visibility buffer.
+std::uint64_t rasterBytes(const Counts& c, std::uint64_t binEntries, std::uint64_t width,
+                          std::uint64_t height, std::uint64_t samples, std::uint64_t threads) {
     const std::uint64_t chunks = (c.triangles + kChunkTriangles - 1) / kChunkTriangles;
-    return c.vertices * sizeof(Point4) + c.triangles * (2 * sizeof(ScreenTriangle) + kBinBytes) +
-           chunks * tilesOf(width, height) * kTileListBytes +
+    return c.vertices * sizeof(Point4) + c.triangles * 2 * sizeof(ScreenTriangle) +
+           binEntries * kBinEntryBytes + chunks * tilesOf(width, height) * kTileListBytes +
            threads * kTileSize * kTileSize * samples * sizeof(VisibilitySample);
 }
 
@@ -65,8 +118,9 @@ std::uint64_t shadowMapBytes(const Scene& scene, const Counts& c, std::uint64_t 
                                                       : 2048);
         const std::uint64_t map = side * side * sizeof(float);
         maps += (cube ? 6 : 1) * map;
-        largestPass =
-            std::max(largestPass, (cube ? 0 : map) + rasterBytes(c, side, side, 1, threads));
+        largestPass = std::max(largestPass, (cube ? 0 : map) +
+                                                rasterBytes(c, c.triangles * kBinEntriesPerTriangle,
+                                                            side, side, 1, threads));
     }
     return maps + largestPass;
 }
@@ -89,13 +143,16 @@ std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& optio
         bytes += c.triangles * kBvhBytesPerTriangle;
 
     switch (options.hsr) {
-    case Hsr::ZBuffer: bytes += image + rasterBytes(c, width, height, samples, threads); break;
+    case Hsr::ZBuffer:
+        bytes += image +
+                 rasterBytes(c, cameraBinEntries(scene, options), width, height, samples, threads);
+        break;
     case Hsr::Painter:
     case Hsr::PainterNaive:
         // hsr/painter: the clip-space triangles, sorted and split, then drawn in order by the
         // same back end as the z-buffer.
         bytes += image + c.triangles * kPainterBytesPerTriangle +
-                 rasterBytes(c, width, height, samples, threads);
+                 rasterBytes(c, cameraBinEntries(scene, options), width, height, samples, threads);
         break;
     case Hsr::Scanline:
         // hsr/scanline: clip-space vertices, the edge table, and rows one sample high; the
