@@ -47,9 +47,9 @@ std::uint64_t tilesOf(std::uint64_t width, std::uint64_t height) {
 // piece clipping makes of it. The box is taken from float corners, one pixel wider on each side
 // than setup's snapped one, so this is never fewer.
 std::uint64_t tilesTouched(const ClipTriangle& triangle, Viewport viewport,
-                           std::vector<ClipTriangle>& pieces) {
+                           const DepthPlanes& depth, std::vector<ClipTriangle>& pieces) {
     pieces.clear();
-    if (!clipForSetup(triangle, viewport, pieces))
+    if (!clipForSetup(triangle, viewport, depth, pieces))
         return 0;
     std::uint64_t tiles = 0;
     const int columns = int(tilesOf(std::uint64_t(viewport.width), 1));
@@ -79,6 +79,7 @@ std::uint64_t tilesTouched(const ClipTriangle& triangle, Viewport viewport,
 std::uint64_t cameraBinEntries(const Scene& scene, const RenderOptions& options) {
     const Matrix4 clipFromWorld = illum::clipFromWorld(scene, options);
     const Viewport viewport{options.width, options.height};
+    const DepthPlanes depth = cameraPlanes(scene);
     std::vector<ClipTriangle> pieces;
     std::uint64_t entries = 0;
     for (const Mesh& mesh : scene.meshes) {
@@ -86,7 +87,7 @@ std::uint64_t cameraBinEntries(const Scene& scene, const RenderOptions& options)
             ClipTriangle triangle{};
             for (int i = 0; i < 3; ++i)
                 triangle.corners[i].position = clipFromWorld * Point4(mesh.positions[t[i]], 1);
-            entries += tilesTouched(triangle, viewport, pieces);
+            entries += tilesTouched(triangle, viewport, depth, pieces);
         }
     }
     return entries;
