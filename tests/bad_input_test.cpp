@@ -270,6 +270,28 @@ std::vector<BadInput> badInputs() {
          "scenes/sphere.json --width 4096 --height 4096 --threads 1 --max-memory 64",
          "the render would take about 195 MiB, more than the limit of 64 MiB; raise it with "
          "--max-memory"},
+        // Counted before the shape or the copy is made: 4097 x 4097 vertices of 24 bytes and
+        // 2 x 4096 x 4096 triangles of 12 are 768.2 MiB (it peaked at 1.5 GB before the check).
+        {"PrimitiveBeyondTheMemoryFlag", "scenes/plane-of-4096-segments.json --max-memory 64",
+         "scenes/plane-of-4096-segments.json:2:24: loading the scene would take about 769 MiB "
+         "with this plane, more than the limit of 64 MiB; raise it with --max-memory "
+         "(objects[0].plane)"},
+        // A 50 x 50 grid is 2601 x 24 + 5000 x 12 = 122,424 bytes a copy; with the model kept for
+        // the objects still to come and the JSON's 16 x 2066 bytes, the copy for objects[32]
+        // makes 34 x 122,424 + 33,056 bytes = 4.001 MiB, beyond 4 MiB. The file is parsed once.
+        {"MeshCopiesBeyondTheMemoryFlag", "{tmp}/scene.json --max-memory 4",
+         "{tmp}/scene.json:35:12: loading the scene would take about 5 MiB with this mesh, more "
+         "than the limit of 4 MiB; raise it with --max-memory (objects[32].mesh)",
+         [](const fs::path& tmp) {
+             writeFile(tmp / "grid.obj", test::gridObj(50));
+             std::string scene = "{\"camera\": {\"eye\": [0, 0, 5], \"target\": [0, 0, 0]},\n"
+                                 " \"objects\": [\n";
+             for (int i = 0; i < 40; ++i)
+                 scene += std::string("  {\"mesh\": \"grid.obj\", \"translate\": [0, 0, ") +
+                          (i < 10 ? " " : "") + std::to_string(-i) + "]}" +
+                          (i < 39 ? ",\n" : "]}\n");
+             writeFile(tmp / "scene.json", scene);
+         }},
         {"FileBeyondTheSizeFlag", objArgs() + " --max-file-size 1",
          "{tmp}/scene.json:2:23: mesh {tmp}/big.obj: file is larger than the limit of 1 MiB; "
          "raise it with --max-file-size (objects[0].mesh)",

@@ -568,29 +568,6 @@ namespace {
 // nor far above it (or it would refuse real models).
 class ObjMemory : public testing::TestWithParam<const char*> {};
 
-// An n x n grid of quads with texture coordinates and normals.
-std::string gridObj(int n) {
-    std::ostringstream text;
-    for (int i = 0; i <= n; ++i)
-        for (int j = 0; j <= n; ++j)
-            text << "v " << i << ' ' << j << " 0\nvt 0.5 0.5\nvn 0 0 1\n";
-    auto corner = [n, &text](int a, int b) {
-        int v = a * (n + 1) + b + 1;
-        text << ' ' << v << '/' << v << '/' << v;
-    };
-    for (int i = 0; i < n; ++i) {
-        for (int j = 0; j < n; ++j) {
-            text << 'f';
-            corner(i, j);
-            corner(i + 1, j);
-            corner(i + 1, j + 1);
-            corner(i, j + 1);
-            text << '\n';
-        }
-    }
-    return text.str();
-}
-
 // One polygon of `corners` vertices on the unit circle.
 std::string polygonObj(int corners) {
     std::ostringstream text, face;
@@ -609,8 +586,8 @@ TEST_P(ObjMemory, EstimateBoundsWhatLoadingAllocates) {
     if (std::string(GetParam()) == "bunny")
         path = std::string(ILLUM_SOURCE_DIR) + "/scenes/models/bunny.obj";
     else
-        path = dir.write("mesh.obj",
-                         std::string(GetParam()) == "grid" ? gridObj(150) : polygonObj(20000));
+        path = dir.write("mesh.obj", std::string(GetParam()) == "grid" ? test::gridObj(150)
+                                                                       : polygonObj(20000));
     std::size_t before = test::resetHeapPeak();
     loadObj(path);
     const std::uint64_t peak = test::heapPeak() - before;

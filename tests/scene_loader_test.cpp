@@ -2,6 +2,7 @@
 // exact message (file:line:col and JSON path) of each kind of bad scene.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -332,6 +333,101 @@ TEST(SceneLoader, MissingSceneFileIsAnInputError) {
         FAIL() << "expected an InputError";
     } catch (const InputError& e) {
         EXPECT_EQ(std::string(e.what()), path + ": cannot open: No such file or directory");
+    }
+}
+
+// A mesh file named by several objects is read once: the OBJ and its MTL are inputs once, the
+// MTL's materials join the scene once, and every object still has its own copy of the meshes,
+// with its own transform and material.
+TEST(SceneLoader, AMeshFileNamedSeveralTimesIsReadOnceAndEachObjectHasItsOwnCopy) {
+    test::TempDir dir;
+    dir.write("two.mtl", "newmtl red\nKd 1 0 0\nnewmtl blue\nKd 0 0 1\n");
+    const std::string obj = dir.write("two.obj", "mtllib two.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                                 "usemtl red\nf 1 2 3\nusemtl blue\nf 1 3 2\n");
+    Scene scene = test::sceneFromJson(
+        R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+            "materials": {"grey": {}},
+            "objects": [{"mesh": "two.obj"},
+                        {"mesh": "two.obj", "translate": [10, 0, 0], "material": "grey"},
+                        {"mesh": "./two.obj", "scale": 2},
+                        {"mesh": "two.obj"}]})",
+        dir.path().string());
+    EXPECT_EQ(std::count(scene.inputs.begin(), scene.inputs.end(), obj), 1);
+    EXPECT_EQ(scene.inputs.size(), 2u); // the OBJ and the MTL
+    // default, grey, then red and blue once.
+    ASSERT_EQ(scene.materials.size(), 4u);
+    EXPECT_EQ(materialIndex(scene, "red"), 2);
+    EXPECT_EQ(materialIndex(scene, "blue"), 3);
+    ASSERT_EQ(scene.meshes.size(), 8u); // a mesh per material, per object
+    for (int object = 0; object < 4; ++object) {
+        SCOPED_TRACE(object);
+        const Mesh& red = scene.meshes[std::size_t(2 * object)];
+        const Mesh& blue = scene.meshes[std::size_t(2 * object + 1)];
+        const float scale = object == 2 ? 2.0f : 1.0f;
+        const float x = object == 1 ? 10.0f : 0.0f;
+        EXPECT_EQ(red.material, object == 1 ? 1 : 2);
+        EXPECT_EQ(blue.material, object == 1 ? 1 : 3);
+        ASSERT_EQ(red.positions.size(), 3u);
+        expectNear(red.positions[1], Point3(x + scale, 0, 0));
+        expectNear(red.positions[2], Point3(x, scale, 0));
+    }
+}
+
+// A mesh file's triangles and bytes count against the limits at each object that names it,
+// before its copy is made: 24 bytes a vertex and 12 a triangle, in the scene's meshes and in the
+// model kept for the objects still to come (the last object takes the model instead of a copy),
+// on top of the parsed JSON's 16 bytes a byte.
+TEST(SceneLoader, EveryCopyOfAMeshCountsAgainstTheLimitsBeforeItIsMade) {
+    test::TempDir dir;
+    dir.write("grid.obj", test::gridObj(20));           // 21 x 21 vertices, 800 triangles
+    const std::uint64_t copy = 21 * 21 * 24 + 800 * 12; // 20,184 bytes
+    auto scene = [&](int objects) {
+        std::string json = R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "objects": [)";
+        for (int i = 0; i < objects; ++i)
+            json += std::string(i ? ", " : "") + R"({"mesh": "grid.obj"})";
+        return json + "]}";
+    };
+    // The error loading `objects` objects gives, with room for the JSON and `copies` copies.
+    auto error = [&](int objects, int copies, std::uint64_t triangles) -> std::string {
+        Limits limits;
+        limits.maxMemoryBytes = 16 * scene(objects).size() + std::uint64_t(copies) * copy;
+        limits.maxTriangles = triangles;
+        try {
+            Scene s = parseScene(scene(objects), "test.json", dir.path().string(), limits);
+            EXPECT_EQ(s.meshes.size(), std::size_t(objects));
+            return "";
+        } catch (const InputError& e) {
+            return e.message() + " (" + e.where().path + ")";
+        }
+    };
+    // Room for 24 copies: objects 0 to 22 make copies beside the kept model (24 after object
+    // 22), and object 23, the last, takes the model; with a 25th, object 23 is one too many.
+    EXPECT_EQ(error(24, 24, 1'000'000), "");
+    EXPECT_EQ(error(25, 24, 1'000'000),
+              "loading the scene would take about 1 MiB with this mesh, more than the limit of " +
+                  std::to_string(16 * scene(25).size() + 24 * copy) +
+                  " bytes; raise it with --max-memory (objects[23].mesh)");
+    EXPECT_EQ(error(25, 26, 25 * 800), "");
+    EXPECT_EQ(error(25, 26, 25 * 800 - 1),
+              "the scene has more than 19999 triangles; raise the limit with --max-triangles "
+              "(objects[24].mesh)");
+}
+
+// A primitive's bytes count before it is made: a plane of 4096 segments is refused at once.
+TEST(SceneLoader, APrimitiveBeyondTheMemoryLimitIsRefusedBeforeItIsMade) {
+    Limits limits;
+    limits.maxMemoryBytes = 64 * kMiB;
+    try {
+        parseScene(R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+                       "objects": [{"cube": {}}, {"plane": {"segments": 4096}}]})",
+                   "test.json", ".", limits);
+        FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+        // 4097 x 4097 x 24 + 2 x 4096 x 4096 x 12 bytes, the cube's 720 and the JSON's
+        // 16 x 170: 768.2 MiB.
+        EXPECT_EQ(e.message(), "loading the scene would take about 769 MiB with this plane, "
+                               "more than the limit of 64 MiB; raise it with --max-memory");
+        EXPECT_EQ(e.where().path, "objects[1].plane");
     }
 }
 

@@ -74,6 +74,28 @@ std::string TempDir::write(const std::string& name, const std::string& text) con
     return file.string();
 }
 
+std::string gridObj(int n) {
+    std::ostringstream text;
+    for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n; ++j)
+            text << "v " << i << ' ' << j << " 0\nvt 0.5 0.5\nvn 0 0 1\n";
+    auto corner = [n, &text](int a, int b) {
+        int v = a * (n + 1) + b + 1;
+        text << ' ' << v << '/' << v << '/' << v;
+    };
+    for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+            text << 'f';
+            corner(i, j);
+            corner(i + 1, j);
+            corner(i + 1, j + 1);
+            corner(i, j + 1);
+            text << '\n';
+        }
+    }
+    return text.str();
+}
+
 std::string readFile(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream bytes;

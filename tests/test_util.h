@@ -28,6 +28,10 @@ glm::vec2 toScreen(Point4 clip, int width, int height);
 int differencesAwayFromEdges(const Image& a, const Image& b, const ScreenTriangles& edges,
                              int samples, float threshold, float edgeDistance);
 
+/// An OBJ of an n x n grid of quads with texture coordinates and normals: (n + 1)^2 vertices,
+/// 2 n^2 triangles.
+std::string gridObj(int n);
+
 /// A file's bytes, or "" if it cannot be read.
 std::string readFile(const std::filesystem::path& path);
 

@@ -36,7 +36,10 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
     if (scene.triangleCount() > limits.maxTriangles)
         throw UsageError("the scene has more than " + std::to_string(limits.maxTriangles) +
                          " triangles; raise the limit with --max-triangles");
-    const std::uint64_t bytes = estimateRenderBytes(scene, options, streamed);
+    // The scene's meshes stay while it renders: the limit is on both together.
+    std::uint64_t bytes = estimateRenderBytes(scene, options, streamed);
+    for (const Mesh& mesh : scene.meshes)
+        bytes += sizeOf(mesh).bytes();
     if (bytes > limits.maxMemoryBytes)
         throw UsageError("the render would take about " + std::to_string(bytes / kMiB + 1) +
                          " MiB, more than the limit of " + formatBytes(limits.maxMemoryBytes) +

@@ -22,6 +22,23 @@ struct Mesh {
     std::optional<Shading> shading; // overrides render.shading where set
 };
 
+/// How many vertices and triangles a mesh has, or will have: what its memory is sized by.
+struct MeshSize {
+    std::uint64_t vertices = 0, triangles = 0;
+
+    /// The heap bytes of a Mesh of this size whose vectors hold no spare room: a position and a
+    /// normal per vertex, three indices per triangle.
+    std::uint64_t bytes() const {
+        return vertices * (sizeof(Point3) + sizeof(Normal3)) +
+               triangles * sizeof(std::array<std::uint32_t, 3>);
+    }
+};
+
+/// The size of `mesh`.
+inline MeshSize sizeOf(const Mesh& mesh) {
+    return {mesh.positions.size(), mesh.triangles.size()};
+}
+
 /// Area-weighted vertex normals from the triangles' winding (a vertex no face uses gets +y).
 std::vector<Normal3> vertexNormals(const std::vector<Point3>& positions,
                                    const std::vector<std::array<std::uint32_t, 3>>& triangles);

@@ -41,6 +41,22 @@ std::uint64_t objLoadBytes(std::uint64_t textBytes, const ObjLines& lines) {
            lines.faces * 96 + lines.corners * (2 * 12 + 2 * 24 + 64) + 2 * lines.triangles * 12;
 }
 
+// Refuses a load that would take `bytes`, with the scene's `bytesBefore`, beyond the limit.
+void checkLoadMemory(const std::string& path, std::uint64_t bytes, std::uint64_t bytesBefore,
+                     const Limits& limits, const char* estimate) {
+    if (bytesBefore + bytes <= limits.maxMemoryBytes)
+        return;
+    throw InputError({path, 0, 0, ""},
+                     "loading it would take " + std::string(estimate) +
+                         std::to_string(bytes / kMiB + 1) + " MiB" +
+                         (bytesBefore > 0
+                              ? ", with the scene loaded before it " +
+                                    std::to_string((bytesBefore + bytes) / kMiB + 1) + " MiB"
+                              : std::string()) +
+                         ", more than the limit of " + formatBytes(limits.maxMemoryBytes) +
+                         "; raise it with --max-memory");
+}
+
 bool isSpace(char c) {
     return c == ' ' || c == '\t' || c == '\r';
 }
@@ -357,19 +373,21 @@ Material materialFromMtl(const std::string& name, const float Ka[3], const float
     return m;
 }
 
-ObjModel loadObj(const std::string& path, const Limits& limits, std::uint64_t trianglesBefore) {
-    return parseObj(readInputFile(path, limits.maxFileBytes), path, limits, trianglesBefore);
+ObjModel loadObj(const std::string& path, const Limits& limits, std::uint64_t trianglesBefore,
+                 std::uint64_t bytesBefore) {
+    // Before the file is read: loading holds its text twice (see objLoadBytes).
+    std::error_code error;
+    if (const std::uintmax_t size = fs::file_size(path, error); !error)
+        checkLoadMemory(path, 2 * std::uint64_t(size), bytesBefore, limits, "at least ");
+    return parseObj(readInputFile(path, limits.maxFileBytes), path, limits, trianglesBefore,
+                    bytesBefore);
 }
 
 ObjModel parseObj(std::string text, const std::string& path, const Limits& limits,
-                  std::uint64_t trianglesBefore) {
+                  std::uint64_t trianglesBefore, std::uint64_t bytesBefore) {
     endLinesWithLf(text);
     ObjLines lines = FaceChecker(path, text, trianglesBefore, limits.maxTriangles).run();
-    if (std::uint64_t bytes = objLoadBytes(text.size(), lines); bytes > limits.maxMemoryBytes)
-        throw InputError({path, 0, 0, ""},
-                         "loading it would take about " + std::to_string(bytes / kMiB + 1) +
-                             " MiB, more than the limit of " + formatBytes(limits.maxMemoryBytes) +
-                             "; raise it with --max-memory");
+    checkLoadMemory(path, objLoadBytes(text.size(), lines), bytesBefore, limits, "about ");
 
     // Vertex weights ("vw", tinyobjloader's own extension) are not used by illum, and
     // tinyobjloader casts a joint id it read as a float to int unchecked (undefined for 1e10;

@@ -22,14 +22,16 @@ struct ObjModel {
 };
 
 /// Loads an OBJ; polygons are fan-triangulated; missing normals are computed (area-weighted).
-/// `trianglesBefore` are the scene's triangles so far, which count against limits.maxTriangles.
+/// `trianglesBefore` are the scene's triangles so far, which count against limits.maxTriangles,
+/// and `bytesBefore` what loading the scene holds so far, which counts with this file's loading
+/// against limits.maxMemoryBytes.
 ObjModel loadObj(const std::string& path, const Limits& limits = {},
-                 std::uint64_t trianglesBefore = 0);
+                 std::uint64_t trianglesBefore = 0, std::uint64_t bytesBefore = 0);
 
 /// The same from text already in memory: `path` names it in errors, and its folder is the one
 /// MTL files are read from (only from there).
 ObjModel parseObj(std::string text, const std::string& path, const Limits& limits = {},
-                  std::uint64_t trianglesBefore = 0);
+                  std::uint64_t trianglesBefore = 0, std::uint64_t bytesBefore = 0);
 
 /// The illum material for an MTL material (Kd -> colour, Ka -> ka, Ks, Ke, Ns, illum 0/1/2).
 Material materialFromMtl(const std::string& name, const float Ka[3], const float Kd[3],

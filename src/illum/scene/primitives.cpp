@@ -13,24 +13,39 @@ void addQuad(Mesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c, std:
     mesh.triangles.push_back({a, c, d});
 }
 
-} // namespace
-
-std::uint64_t sphereTriangleCount(int segments) {
-    // One triangle per cell at each pole's stack, two everywhere else.
-    const std::uint64_t slices = std::uint64_t(std::max(3, segments));
-    const std::uint64_t stacks = std::uint64_t(std::max(2, segments / 2));
-    return slices * (2 * stacks - 2);
+// Reserved to the exact size, so that building a mesh never holds a vector and its doubled copy
+// (a plane of 4096 segments took twice its 768 MiB that way).
+Mesh reserved(MeshSize size) {
+    Mesh mesh;
+    mesh.positions.reserve(size.vertices);
+    mesh.normals.reserve(size.vertices);
+    mesh.triangles.reserve(size.triangles);
+    return mesh;
 }
 
-std::uint64_t planeTriangleCount(int segments) {
+} // namespace
+
+MeshSize sphereSize(int segments) {
+    // A grid of (stacks + 1) x (slices + 1) vertices (the seam and the poles repeated); one
+    // triangle per cell at each pole's stack, two everywhere else.
+    const std::uint64_t slices = std::uint64_t(std::max(3, segments));
+    const std::uint64_t stacks = std::uint64_t(std::max(2, segments / 2));
+    return {(stacks + 1) * (slices + 1), slices * (2 * stacks - 2)};
+}
+
+MeshSize planeSize(int segments) {
     const std::uint64_t n = std::uint64_t(std::max(1, segments));
-    return 2 * n * n;
+    return {(n + 1) * (n + 1), 2 * n * n};
+}
+
+MeshSize cubeSize() {
+    return {24, 12}; // four corners a face, each face with its own normal
 }
 
 Mesh makeSphere(float radius, int segments) {
     const int slices = std::max(3, segments);
     const int stacks = std::max(2, segments / 2);
-    Mesh mesh;
+    Mesh mesh = reserved(sphereSize(segments));
     for (int i = 0; i <= stacks; ++i) {
         float theta = glm::pi<float>() * float(i) / float(stacks); // from the north pole
         for (int j = 0; j <= slices; ++j) {
@@ -57,7 +72,7 @@ Mesh makeSphere(float radius, int segments) {
 
 Mesh makePlane(float size, int segments) {
     const int n = std::max(1, segments);
-    Mesh mesh;
+    Mesh mesh = reserved(planeSize(segments));
     for (int i = 0; i <= n; ++i) {
         for (int j = 0; j <= n; ++j) {
             float x = size * (float(j) / float(n) - 0.5f);
@@ -74,7 +89,7 @@ Mesh makePlane(float size, int segments) {
 }
 
 Mesh makeCube(float size) {
-    Mesh mesh;
+    Mesh mesh = reserved(cubeSize());
     const float h = size / 2;
     for (int axis = 0; axis < 3; ++axis) {
         for (float side : {-1.0f, 1.0f}) {

@@ -12,9 +12,11 @@ namespace illum {
 Mesh makeSphere(float radius, int segments);
 /// A size x size square in the y = 0 plane facing +y, cut into segments x segments quads.
 Mesh makePlane(float size, int segments);
-/// The triangles makeSphere and makePlane will make, known before they are made (limits).
-std::uint64_t sphereTriangleCount(int segments);
-std::uint64_t planeTriangleCount(int segments);
+/// The vertices and triangles makeSphere and makePlane will make, known before they are made
+/// (limits); the meshes are made to exactly this size, with no spare room in their vectors.
+MeshSize sphereSize(int segments);
+MeshSize planeSize(int segments);
+MeshSize cubeSize();
 /// An axis-aligned cube with edge `size`, one flat normal per face.
 Mesh makeCube(float size);
 

@@ -53,8 +53,11 @@ const std::vector<std::pair<std::string, SpecularModel>> kSpeculars = {
 
 class Loader {
 public:
-    Loader(const JsonDocument& document, std::string directory, const Limits& limits)
-        : m_document(document), m_directory(std::move(directory)), m_limits(limits) {}
+    // `documentBytes`: what the parsed JSON takes, which stays while the meshes are made.
+    Loader(const JsonDocument& document, std::string directory, const Limits& limits,
+           std::uint64_t documentBytes)
+        : m_document(document), m_directory(std::move(directory)), m_limits(limits),
+          m_bytes(documentBytes) {}
 
     Scene load() {
         JsonValue root(m_document, m_document.root(), {});
@@ -78,6 +81,7 @@ public:
             for (JsonValue& light : lights)
                 readLight(light);
         }
+        countMeshUses(root["objects"]);
         for (JsonValue& object : root["objects"].items())
             readObject(object);
         root.rejectUnknownKeys();
@@ -287,6 +291,8 @@ private:
         if (object.has("shading"))
             shading = pick(object["shading"], kShadings);
 
+        // Each object's meshes are its own copy in world space; readMesh and readPrimitive
+        // count them against the limits before they are made.
         std::vector<Mesh> meshes = object.has("mesh") ? readMesh(object["mesh"], material)
                                                       : std::vector<Mesh>{readPrimitive(object)};
         Vector3 translate(0), rotate(0), scale(1);
@@ -312,14 +318,30 @@ private:
             if (!withinLargestCoordinate(mesh.positions))
                 object.fail("the transformed object has a coordinate beyond 1e12 in magnitude");
             m_triangles += mesh.triangles.size();
+            m_bytes += sizeOf(mesh).bytes();
             m_scene.meshes.push_back(std::move(mesh));
         }
     }
 
-    // The limit is checked on the count a primitive will have, before it is generated.
-    void reserveTriangles(JsonValue& shape, std::uint64_t count) {
+    // The limits are checked on the size a shape or a mesh's copy will have, before it is made.
+    void reserveTriangles(const JsonValue& shape, std::uint64_t count) const {
         if (m_triangles + count > m_limits.maxTriangles)
             shape.fail(triangleLimitMessage(m_limits));
+    }
+
+    // The loading so far (the JSON, the meshes, the models kept for later objects) and what
+    // `shape` adds.
+    void reserveMemory(const JsonValue& shape, std::uint64_t bytes, const std::string& what) const {
+        if (m_bytes + bytes > m_limits.maxMemoryBytes)
+            shape.fail("loading the scene would take about " +
+                       std::to_string((m_bytes + bytes) / kMiB + 1) + " MiB with this " + what +
+                       ", more than the limit of " + formatBytes(m_limits.maxMemoryBytes) +
+                       "; raise it with --max-memory");
+    }
+
+    void reserve(const JsonValue& shape, MeshSize size, const std::string& what) const {
+        reserveTriangles(shape, size.triangles);
+        reserveMemory(shape, size.bytes(), what);
     }
 
     Mesh readPrimitive(JsonValue& object) {
@@ -337,7 +359,7 @@ private:
             float radius = size(sphere, "radius", 1);
             int segments = sphere.has("segments") ? int(sphere["segments"].integer(3, 4096)) : 32;
             sphere.rejectUnknownKeys();
-            reserveTriangles(sphere, sphereTriangleCount(segments));
+            reserve(sphere, sphereSize(segments), "sphere");
             return makeSphere(radius, segments);
         }
         if (object.has("plane")) {
@@ -345,24 +367,85 @@ private:
             float edge = size(plane, "size", 10);
             int segments = plane.has("segments") ? int(plane["segments"].integer(1, 4096)) : 1;
             plane.rejectUnknownKeys();
-            reserveTriangles(plane, planeTriangleCount(segments));
+            reserve(plane, planeSize(segments), "plane");
             return makePlane(edge, segments);
         }
         JsonValue cube = object["cube"];
         float edge = size(cube, "size", 1);
         cube.rejectUnknownKeys();
-        reserveTriangles(cube, 12);
+        reserve(cube, cubeSize(), "cube");
         return makeCube(edge);
     }
 
-    std::vector<Mesh> readMesh(JsonValue value, std::optional<int> material) {
-        std::string name = value.string();
-        std::filesystem::path path(name);
-        if (path.is_relative())
-            path = std::filesystem::path(m_directory) / path;
+    // A mesh file's parsed model, in object space, shared by the objects that name the file.
+    struct SharedModel {
         ObjModel model;
+        bool parsed = false;
+        int usesLeft = 0;       // objects still to come that name the file, this one included
+        int firstMaterial = -1; // where its materials start in Scene::materials, once added
+        std::uint64_t triangles = 0, bytes = 0; // of its meshes
+    };
+
+    // A mesh file's path as the scene names it, relative to the scene's folder.
+    std::filesystem::path meshPath(const std::string& name) const {
+        std::filesystem::path path(name);
+        return path.is_relative() ? std::filesystem::path(m_directory) / path : path;
+    }
+
+    // One key per file, however the scene spells its path ("a.obj", "./a.obj", a link).
+    static std::string fileKey(const std::filesystem::path& path) {
+        std::error_code error;
+        std::filesystem::path resolved = std::filesystem::weakly_canonical(path, error);
+        return error ? path.lexically_normal().string() : resolved.string();
+    }
+
+    // How many objects name each mesh file, so that the last of them can take the parsed model
+    // instead of copying it. A value that is not a file name is left for readObject to report.
+    void countMeshUses(const JsonValue& objects) {
+        if (!objects.isArray())
+            return;
+        for (JsonValue& object : objects.items())
+            if (object.isObject() && object.has("mesh") && object["mesh"].isString())
+                ++m_models[fileKey(meshPath(object["mesh"].string()))].usesLeft;
+    }
+
+    // A mesh file is parsed once, at its first object, and kept (in object space) until its last
+    // object: each object gets its own copy of the meshes, and the last one takes the model's.
+    std::vector<Mesh> readMesh(JsonValue value, std::optional<int> material) {
+        const std::filesystem::path path = meshPath(value.string());
+        SharedModel& shared = m_models[fileKey(path)];
+        if (!shared.parsed) {
+            parseMesh(value, path, shared); // checks the triangles against the limit
+            m_bytes += shared.bytes;        // kept for the objects after this one, or taken by it
+        } else {
+            reserveTriangles(value, shared.triangles);
+        }
+        // The MTL's materials join the scene's once, at the first object that uses them (one
+        // that names its own material does not).
+        if (!material && shared.firstMaterial < 0 && !shared.model.materials.empty()) {
+            shared.firstMaterial = int(m_scene.materials.size());
+            for (const Material& m : shared.model.materials)
+                m_scene.materials.push_back(m);
+        }
+        const int first = shared.firstMaterial;
+        std::vector<Mesh> meshes;
+        if (shared.usesLeft <= 1) {
+            meshes = std::move(shared.model.meshes); // its memory is counted already
+            m_bytes -= shared.bytes;
+            shared = SharedModel{}; // (a later object naming the file would parse it again)
+        } else {
+            reserveMemory(value, shared.bytes, "mesh");
+            meshes = shared.model.meshes;
+            --shared.usesLeft;
+        }
+        for (Mesh& mesh : meshes)
+            mesh.material = mesh.material < 0 || material ? 0 : first + mesh.material;
+        return meshes;
+    }
+
+    void parseMesh(JsonValue& value, const std::filesystem::path& path, SharedModel& shared) {
         try {
-            model = loadObj(path.string(), m_limits, m_triangles);
+            shared.model = loadObj(path.string(), m_limits, m_triangles, m_bytes);
         } catch (const InputError& e) {
             // A file-level problem: point at the scene's reference, naming the MTL file where
             // it is that one's.
@@ -371,18 +454,20 @@ private:
                            (e.where().file == path.string() ? e.message() : std::string(e.what())));
             throw;
         }
-        for (auto& warning : model.warnings)
+        shared.parsed = true;
+        for (Mesh& mesh : shared.model.meshes) {
+            // What the scene holds is then what is counted (the loader's vectors grow by
+            // doubling), within the loading's own peak.
+            mesh.positions.shrink_to_fit();
+            mesh.normals.shrink_to_fit();
+            mesh.triangles.shrink_to_fit();
+            shared.triangles += mesh.triangles.size();
+            shared.bytes += sizeOf(mesh).bytes();
+        }
+        for (auto& warning : shared.model.warnings)
             m_scene.warnings.push_back(warning);
-        for (auto& file : model.files)
+        for (auto& file : shared.model.files)
             m_scene.inputs.push_back(file);
-        // The MTL's materials join the scene's, unless the object names its own material.
-        int first = int(m_scene.materials.size());
-        if (!material)
-            for (Material& m : model.materials)
-                m_scene.materials.push_back(m);
-        for (Mesh& mesh : model.meshes)
-            mesh.material = mesh.material < 0 || material ? 0 : first + mesh.material;
-        return std::move(model.meshes);
     }
 
     const JsonDocument& m_document;
@@ -390,7 +475,9 @@ private:
     Scene m_scene;
     const Limits& m_limits;
     std::map<std::string, int> m_materialIndex;
+    std::map<std::string, SharedModel> m_models; // by fileKey
     std::uint64_t m_triangles = 0;
+    std::uint64_t m_bytes; // the JSON, the meshes so far, and the models kept for later objects
 };
 
 } // namespace
@@ -404,13 +491,14 @@ std::size_t Scene::triangleCount() const {
 
 Scene parseScene(const std::string& text, const std::string& fileName, const std::string& directory,
                  const Limits& limits) {
-    if (std::uint64_t bytes = text.size() * kJsonBytesPerByte; bytes > limits.maxMemoryBytes)
+    const std::uint64_t bytes = text.size() * kJsonBytesPerByte;
+    if (bytes > limits.maxMemoryBytes)
         throw InputError({fileName, 0, 0, ""},
                          "parsing it would take about " + std::to_string(bytes / kMiB + 1) +
                              " MiB, more than the limit of " + formatBytes(limits.maxMemoryBytes) +
                              "; raise it with --max-memory");
     JsonDocument document(fileName, text, limits.maxJsonDepth);
-    return Loader(document, directory, limits).load();
+    return Loader(document, directory, limits, bytes).load();
 }
 
 Scene loadScene(const std::string& path, const Limits& limits) {
