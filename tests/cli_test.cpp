@@ -340,6 +340,52 @@ TEST_F(Cli, KilledMidRenderLeavesThePreviousOutputAndNoPartialFile) {
     }
 }
 
+// --timeout bounds loading and rendering together: a render that would take minutes is stopped
+// after half a second with exit 1 and one line, and the previous output is left byte for byte,
+// with nothing beside it. Within its time a render, its --stats and its errors are as without.
+TEST_F(Cli, TimeoutStopsASlowRenderAndLeavesThePreviousOutput) {
+    const std::string slow = m_dir.write("slow.json", R"({
+ "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+ "lights": [{"type": "point", "position": [2, 2, 2]}],
+ "objects": [{"sphere": {"segments": 256}}]})");
+    const std::string previous = "the previous render, which must survive";
+    m_dir.write("out.png", previous);
+    // A billion samples on one thread: minutes of work.
+    CliResult stopped =
+        render(slow, "--width 8192 --height 8192 --samples 16 --threads 1 --timeout 0.5");
+    EXPECT_EQ(stopped.status, 1);
+    EXPECT_EQ(stopped.err, "illum: error: the render took more than --timeout 0.5 seconds and "
+                           "was stopped; " +
+                               m_output + " was not written\n");
+    EXPECT_EQ(stopped.out, "");
+    EXPECT_EQ(readFile(m_output), previous);
+    std::set<std::string> names;
+    for (const auto& entry : fs::directory_iterator(m_dir.path()))
+        names.insert(entry.path().filename().string());
+    EXPECT_EQ(names, (std::set<std::string>{"scene.json", "slow.json", "out.png"}));
+
+    CliResult inTime = render(m_scene, "--timeout 600 --stats");
+    EXPECT_EQ(inTime.status, 0) << inTime.err;
+    EXPECT_EQ(readFile(m_output).substr(0, 8), kPngSignature);
+    EXPECT_TRUE(contains(inTime.out, "triangles in")) << inTime.out;
+
+    const std::string bad = m_dir.write("bad.json", R"({"camera": {"eye": [0, 0, 3]}})");
+    CliResult refused = render(bad, "--timeout 600");
+    EXPECT_EQ(refused.status, 2);
+    EXPECT_EQ(refused.err, "illum: error: " + bad +
+                               ":1:12: missing required key \"target\" "
+                               "(camera)\n");
+
+    for (const char* seconds : {"0", "-1", "nan", "inf", "1e400", "soon"}) {
+        SCOPED_TRACE(seconds);
+        CliResult r = render(m_scene, std::string("--timeout ") + seconds);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_TRUE(startsWith(r.err, "illum: error: --timeout: expected a positive number of "
+                                      "seconds"))
+            << r.err;
+    }
+}
+
 // The limits are lowered in tests/bad_input_test.cpp; here each flag raises one past its default.
 TEST_F(Cli, LimitFlagsRaiseTheirLimits) {
     std::string lights;

@@ -1,12 +1,15 @@
 // The illum command line: flags -> library call -> exit code; nothing else.
 // Exit 0 on success, 2 on bad usage or bad input, 1 on any other failure.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
 
+#include "core/measure.h"
 #include "illum.h"
 #include "report/compare.h"
 #include "report/scaling.h"
@@ -24,6 +27,17 @@ struct SceneFlags {
     std::optional<std::uint64_t> maxMemoryMiB, maxFileMiB;
     Limits limits;
 };
+
+// --timeout's value: CLI11's PositiveNumber names a range up to a double's largest, in full.
+const CLI::Validator kSeconds(
+    [](std::string& text) {
+        char* end = nullptr;
+        const double seconds = std::strtod(text.c_str(), &end);
+        return end != text.c_str() && *end == '\0' && seconds > 0 && std::isfinite(seconds)
+                   ? std::string()
+                   : std::string("expected a positive number of seconds");
+    },
+    "SECONDS");
 
 template <class Enum> std::vector<std::string> keys(const Names<Enum>& names) {
     std::vector<std::string> out;
@@ -121,13 +135,34 @@ Scene loadFor(const SceneFlags& flags, RenderOptions& options) {
     return scene;
 }
 
-int renderCommand(const SceneFlags& flags) {
+// Loads and renders; returns what --stats prints.
+std::string renderNow(const SceneFlags& flags) {
     RenderOptions options;
     Scene scene = loadFor(flags, options);
     Stats stats;
     renderToFile(scene, options, flags.output, stats, limitsOf(flags));
-    if (flags.stats)
-        std::printf("%s", stats.report().c_str());
+    return flags.stats ? stats.report() : "";
+}
+
+int renderCommand(const SceneFlags& flags, std::optional<double> timeout) {
+    if (!timeout) {
+        std::printf("%s", renderNow(flags).c_str());
+        return 0;
+    }
+    // Loading and rendering run in a child process that is killed on time, as compare runs each
+    // algorithm; a killed render leaves the output as it was (the PNG has no name until whole).
+    Measured run = measureInChild([&] { return renderNow(flags); }, *timeout);
+    if (run.timedOut) {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%g", *timeout);
+        throw std::runtime_error("the render took more than --timeout " + std::string(seconds) +
+                                 " seconds and was stopped; " + flags.output + " was not written");
+    }
+    if (run.inputError)
+        throw UsageError(run.result); // the child's message, location and all
+    if (!run.ok)
+        throw std::runtime_error(run.result);
+    std::printf("%s", run.result.c_str());
     return 0;
 }
 
@@ -195,8 +230,13 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
 
     SceneFlags renderFlags;
+    std::optional<double> renderTimeout;
     CLI::App* render = app.add_subcommand("render", "Render a JSON scene to a PNG image");
     addSceneFlags(render, renderFlags, true);
+    render
+        ->add_option("--timeout", renderTimeout,
+                     "Seconds loading and rendering may take; then exit 1, the output untouched")
+        ->check(kSeconds);
 
     SceneFlags compareFlags;
     double timeout = 300;
@@ -204,8 +244,7 @@ int main(int argc, char** argv) {
         "compare",
         "Render a scene with every hidden-surface algorithm; write a labelled contact sheet");
     addSceneFlags(compare, compareFlags, false);
-    compare->add_option("--timeout", timeout, "Seconds one algorithm may take")
-        ->check(CLI::PositiveNumber);
+    compare->add_option("--timeout", timeout, "Seconds one algorithm may take")->check(kSeconds);
 
     ScalingOptions scaling;
     std::string hsrList = "all", plot, table;
@@ -219,7 +258,7 @@ int main(int argc, char** argv) {
     bench->add_option("--max-side", scaling.maxSide, "Largest image side")
         ->check(CLI::Range(256, 16384));
     bench->add_option("--timeout", scaling.timeoutSeconds, "Seconds one run may take")
-        ->check(CLI::PositiveNumber);
+        ->check(kSeconds);
     bench->add_option("--threads", scaling.threads, "Threads (0: one per core)")
         ->check(CLI::Range(0, 1024));
 
@@ -233,7 +272,7 @@ int main(int argc, char** argv) {
     }
     try {
         if (render->parsed())
-            return renderCommand(renderFlags);
+            return renderCommand(renderFlags, renderTimeout);
         if (compare->parsed())
             return compareCommand(compareFlags, timeout);
         return benchCommand(scaling, hsrList, plot, table);

@@ -1,17 +1,25 @@
 #include "core/measure.h"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstring>
 #include <fstream>
 #include <malloc.h>
+#include <new>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include "core/error.h"
 
 namespace illum {
 
 namespace {
+
+// The child's first byte: how work() ended.
+constexpr char kFailed = 0, kOk = 1, kInputError = 2;
 
 // A field of /proc/self/status in bytes, such as VmRSS (resident now) or VmHWM (its peak).
 double statusBytes(const std::string& field) {
@@ -48,19 +56,34 @@ Measured measureInChild(const std::function<std::string()>& work, double timeout
     // Free heap pages the child could reuse without growing its resident set go back first.
     ::malloc_trim(0);
     const auto start = std::chrono::steady_clock::now();
+    const pid_t parent = ::getpid();
     pid_t child = ::fork();
     if (child == 0) {
+        // A child outliving its parent would go on rendering, and write the output, after the
+        // parent was killed or timed out.
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (::getppid() != parent)
+            ::_exit(1);
         ::close(fds[0]);
         // Reset the peak resident set to the current one (Linux: "5" to clear_refs).
         std::ofstream("/proc/self/clear_refs") << "5";
         const double baseline = statusBytes("VmRSS");
-        char ok = 1;
+        char ok = kOk;
         std::string out;
         const auto begin = std::chrono::steady_clock::now();
         try {
             out = work();
+        } catch (const InputError& e) {
+            ok = kInputError;
+            out = e.what();
+        } catch (const UsageError& e) {
+            ok = kInputError;
+            out = e.what();
+        } catch (const std::bad_alloc&) {
+            ok = kFailed;
+            out = "out of memory";
         } catch (const std::exception& e) {
-            ok = 0;
+            ok = kFailed;
             out = e.what();
         }
         double ms =
@@ -86,7 +109,8 @@ Measured measureInChild(const std::function<std::string()>& work, double timeout
             timeoutSeconds -
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         pollfd p{fds[0], POLLIN, 0};
-        if (left <= 0 || ::poll(&p, 1, int(left * 1000) + 1) == 0) {
+        // At most a minute a wait: a timeout of 1e300 seconds would overflow poll's int.
+        if (left <= 0 || ::poll(&p, 1, int(std::min(left, 60.0) * 1000) + 1) == 0) {
             ::kill(child, SIGKILL);
             m.timedOut = true;
             break;
@@ -106,7 +130,8 @@ Measured measureInChild(const std::function<std::string()>& work, double timeout
                        ? std::string("killed by signal ") + strsignal(WTERMSIG(status))
                        : "ended without a result";
     } else {
-        m.ok = received[0] == 1;
+        m.ok = received[0] == kOk;
+        m.inputError = received[0] == kInputError;
         std::memcpy(&m.ms, received.data() + 1, sizeof m.ms);
         std::memcpy(&m.peakBytes, received.data() + 1 + sizeof m.ms, sizeof m.peakBytes);
         m.result = received.substr(1 + 2 * sizeof(double));

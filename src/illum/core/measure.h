@@ -11,12 +11,13 @@ namespace illum {
 struct Measured {
     bool ok = false;
     bool timedOut = false;
-    std::string result;   // what work() returned, or the error message
-    double ms = 0;        // work()'s own wall time, in the child
-    double peakBytes = 0; // the child's peak resident memory above what it had at the start
+    bool inputError = false; // work() threw InputError or UsageError: the user's mistake
+    std::string result;      // what work() returned, or the error message
+    double ms = 0;           // work()'s own wall time, in the child
+    double peakBytes = 0;    // the child's peak resident memory above what it had at the start
 };
 
-/// Runs work() in a forked child; kills it after `timeoutSeconds`.
+/// Runs work() in a forked child; kills it after `timeoutSeconds`, and when this process dies.
 Measured measureInChild(const std::function<std::string()>& work, double timeoutSeconds);
 
 } // namespace illum
