@@ -10,7 +10,6 @@ endif()
 
 find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json 3.11 CONFIG REQUIRED)
-find_package(tinyobjloader CONFIG REQUIRED) # no version: Debian's says "2rc10"
 find_package(PNG 1.6 REQUIRED)
 find_package(Freetype REQUIRED) # labels on contact sheets and plots
 find_package(Threads REQUIRED)

@@ -13,9 +13,8 @@ bool finite(glm::vec3 v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-bool unitOrZero(glm::vec3 n) {
-    float length = glm::length(n);
-    return std::abs(length - 1) < 1e-3f || length == 0;
+bool unit(glm::vec3 n) {
+    return std::abs(glm::length(n) - 1) < 1e-3f;
 }
 
 void checkMesh(const Mesh& mesh, bool fromObj) {
@@ -27,8 +26,9 @@ void checkMesh(const Mesh& mesh, bool fromObj) {
         ILLUM_CHECK(finite(p));
     for (const Normal3& n : mesh.normals) {
         ILLUM_CHECK(finite(n));
-        // A loaded model's normals are unit (given ones normalised, missing ones computed).
-        ILLUM_CHECK(!fromObj || unitOrZero(n));
+        // A loaded model's normals are unit (given ones normalised, missing or unusable ones
+        // computed): a zero normal would take all light from its vertex.
+        ILLUM_CHECK(!fromObj || unit(n));
     }
 }
 

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages illum builds with, if any is missing (needs root or sudo).
 # `scripts/deps.sh fuzz` adds the fuzzing seeds (assimp-testmodels), which only fuzz.sh needs.
 set -euo pipefail
-packages=(cmake g++ make pkg-config libglm-dev nlohmann-json3-dev libtinyobjloader-dev libpng-dev
+packages=(cmake g++ make pkg-config libglm-dev nlohmann-json3-dev libpng-dev
           libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libfreetype-dev fonts-dejavu-core
           clang-14 libclang-rt-14-dev)
 if [ "${1:-}" = fuzz ]; then

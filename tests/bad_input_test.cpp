@@ -156,6 +156,17 @@ std::vector<BadInput> badInputs() {
         {"FaceWithOneVertex", objArgs(),
          "{in}/obj/face-with-one-vertex.obj:4:1: a face needs at least 3 vertices, this one has 1",
          objRow("face-with-one-vertex.obj")},
+        // MTL values: each number illum uses is checked, at its line and column in the MTL.
+        {"MtlColourIsNan", objArgs(),
+         "{in}/obj/kd-nan.mtl:3:4: Kd of material shiny must be a number from 0 to 1e+09",
+         objRow("kd-nan.obj")},
+        {"MtlColourInWords", objArgs(),
+         "{in}/obj/kd-words.mtl:2:6: Kd of material shiny: \"red\" is not a number",
+         objRow("kd-words.obj")},
+        {"MtlColourWithTwoNumbers", objArgs(),
+         "{in}/obj/kd-two-numbers.mtl:2:1: Kd of material shiny needs 1 or 3 numbers, this one "
+         "has 2",
+         objRow("kd-two-numbers.obj")},
 
         // Files that are not what they should be.
         {"SceneIsAFolder", "{tmp}/folder.json", "{tmp}/folder.json: is a directory, not a file",
@@ -380,8 +391,11 @@ TEST(BadInputCorpus, EveryFileHasARow) {
         if (!entry.is_regular_file())
             continue;
         const std::string relative = fs::relative(entry.path(), kInputs).string();
+        // An OBJ and its MTL share a name: a row that names the one (where the error is) uses
+        // both.
         if (used.find(relative) == std::string::npos &&
-            used.find(entry.path().filename().string()) == std::string::npos)
+            used.find(entry.path().filename().string()) == std::string::npos &&
+            used.find("/" + entry.path().stem().string() + ".") == std::string::npos)
             unused.insert(relative);
     }
     EXPECT_TRUE(unused.empty()) << "files without a row: " << testing::PrintToString(unused);

@@ -442,9 +442,25 @@ TEST_F(Cli, WarningsGoToStderrAndTheRenderGoesOn) {
  "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]}, "objects": [{"mesh": "model/tri.obj"}]})");
     CliResult r = render(scene);
     EXPECT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(r.err, "illum: warning: material file ../x.mtl is outside the model's folder; "
-                     "ignored\n");
+    EXPECT_EQ(r.err, "illum: warning: " + (m_dir / "model" / "tri.obj").string() +
+                         ":1: material file ../x.mtl is outside the model's folder; ignored\n");
     EXPECT_TRUE(fs::exists(m_output));
+}
+
+// A model with faces gets its warnings too (they were once printed only for models without
+// any), each once, even where two objects use the same file, with the file and line.
+TEST_F(Cli, ModelWarningsArePrintedOnceWithTheirLine) {
+    m_dir.write("m.mtl", "newmtl Hard Shiny\nKd 0.8\n");
+    m_dir.write("m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl Hard Shiny\nf 1 2 3\n"
+                         "usemtl Soft\nf 1 3 2\n");
+    std::string scene = m_dir.write("mesh.json", R"({"image": {"width": 4, "height": 4},
+ "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+ "objects": [{"mesh": "m.obj"}, {"mesh": "m.obj", "translate": [0, 0, -1]}]})");
+    CliResult r = render(scene);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "illum: warning: " + (m_dir / "m.obj").string() +
+                         ":7: usemtl Soft: no material file of the model defines it; its faces "
+                         "get the default material\n");
 }
 
 } // namespace

@@ -1,10 +1,12 @@
-// OBJ and MTL loading: triangulation, indices, normals, materials, and the guards tinyobjloader
-// rc10 lacks (bounds, non-finite numbers, confined material files), with exact locations.
+// OBJ and MTL loading: triangulation, indices, normals, materials, and the checks a reader of
+// files from anywhere needs (bounds, non-finite numbers, confined material files), with exact
+// locations; several rows are defects of tinyobjloader rc10, which illum used to read with.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -212,7 +214,7 @@ TEST(ObjLoader, OneMeshPerMaterialMappedFromMtl) {
 }
 
 TEST(ObjLoader, MtlWithoutIllumOrNsIsAnOrdinaryLitMaterial) {
-    // tinyobjloader reports a missing illum as 0 (unlit) and a missing Ns as 1; exporters that
+    // tinyobjloader reported a missing illum as 0 (unlit) and a missing Ns as 1; exporters that
     // leave them out mean a lit surface with the usual highlight.
     test::TempDir dir;
     dir.write("plain.mtl", "newmtl plain\nKd 0.4 0.5 0.6\nKs 0.3 0.3 0.3\n");
@@ -228,8 +230,220 @@ TEST(ObjLoader, MtlWithoutIllumOrNsIsAnOrdinaryLitMaterial) {
     EXPECT_FLOAT_EQ(plain.shininess, Material{}.shininess);
 }
 
-// tinyobjloader casts a vertex weight's joint id to int unchecked (undefined behaviour for
-// 6644444444, which UBSan reports); illum does not use weights and hides them from it.
+// The area of a mesh's triangles, and whether any of them covers the point p of the plane z = 0.
+double meshArea(const Mesh& mesh) {
+    double area = 0;
+    for (const auto& t : mesh.triangles) {
+        const glm::dvec3 a(mesh.positions[t[0]]), b(mesh.positions[t[1]]), c(mesh.positions[t[2]]);
+        area += glm::length(glm::cross(b - a, c - a)) / 2;
+    }
+    return area;
+}
+
+bool covers(const Mesh& mesh, glm::dvec2 p) {
+    for (const auto& t : mesh.triangles) {
+        glm::dvec2 v[3];
+        for (int i = 0; i < 3; ++i)
+            v[i] = glm::dvec2(mesh.positions[t[i]]);
+        bool inside = true;
+        for (int i = 0; i < 3; ++i) {
+            const glm::dvec2 a = v[i], b = v[(i + 1) % 3];
+            inside = inside && (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x) > 0;
+        }
+        if (inside)
+            return true;
+    }
+    return false;
+}
+
+// tinyobjloader kept a face's corner count in a byte: 300 corners read as 44, and every face
+// after took its corners from the wrong place. illum reads each face whole.
+TEST(ObjLoader, FacesOf256AndMoreCornersAreReadWhole) {
+    for (int n : {255, 256, 300, 1000}) {
+        SCOPED_TRACE(n);
+        std::ostringstream text, face;
+        face << "f";
+        for (int i = 0; i < n; ++i) {
+            const double angle = 2 * 3.14159265358979 * i / n;
+            text << "v " << std::cos(angle) << ' ' << std::sin(angle) << " 0\n";
+            face << ' ' << i + 1;
+        }
+        // Then a triangle of three vertices of its own, after the polygon.
+        text << face.str() << "\nv 5 0 0\nv 6 0 0\nv 5 1 0\nf -3 -2 -1\n";
+        test::TempDir dir;
+        ObjModel model = loadObj(dir.write("big.obj", text.str()));
+        ASSERT_EQ(model.meshes.size(), 1u);
+        const Mesh& mesh = model.meshes[0];
+        ASSERT_EQ(mesh.triangles.size(), std::size_t(n - 2 + 1));
+        // The regular n-gon of circumradius 1 has area n sin(2 pi / n) / 2; the triangle 1/2.
+        const double polygon = n * std::sin(2 * 3.14159265358979 / n) / 2;
+        EXPECT_NEAR(meshArea(mesh), polygon + 0.5, 1e-5);
+        const auto& last = mesh.triangles.back();
+        expectNear(mesh.positions[last[0]], Point3(5, 0, 0));
+        expectNear(mesh.positions[last[1]], Point3(6, 0, 0));
+        expectNear(mesh.positions[last[2]], Point3(5, 1, 0));
+    }
+}
+
+// assimp's box_longline.obj: one side of the unit cube written as 1 2 3 4 over and over
+// (936 corners), then the other five as quads. tinyobjloader showed one side of six.
+TEST(ObjLoader, BoxWithALongLineHasAllSixSides) {
+    std::string text = "v -0.5 -0.5 0.5\nv -0.5 -0.5 -0.5\nv -0.5 0.5 -0.5\nv -0.5 0.5 0.5\n"
+                       "v 0.5 -0.5 0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv 0.5 0.5 0.5\nf";
+    for (int i = 0; i < 234; ++i)
+        text += " 1 2 3 4";
+    text += "\nf 2 6 5 1\nf 3 7 6 2\nf 8 7 3 4\nf 5 8 4 1\nf 6 7 8 5\n";
+    test::TempDir dir;
+    ObjModel model = loadObj(dir.write("box.obj", text));
+    ASSERT_EQ(model.meshes.size(), 1u);
+    const Mesh& mesh = model.meshes[0];
+    // Each side's triangles by the side's outward axis: the long face covers x = -0.5 once per
+    // round (234 times), each quad its side once.
+    std::map<std::pair<int, int>, double> areaBySide;
+    for (const auto& t : mesh.triangles) {
+        const glm::dvec3 a(mesh.positions[t[0]]), b(mesh.positions[t[1]]), c(mesh.positions[t[2]]);
+        const glm::dvec3 n = glm::cross(b - a, c - a);
+        const int axis = std::abs(n.x) > 0.5 ? 0 : std::abs(n.y) > 0.5 ? 1 : 2;
+        areaBySide[{axis, a[axis] > 0 ? 1 : -1}] += glm::length(n) / 2;
+    }
+    ASSERT_EQ(areaBySide.size(), 6u);
+    for (const auto& [side, area] : areaBySide)
+        EXPECT_NEAR(area, (side == std::pair{0, -1} ? 234 : 1), 1e-9)
+            << "axis " << side.first << ", sign " << side.second;
+}
+
+// A fan from corner 0 fills an L's notch (area 4 for an L of area 3); ear clipping keeps it.
+TEST(ObjLoader, ConcaveFaceKeepsItsNotch) {
+    test::TempDir dir;
+    std::string path = dir.write("l.obj", "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\n"
+                                          "f 4 5 6 1 2 3\n"); // starting at the reflex corner
+    ObjModel model = loadObj(path);
+    ASSERT_EQ(model.meshes.size(), 1u);
+    const Mesh& mesh = model.meshes[0];
+    EXPECT_EQ(mesh.triangles.size(), 4u);
+    EXPECT_NEAR(meshArea(mesh), 3, 1e-12);
+    EXPECT_FALSE(covers(mesh, {1.5, 1.5})) << "the notch is filled";
+    // Points on no diagonal the clipper could draw.
+    for (glm::dvec2 p : {glm::dvec2(0.3, 0.5), glm::dvec2(1.7, 0.4), glm::dvec2(0.4, 1.7)})
+        EXPECT_TRUE(covers(mesh, p)) << p.x << ", " << p.y;
+    EXPECT_TRUE(model.warnings.empty()) << model.warnings.front();
+}
+
+TEST(ObjLoader, FacesWithoutAreaAreLeftOutWithOneWarning) {
+    test::TempDir dir;
+    std::string path = dir.write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nv 0 1 0\n"
+                                             "f 1 2 5\nf 1 2 3 4\nf 4 3 2 1\n");
+    ObjModel model = loadObj(path);
+    ASSERT_EQ(model.meshes.size(), 1u);
+    EXPECT_EQ(model.meshes[0].triangles.size(), 1u);
+    ASSERT_EQ(model.warnings.size(), 1u);
+    EXPECT_EQ(model.warnings[0], path + ":7: 2 faces have no area (the first here); left out");
+}
+
+// vn 1e20 1e20 1e20 squared overflows a float: the normal became (0, 0, 0) and took all light
+// from its vertex. Tiny ones underflowed to 0 and were replaced by computed ones. Both keep
+// their direction now.
+TEST(ObjLoader, HugeAndTinyNormalsKeepTheirDirection) {
+    const std::pair<const char*, Normal3> rows[] = {
+        {"1e20 1e20 1e20", Normal3(1) / std::sqrt(3.0f)},
+        {"3e38 -3e38 3e38", Normal3(1, -1, 1) / std::sqrt(3.0f)},
+        {"0 0 -1e30", Normal3(0, 0, -1)},
+        {"1e-30 1e-30 0", Normal3(1, 1, 0) / std::sqrt(2.0f)},
+        {"0 1e-40 0", Normal3(0, 1, 0)},
+    };
+    for (const auto& [normal, expected] : rows) {
+        SCOPED_TRACE(normal);
+        test::TempDir dir;
+        std::string path = dir.write("n.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn ") +
+                                                  normal + "\nf 1//1 2//1 3//1\n");
+        ObjModel model = loadObj(path);
+        ASSERT_EQ(model.meshes.size(), 1u);
+        for (const Normal3& n : model.meshes[0].normals)
+            expectNear(n, expected);
+    }
+}
+
+TEST(ObjLoader, MtlColourWithOneNumberIsGrey) {
+    // The MTL specification: "Kd r g b ... g and b are optional; if only r is specified, g and
+    // b are assumed equal to r". tinyobjloader read Kd 0.8 as red.
+    test::TempDir dir;
+    dir.write("g.mtl", "newmtl grey\nKd 0.8\nKa 0.25 # a comment\nKs 0.5\nKe 0\n");
+    std::string path = dir.write("g.obj", "mtllib g.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                          "usemtl grey\nf 1 2 3\n");
+    ObjModel model = loadObj(path);
+    ASSERT_EQ(model.materials.size(), 1u);
+    expectNear(model.materials[0].colour, Colour(0.8f));
+    expectNear(model.materials[0].ka, Colour(0.25f));
+    expectNear(model.materials[0].ks, Colour(0.5f));
+    expectNear(model.materials[0].ke, Colour(0));
+    EXPECT_TRUE(model.warnings.empty()) << model.warnings.front();
+}
+
+TEST(ObjLoader, MaterialNamesMayHoldSpaces) {
+    // As assimp's space_in_material_name.obj has them: tinyobjloader's usemtl read only
+    // "Hard", so the face lost its material.
+    test::TempDir dir;
+    dir.write("s.mtl", "newmtl Hard Shiny Plastic White  \nKd 0.1 0.2 0.4\n"
+                       "newmtl Hard\nKd 1 0 0\n");
+    std::string path = dir.write("s.obj", "mtllib s.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                          "usemtl   Hard Shiny Plastic White\nf 1 2 3\n");
+    ObjModel model = loadObj(path);
+    ASSERT_EQ(model.materials.size(), 2u);
+    ASSERT_EQ(model.meshes.size(), 1u);
+    const Material& used = model.materials.at(std::size_t(model.meshes[0].material));
+    EXPECT_EQ(used.name, "Hard Shiny Plastic White");
+    expectNear(used.colour, Colour(0.1f, 0.2f, 0.4f));
+}
+
+TEST(ObjLoader, EveryMaterialProblemIsAWarningWithItsLine) {
+    test::TempDir dir;
+    std::string mtl = std::filesystem::weakly_canonical(dir.write("w.mtl", "Kd 1 1 1\n"
+                                                                           "newmtl a\n"
+                                                                           "Kd spectral x.rfl\n"
+                                                                           "newmtl a\n"
+                                                                           "Kd 0 1 0\n"))
+                          .string();
+    std::string path = dir.write("w.obj", "mtllib w.mtl missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                          "usemtl a\nf 1 2 3\nusemtl nowhere\nf 1 3 2\n"
+                                          "usemtl nowhere\nf 2 1 3\nusemtl\nf 3 2 1\n");
+    ObjModel model = loadObj(path);
+    const std::vector<std::string> expected = {
+        mtl + ":1: Kd comes before any newmtl; ignored",
+        mtl + ":3: Kd spectral is not supported; the colour stays black",
+        mtl + ":4: material a is defined again; the first definition is kept",
+        path + ":1: material file " +
+            (std::filesystem::weakly_canonical(dir.path()) / "missing.mtl").string() +
+            " is missing, not a regular file or too large; ignored",
+        path + ":7: usemtl nowhere: no material file of the model defines it; its faces get "
+               "the default material",
+    };
+    EXPECT_EQ(model.warnings.size(), expected.size()) << testing::PrintToString(model.warnings);
+    for (const std::string& warning : expected)
+        EXPECT_TRUE(hasWarningContaining(model.warnings, warning)) << warning;
+    ASSERT_EQ(model.materials.size(), 1u);
+    expectNear(model.materials[0].colour, Colour(0)); // the first definition of a
+    // a, then the default material for "nowhere" and the bare usemtl.
+    ASSERT_EQ(model.meshes.size(), 2u);
+}
+
+TEST(ObjLoader, EveryFileOfAnMtllibIsRead) {
+    // tinyobjloader stopped at the first file it could read.
+    test::TempDir dir;
+    dir.write("a.mtl", "newmtl a\nKd 1 0 0\n");
+    dir.write("b b.mtl", "newmtl b\nKd 0 1 0\n");
+    std::string path = dir.write("ab.obj", "mtllib a.mtl b\\ b.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                           "usemtl b\nf 1 2 3\nusemtl a\nf 1 3 2\n");
+    ObjModel model = loadObj(path);
+    EXPECT_TRUE(model.warnings.empty()) << model.warnings.front();
+    ASSERT_EQ(model.materials.size(), 2u);
+    EXPECT_EQ(model.materials[0].name, "a");
+    EXPECT_EQ(model.materials[1].name, "b");
+    EXPECT_EQ(model.meshes.size(), 2u);
+    EXPECT_EQ(model.files.size(), 3u);
+}
+
+// tinyobjloader cast a vertex weight's joint id to int unchecked (undefined behaviour for
+// 6644444444, which UBSan reported); illum does not use weights and passes over them unread.
 TEST(ObjLoader, VertexWeightsAreIgnoredWhateverTheirNumbers) {
     test::TempDir dir;
     std::string path = dir.write("w.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 6644444444 0.5 -1e40 2\n"
@@ -240,21 +454,33 @@ TEST(ObjLoader, VertexWeightsAreIgnoredWhateverTheirNumbers) {
     EXPECT_EQ(model.meshes[0].positions.size(), 3u);
 }
 
-// tinyobjloader reads 1e39 as infinity and keeps negative values; the loader checks every
-// channel against 0 and the colour limit and points at the statement in the MTL file.
+// Every number of a statement illum uses is checked, every channel, against 0 and the colour
+// limit, and the error points at the number in the MTL file (columns counted by hand).
 TEST(ObjLoader, MtlValuesMustBeInRange) {
     const std::pair<const char*, const char*> rows[] = {
-        {"Kd 2e9 0 0", "3:3: Kd of material shiny must be a number from 0 to 1e+09"},
-        {"Ks 0.9 1e39 0.9", "3:3: Ks of material shiny must be a number from 0 to 1e+09"},
-        {"Kd 0.5 -0.2 0.5", "3:3: Kd of material shiny must be a number from 0 to 1e+09"},
-        {"Ke 1e39 0 0", "3:3: Ke of material shiny must be a number from 0 to 1e+09"},
-        {"Ns -5", "3:3: Ns of material shiny must be a number from 0 to 1e+12"},
+        {"Kd 2e9 0 0", "3:6: Kd of material shiny must be a number from 0 to 1e+09"},
+        {"Ks 0.9 1e39 0.9", "3:10: Ks of material shiny must be a number from 0 to 1e+09"},
+        {"Kd 0.5 -0.2 0.5", "3:10: Kd of material shiny must be a number from 0 to 1e+09"},
+        {"Ke 1e39 0 0", "3:6: Ke of material shiny must be a number from 0 to 1e+09"},
+        {"Ns -5", "3:6: Ns of material shiny must be a number from 0 to 1e+12"},
+        {"Kd nan 0 0", "3:6: Kd of material shiny must be a number from 0 to 1e+09"},
+        {"Kd 0 0 inf", "3:10: Kd of material shiny must be a number from 0 to 1e+09"},
+        {"Ka 1e400", "3:6: Ka of material shiny must be a number from 0 to 1e+09"},
+        {"Kd red green blue", "3:6: Kd of material shiny: \"red\" is not a number"},
+        {"Kd 0.5 0,5 0.5", "3:10: Kd of material shiny: \"0,5\" is not a number"},
+        {"Ks 0.5 0.5", "3:3: Ks of material shiny needs 1 or 3 numbers, this one has 2"},
+        {"Ks 0.5 0.5 0.5 0.5", "3:18: Ks of material shiny has more than 3 numbers"},
+        {"Kd", "3:3: Kd of material shiny needs a number"},
+        {"Ns 10 20", "3:9: Ns of material shiny has more than 1 number"},
+        {"Ns high", "3:6: Ns of material shiny: \"high\" is not a number"},
+        {"illum 2.5", "3:9: illum of material shiny must be a whole number from 0 to 10"},
+        {"illum 11", "3:9: illum of material shiny must be a whole number from 0 to 10"},
     };
     for (const auto& [statement, expected] : rows) {
         SCOPED_TRACE(statement);
         test::TempDir dir;
         std::string mtl =
-            dir.write("m.mtl", std::string("newmtl shiny\nillum 2\n  ") + statement + "\n");
+            dir.write("m.mtl", std::string("newmtl shiny\nNi 1\n  ") + statement + "\n");
         std::string path = dir.write("m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
                                               "usemtl shiny\nf 1 2 3\n");
         EXPECT_EQ(objError(path), std::filesystem::weakly_canonical(mtl).string() + ":" + expected);
@@ -330,7 +556,7 @@ const BadObj kBadObjs[] = {
      "4:5: expected a vertex index"},
     {"NonNumericTextureIndex", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/b 3/1\n",
      "5:9: expected a texture coordinate index"},
-    // tinyobjloader reads nan, inf and text as 0, and 1e39 as infinity; the checker stops them.
+    // tinyobjloader read nan, inf and text as 0, and 1e39 as infinity; illum stops them.
     {"NanCoordinate", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n",
      "2:3: vertex coordinate nan is not a finite number"},
     {"CoordinateTooLargeForAFloat", "v 0 0 0\nv 1 0 0\n\nv 0 1e39 0\nf 1 2 3\n",
@@ -345,7 +571,7 @@ const BadObj kBadObjs[] = {
      "2:2: a vertex needs at least 3 coordinates, this one has 2"},
     {"TextureWithoutNumbers", "vt\n",
      "1:1: a texture coordinate needs at least 1 number, this one has 0"},
-    // A corner is v, v/t, v//n or v/t/n; tinyobjloader fails on the rest without a position.
+    // A corner is v, v/t, v//n or v/t/n; anything else is an error at its column.
     {"CornerWithOnlyANormal", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf //1 //1 //1\n",
      "5:3: expected a vertex index"},
     {"CornerWithOnlyATexture", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 /1 3/1\n",
@@ -354,7 +580,7 @@ const BadObj kBadObjs[] = {
      "4:5: expected a texture coordinate index"},
     {"CornerEndingInTwoSlashes", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1// 2// 3//\n",
      "4:6: expected a normal index"},
-    // A lone CR ends a line, as it does for tinyobjloader: the checks see the same lines.
+    // A lone CR ends a line (old Mac files): the reported lines are the lines.
     {"LoneCrLinesAreLines", "# old Mac\rv 0 0 0\rv nan 0 0\rv 0 1 0\rf 1 2 3\r",
      "3:3: vertex coordinate nan is not a finite number"},
     {"LoneCrLinesIndexOutOfRange", "v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 4\r",
@@ -469,7 +695,7 @@ TEST(ObjLoader, EmptyFileLoadsWithNoMeshesAndRendersTheBackground) {
 }
 
 TEST(ObjLoader, Utf8ByteOrderMarkKeepsTheFirstLine) {
-    // tinyobjloader alone drops the first line after a BOM: v1 would vanish and f 1 2 3 fail.
+    // A byte-order mark is not part of the first keyword: v1 must not vanish and f 1 2 3 fail.
     test::TempDir dir;
     std::string path = dir.write("bom.obj", "\xEF\xBB\xBFv 7 8 9\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     ObjModel model = loadObj(path);

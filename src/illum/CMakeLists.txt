@@ -1,16 +1,3 @@
-# Debian's libtinyobjloader.so is not instrumented, so sanitizers and coverage would not see
-# inside the loader that most needs watching; sanitized builds compile the same header instead.
-if(ILLUM_SANITIZE OR ILLUM_FUZZ)
-    add_library(illum_tinyobjloader STATIC scene/tinyobjloader_impl.cpp)
-    target_include_directories(illum_tinyobjloader PUBLIC
-        $<TARGET_PROPERTY:tinyobjloader::tinyobjloader,INTERFACE_INCLUDE_DIRECTORIES>)
-    target_link_libraries(illum_tinyobjloader PRIVATE illum_sanitizers)
-    set_target_properties(illum_tinyobjloader PROPERTIES POSITION_INDEPENDENT_CODE ON)
-else()
-    add_library(illum_tinyobjloader INTERFACE)
-    target_link_libraries(illum_tinyobjloader INTERFACE tinyobjloader::tinyobjloader)
-endif()
-
 add_library(illum
     core/error.cpp
     core/measure.cpp
@@ -25,10 +12,12 @@ add_library(illum
     scene/input_file.cpp
     scene/json_reader.cpp
     scene/mesh.cpp
+    scene/mtl_loader.cpp
     scene/obj_loader.cpp
     scene/primitives.cpp
     scene/scene_loader.cpp
     scene/transform.cpp
+    scene/triangulate.cpp
     shade/lighting.cpp
     shade/surface_shader.cpp
     raster/assemble.cpp
@@ -54,5 +43,5 @@ add_library(illum
 target_include_directories(illum PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum
     PUBLIC glm::glm nlohmann_json::nlohmann_json
-    PRIVATE illum_tinyobjloader PNG::PNG Freetype::Freetype Threads::Threads illum_warnings illum_sanitizers)
+    PRIVATE PNG::PNG Freetype::Freetype Threads::Threads illum_warnings illum_sanitizers)
 target_link_libraries(illum INTERFACE illum_sanitizers)

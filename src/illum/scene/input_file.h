@@ -1,4 +1,4 @@
-// Reading an input file whole, with the checks tinyobjloader and nlohmann do not make.
+// Reading an input file whole, with the checks a parser of files from anywhere needs first.
 // In: a path and a size limit. Out: its bytes, or an InputError: missing, unreadable, a
 // directory, a device, too large, UTF-16.
 #pragma once

@@ -1,10 +1,19 @@
 #include "scene/mesh.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scene/scene.h"
 
 namespace illum {
+
+std::optional<Normal3> unitNormal(glm::dvec3 n) {
+    const double largest = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});
+    if (!(largest > 0) || !std::isfinite(largest))
+        return std::nullopt;
+    n /= largest; // now its largest component is +-1: the squared length is within [1, 3]
+    return Normal3(n / glm::length(n));
+}
 
 std::vector<Normal3> vertexNormals(const std::vector<Point3>& positions,
                                    const std::vector<std::array<std::uint32_t, 3>>& triangles) {
@@ -19,11 +28,8 @@ std::vector<Normal3> vertexNormals(const std::vector<Point3>& positions,
             sum[v] += n;
     }
     std::vector<Normal3> normals(positions.size());
-    for (std::size_t i = 0; i < sum.size(); ++i) {
-        double length = glm::length(sum[i]);
-        const bool usable = length > 0 && std::isfinite(length);
-        normals[i] = usable ? Normal3(sum[i] / length) : Normal3(0, 1, 0);
-    }
+    for (std::size_t i = 0; i < sum.size(); ++i)
+        normals[i] = unitNormal(sum[i]).value_or(Normal3(0, 1, 0));
     return normals;
 }
 

@@ -39,6 +39,11 @@ inline MeshSize sizeOf(const Mesh& mesh) {
     return {mesh.positions.size(), mesh.triangles.size()};
 }
 
+/// `n` at unit length, or nothing where it has no direction (zero, or not finite). Scaled by its
+/// largest component first, so that neither a huge (1e20) nor a tiny (1e-30) vector's squared
+/// length leaves the range of a double, let alone a float.
+std::optional<Normal3> unitNormal(glm::dvec3 n);
+
 /// Area-weighted vertex normals from the triangles' winding (a vertex no face uses gets +y).
 std::vector<Normal3> vertexNormals(const std::vector<Point3>& positions,
                                    const std::vector<std::array<std::uint32_t, 3>>& triangles);

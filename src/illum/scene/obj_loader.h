@@ -1,7 +1,7 @@
-// OBJ and MTL through tinyobjloader, with the guards its Debian version lacks: index bounds,
-// non-finite numbers, confined and size-capped material files.
+// OBJ and MTL files, read by illum itself: every number, index and face checked where it stands,
+// polygons split by ear clipping, material files confined to the model's folder and size-capped.
 // In: an OBJ path (or its text) and the limits. Out: one Mesh per material, in object space,
-// and the MTL's materials; or an InputError at the OBJ's line and column.
+// and the MTL's materials; or an InputError at the OBJ's (or MTL's) line and column.
 #pragma once
 
 #include <cstdint>
@@ -17,11 +17,12 @@ namespace illum {
 struct ObjModel {
     std::vector<Mesh> meshes;          // Mesh::material indexes `materials`, or is -1 for none
     std::vector<Material> materials;   // from the MTL files, mapped as docs/scene-format.md says
-    std::vector<std::string> warnings; // e.g. a missing MTL file
+    std::vector<std::string> warnings; // "FILE:LINE: what", e.g. a missing MTL file
     std::vector<std::string> files;    // the OBJ and every MTL file read, as opened
 };
 
-/// Loads an OBJ; polygons are fan-triangulated; missing normals are computed (area-weighted).
+/// Loads an OBJ; polygons are triangulated by ear clipping in their own plane (so concave ones
+/// keep their notches); missing normals are computed (area-weighted).
 /// `trianglesBefore` are the scene's triangles so far, which count against limits.maxTriangles,
 /// and `bytesBefore` what loading the scene holds so far, which counts with this file's loading
 /// against limits.maxMemoryBytes.
@@ -33,8 +34,8 @@ ObjModel loadObj(const std::string& path, const Limits& limits = {},
 ObjModel parseObj(std::string text, const std::string& path, const Limits& limits = {},
                   std::uint64_t trianglesBefore = 0, std::uint64_t bytesBefore = 0);
 
-/// The illum material for an MTL material (Kd -> colour, Ka -> ka, Ks, Ke, Ns, illum 0/1/2).
-Material materialFromMtl(const std::string& name, const float Ka[3], const float Kd[3],
-                         const float Ks[3], const float Ke[3], float Ns, int illum);
+/// The most corner-in-triangle tests ear clipping may make for one OBJ file (a few seconds); a
+/// face that would need more is refused at its line and column. A convex face needs none.
+inline constexpr std::uint64_t kMaxTriangulationTests = 1'000'000'000;
 
 } // namespace illum

@@ -1,5 +1,6 @@
 // The JSON scene loader: the contract of docs/scene-format.md, key by key.
 // In: a scene file and the meshes it names. Out: a Scene in world space, or an InputError.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -464,8 +465,11 @@ private:
             shared.triangles += mesh.triangles.size();
             shared.bytes += sizeOf(mesh).bytes();
         }
+        // Once each: a file named in two ways says its warnings once.
         for (auto& warning : shared.model.warnings)
-            m_scene.warnings.push_back(warning);
+            if (std::find(m_scene.warnings.begin(), m_scene.warnings.end(), warning) ==
+                m_scene.warnings.end())
+                m_scene.warnings.push_back(warning);
         for (auto& file : shared.model.files)
             m_scene.inputs.push_back(file);
     }

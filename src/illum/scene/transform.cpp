@@ -20,11 +20,8 @@ void transformMesh(Mesh& mesh, const Matrix4& worldFromObject) {
     const glm::dmat3 normalFromObject = glm::transpose(glm::inverse(glm::dmat3(worldFromObject)));
     for (Point3& p : mesh.positions)
         p = Point3(worldFromObject * glm::vec4(p, 1));
-    for (Normal3& n : mesh.normals) {
-        glm::dvec3 transformed = normalFromObject * glm::dvec3(n);
-        double length = glm::length(transformed);
-        n = length > 0 && std::isfinite(length) ? Normal3(transformed / length) : n;
-    }
+    for (Normal3& n : mesh.normals)
+        n = unitNormal(normalFromObject * glm::dvec3(n)).value_or(n);
     if (glm::determinant(glm::dmat3(worldFromObject)) < 0)
         for (auto& t : mesh.triangles)
             std::swap(t[1], t[2]);

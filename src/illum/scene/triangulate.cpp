@@ -1,0 +1,180 @@
+#include "scene/triangulate.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace illum {
+
+namespace {
+
+// Twice the signed area of the triangle (a, b, c): positive when it turns counter-clockwise.
+double orient(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+} // namespace
+
+glm::dvec3 newellNormal(std::span<const Point3> corners) {
+    // Newell 1972: N = sum over edges (i, j) of ((yi - yj)(zi + zj), (zi - zj)(xi + xj),
+    // (xi - xj)(yi + yj)); about corner 0, which changes nothing but the rounding.
+    glm::dvec3 normal(0);
+    const glm::dvec3 origin(corners[0]);
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+        const glm::dvec3 a = glm::dvec3(corners[i]) - origin;
+        const glm::dvec3 b = glm::dvec3(corners[(i + 1) % corners.size()]) - origin;
+        normal += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x),
+                             (a.x - b.x) * (a.y + b.y));
+    }
+    return normal;
+}
+
+PolygonTriangulation
+PolygonTriangulator::triangulate(std::span<const Point3> corners,
+                                 std::vector<std::array<std::uint32_t, 3>>& out,
+                                 std::uint64_t maxTests) {
+    PolygonTriangulation result;
+    const auto n = std::uint32_t(corners.size());
+    const glm::dvec3 normal = newellNormal(corners);
+    // Projected along its normal's largest axis, a polygon keeps its shape up to an affine map,
+    // which keeps every orientation and containment the clipper tests, and its coordinates are
+    // copied, not rounded: an axis-aligned face stays exact, collinear corners stay collinear.
+    const glm::dvec3 size = glm::abs(normal);
+    const int axis = size.x >= size.y && size.x >= size.z ? 0 : size.y >= size.z ? 1 : 2;
+    if (!(size[axis] > 0)) {
+        result.kind = PolygonKind::NoArea;
+        return result;
+    }
+    int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    if (normal[axis] < 0) // so that the polygon turns counter-clockwise in (u, v)
+        std::swap(u, v);
+    const double area = size[axis]; // twice the projected area
+    m_points.resize(n);
+    m_prev.resize(n);
+    m_next.resize(n);
+    m_removed.assign(n, 0);
+    m_reflex.clear();
+    for (std::uint32_t i = 0; i < n; ++i) {
+        m_points[i] = {double(corners[i][u]) - double(corners[0][u]),
+                       double(corners[i][v]) - double(corners[0][v])};
+        m_prev[i] = (i + n - 1) % n;
+        m_next[i] = (i + 1) % n;
+    }
+    // Only a reflex (or straight) corner can lie inside an ear of a simple polygon, so only
+    // those are tested: a convex polygon needs no test at all.
+    for (std::uint32_t i = 0; i < n; ++i)
+        if (orient(m_points[m_prev[i]], m_points[i], m_points[m_next[i]]) <= 0)
+            m_reflex.push_back(i);
+
+    // Starting at corner 1 and stepping on after each ear makes a convex polygon the fan
+    // from corner 0, as OBJ readers have always split it.
+    std::uint32_t left = n, i = 1 % n, failures = 0;
+    while (left > 3) {
+        if (result.tests > maxTests) {
+            result.kind = PolygonKind::TooIntricate;
+            return result;
+        }
+        if (failures >= left) {
+            // A whole round without an ear: in exact arithmetic only a polygon whose edges
+            // cross or touch has none. What is left without area is dropped; otherwise the next
+            // convex corner is cut regardless, so every face is drawn and the loop ends.
+            double remaining = 0;
+            std::uint32_t j = i;
+            do {
+                remaining += orient(m_points[i], m_points[j], m_points[m_next[j]]);
+                j = m_next[j];
+            } while (j != i);
+            if (!(std::abs(remaining) > 1e-9 * area)) {
+                left = 0;
+                break;
+            }
+            result.kind = PolygonKind::Crossed;
+            std::uint32_t cut = i, tried = 0;
+            while (tried < left &&
+                   !(orient(m_points[m_prev[cut]], m_points[cut], m_points[m_next[cut]]) > 0)) {
+                cut = m_next[cut];
+                ++tried;
+            }
+            if (tried == left) {
+                left = 0;
+                break;
+            }
+            out.push_back({m_prev[cut], cut, m_next[cut]});
+            i = m_next[cut];
+            unlink(cut);
+            --left;
+            failures = 0;
+            continue;
+        }
+        ++result.tests;
+        const std::uint32_t a = m_prev[i], c = m_next[i];
+        const glm::dvec2 pa = m_points[a], pi = m_points[i], pc = m_points[c];
+        const double turn = orient(pa, pi, pc);
+        // A repeated corner, or the tip of a spike that goes out and straight back, bounds no
+        // area: it is passed over (a straight corner between its neighbours is kept).
+        const bool empty = pi == pa || pi == pc || (turn == 0 && glm::dot(pi - pa, pc - pi) < 0);
+        if (empty || (turn > 0 && isEar(a, i, c, result.tests))) {
+            if (!empty)
+                out.push_back({a, i, c});
+            unlink(i);
+            --left;
+            failures = 0;
+        } else {
+            ++failures;
+        }
+        i = c;
+    }
+    if (left == 3) {
+        const double turn = orient(m_points[m_prev[i]], m_points[i], m_points[m_next[i]]);
+        if (turn > 0)
+            out.push_back({m_prev[i], i, m_next[i]});
+        else if (turn < 0) // a last triangle wound the other way: a lobe of a crossed polygon
+            result.kind = PolygonKind::Crossed;
+    }
+    return result;
+}
+
+bool PolygonTriangulator::isEar(std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                                std::uint64_t& tests) {
+    const glm::dvec2 pa = m_points[a], pb = m_points[b], pc = m_points[c];
+    const glm::dvec2 low = glm::min(pa, glm::min(pb, pc)), high = glm::max(pa, glm::max(pb, pc));
+    for (std::size_t k = 0; k < m_reflex.size();) {
+        const std::uint32_t p = m_reflex[k];
+        if (m_removed[p]) { // cut or passed over since it was listed
+            m_reflex[k] = m_reflex.back();
+            m_reflex.pop_back();
+            continue;
+        }
+        ++k;
+        if (p == a || p == b || p == c)
+            continue;
+        ++tests;
+        const glm::dvec2 q = m_points[p];
+        if (q.x < low.x || q.y < low.y || q.x > high.x || q.y > high.y)
+            continue;
+        // A corner at the same place as one of the ear's (a polygon that touches itself, as
+        // one with a hole cut in through a slit does) does not block it.
+        if (q == pa || q == pb || q == pc)
+            continue;
+        // Inside or on the boundary: a corner on the new edge (a, c) would be touched by it.
+        if (orient(pa, pb, q) >= 0 && orient(pb, pc, q) >= 0 && orient(pc, pa, q) >= 0) {
+            // Cutting ears beside it only ever makes a corner more convex: listed as reflex,
+            // it may be convex by now, and then it blocks nothing.
+            if (orient(m_points[m_prev[p]], q, m_points[m_next[p]]) > 0) {
+                m_reflex[k - 1] = m_reflex.back();
+                m_reflex.pop_back();
+                --k;
+                continue;
+            }
+            return false;
+        }
+    }
+    return true;
+}
+
+void PolygonTriangulator::unlink(std::uint32_t i) {
+    m_next[m_prev[i]] = m_next[i];
+    m_prev[m_next[i]] = m_prev[i];
+    m_removed[i] = 1;
+}
+
+} // namespace illum

@@ -1,0 +1,54 @@
+// Polygons into triangles by ear clipping in the polygon's own plane (Newell's normal).
+// In: a face's corners in order, in 3D, any number from 3. Out: triangles as corner indices,
+// wound as the polygon is, and what kind of polygon it turned out to be.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/types.h"
+
+namespace illum {
+
+/// What triangulating one polygon found.
+enum class PolygonKind {
+    Simple,      // every triangle an ear: they tile the polygon exactly, none outside, no overlap
+    NoArea,      // Newell's normal is zero (every corner on one line, or lobes that cancel)
+    Crossed,     // no ear was left before the end: edges cross or touch; cut all the same
+    TooIntricate // the test budget ran out; `out` holds only the triangles cut so far
+};
+
+struct PolygonTriangulation {
+    PolygonKind kind = PolygonKind::Simple;
+    std::uint64_t tests = 0; // corner-in-triangle tests made, the work it took
+};
+
+/// Ear clipping (Meisters 1975; Eberly, "Triangulation by Ear Clipping"), reusing its scratch
+/// memory from one polygon to the next.
+class PolygonTriangulator {
+public:
+    /// Appends the triangles of the polygon `corners` to `out`, as indices into `corners`.
+    /// A convex polygon gives the fan from corner 0, (0,1,2), (0,2,3), ..., in that order.
+    /// Duplicate corners and zero-width spikes are skipped; collinear corners are kept (they
+    /// become corners of the triangles beside them, so no T-junction is made). Stops after
+    /// `maxTests` corner-in-triangle tests (a convex polygon needs none).
+    PolygonTriangulation triangulate(std::span<const Point3> corners,
+                                     std::vector<std::array<std::uint32_t, 3>>& out,
+                                     std::uint64_t maxTests = UINT64_MAX);
+
+private:
+    bool isEar(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint64_t& tests);
+    void unlink(std::uint32_t i);
+
+    std::vector<glm::dvec2> m_points;
+    std::vector<std::uint32_t> m_prev, m_next, m_reflex;
+    std::vector<char> m_removed;
+};
+
+/// Newell's normal of a polygon: twice its vector area (its length is twice the area of a planar
+/// polygon), in double, computed about corner 0 so that a far-off polygon keeps its precision.
+glm::dvec3 newellNormal(std::span<const Point3> corners);
+
+} // namespace illum
