@@ -24,16 +24,23 @@ namespace {
 struct ObjCounts {
     std::uint64_t vertices = 0, textures = 0, normals = 0;
     std::uint64_t faces = 0, corners = 0, triangles = 0, largestFace = 0;
+    std::uint64_t materials = 0; // usemtl statements, which bound the meshes
 };
 
 // What loading a checked OBJ allocates at its peak, from its counts: the text, the positions
-// and normals, per corner its indices and (at most) one mesh vertex with its position, normal
-// and vertex-map entry, per face its record, the triangles (vectors grow by doubling), the
-// computed normals' sums, and ear clipping's scratch for the largest face.
+// and normals, per corner its indices, per face its record, per mesh vertex its position and
+// normal (twice: vectors grow by doubling), its vertex-map entry and its computed normal's sum,
+// the triangles (twice), and ear clipping's scratch for the largest face. A mesh vertex is one
+// (position, normal) pair of one material's mesh: at most one per corner, and at most one per
+// such pair and material.
 std::uint64_t objLoadBytes(std::uint64_t textBytes, const ObjCounts& counts) {
+    const double pairs = double(counts.vertices) * double(counts.normals + 1) *
+                         double(counts.materials + 1); // in double: the product may pass 2^64
+    const std::uint64_t meshVertices =
+        pairs < double(counts.corners) ? std::uint64_t(pairs) : counts.corners;
     return textBytes + counts.vertices * 12 + counts.normals * 12 + counts.faces * 24 +
-           counts.corners * (8 + 2 * 24 + 48 + 24 + 12) + 2 * counts.triangles * 12 +
-           counts.largestFace * 64;
+           counts.corners * 8 + meshVertices * (2 * 24 + 48 + 24 + 12) +
+           2 * counts.triangles * 12 + counts.largestFace * 64;
 }
 
 // Refuses a load that would take `bytes`, with the scene's `bytesBefore`, beyond the limit.
@@ -116,6 +123,8 @@ private:
                 ++counts.textures;
             } else if (s.keyword == "vn") {
                 ++counts.normals;
+            } else if (s.keyword == "usemtl") {
+                ++counts.materials;
             } else if (s.keyword == "f") {
                 std::uint64_t corners = 0;
                 forEachToken(m_text, s.rest, s.end,
