@@ -48,6 +48,10 @@ const MemoryCase kCases[] = {
                    {"type": "directional", "direction": [-1, -1, 0],
                     "shadow": {"resolution": 1024}}])",
      256, 256, 1},
+    {"PointLightWithALargeMap",
+     R"("objects": [{"cube": {}}],
+        "lights": [{"type": "point", "position": [2, 3, 2], "shadow": {"resolution": 2048}}])",
+     64, 64, 1},
     {"TrianglesEachInManyTiles", stripsAcross(4096), 16384, 64, 1,
      R"("camera": {"eye": [0, 0, 5], "target": [0, 0, 0]})"},
 };
@@ -84,6 +88,69 @@ TEST_P(RenderMemory, EstimateBoundsWhatEveryAlgorithmAllocates) {
             EXPECT_LE(estimate, 4 * peak + double(1 << 20)) << figures;
         }
     }
+}
+
+// The heap peak of rendering `scene` at 16 x 16 with shadow maps, and its estimate.
+std::pair<double, double> shadowMapPeakAndEstimate(const Scene& scene) {
+    RenderOptions options = scene.options;
+    options.width = options.height = 16;
+    options.shadows = Shadows::Map;
+    options.threads = 2;
+    const double estimate = double(estimateRenderBytes(scene, options));
+    Stats stats;
+    std::size_t before = test::resetHeapPeak();
+    Image image = render(scene, options, stats);
+    return {double(test::heapPeak() - before), estimate};
+}
+
+std::string figures(std::pair<double, double> peakAndEstimate) {
+    return "peak " + std::to_string(peakAndEstimate.first / (1 << 20)) + " MiB, estimate " +
+           std::to_string(peakAndEstimate.second / (1 << 20)) + " MiB";
+}
+
+// A light's map is made once and moved into place: a spot light's 2048 x 2048 map (16 MiB) took
+// twice that when an initializer list copied it, and the estimate counted the copy. (Issue 12's
+// 16384-texel point light, 6 GiB of maps, is the PointLightWithALargeMap case above at 2048.)
+TEST(RenderMemory, AShadowMapIsMadeOnceAndCountedOnce) {
+    Scene scene = test::sceneFromJson(
+        R"({"camera": {"eye": [1, 2, 5], "target": [0, 0, 0]},
+            "lights": [{"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0],
+                        "angle": 30, "shadow": {"resolution": 2048}}],
+            "objects": [{"cube": {}}]})");
+    const auto [peak, estimate] = shadowMapPeakAndEstimate(scene);
+    const double map = 2048.0 * 2048 * sizeof(float);
+    EXPECT_LT(peak, 1.25 * map) << figures({peak, estimate});
+    EXPECT_GE(estimate, peak) << figures({peak, estimate});
+    EXPECT_LE(estimate, 1.25 * map) << figures({peak, estimate});
+}
+
+// A shadow pass bins its triangles as the camera's pass does, from the light's view: a floor of
+// wide strips under a point light spans every tile of its rows in the face below the light (it
+// was assumed to touch a few tiles a triangle).
+TEST(RenderMemory, ShadowMapPassesAreEstimatedFromTheLightsViews) {
+    test::TempDir dir;
+    // A 6 x 6 floor cut into 16384 rows of two triangles, each as wide as the floor.
+    constexpr int kRows = 16384;
+    std::string strips;
+    for (int i = 0; i <= kRows; ++i) {
+        const std::string z = std::to_string(-3 + 6.0 * i / kRows);
+        strips += "v -3 0 " + z + "\nv 3 0 " + z + "\n";
+    }
+    for (int i = 0; i < kRows; ++i) {
+        const int left = 2 * i + 1, right = left + 1; // then left + 2, right + 2 on the next row
+        strips += "f " + std::to_string(left) + " " + std::to_string(left + 2) + " " +
+                  std::to_string(right + 2) + "\nf " + std::to_string(left) + " " +
+                  std::to_string(right + 2) + " " + std::to_string(right) + "\n";
+    }
+    dir.write("strips.obj", strips);
+    Scene scene = test::sceneFromJson(
+        R"({"camera": {"eye": [0, 4, 6], "target": [0, 0, 0]},
+            "lights": [{"type": "point", "position": [0, 3, 0], "shadow": {"resolution": 2048}}],
+            "objects": [{"mesh": "strips.obj"}]})",
+        dir.path().string());
+    const auto [peak, estimate] = shadowMapPeakAndEstimate(scene);
+    EXPECT_GE(estimate, peak) << figures({peak, estimate});
+    EXPECT_LE(estimate, 1.5 * peak) << figures({peak, estimate});
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, RenderMemory, testing::ValuesIn(kCases),

@@ -7,6 +7,7 @@
 #include "raster/assemble.h"
 #include "raster/rasterize.h"
 #include "raster/tile_renderer.h"
+#include "shadow/shadow_maps.h"
 
 namespace illum {
 
@@ -20,7 +21,6 @@ constexpr std::uint64_t kTileListBytes =
     24 + 16; // a std::vector per tile per chunk, and its heap block
 // A bin entry is a 16-bit index in a tile's list, which grows by doubling: at most 4 bytes.
 constexpr std::uint64_t kBinEntryBytes = 2 * 2;
-constexpr std::uint64_t kBinEntriesPerTriangle = 4; // shadow passes: a few tiles each, assumed
 constexpr std::uint64_t kBvhBytesPerTriangle = 160;
 constexpr std::uint64_t kScanlineBytesPerTriangle = 1024; // measured about 800
 constexpr std::uint64_t kBaseBytes = 1 << 20; // sample patterns, counters, thread stacks' heap
@@ -74,12 +74,10 @@ std::uint64_t tilesTouched(const ClipTriangle& triangle, Viewport viewport,
     return tiles;
 }
 
-// The bin entries of the camera's view: each triangle projected as assembly will, without
-// setting it up or keeping anything.
-std::uint64_t cameraBinEntries(const Scene& scene, const RenderOptions& options) {
-    const Matrix4 clipFromWorld = illum::clipFromWorld(scene, options);
-    const Viewport viewport{options.width, options.height};
-    const DepthPlanes depth = cameraPlanes(scene);
+// The bin entries of a view (the camera's, a shadow map's): each triangle projected as assembly
+// will, without setting it up or keeping anything.
+std::uint64_t binEntries(const Scene& scene, const Matrix4& clipFromWorld, Viewport viewport,
+                         const DepthPlanes& depth) {
     std::vector<ClipTriangle> pieces;
     std::uint64_t entries = 0;
     for (const Mesh& mesh : scene.meshes) {
@@ -91,6 +89,11 @@ std::uint64_t cameraBinEntries(const Scene& scene, const RenderOptions& options)
         }
     }
     return entries;
+}
+
+std::uint64_t cameraBinEntries(const Scene& scene, const RenderOptions& options) {
+    return binEntries(scene, clipFromWorld(scene, options), {options.width, options.height},
+                      cameraPlanes(scene));
 }
 
 // raster/vertex + raster/assemble + raster/tile_renderer: clip-space vertices, screen triangles
@@ -105,23 +108,23 @@ std::uint64_t rasterBytes(const Counts& c, std::uint64_t binEntries, std::uint64
 }
 
 // shadow/shadow_maps: every light's maps stay for the whole render; one map at a time is drawn
-// with the rasteriser, at one sample per texel. A directional or spot light's one map is
-// copied once on its way into the list of maps (an initializer list), so it briefly exists twice.
-std::uint64_t shadowMapBytes(const Scene& scene, const Counts& c, std::uint64_t threads) {
+// with the rasteriser, at one sample per texel, from the views the maps will be drawn from
+// (each triangle binned as that pass will bin it: a floor under a point light covers a face).
+std::uint64_t shadowMapBytes(const Scene& scene, const RenderOptions& options, const Counts& c,
+                             std::uint64_t threads) {
+    const Bounds bounds = scene.bounds();
+    const float aspect = float(options.width) / float(options.height);
     std::uint64_t maps = 0, largestPass = 0;
     for (const Light& light : scene.lights) {
-        if (light.type == LightType::Ambient)
-            continue;
-        const bool cube = light.type == LightType::Point;
-        const std::uint64_t side =
-            std::uint64_t(light.shadow.resolution > 0 ? light.shadow.resolution
-                          : cube                      ? 1024
-                                                      : 2048);
-        const std::uint64_t map = side * side * sizeof(float);
-        maps += (cube ? 6 : 1) * map;
-        largestPass = std::max(largestPass, (cube ? 0 : map) +
-                                                rasterBytes(c, c.triangles * kBinEntriesPerTriangle,
-                                                            side, side, 1, threads));
+        for (const ShadowView& view : shadowViews(scene, light, bounds, aspect)) {
+            const std::uint64_t side = std::uint64_t(view.resolution);
+            maps += side * side * sizeof(float);
+            const Viewport viewport{view.resolution, view.resolution};
+            largestPass = std::max(
+                largestPass,
+                rasterBytes(c, binEntries(scene, view.clipFromWorld(), viewport, view.depth), side,
+                            side, 1, threads));
+        }
     }
     return maps + largestPass;
 }
@@ -139,7 +142,7 @@ std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& optio
     // shade/surface_shader: a colour per vertex (Gouraud) or per triangle (flat), at most both.
     std::uint64_t bytes = kBaseBytes + (c.vertices + c.triangles) * sizeof(Colour);
     if (options.shadows == Shadows::Map)
-        bytes += shadowMapBytes(scene, c, threads);
+        bytes += shadowMapBytes(scene, options, c, threads);
     else if (options.shadows == Shadows::Ray && options.hsr != Hsr::Raycast) // it shares one
         bytes += c.triangles * kBvhBytesPerTriangle;
 

@@ -13,14 +13,6 @@ namespace illum {
 
 namespace {
 
-struct View {
-    Matrix4 cameraFromWorld, clipFromCamera;
-    DepthPlanes depth; // perspective (spot and point lights) or orthographic (directional)
-    float texelAtUnitDistance;
-    Point3 origin;
-    Vector3 axis;
-};
-
 Vector3 upFor(Vector3 axis) {
     return std::abs(axis.y) > 0.99f ? Vector3(0, 0, axis.y > 0 ? -1 : 1) : Vector3(0, 1, 0);
 }
@@ -39,8 +31,9 @@ Point3 corner(const Bounds& b, int i) {
 
 // Pass 1: the scene's depth from `view`, one sample per texel, by the same rasteriser the
 // z-buffer uses (an orthographic view tests NDC z; a perspective one 1/w).
-DepthMap renderDepth(const Scene& scene, const View& view, int resolution, int threads) {
-    DepthMap map{view.clipFromCamera * view.cameraFromWorld,
+DepthMap renderDepth(const Scene& scene, const ShadowView& view, int threads) {
+    const int resolution = view.resolution;
+    DepthMap map{view.clipFromWorld(),
                  view.depth.onW,
                  resolution,
                  view.texelAtUnitDistance,
@@ -76,13 +69,14 @@ std::pair<float, float> distanceRange(const Bounds& b, Point3 p) {
     return {std::max(nearest * 0.99f, farthest * 1e-4f), farthest};
 }
 
-View perspectiveView(Point3 origin, Vector3 axis, float fovDegrees, const Bounds& bounds,
-                     int resolution) {
+ShadowView perspectiveView(Point3 origin, Vector3 axis, float fovDegrees, const Bounds& bounds,
+                           int resolution) {
     auto [near, far] = distanceRange(bounds, origin);
     float fov = glm::radians(fovDegrees);
     return {lookAlong(origin, axis),
             glm::perspective(fov, 1.0f, near, far),
             DepthPlanes::perspective(near, far),
+            resolution,
             2 * std::tan(fov / 2) / float(resolution),
             origin,
             axis};
@@ -91,8 +85,8 @@ View perspectiveView(Point3 origin, Vector3 axis, float fovDegrees, const Bounds
 // An orthographic view along a directional light. Across the light it covers what the camera
 // can see of the scene (the view frustum, cut at the scene's far end, meets the scene's box);
 // along the light it covers the whole scene, so every caster of a visible shadow is inside.
-View directionalView(const Scene& scene, const Light& light, const Bounds& bounds, float aspect,
-                     int resolution) {
+ShadowView directionalView(const Scene& scene, const Light& light, const Bounds& bounds,
+                           float aspect, int resolution) {
     const Point3 centre = bounds.centre();
     const float radius = std::max(glm::length(bounds.hi - bounds.lo) / 2, 1e-3f);
     const Matrix4 lightFromWorld =
@@ -126,49 +120,51 @@ View directionalView(const Scene& scene, const Light& light, const Bounds& bound
             glm::ortho(lo.x - pad, hi.x + pad, lo.y - pad, hi.y + pad, -sceneBox.hi.z - pad,
                        -sceneBox.lo.z + pad),
             DepthPlanes::orthographic(),
+            resolution,
             across / float(resolution),
             centre,
             light.direction};
 }
 
-std::vector<DepthMap> mapsFor(const Scene& scene, const Light& light, const Bounds& bounds,
-                              float aspect, int threads) {
+} // namespace
+
+std::vector<ShadowView> shadowViews(const Scene& scene, const Light& light, const Bounds& bounds,
+                                    float aspect) {
+    if (light.type == LightType::Ambient || bounds.empty())
+        return {};
     const int filterMargin = light.shadow.filter; // texels beyond the edge, so PCF stays inside
     if (light.type == LightType::Directional) {
         const int resolution = light.shadow.resolution > 0 ? light.shadow.resolution : 2048;
-        return {renderDepth(scene, directionalView(scene, light, bounds, aspect, resolution),
-                            resolution, threads)};
+        return {directionalView(scene, light, bounds, aspect, resolution)};
     }
     if (light.type == LightType::Spot) {
         const int resolution = light.shadow.resolution > 0 ? light.shadow.resolution : 2048;
         float fov = std::min(175.0f, 2 * light.angle * (1 + 2.0f * filterMargin / resolution) + 1);
-        return {renderDepth(
-            scene, perspectiveView(light.position, light.direction, fov, bounds, resolution),
-            resolution, threads)};
+        return {perspectiveView(light.position, light.direction, fov, bounds, resolution)};
     }
     // A cube of six 90-degree views, a little wider so filtering at a face's edge stays inside it.
     const int resolution = light.shadow.resolution > 0 ? light.shadow.resolution : 1024;
     const float fov = 2 * glm::degrees(std::atan(1 + 2.0f * filterMargin / resolution));
-    std::vector<DepthMap> faces;
+    std::vector<ShadowView> faces;
     for (int face = 0; face < 6; ++face) {
         Vector3 axis(0);
         axis[face / 2] = face % 2 ? -1.0f : 1.0f;
-        faces.push_back(renderDepth(scene,
-                                    perspectiveView(light.position, axis, fov, bounds, resolution),
-                                    resolution, threads));
+        faces.push_back(perspectiveView(light.position, axis, fov, bounds, resolution));
     }
     return faces;
 }
 
-} // namespace
-
 ShadowMaps::ShadowMaps(const Scene& scene, const RenderOptions& options) : m_scene(scene) {
     const Bounds bounds = scene.bounds();
     const float aspect = float(options.width) / float(options.height);
-    for (const Light& light : scene.lights)
-        m_maps.push_back(light.type == LightType::Ambient || bounds.empty()
-                             ? std::vector<DepthMap>{}
-                             : mapsFor(scene, light, bounds, aspect, threadCount(options)));
+    for (const Light& light : scene.lights) {
+        // Each map is moved into place, never copied: render_memory counts one of each.
+        const std::vector<ShadowView> views = shadowViews(scene, light, bounds, aspect);
+        std::vector<DepthMap>& maps = m_maps.emplace_back();
+        maps.reserve(views.size());
+        for (const ShadowView& view : views)
+            maps.push_back(renderDepth(scene, view, threadCount(options)));
+    }
 }
 
 float ShadowMaps::visible(std::size_t index, const SurfacePoint& point) const {

@@ -10,10 +10,28 @@
 
 #include <vector>
 
+#include "raster/clip.h"
 #include "scene/scene.h"
 #include "shade/light_visibility.h"
 
 namespace illum {
+
+/// Where pass 1 draws one depth map from: a light's view of the scene.
+struct ShadowView {
+    Matrix4 cameraFromWorld, clipFromCamera;
+    DepthPlanes depth;         // perspective (spot and point lights) or orthographic (directional)
+    int resolution;            // texels a side
+    float texelAtUnitDistance; // world size of a texel at distance 1 (perspective) or anywhere
+    Point3 origin;             // the light's position (perspective), the scene's centre (ortho)
+    Vector3 axis;              // the view direction
+    Matrix4 clipFromWorld() const { return clipFromCamera * cameraFromWorld; }
+};
+
+/// The views of a light's maps: none for an ambient light or an empty scene (`bounds`), one for
+/// a directional or spot light, six for a point light. A directional light's map covers what
+/// the camera sees of the scene, at the image's `aspect`.
+std::vector<ShadowView> shadowViews(const Scene& scene, const Light& light, const Bounds& bounds,
+                                    float aspect);
 
 /// One depth map: a view of the scene from a light.
 struct DepthMap {
