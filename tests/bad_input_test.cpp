@@ -72,6 +72,14 @@ std::string objArgs() {
     return "{tmp}/scene.json";
 }
 
+// A token of `size` bytes as a file may hold one, and the most of it a message may quote.
+std::string huge(char c, std::size_t size = 1 << 20) {
+    return std::string(size, c);
+}
+std::string quoted(char c) {
+    return std::string(kQuotedToken, c) + "...";
+}
+
 const std::string kNotUtf8Name = "sc\xE8ne-\xFF.json"; // Latin-1 and a byte no UTF-8 has
 
 std::vector<BadInput> badInputs() {
@@ -91,7 +99,7 @@ std::vector<BadInput> badInputs() {
          "scenes/integer-beyond-64-bits.json:2:24: value 1e+20 is out of range [1, 256] "
          "(render.samples)"},
         {"NegativeSize", "scenes/negative-size.json",
-         "scenes/negative-size.json:2:32: value -2 is out of range [0, 1e+12] "
+         "scenes/negative-size.json:2:32: value -2 is out of range [1e-12, 1e+12] "
          "(objects[0].cube.size)"},
         {"TransformedBeyondTheLargestCoordinate", "scenes/transformed-beyond-1e12.json",
          "scenes/transformed-beyond-1e12.json:3:14: the transformed object has a coordinate "
@@ -99,6 +107,17 @@ std::vector<BadInput> badInputs() {
         {"CoordinateBeyondTheLargest", "scenes/coordinate-beyond-1e12.json",
          "scenes/coordinate-beyond-1e12.json:1:27: value 10000000000000.0 is out of range "
          "[-1e+12, 1e+12] (camera.eye[2])"},
+        // Lower bounds said as they are: 1e-300 is greater than 0, but no float is.
+        {"NearBelowTheSmallest", "scenes/near-below-the-smallest.json",
+         "scenes/near-below-the-smallest.json:1:60: value 1e-300 is out of range [1e-12, 1e+12] "
+         "(camera.near)"},
+        {"RadiusBelowTheSmallest", "scenes/radius-below-the-smallest.json",
+         "scenes/radius-below-the-smallest.json:2:36: value 1e-300 is out of range "
+         "[1e-12, 1e+12] (objects[0].sphere.radius)"},
+        // Below 180, but 180 as a float: the bound says how near 180 a fov may come.
+        {"FovAHairBelow180", "scenes/fov-a-hair-below-180.json",
+         "scenes/fov-a-hair-below-180.json:1:59: value 179.99999999 is out of range "
+         "[0.001, 179.999] (camera.fov)"},
         // A key is echoed in the message: its control characters are escaped, so the message
         // stays one line and a NUL does not end it.
         {"KeyWithControlCharacters", "scenes/key-with-control-characters.json",
@@ -114,6 +133,40 @@ std::vector<BadInput> badInputs() {
         {"NestingTooDeep", "scenes/nesting-65-deep.json",
          "scenes/nesting-65-deep.json:1:70: nesting deeper than 64 levels; raise the limit with "
          "--max-json-depth"},
+
+        // A message quotes at most kQuotedToken characters of a token, however long it is: a
+        // key, a number or a value of 10 MB gave a line of 10 to 20 MB (1 MB shows it here).
+        {"HugeKey", "{tmp}/scene.json",
+         "{tmp}/scene.json:1:68: unknown key \"" + quoted('k') + "\" (" + quoted('k') + ")",
+         [](const fs::path& tmp) {
+             writeFile(tmp / "scene.json", R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},)"
+                                           R"( "objects": [], ")" +
+                                               huge('k') + "\": 1}");
+         }},
+        {"HugeNumber", "{tmp}/scene.json",
+         "{tmp}/scene.json:1:21: number " + quoted('9') + " is out of range (image.width)",
+         [](const fs::path& tmp) {
+             writeFile(tmp / "scene.json", R"({"image": {"width": )" + huge('9') + "}}");
+         }},
+        {"HugeValue", "{tmp}/scene.json",
+         "{tmp}/scene.json:1:20: unknown value \"" + quoted('z') +
+             "\"; expected one of zbuffer, painter, painter-naive, scanline, raycast (render.hsr)",
+         [](const fs::path& tmp) {
+             writeFile(tmp / "scene.json",
+                       R"({"render": {"hsr": ")" + huge('z') +
+                           "\"}, \"camera\": {\"eye\": [0, 0, 5], \"target\": [0, 0, 0]}}");
+         }},
+        {"HugeUnterminatedString", "{tmp}/scene.json",
+         "{tmp}/scene.json:1:1048589: invalid JSON: syntax error while parsing object key - "
+         "invalid string: missing closing quote; last read: '\"" +
+             std::string(kQuotedToken - 1, 's') + "...'; expected string literal",
+         [](const fs::path& tmp) { writeFile(tmp / "scene.json", R"({"image": {")" + huge('s')); }},
+        {"HugeObjToken", "{tmp}/scene.json",
+         "{tmp}/mesh.obj:1:3: vertex coordinate \"" + quoted('7') + "\" is not a number",
+         [](const fs::path& tmp) {
+             writeFile(tmp / "mesh.obj", "v " + huge('7') + "x 0 0\n");
+             meshScene(tmp, "mesh.obj");
+         }},
 
         // Meshes: numbers, indices, faces.
         {"NanCoordinate", objArgs(),
@@ -253,7 +306,12 @@ std::vector<BadInput> badInputs() {
 
         // Limits, at their defaults and lowered by their flags.
         {"ImageBeyondTheSideLimit", "scenes/width-beyond-the-limit.json",
-         "the image is 20000 x 100; images larger than 16384 pixels a side need --hsr scanline, "
+         "scenes/width-beyond-the-limit.json:2:21: the image is 20000 x 100; images larger than "
+         "16384 pixels a side need --hsr scanline, which streams rows instead of holding the "
+         "whole image (image.width)"},
+        // The same size from a flag has no place in a file.
+        {"ImageFromAFlagBeyondTheSideLimit", "scenes/sphere.json --height 20000",
+         "the image is 800 x 20000; images larger than 16384 pixels a side need --hsr scanline, "
          "which streams rows instead of holding the whole image"},
         {"ImageBeyondTheStreamedLimit", "scenes/width-beyond-the-streamed-limit.json",
          "scenes/width-beyond-the-streamed-limit.json:2:21: value 100000 is out of range "

@@ -2,6 +2,7 @@
 // promise that OUT is either a whole new PNG or left exactly as it was.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <fcntl.h>
@@ -109,6 +110,34 @@ TEST_F(Cli, NoSubcommandIsAUsageError) {
     EXPECT_TRUE(startsWith(r.err, "illum: error: ")) << r.err;
 }
 
+TEST_F(Cli, UnknownSubcommandIsNamed) {
+    CliResult r = run("draw " + quote(m_scene));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "illum: error: unknown subcommand \"draw\"; expected render, compare or "
+                     "bench; run 'illum --help' for usage\n");
+}
+
+// The bad-input contract: one line, however the command line is wrong, and a long argument
+// quoted as any token is (at most kQuotedToken characters).
+TEST_F(Cli, UsageErrorsTakeOneShortLine) {
+    const std::string longNumber(100'000, '7');
+    for (const std::string& args :
+         {std::string(""), std::string("render"), "render " + quote(m_scene),
+          "render " + quote(m_scene) + " -o out.png --colour red",
+          "render " + quote(m_scene) + " -o out.png --width 0",
+          "render " + quote(m_scene) + " -o out.png --width " + longNumber,
+          "render " + quote(m_scene) + " -o out.png --hsr " + longNumber}) {
+        SCOPED_TRACE(args.substr(0, 80));
+        CliResult r = run(args);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_TRUE(startsWith(r.err, "illum: error: ")) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_EQ(r.err.back(), '\n');
+        EXPECT_LT(r.err.size(), 400u) << r.err.substr(0, 400);
+        EXPECT_TRUE(contains(r.err, "run 'illum --help' for usage\n")) << r.err;
+    }
+}
+
 TEST_F(Cli, UnknownOptionIsAUsageError) {
     CliResult r = render(m_scene, "--colour red");
     EXPECT_EQ(r.status, 2);
@@ -144,7 +173,7 @@ TEST_F(Cli, BadSceneExitsTwoWithFileLineColumnAndWritesNothing) {
     CliResult r = render(bad);
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.err, "illum: error: " + bad +
-                         ":2:9: fov must be between 0 and 180 degrees, exclusive (camera.fov)\n");
+                         ":2:9: value 0 is out of range [0.001, 179.999] (camera.fov)\n");
     EXPECT_EQ(r.out, "");
     EXPECT_FALSE(fs::exists(m_output));
 }

@@ -92,10 +92,14 @@ INSTANTIATE_TEST_SUITE_P(Hsr, CrossCheck,
 // rightly did not. Every algorithm must draw nothing beyond far and everything before it: the
 // sphere beyond, none of it; the sphere before, all of it; the floor, up to the row where it
 // crosses depth 100 (y = -10 there: NDC y = -0.1 / tan 30 degrees) and nothing above that row.
-TEST(CrossCheck, FarPlaneHoldsAtAnyRatioOfFarToNear) {
+// The smallest near a scene may give, 1e-12, holds the same.
+class FarPlane : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FarPlane, HoldsAtAnyRatioOfFarToNear) {
     Scene scene = sceneFromJson(R"({
       "image": {"width": 64, "height": 64, "background": [0, 0, 1]},
-      "camera": {"eye": [0, 0, 0], "target": [0, 0, -1], "fov": 60, "near": 1e-5, "far": 100},
+      "camera": {"eye": [0, 0, 0], "target": [0, 0, -1], "fov": 60, "near": )" +
+                                std::string(GetParam()) + R"(, "far": 100},
       "materials": {"beyond": {"color": [1, 0, 0], "ka": 1}, "before": {"color": [0, 1, 0], "ka": 1},
                     "floor": {"color": [1, 1, 1], "ka": 1}},
       "lights": [{"type": "ambient", "color": [1, 1, 1]}],
@@ -137,6 +141,11 @@ TEST(CrossCheck, FarPlaneHoldsAtAnyRatioOfFarToNear) {
         }
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(CrossCheck, FarPlane, ::testing::Values("1e-5", "1e-12"),
+                         [](const ::testing::TestParamInfo<const char*>& param) {
+                             return std::string(param.index == 0 ? "Near1e5" : "Near1e12");
+                         });
 
 TEST(CrossCheck, ThreadCountDoesNotChangeAnyAlgorithm) {
     for (Hsr hsr : {Hsr::Painter, Hsr::PainterNaive, Hsr::Scanline, Hsr::Raycast}) {

@@ -109,14 +109,15 @@ Limits limitsOf(const SceneFlags& flags) {
 Scene loadFor(const SceneFlags& flags, RenderOptions& options) {
     std::error_code error;
     if (std::filesystem::equivalent(flags.scene, flags.output, error))
-        throw UsageError("the output " + flags.output + " is the scene file itself");
+        throw UsageError("the output " + excerpt(flags.output, kQuotedPath) +
+                         " is the scene file itself");
     // Before the scene is read: a typo in the output's folder should not wait for a render.
     checkOutputPath(flags.output);
     Scene scene = loadScene(flags.scene, limitsOf(flags));
     for (const std::string& input : scene.inputs)
         if (std::filesystem::equivalent(input, flags.output, error))
-            throw UsageError("the output " + flags.output + " is one of the scene's inputs (" +
-                             input + ")");
+            throw UsageError("the output " + excerpt(flags.output, kQuotedPath) +
+                             " is one of the scene's inputs (" + excerpt(input, kQuotedPath) + ")");
     for (const std::string& warning : scene.warnings)
         std::fprintf(stderr, "illum: warning: %s\n", warning.c_str());
     options = scene.options;
@@ -200,7 +201,7 @@ int benchCommand(const ScalingOptions& options, const std::string& hsrList, cons
                     known = true;
                 }
             if (!known)
-                throw UsageError("--hsr: unknown algorithm \"" + name + "\"");
+                throw UsageError("--hsr: unknown algorithm \"" + excerpt(name) + "\"");
         }
     }
     ScalingStudy study = runScalingStudy(o, [](const std::string& line) {
@@ -218,6 +219,21 @@ int benchCommand(const ScalingOptions& options, const std::string& hsrList, cons
     if (!plot.empty())
         writePng(scalingPlot(study), plot);
     return 0;
+}
+
+// A usage error from CLI11 as one line: each argument it quotes shortened as every message
+// quotes a token (an argument may be 128 KiB), and where to read the usage.
+std::string usageMessage(const CLI::ParseError& e, int argc, char** argv) {
+    std::string message = e.what();
+    for (int i = 1; i < argc; ++i) {
+        const std::string argument = argv[i], shown = excerpt(argument);
+        if (argument.empty() || shown == argument)
+            continue;
+        for (std::size_t at = message.find(argument); at != std::string::npos;
+             at = message.find(argument, at + shown.size()))
+            message.replace(at, argument.size(), shown);
+    }
+    return printable(message) + "; run 'illum --help' for usage";
 }
 
 } // namespace
@@ -262,12 +278,22 @@ int main(int argc, char** argv) {
     bench->add_option("--threads", scaling.threads, "Threads (0: one per core)")
         ->check(CLI::Range(0, 1024));
 
+    // CLI11 would call a word that names no subcommand a missing one.
+    const std::string first = argc > 1 ? argv[1] : "-";
+    if ((first.empty() || first[0] != '-') &&
+        app.get_subcommands([&](CLI::App* sub) { return sub->check_name(first); }).empty()) {
+        std::fprintf(stderr,
+                     "illum: error: unknown subcommand \"%s\"; expected render, compare or "
+                     "bench; run 'illum --help' for usage\n",
+                     excerpt(argv[1]).c_str());
+        return 2;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         if (e.get_exit_code() == 0)
             return app.exit(e);
-        std::fprintf(stderr, "illum: error: %s\nRun 'illum --help' for usage.\n", e.what());
+        std::fprintf(stderr, "illum: error: %s\n", usageMessage(e, argc, argv).c_str());
         return 2;
     }
     try {

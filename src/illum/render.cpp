@@ -22,12 +22,21 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
     if (side > limits.maxStreamedImageSide)
         throw UsageError("images are at most " + std::to_string(limits.maxStreamedImageSide) +
                          " pixels a side");
-    if (options.hsr != Hsr::Scanline && side > limits.maxImageSide)
-        throw UsageError("the image is " + std::to_string(options.width) + " x " +
-                         std::to_string(options.height) + "; images larger than " +
-                         std::to_string(limits.maxImageSide) +
-                         " pixels a side need --hsr scanline, "
-                         "which streams rows instead of holding the whole image");
+    if (options.hsr != Hsr::Scanline && side > limits.maxImageSide) {
+        const std::string message =
+            "the image is " + std::to_string(options.width) + " x " +
+            std::to_string(options.height) + "; images larger than " +
+            std::to_string(limits.maxImageSide) +
+            " pixels a side need --hsr scanline, which streams rows instead of holding the whole "
+            "image";
+        // At the side the scene file gives, if it is the one too large (not a flag's).
+        const bool byWidth = options.width > limits.maxImageSide;
+        const SourceLocation& where = byWidth ? scene.widthAt : scene.heightAt;
+        const int fromFile = byWidth ? scene.options.width : scene.options.height;
+        if (where.line > 0 && (byWidth ? options.width : options.height) == fromFile)
+            throw InputError(where, message);
+        throw UsageError(message);
+    }
     if (options.samples < 1 || options.samples > limits.maxSamples)
         throw UsageError("samples must be between 1 and " + std::to_string(limits.maxSamples));
     if (scene.lights.size() > limits.maxLights)

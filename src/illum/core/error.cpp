@@ -6,7 +6,7 @@ namespace illum {
 
 static std::string format(const SourceLocation& where, const std::string& message) {
     std::ostringstream out;
-    out << where.file;
+    out << excerpt(where.file, kQuotedPath);
     if (where.line > 0)
         out << ':' << where.line << ':' << where.column;
     if (!where.file.empty())
@@ -17,7 +17,7 @@ static std::string format(const SourceLocation& where, const std::string& messag
     return printable(out.str());
 }
 
-std::string printable(const std::string& text) {
+std::string printable(std::string_view text) {
     static constexpr char kHex[] = "0123456789abcdef";
     std::string line;
     line.reserve(text.size());
@@ -35,6 +35,27 @@ std::string printable(const std::string& text) {
             line += {'\\', 'x', kHex[byte >> 4], kHex[byte & 15]};
     }
     return line;
+}
+
+std::string excerpt(std::string_view token, std::size_t limit) {
+    // A continuation byte belongs to the character before it only after a lead byte (0xC0 and
+    // up) and at most three times; otherwise (not UTF-8) it counts as a character itself.
+    std::size_t end = 0, characters = 0, continuations = 0;
+    bool lead = false;
+    for (; end < token.size(); ++end) {
+        const auto byte = static_cast<unsigned char>(token[end]);
+        if ((byte & 0xC0) == 0x80 && lead && continuations < 3) {
+            ++continuations;
+            continue;
+        }
+        if (characters++ == limit)
+            break; // at the first byte of the character after the limit
+        lead = byte >= 0xC0;
+        continuations = 0;
+    }
+    if (end == token.size())
+        return printable(token);
+    return printable(token.substr(0, end)) + "...";
 }
 
 UsageError::UsageError(const std::string& message) : std::runtime_error(printable(message)) {}

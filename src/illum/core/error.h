@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace illum {
 
@@ -37,7 +38,18 @@ public:
 
 /// `text` as one printable line: control characters (a NUL or a newline in a JSON key, an escape
 /// sequence in an OBJ token) are written as \n, \r, \t or \xHH; other bytes stay as they are.
-std::string printable(const std::string& text);
+std::string printable(std::string_view text);
+
+/// The most characters of a token (a key, a number, a word, a name) that a message quotes.
+inline constexpr std::size_t kQuotedToken = 60;
+/// The most bytes of a path that a message quotes: PATH_MAX, so that the path of any file that
+/// can be opened is given whole (a path is bytes, and the user may need to match it).
+inline constexpr std::size_t kQuotedPath = 4096;
+
+/// What every message quotes of its input, so that no input can make a message long: the
+/// first `limit` characters (UTF-8 code points; a byte that is not UTF-8 counts as one) of
+/// `token`, printable(), and "..." where it was cut.
+std::string excerpt(std::string_view token, std::size_t limit = kQuotedToken);
 
 /// 1-based line and column of a byte offset in a text.
 SourceLocation locate(const std::string& file, const std::string& text, std::size_t offset);

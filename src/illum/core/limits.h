@@ -34,6 +34,10 @@ struct Limits {
 /// transform: a product of three (a cross product's squared length, a ray-triangle determinant)
 /// stays within a float.
 inline constexpr double kLargestCoordinate = 1e12;
+/// The smallest length a scene may give (the camera's near, a primitive's radius or size), the
+/// reciprocal of the largest: a product of three stays a normal float (1e-36 > 1.2e-38), and
+/// 1 / near stays far within one.
+inline constexpr double kSmallestLength = 1 / kLargestCoordinate;
 /// The largest colour or reflectance channel (scene or MTL): reflectance x light x colour,
 /// summed over a million lights, stays within a float.
 inline constexpr double kBrightest = 1e9;

@@ -58,7 +58,7 @@ PngWriter::PngWriter(std::string path, int width, int height, Display display)
     : m_path(std::move(path)), m_target(throughLinks(m_path).string()), m_width(width),
       m_height(height), m_display(display), m_bytes(std::size_t(width) * 3) {
     auto cannotWrite = [&](const std::string& reason) {
-        return UsageError("cannot write " + m_path + ": " + reason);
+        return UsageError("cannot write " + excerpt(m_path, kQuotedPath) + ": " + reason);
     };
     if (m_path.empty())
         throw UsageError("the output path is empty");
@@ -86,7 +86,8 @@ PngWriter::PngWriter(std::string path, int width, int height, Display display)
     m_png->info = m_png->write ? png_create_info_struct(m_png->write) : nullptr;
     if (!m_png->info || setjmp(png_jmpbuf(m_png->write))) {
         discard();
-        throw std::runtime_error("cannot write " + m_path + ": PNG encoding failed");
+        throw std::runtime_error("cannot write " + excerpt(m_path, kQuotedPath) +
+                                 ": PNG encoding failed");
     }
     png_init_io(m_png->write, m_file);
     png_set_IHDR(m_png->write, m_png->info, png_uint_32(width), png_uint_32(height), 8,
@@ -103,7 +104,8 @@ PngWriter::~PngWriter() {
 
 void PngWriter::fail() {
     discard();
-    throw std::runtime_error("cannot write " + m_path + ": PNG encoding failed (disk full?)");
+    throw std::runtime_error("cannot write " + excerpt(m_path, kQuotedPath) +
+                             ": PNG encoding failed (disk full?)");
 }
 
 void PngWriter::discard() {
@@ -160,7 +162,7 @@ void PngWriter::commit() {
     if (!m_tempPath.empty() && !placed)
         std::remove(m_tempPath.c_str());
     if (!reason.empty())
-        throw std::runtime_error("cannot write " + m_path + ": " + reason);
+        throw std::runtime_error("cannot write " + excerpt(m_path, kQuotedPath) + ": " + reason);
 }
 
 void checkOutputPath(const std::string& path) {

@@ -222,12 +222,27 @@ std::string formatBound(double x) {
     return out.str();
 }
 
+// nlohmann's syntax error quotes the token it read last, "last read: '...'", which is as long
+// as the input makes it (an unterminated string of 10 MB): only its excerpt is kept.
+std::string shortenLastRead(const std::string& message) {
+    static const std::string kOpen = "last read: '";
+    const std::size_t start = message.find(kOpen);
+    if (start == std::string::npos)
+        return message;
+    const std::size_t from = start + kOpen.size();
+    std::size_t end = message.rfind("'; expected ");
+    if (end == std::string::npos || end < from)
+        end = message.size() > from && message.back() == '\'' ? message.size() - 1 : message.size();
+    return message.substr(0, from) + excerpt(std::string_view(message).substr(from, end - from)) +
+           message.substr(end);
+}
+
 // Steps as a JSON path: objects[2].material, lights[0].color[1].
 std::string pathOf(const std::vector<JsonDocument::Step>& steps) {
     std::ostringstream out;
     for (std::size_t i = 0; i < steps.size(); ++i) {
         if (const auto* key = std::get_if<std::string>(&steps[i]))
-            out << (i > 0 ? "." : "") << *key;
+            out << (i > 0 ? "." : "") << excerpt(*key);
         else
             out << '[' << std::get<std::size_t>(steps[i]) << ']';
     }
@@ -308,6 +323,7 @@ JsonDocument::JsonDocument(std::string file, std::string text, int maxDepth)
         if (auto colon = message.find(": ", message.find("parse error"));
             colon != std::string::npos)
             message = message.substr(colon + 2);
+        message = shortenLastRead(message);
         std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
         throw InputError(illum::locate(m_file, m_text, offset), "invalid JSON: " + message);
     } catch (const json::out_of_range&) {
@@ -315,12 +331,12 @@ JsonDocument::JsonDocument(std::string file, std::string text, int maxDepth)
         json::sax_parse(m_text, &locator, json::input_format_t::json, true, true);
         SourceLocation where = illum::locate(m_file, m_text, locator.offset);
         where.path = locator.path;
-        throw InputError(where, "number " + locator.number + " is out of range");
+        throw InputError(where, "number " + excerpt(locator.number) + " is out of range");
     }
     if (auto duplicate = Scanner(m_text).duplicateKey()) {
         SourceLocation where = illum::locate(m_file, m_text, duplicate->offset);
         where.path = duplicate->path;
-        throw InputError(where, "duplicate key \"" + duplicate->name + "\"");
+        throw InputError(where, "duplicate key \"" + excerpt(duplicate->name) + "\"");
     }
 }
 
@@ -336,10 +352,14 @@ std::string JsonValue::path() const {
     return m_steps.empty() ? "top level" : pathOf(m_steps);
 }
 
-void JsonValue::fail(const std::string& message) const {
+SourceLocation JsonValue::where() const {
     SourceLocation where = m_document->locate(m_steps, false);
     where.path = path();
-    throw InputError(where, message);
+    return where;
+}
+
+void JsonValue::fail(const std::string& message) const {
+    throw InputError(where(), message);
 }
 
 void JsonValue::expectObject() const {
@@ -392,7 +412,7 @@ float JsonValue::number(double min, double max) const {
     if (!std::isfinite(x))
         fail("number is not finite");
     if (x < min || x > max)
-        fail("value " + m_value->dump() + " is out of range [" + formatBound(min) + ", " +
+        fail("value " + excerpt(m_value->dump()) + " is out of range [" + formatBound(min) + ", " +
              formatBound(max) + "]");
     return static_cast<float>(x);
 }
@@ -402,10 +422,10 @@ std::int64_t JsonValue::integer(std::int64_t min, std::int64_t max) const {
         fail("expected an integer, found " + describe(*m_value));
     double x = m_value->get<double>();
     if (!m_value->is_number_integer() && !(std::isfinite(x) && x == std::floor(x)))
-        fail("expected an integer, found " + m_value->dump());
+        fail("expected an integer, found " + excerpt(m_value->dump()));
     if (x < double(min) || x > double(max))
-        fail("value " + m_value->dump() + " is out of range [" + std::to_string(min) + ", " +
-             std::to_string(max) + "]");
+        fail("value " + excerpt(m_value->dump()) + " is out of range [" + std::to_string(min) +
+             ", " + std::to_string(max) + "]");
     return static_cast<std::int64_t>(x);
 }
 
@@ -423,7 +443,7 @@ std::string JsonValue::choice(const std::vector<std::string>& choices) const {
             return value;
         list += (list.empty() ? "" : ", ") + c;
     }
-    fail("unknown value \"" + value + "\"; expected one of " + list);
+    fail("unknown value \"" + excerpt(value) + "\"; expected one of " + list);
 }
 
 glm::vec3 JsonValue::vec3(double min, double max) const {
@@ -452,7 +472,7 @@ void JsonValue::rejectUnknownKeys() const {
             steps.emplace_back(name);
             SourceLocation where = m_document->locate(steps, true);
             where.path = JsonValue(*m_document, value, steps).path();
-            throw InputError(where, "unknown key \"" + name + "\"");
+            throw InputError(where, "unknown key \"" + excerpt(name) + "\"");
         }
     }
 }

@@ -69,6 +69,8 @@ public:
     /// Errors for the first member that was never read.
     void rejectUnknownKeys() const;
     [[noreturn]] void fail(const std::string& message) const;
+    /// Where the value is: file:line:col and its JSON path, as fail() reports it.
+    SourceLocation where() const;
     std::string path() const;
 
 private:

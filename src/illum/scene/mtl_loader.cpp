@@ -69,11 +69,12 @@ private:
     }
 
     void warn(int line, const std::string& message) {
-        m_warnings.push_back(m_file + ":" + std::to_string(line) + ": " + printable(message));
+        m_warnings.push_back(excerpt(m_file, kQuotedPath) + ":" + std::to_string(line) + ": " +
+                             printable(message));
     }
 
     std::string of(const ObjStatement& s) const {
-        return std::string(s.keyword) + (m_open ? " of material " + m_block.name : "");
+        return std::string(s.keyword) + (m_open ? " of material " + excerpt(m_block.name) : "");
     }
 
     // `Kd r g b`, or `Kd r` for grey (the MTL specification: g and b default to r).
@@ -84,7 +85,7 @@ private:
                 first = token;
         });
         if (first == "spectral" || first == "xyz") {
-            warn(s.line, std::string(s.keyword) + " " + std::string(first) +
+            warn(s.line, std::string(s.keyword) + " " + excerpt(first) +
                              " is not supported; the colour stays black");
             return;
         }
@@ -107,7 +108,7 @@ private:
                              (most == 1 ? " number" : " numbers"));
             NumberToken number = readNumberToken(token);
             if (number.problem == NumberToken::Problem::NotANumber)
-                fail(at, of(s) + ": \"" + std::string(token) + "\" is not a number");
+                fail(at, of(s) + ": \"" + excerpt(token) + "\" is not a number");
             if (number.problem != NumberToken::Problem::None ||
                 !(number.value >= 0 && number.value <= largest))
                 fail(at, of(s) + range.str());
@@ -137,7 +138,8 @@ private:
         m_open = false;
         const MtlBlock& b = m_block;
         if (m_library.index.count(b.name)) {
-            warn(b.line, "material " + b.name + " is defined again; the first definition is kept");
+            warn(b.line,
+                 "material " + excerpt(b.name) + " is defined again; the first definition is kept");
             return;
         }
         m_library.index.emplace(b.name, int(m_library.materials.size()));

@@ -39,8 +39,8 @@ std::uint64_t objLoadBytes(std::uint64_t textBytes, const ObjCounts& counts) {
     const std::uint64_t meshVertices =
         pairs < double(counts.corners) ? std::uint64_t(pairs) : counts.corners;
     return textBytes + counts.vertices * 12 + counts.normals * 12 + counts.faces * 24 +
-           counts.corners * 8 + meshVertices * (2 * 24 + 48 + 24 + 12) +
-           2 * counts.triangles * 12 + counts.largestFace * 64;
+           counts.corners * 8 + meshVertices * (2 * 24 + 48 + 24 + 12) + 2 * counts.triangles * 12 +
+           counts.largestFace * 64;
 }
 
 // Refuses a load that would take `bytes`, with the scene's `bytesBefore`, beyond the limit.
@@ -108,7 +108,8 @@ private:
     }
 
     void warn(int line, const std::string& message) {
-        m_model.warnings.push_back(m_file + ":" + std::to_string(line) + ": " + printable(message));
+        m_model.warnings.push_back(excerpt(m_file, kQuotedPath) + ":" + std::to_string(line) +
+                                   ": " + printable(message));
     }
 
     // First pass: counts, because a positive index may name a vertex defined further down and
@@ -178,15 +179,14 @@ private:
         forEachToken(m_text, s.rest, s.end, [&](std::size_t at, std::string_view token) {
             NumberToken number = readNumberToken(token);
             if (number.problem == NumberToken::Problem::NotANumber)
-                fail(at, std::string(what) + " coordinate \"" + std::string(token) +
-                             "\" is not a number");
+                fail(at,
+                     std::string(what) + " coordinate \"" + excerpt(token) + "\" is not a number");
             if (number.problem == NumberToken::Problem::NotFinite)
-                fail(at, std::string(what) + " coordinate " + std::string(token) +
+                fail(at, std::string(what) + " coordinate " + excerpt(token) +
                              " is not a finite number");
             if (number.problem == NumberToken::Problem::Overflows ||
                 !(std::abs(number.value) <= double(std::numeric_limits<float>::max())))
-                fail(at,
-                     std::string(what) + " coordinate " + std::string(token) + " is out of range");
+                fail(at, std::string(what) + " coordinate " + excerpt(token) + " is out of range");
             if (count < 3) // a w or a colour after them is checked, not kept
                 values[count] = number.value;
             ++count;
@@ -289,19 +289,20 @@ private:
                             ? fs::weakly_canonical(m_folder / name, resolveError)
                             : fs::path();
         if (path.empty() || resolveError) {
-            warn(line, "material file " + name + " cannot be found; ignored");
+            warn(line, "material file " + excerpt(name, kQuotedPath) + " cannot be found; ignored");
             return;
         }
         auto [inFolder, rest] =
             std::mismatch(m_folder.begin(), m_folder.end(), path.begin(), path.end());
         if (inFolder != m_folder.end() || fs::path(name).is_absolute()) {
-            warn(line, "material file " + name + " is outside the model's folder; ignored");
+            warn(line, "material file " + excerpt(name, kQuotedPath) +
+                           " is outside the model's folder; ignored");
             return;
         }
         std::error_code error;
         if (!fs::is_regular_file(path, error) ||
             fs::file_size(path, error) > m_limits.maxMtlBytes) {
-            warn(line, "material file " + path.string() +
+            warn(line, "material file " + excerpt(path.string(), kQuotedPath) +
                            " is missing, not a regular file or too large; ignored");
             return;
         }
@@ -329,7 +330,7 @@ private:
             if (found != m_library.index.end())
                 materialOf[i] = found->second;
             else
-                warn(m_usedNames[i].line, "usemtl " + m_usedNames[i].name +
+                warn(m_usedNames[i].line, "usemtl " + excerpt(m_usedNames[i].name) +
                                               ": no material file of the model defines it; "
                                               "its faces get the default material");
         }

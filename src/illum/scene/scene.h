@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/bounds.h"
+#include "core/error.h"
 #include "core/limits.h"
 #include "render_options.h"
 #include "scene/camera.h"
@@ -34,6 +35,7 @@ struct Scene {
     std::vector<Mesh> meshes;
     std::vector<std::string> warnings; // worth telling the user, not worth stopping for
     std::vector<std::string> inputs;   // every file read: the scene, its OBJ and MTL files
+    SourceLocation widthAt, heightAt;  // image.width and image.height in the file, if given
 
     std::size_t triangleCount() const;
     Bounds bounds() const; ///< of every mesh vertex

@@ -16,6 +16,10 @@ namespace illum {
 
 namespace {
 
+// The field of view, in degrees: 0 and 180 are degenerate, and near them a float's tangent of
+// the half angle is no longer finite and positive; these keep it between 1e-5 and 1.2e5.
+inline constexpr double kSmallestFov = 1e-3, kLargestFov = 179.999;
+
 // nlohmann's tree of a scene takes about this many bytes per byte of JSON (a 43 MB scene takes
 // 600 MB, mostly small arrays of numbers), so a huge scene is refused before it is parsed.
 inline constexpr std::uint64_t kJsonBytesPerByte = 16;
@@ -92,10 +96,18 @@ public:
 private:
     void readImage(JsonValue image) {
         RenderOptions& o = m_scene.options;
-        if (image.has("width"))
-            o.width = int(image["width"].integer(1, m_limits.maxStreamedImageSide));
-        if (image.has("height"))
-            o.height = int(image["height"].integer(1, m_limits.maxStreamedImageSide));
+        // Where they are, for render(): how large an image may be depends on the algorithm,
+        // which a flag may still change.
+        if (image.has("width")) {
+            JsonValue width = image["width"];
+            o.width = int(width.integer(1, m_limits.maxStreamedImageSide));
+            m_scene.widthAt = width.where();
+        }
+        if (image.has("height")) {
+            JsonValue height = image["height"];
+            o.height = int(height.integer(1, m_limits.maxStreamedImageSide));
+            m_scene.heightAt = height.where();
+        }
         if (image.has("background"))
             o.background = image["background"].vec3(0, kBrightest);
         if (image.has("display"))
@@ -110,18 +122,10 @@ private:
         c.target = camera["target"].vec3();
         if (camera.has("up"))
             c.up = camera["up"].vec3();
-        if (camera.has("fov")) {
-            JsonValue fov = camera["fov"];
-            c.fov = fov.number();
-            if (!(c.fov > 0 && c.fov < 180))
-                fov.fail("fov must be between 0 and 180 degrees, exclusive");
-        }
-        if (camera.has("near")) {
-            JsonValue near = camera["near"];
-            c.near = near.number(0, kLargestCoordinate);
-            if (c.near <= 0)
-                near.fail("near must be greater than 0");
-        }
+        if (camera.has("fov"))
+            c.fov = camera["fov"].number(kSmallestFov, kLargestFov);
+        if (camera.has("near"))
+            c.near = camera["near"].number(kSmallestLength, kLargestCoordinate);
         if (camera.has("far")) {
             JsonValue far = camera["far"];
             c.far = far.number(0, kLargestCoordinate);
@@ -285,7 +289,7 @@ private:
             JsonValue name = object["material"];
             auto found = m_materialIndex.find(name.string());
             if (found == m_materialIndex.end())
-                name.fail("unknown material \"" + name.string() + "\"");
+                name.fail("unknown material \"" + excerpt(name.string()) + "\"");
             material = found->second;
         }
         std::optional<Shading> shading;
@@ -349,11 +353,7 @@ private:
         auto size = [](JsonValue& shape, const char* key, float fallback) {
             if (!shape.has(key))
                 return fallback;
-            JsonValue value = shape[key];
-            float x = value.number(0, kLargestCoordinate);
-            if (x <= 0)
-                value.fail(std::string(key) + " must be greater than 0");
-            return x;
+            return shape[key].number(kSmallestLength, kLargestCoordinate);
         };
         if (object.has("sphere")) {
             JsonValue sphere = object["sphere"];
@@ -451,7 +451,7 @@ private:
             // A file-level problem: point at the scene's reference, naming the MTL file where
             // it is that one's.
             if (e.where().line == 0)
-                value.fail("mesh " + path.string() + ": " +
+                value.fail("mesh " + excerpt(path.string(), kQuotedPath) + ": " +
                            (e.where().file == path.string() ? e.message() : std::string(e.what())));
             throw;
         }
