@@ -281,6 +281,15 @@ std::vector<BadInput> badInputs() {
                                                     fs::perms::others_exec);
          },
          true},
+        // Too long a name was found only when the finished image was linked in: after an 18 s,
+        // 1.8 GB render, exit 1. (A path beyond PATH_MAX: png_writer_test.)
+        {"OutputNameLongerThanTheFolderAllows",
+         "scenes/sphere.json -o {tmp}/out/" + std::string(300, 'n') + ".png",
+         "cannot write {tmp}/out/" + std::string(300, 'n') +
+             ".png: the file name is 304 bytes, more than the 255 its folder allows"},
+        {"OutputFolderNameTooLong",
+         "scenes/sphere.json -o {tmp}/" + std::string(300, 'f') + "/out.png",
+         "cannot write {tmp}/" + std::string(300, 'f') + "/out.png: File name too long"},
         {"OutputIsAFolder", "scenes/sphere.json -o {tmp}/out",
          "cannot write {tmp}/out: Is a directory"},
         {"OutputIsAFifo", "scenes/sphere.json -o {tmp}/pipe",

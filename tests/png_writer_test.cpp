@@ -232,5 +232,35 @@ TEST(PngWriter, MissingFolderIsAnErrorThatNamesThePath) {
     EXPECT_TRUE(fs::is_empty(dir.path()));
 }
 
+// A path beyond PATH_MAX whose folder exists ("./" repeated): refused when the writer opens,
+// before any row, with the length; the message quotes kQuotedPath bytes of it and "...".
+TEST(PngWriter, PathLongerThanTheSystemAllowsIsRefusedAtOnce) {
+    test::TempDir dir;
+    std::string folder = dir.path().string();
+    while (folder.size() < 5000)
+        folder += "/.";
+    const std::string path = folder + "/out.png";
+    try {
+        PngWriter writer(path, 1, 1, Display::Linear);
+        FAIL() << "expected an error";
+    } catch (const UsageError& e) {
+        const std::string message = e.what();
+        EXPECT_EQ(message, "cannot write " + path.substr(0, kQuotedPath) + "...: the path is " +
+                               std::to_string(path.size()) +
+                               " bytes, more than the 4095 the system allows");
+    }
+    EXPECT_TRUE(fs::is_empty(dir.path()));
+}
+
+// An output whose name is as long as its folder allows can still replace an earlier one: the
+// temporary name beside it ("NAME.tmp-PID") is cut short to fit.
+TEST(PngWriter, ReplacesAnOutputWithTheLongestNameAllowed) {
+    test::TempDir dir;
+    const std::string path = dir.write(std::string(255, 'n'), "previous");
+    writePng(Image(1, 1, Colour(1)), path);
+    EXPECT_EQ(readPng(path).rgb, (std::vector<unsigned char>{255, 255, 255}));
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+}
+
 } // namespace
 } // namespace illum

@@ -189,6 +189,10 @@ int compareCommand(const SceneFlags& flags, double timeout) {
 
 int benchCommand(const ScalingOptions& options, const std::string& hsrList, const std::string& plot,
                  const std::string& table) {
+    // Before the study, which takes minutes: a typo in a folder should not wait for it.
+    for (const std::string& output : {plot, table})
+        if (!output.empty())
+            checkOutputPath(output);
     ScalingOptions o = options;
     if (hsrList != "all") {
         o.algorithms.clear();

@@ -1,6 +1,7 @@
 #include "image/png_writer.h"
 
 #include <cerrno>
+#include <climits>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
@@ -47,6 +48,31 @@ std::filesystem::path throughLinks(const std::string& path) {
     return file;
 }
 
+// The temporary name beside `target`: "NAME.tmp-PID", with NAME cut short where the whole would
+// pass the longest name the folder allows (an output's name may be that long itself).
+std::string temporaryName(const std::string& target, long nameMax) {
+    const std::filesystem::path path(target);
+    const std::string suffix = ".tmp-" + std::to_string(::getpid());
+    std::string name = path.filename().string();
+    if (nameMax > 0 && name.size() + suffix.size() > std::size_t(nameMax))
+        name.resize(std::size_t(nameMax) - std::min(suffix.size(), std::size_t(nameMax)));
+    return (path.parent_path() / (name + suffix)).string();
+}
+
+// Why `target` cannot be named, if its length is the reason: its file name longer than its
+// folder allows, or the whole path longer than the system's PATH_MAX. Found only when the
+// finished image is linked in, this once cost a whole render.
+std::string nameTooLong(const std::string& target, long nameMax) {
+    const std::string name = std::filesystem::path(target).filename().string();
+    if (nameMax > 0 && name.size() > std::size_t(nameMax))
+        return "the file name is " + std::to_string(name.size()) + " bytes, more than the " +
+               std::to_string(nameMax) + " its folder allows";
+    if (target.size() >= PATH_MAX)
+        return "the path is " + std::to_string(target.size()) + " bytes, more than the " +
+               std::to_string(PATH_MAX - 1) + " the system allows";
+    return "";
+}
+
 // The ways open(O_TMPFILE) says the file system or kernel cannot make unnamed files.
 bool noTmpfile(int error) {
     return error == EOPNOTSUPP || error == EISDIR || error == EINVAL;
@@ -62,6 +88,9 @@ PngWriter::PngWriter(std::string path, int width, int height, Display display)
     };
     if (m_path.empty())
         throw UsageError("the output path is empty");
+    m_nameMax = ::pathconf(folderOf(m_target).c_str(), _PC_NAME_MAX); // -1 where unknown
+    if (const std::string reason = nameTooLong(m_target, m_nameMax); !reason.empty())
+        throw cannotWrite(reason);
     // Only a regular file is ever replaced: renaming over a device or a FIFO (-o /dev/null,
     // run as root) would put a PNG where the device was.
     if (struct stat info{}; ::lstat(m_target.c_str(), &info) == 0 && !S_ISREG(info.st_mode))
@@ -70,7 +99,7 @@ PngWriter::PngWriter(std::string path, int width, int height, Display display)
                                                   : "not a regular file");
     int fd = ::open(folderOf(m_target).c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
     if (fd < 0 && noTmpfile(errno)) {
-        m_tempPath = m_target + ".tmp-" + std::to_string(::getpid());
+        m_tempPath = temporaryName(m_target, m_nameMax);
         fd = ::open(m_tempPath.c_str(), O_CREAT | O_TRUNC | O_WRONLY | O_CLOEXEC, 0666);
     }
     if (fd < 0 || !(m_file = ::fdopen(fd, "wb"))) {
@@ -147,7 +176,7 @@ void PngWriter::commit() {
         placed =
             ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, m_target.c_str(), AT_SYMLINK_FOLLOW) == 0;
         if (!placed && errno == EEXIST) {
-            m_tempPath = m_target + ".tmp-" + std::to_string(::getpid());
+            m_tempPath = temporaryName(m_target, m_nameMax);
             std::remove(m_tempPath.c_str()); // a leftover of an earlier process with this pid
             placed = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, m_tempPath.c_str(),
                               AT_SYMLINK_FOLLOW) == 0 &&

@@ -19,7 +19,8 @@ namespace illum {
 class PngWriter {
 public:
     /// Opens the file, so that an output that cannot be written fails before any rendering:
-    /// throws UsageError for a missing or read-only folder or an OUT that is a folder.
+    /// throws UsageError for a missing or read-only folder, an OUT that is a folder, or a name
+    /// or path longer than the system allows.
     PngWriter(std::string path, int width, int height, Display display);
     ~PngWriter();
     PngWriter(const PngWriter&) = delete;
@@ -35,6 +36,7 @@ private:
     std::string m_path;     // as given, for messages
     std::string m_target;   // the file it names, through symbolic links
     std::string m_tempPath; // empty while the file has no name
+    long m_nameMax = -1;    // the longest file name OUT's folder allows, -1 if unknown
     int m_width, m_height, m_rowsWritten = 0;
     Display m_display;
     std::FILE* m_file = nullptr;
