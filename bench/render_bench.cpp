@@ -7,8 +7,7 @@
 namespace {
 
 void renderFrame(benchmark::State& state, const char* file) {
-    illum::Scene scene = illum::loadScene(std::string(ILLUM_SOURCE_DIR) + "/" + file);
-    illum::RenderOptions options = scene.options;
+    auto [scene, options] = illum::loadScene(std::string(ILLUM_SOURCE_DIR) + "/" + file);
     options.width = 1920;
     options.height = 1080;
     options.shading = illum::Shading::Phong;

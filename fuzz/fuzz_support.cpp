@@ -79,7 +79,8 @@ const std::string& workFolder() {
     return folder.path();
 }
 
-void checkScene(const Scene& scene, const Limits& limits) {
+void checkScene(const SceneFile& file, const Limits& limits) {
+    const Scene& scene = file.scene;
     ILLUM_CHECK(!scene.materials.empty());
     std::uint64_t triangles = 0;
     for (const Mesh& mesh : scene.meshes) {
@@ -91,7 +92,7 @@ void checkScene(const Scene& scene, const Limits& limits) {
     ILLUM_CHECK(scene.lights.size() <= limits.maxLights);
     for (const Light& light : scene.lights)
         ILLUM_CHECK(finite(light.colour) && finite(light.position) && finite(light.direction));
-    const RenderOptions& o = scene.options;
+    const RenderOptions& o = file.options;
     ILLUM_CHECK(o.width >= 1 && o.width <= limits.maxStreamedImageSide);
     ILLUM_CHECK(o.height >= 1 && o.height <= limits.maxStreamedImageSide);
     ILLUM_CHECK(o.samples >= 1 && o.samples <= limits.maxSamples);

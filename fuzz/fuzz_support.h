@@ -27,7 +27,7 @@ inline std::string text(const std::uint8_t* data, std::size_t size) {
 
 /// Aborts unless the scene keeps every promise the renderers rely on: indices in range,
 /// finite coordinates, unit normals, materials that exist, options within the limits.
-void checkScene(const Scene& scene, const Limits& limits);
+void checkScene(const SceneFile& file, const Limits& limits);
 /// The same for an OBJ model on its own.
 void checkModel(const ObjModel& model);
 /// Aborts unless an InputError is a clear one: a message, and a location that makes sense.

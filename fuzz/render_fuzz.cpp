@@ -10,8 +10,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     using namespace illum;
     const Limits limits = fuzz::smallLimits();
     fuzz::expectOnlyInputErrors([&] {
-        Scene scene = parseScene(fuzz::text(data, size), "fuzz.json", fuzz::workFolder(), limits);
-        RenderOptions options = scene.options;
+        auto [scene, options] =
+            parseScene(fuzz::text(data, size), "fuzz.json", fuzz::workFolder(), limits);
         options.width = 16;
         options.height = 16;
         options.samples = 1;

@@ -7,8 +7,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     using namespace illum;
     const Limits limits = fuzz::smallLimits();
     fuzz::expectOnlyInputErrors([&] {
-        Scene scene = parseScene(fuzz::text(data, size), "fuzz.json", fuzz::workFolder(), limits);
-        fuzz::checkScene(scene, limits);
+        fuzz::checkScene(
+            parseScene(fuzz::text(data, size), "fuzz.json", fuzz::workFolder(), limits), limits);
     });
     return 0;
 }

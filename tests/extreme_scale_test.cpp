@@ -17,7 +17,7 @@ namespace {
 
 // A sphere on a plane, two lights and an ambient term, every length (the shadow maps' bias too)
 // multiplied by k.
-Scene sceneAtScale(double k) {
+SceneFile sceneAtScale(double k) {
     std::ostringstream json;
     auto point = [&](double x, double y, double z) -> std::ostream& {
         return json << '[' << x * k << ", " << y * k << ", " << z * k << ']';
@@ -36,7 +36,7 @@ Scene sceneAtScale(double k) {
                    << k << R"(},
                   {"plane": {"size": 8}, "material": "m", "translate": )";
     point(0, -1, 0) << R"(, "scale": )" << k << "}]}";
-    return test::sceneFromJson(json.str());
+    return test::sceneFileFromJson(json.str());
 }
 
 int pixelsDiffering(const Image& a, const Image& b, float threshold) {
@@ -51,15 +51,15 @@ int pixelsDiffering(const Image& a, const Image& b, float threshold) {
 }
 
 TEST(ExtremeScale, SceneAt1e10DrawsWhatTheUnitSceneDraws) {
-    const Scene unit = sceneAtScale(1), huge = sceneAtScale(1e10);
+    const SceneFile unit = sceneAtScale(1), huge = sceneAtScale(1e10);
     for (Hsr hsr : {Hsr::ZBuffer, Hsr::Painter, Hsr::Scanline, Hsr::Raycast}) {
         for (Shadows shadows : {Shadows::None, Shadows::Map, Shadows::Ray}) {
             SCOPED_TRACE(std::string(nameOf(kHsrNames, hsr)) + " " + nameOf(kShadowNames, shadows));
             RenderOptions options = unit.options;
             options.hsr = hsr;
             options.shadows = shadows;
-            const Image expected = test::renderScene(unit, options);
-            const Image got = test::renderScene(huge, options);
+            const Image expected = test::renderScene(unit.scene, options);
+            const Image got = test::renderScene(huge.scene, options);
             // Silhouette pixels may round the other way: at most 1% of them, and no others.
             EXPECT_LE(pixelsDiffering(expected, got, 2.0f / 255),
                       int(expected.pixels.size()) / 100);

@@ -12,13 +12,13 @@ namespace illum {
 namespace {
 
 using test::renderScene;
-using test::sceneFromJson;
+using test::sceneFileFromJson;
 
 constexpr float kEdgeDistance = 0.02f;         // pixels; 5 units of the 1/256 snapping grid
 constexpr float kColourThreshold = 1.5f / 255; // what shows in 8 bits
 
-Scene crossCheckScene(int samples) {
-    Scene scene = sceneFromJson(R"({
+SceneFile crossCheckScene(int samples) {
+    SceneFile file = sceneFileFromJson(R"({
       "image": {"width": 160, "height": 120, "background": [0.1, 0.1, 0.2]},
       "camera": {"eye": [0.4, 1.3, 3.2], "target": [0, 0.4, 0], "fov": 50},
       "fog": {"color": [0.5, 0.5, 0.6], "z_front": 2, "z_back": 8},
@@ -34,29 +34,29 @@ Scene crossCheckScene(int samples) {
                   {"cube": {"size": 0.5}, "material": "b", "translate": [0.9, 0.26, -0.8], "rotate": [0, 30, 0], "shading": "gouraud"},
                   {"plane": {"size": 8, "segments": 8}, "material": "c"}]
     })",
-                                std::string(ILLUM_SOURCE_DIR) + "/scenes/models");
-    scene.options.samples = samples;
-    return scene;
+                                       std::string(ILLUM_SOURCE_DIR) + "/scenes/models");
+    file.options.samples = samples;
+    return file;
 }
 
 // Screen positions of every triangle's corners (all in front of the near plane here).
-test::ScreenTriangles screenTriangles(const Scene& scene) {
-    const Matrix4 clipFromWorldMatrix = clipFromWorld(scene, scene.options);
+test::ScreenTriangles screenTriangles(const SceneFile& file) {
+    const Matrix4 clipFromWorldMatrix = clipFromWorld(file.scene, file.options);
     test::ScreenTriangles out;
-    for (const Mesh& mesh : scene.meshes) {
+    for (const Mesh& mesh : file.scene.meshes) {
         for (const auto& t : mesh.triangles) {
             std::array<glm::vec2, 3> s;
             for (int i = 0; i < 3; ++i)
                 s[i] = test::toScreen(clipFromWorldMatrix * Point4(mesh.positions[t[i]], 1),
-                                      scene.options.width, scene.options.height);
+                                      file.options.width, file.options.height);
             out.push_back(s);
         }
     }
     return out;
 }
 
-int differencesAwayFromEdges(const Scene& scene, const Image& a, const Image& b) {
-    return test::differencesAwayFromEdges(a, b, screenTriangles(scene), scene.options.samples,
+int differencesAwayFromEdges(const SceneFile& file, const Image& a, const Image& b) {
+    return test::differencesAwayFromEdges(a, b, screenTriangles(file), file.options.samples,
                                           kColourThreshold, kEdgeDistance);
 }
 
@@ -64,13 +64,13 @@ class CrossCheck : public ::testing::TestWithParam<Hsr> {};
 
 TEST_P(CrossCheck, AgreesWithTheZBufferAwayFromEdges) {
     for (int samples : {1, 4}) {
-        Scene scene = crossCheckScene(samples);
-        RenderOptions options = scene.options;
-        Image reference = renderScene(scene, options);
+        const SceneFile file = crossCheckScene(samples);
+        RenderOptions options = file.options;
+        Image reference = renderScene(file.scene, options);
         options.hsr = GetParam();
-        Image other = renderScene(scene, options);
+        Image other = renderScene(file.scene, options);
         ImageDifference d = compareImages(reference, other, kColourThreshold);
-        EXPECT_EQ(differencesAwayFromEdges(scene, reference, other), 0)
+        EXPECT_EQ(differencesAwayFromEdges(file, reference, other), 0)
             << samples << " samples; " << d.differingPixels
             << " pixels differ in all, largest error " << d.largestError;
         // Near edges a few pixels may go either way (1 or 2 of 19200 when measured), no more.
@@ -96,7 +96,7 @@ INSTANTIATE_TEST_SUITE_P(Hsr, CrossCheck,
 class FarPlane : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(FarPlane, HoldsAtAnyRatioOfFarToNear) {
-    Scene scene = sceneFromJson(R"({
+    const SceneFile file = sceneFileFromJson(R"({
       "image": {"width": 64, "height": 64, "background": [0, 0, 1]},
       "camera": {"eye": [0, 0, 0], "target": [0, 0, -1], "fov": 60, "near": )" +
                                 std::string(GetParam()) + R"(, "far": 100},
@@ -107,7 +107,8 @@ TEST_P(FarPlane, HoldsAtAnyRatioOfFarToNear) {
                   {"sphere": {"radius": 20}, "material": "before", "translate": [-25, 15, -60]},
                   {"plane": {"size": 1200}, "material": "floor", "translate": [0, -10, -600]}]
     })");
-    const int side = scene.options.width;
+    const Scene& scene = file.scene;
+    const int side = file.options.width;
     auto pixel = [side](float ndcX, float ndcY) {
         return glm::ivec2(int((ndcX * 0.5f + 0.5f) * float(side)),
                           int((0.5f - ndcY * 0.5f) * float(side)));
@@ -116,7 +117,7 @@ TEST_P(FarPlane, HoldsAtAnyRatioOfFarToNear) {
     const glm::ivec2 beyond = pixel(60 / 200.0f * focal, 40 / 200.0f * focal);
     const glm::ivec2 before = pixel(-25 / 60.0f * focal, 15 / 60.0f * focal);
     const float farRow = (0.5f + 0.5f * 10 / 100.0f * focal) * float(side); // image y of the cut
-    RenderOptions options = scene.options;
+    RenderOptions options = file.options;
     options.hsr = Hsr::Raycast;
     const Image reference = renderScene(scene, options);
     for (const auto& [name, hsr] : kHsrNames) {
@@ -149,8 +150,8 @@ INSTANTIATE_TEST_SUITE_P(CrossCheck, FarPlane, ::testing::Values("1e-5", "1e-12"
 
 TEST(CrossCheck, ThreadCountDoesNotChangeAnyAlgorithm) {
     for (Hsr hsr : {Hsr::Painter, Hsr::PainterNaive, Hsr::Scanline, Hsr::Raycast}) {
-        Scene scene = crossCheckScene(4);
-        RenderOptions one = scene.options, two = scene.options;
+        const auto [scene, options] = crossCheckScene(4);
+        RenderOptions one = options, two = options;
         one.hsr = two.hsr = hsr;
         one.threads = 1;
         two.threads = 2;

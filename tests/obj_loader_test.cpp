@@ -517,7 +517,7 @@ TEST(ObjLoader, LoadSceneResolvesMeshesAgainstTheSceneFolder) {
     dir.write("models/tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     std::string scene = dir.write("scene.json", R"({"camera": {"eye": [0, 0, 5],
         "target": [0, 0, 0]}, "objects": [{"mesh": "models/tri.obj"}]})");
-    Scene loaded = loadScene(scene);
+    const Scene loaded = loadScene(scene).scene;
     ASSERT_EQ(loaded.meshes.size(), 1u);
     EXPECT_EQ(loaded.meshes[0].triangles.size(), 1u);
     EXPECT_EQ(loaded.meshes[0].material, 0);
@@ -679,15 +679,15 @@ TEST(ObjLoader, EmptyFileLoadsWithNoMeshesAndRendersTheBackground) {
     EXPECT_TRUE(model.meshes.empty());
     EXPECT_TRUE(model.materials.empty());
 
-    Scene scene = test::sceneFromJson(R"({"image": {"width": 4, "height": 3,
+    const SceneFile file = test::sceneFileFromJson(R"({"image": {"width": 4, "height": 3,
                                                     "background": [0.25, 0.5, 0.75]},
         "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
         "lights": [{"type": "ambient"}],
         "objects": [{"mesh": "empty.obj"}]})",
-                                      dir.path().string());
-    EXPECT_TRUE(scene.meshes.empty());
-    EXPECT_EQ(scene.triangleCount(), 0u);
-    Image image = test::renderScene(scene);
+                                                   dir.path().string());
+    EXPECT_TRUE(file.scene.meshes.empty());
+    EXPECT_EQ(file.scene.triangleCount(), 0u);
+    Image image = test::renderScene(file);
     ASSERT_EQ(image.width, 4);
     ASSERT_EQ(image.height, 3);
     for (const Colour& c : image.pixels)

@@ -12,22 +12,23 @@
 #include "raster/sample_pattern.h"
 #include "raster/tile_renderer.h"
 #include "raster/vertex.h"
+#include "shade/surface_shader.h"
 #include "test_util.h"
 
 namespace illum {
 namespace {
 
 using test::renderScene;
-using test::sceneFromJson;
+using test::sceneFileFromJson;
 
 constexpr float kColourThreshold = 1.5f / 255; // what shows in 8 bits
 constexpr float kEdgeDistance = 0.02f;         // pixels; 5 units of the 1/256 snapping grid
 
-Image renderWith(const Scene& scene, Hsr hsr, int threads = 0) {
-    RenderOptions options = scene.options;
+Image renderWith(const SceneFile& file, Hsr hsr, int threads = 0) {
+    RenderOptions options = file.options;
     options.hsr = hsr;
     options.threads = threads;
-    return renderScene(scene, options);
+    return renderScene(file.scene, options);
 }
 
 long differingPixels(const Image& a, const Image& b) {
@@ -35,24 +36,25 @@ long differingPixels(const Image& a, const Image& b) {
 }
 
 // The scene's triangles in clip space, as the painter's algorithms receive them.
-std::vector<ClipTriangle> sceneClipTriangles(const Scene& scene) {
-    return clipTriangles(scene, transformVertices(scene, clipFromWorld(scene, scene.options), 1));
+std::vector<ClipTriangle> sceneClipTriangles(const SceneFile& file) {
+    const Scene& scene = file.scene;
+    return clipTriangles(scene, transformVertices(scene, clipFromWorld(scene, file.options), 1));
 }
 
-DepthSorted sortScene(const Scene& scene) {
+DepthSorted sortScene(const SceneFile& file) {
     Stats stats;
-    return depthSort(sceneClipTriangles(scene), {scene.options.width, scene.options.height},
-                     cameraPlanes(scene), stats);
+    return depthSort(sceneClipTriangles(file), {file.options.width, file.options.height},
+                     cameraPlanes(file.scene), stats);
 }
 
 // Screen positions (pixels) of the corners of every triangle the depth sort draws: the scene's
 // triangles and, where it split them, their pieces.
-test::ScreenTriangles drawnTriangles(const Scene& scene) {
+test::ScreenTriangles drawnTriangles(const SceneFile& file) {
     test::ScreenTriangles out;
-    for (const ClipTriangle& t : sortScene(scene).triangles) {
+    for (const ClipTriangle& t : sortScene(file).triangles) {
         std::array<glm::vec2, 3> s;
         for (int i = 0; i < 3; ++i)
-            s[i] = test::toScreen(t.corners[i].position, scene.options.width, scene.options.height);
+            s[i] = test::toScreen(t.corners[i].position, file.options.width, file.options.height);
         out.push_back(s);
     }
     return out;
@@ -66,8 +68,8 @@ test::ScreenTriangles drawnTriangles(const Scene& scene) {
 // - a cut along the line where two triangles cross: there they are at the same depth, and the
 //   z-buffer's float 1/w and the cut's rounding may decide a sample next to it differently.
 // Away from those edges nothing may differ.
-int differencesAwayFromEdges(const Scene& scene, const Image& a, const Image& b) {
-    return test::differencesAwayFromEdges(a, b, drawnTriangles(scene), scene.options.samples,
+int differencesAwayFromEdges(const SceneFile& file, const Image& a, const Image& b) {
+    return test::differencesAwayFromEdges(a, b, drawnTriangles(file), file.options.samples,
                                           kColourThreshold, kEdgeDistance);
 }
 
@@ -101,7 +103,7 @@ TEST(Painter, MatchesTheZBufferBitForBitWhereNothingCrosses) {
     // painter's clipped pieces are clipped again in assembly, which moves corners by float
     // rounding: colours then differ by ~1e-7, so this scene keeps clear of the near plane.)
     for (int samples : {1, 4}) {
-        Scene scene = sceneFromJson(kSpheresScene);
+        SceneFile scene = sceneFileFromJson(kSpheresScene);
         scene.options.samples = samples;
         Image zbuffer = renderWith(scene, Hsr::ZBuffer);
         Image painter = renderWith(scene, Hsr::Painter);
@@ -132,24 +134,26 @@ const char* kCyclicScene = R"({
 })";
 
 // Draws whole meshes in the order given, each over the ones before.
-Image paintMeshesInOrder(const Scene& scene, const std::vector<int>& order) {
-    std::vector<ClipTriangle> all = sceneClipTriangles(scene), ordered;
+Image paintMeshesInOrder(const SceneFile& file, const std::vector<int>& order) {
+    std::vector<ClipTriangle> all = sceneClipTriangles(file), ordered;
     for (int mesh : order)
         for (const ClipTriangle& t : all)
             if (t.mesh == mesh)
                 ordered.push_back(t);
-    const RenderOptions& options = scene.options;
+    const RenderOptions& options = file.options;
     const Viewport viewport{options.width, options.height};
     const TileGrid grid(viewport, kTileSize);
     Stats stats;
-    const SurfaceShader shader(scene, options);
+    const SurfaceShader shader(file.scene, options, nullptr);
     BinnedTriangles binned =
-        assembleTriangles(ordered, viewport, cameraPlanes(scene), grid, 1, stats);
-    return renderTiles(binned, grid, DepthTest::Always, shader, options, stats);
+        assembleTriangles(ordered, viewport, cameraPlanes(file.scene), grid, 1, stats);
+    return renderTiles(binned, grid, DepthTest::Always,
+                       CameraRays(file.scene.camera, options.width, options.height), shader,
+                       options, stats);
 }
 
 TEST(Painter, NoOrderOfTheCyclicPlanksIsRightButTheDepthSortIs) {
-    Scene scene = sceneFromJson(kCyclicScene);
+    SceneFile scene = sceneFileFromJson(kCyclicScene);
     Image zbuffer = renderWith(scene, Hsr::ZBuffer);
     // The scene really is cyclic: painting the planks whole, in any of the 6 orders, gets at
     // least one crossing wrong (a crossing is some hundreds of pixels here).
@@ -202,7 +206,7 @@ f 7 8 9
 
 TEST(Painter, CutsInterpenetratingTrianglesAlongTheirCrossing) {
     test::TempDir dir;
-    Scene scene = sceneFromJson(interpenetratingScene(dir), dir.path().string());
+    SceneFile scene = sceneFileFromJson(interpenetratingScene(dir), dir.path().string());
     Image zbuffer = renderWith(scene, Hsr::ZBuffer);
     // Sorting whole triangles paints one over the other on both sides of the crossing lines
     // (measured: 1491 pixels wrong).
@@ -235,13 +239,13 @@ v 1 -0.9 -0.5
 f 1 2 3
 f 4 5 6
 )");
-    Scene scene = sceneFromJson(R"({
+    SceneFile scene = sceneFileFromJson(R"({
       "image": {"width": 100, "height": 100},
       "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "fov": 50},
       "materials": {"glow": {"ka": 0, "kd": 0, "ke": [1, 1, 1]}},
       "objects": [{"mesh": "apart.obj", "material": "glow"}]
     })",
-                                dir.path().string());
+                                        dir.path().string());
     DepthSorted sorted = sortScene(scene);
     EXPECT_EQ(sorted.triangles.size(), 2u);
     EXPECT_EQ(sorted.counts.pairsTested, 1);
@@ -260,7 +264,7 @@ double screenArea(const ClipTriangle& t) {
 
 TEST(Painter, SplitPiecesKeepTheirTrianglesFacingAndCoverItExactly) {
     test::TempDir dir;
-    Scene scene = sceneFromJson(interpenetratingScene(dir), dir.path().string());
+    SceneFile scene = sceneFileFromJson(interpenetratingScene(dir), dir.path().string());
     std::map<std::pair<int, std::uint32_t>, double> original, pieces;
     for (const ClipTriangle& t : sceneClipTriangles(scene))
         original[{t.mesh, t.triangle}] = screenArea(t);
@@ -284,7 +288,7 @@ TEST(Painter, SplitPiecesKeepTheirTrianglesFacingAndCoverItExactly) {
 
 // A soup of large random triangles that cross one another everywhere: cycles of every length,
 // interpenetration, slivers. Each triangle has its own constant colour (MTL "illum 0": ke = Kd).
-Scene triangleSoup(const test::TempDir& dir, unsigned seed, int count) {
+SceneFile triangleSoup(const test::TempDir& dir, unsigned seed, int count) {
     std::mt19937 random(seed);
     std::uniform_real_distribution<float> centre(-1, 1), corner(-1.2f, 1.2f);
     std::string obj = "mtllib soup.mtl\n", mtl;
@@ -302,12 +306,12 @@ Scene triangleSoup(const test::TempDir& dir, unsigned seed, int count) {
     }
     dir.write("soup.obj", obj);
     dir.write("soup.mtl", mtl);
-    return sceneFromJson(R"({
+    return sceneFileFromJson(R"({
       "image": {"width": 120, "height": 90},
       "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "fov": 50},
       "objects": [{"mesh": "soup.obj"}]
     })",
-                         dir.path().string());
+                             dir.path().string());
 }
 
 TEST(Painter, AgreesWithTheZBufferOnRandomTriangleSoups) {
@@ -316,9 +320,9 @@ TEST(Painter, AgreesWithTheZBufferOnRandomTriangleSoups) {
     test::TempDir dir;
     long nearEdges = 0, mostInOne = 0, naiveWrong = 0;
     for (unsigned seed = 0; seed < 40; ++seed) {
-        Scene scene = triangleSoup(dir, seed, 20);
-        ASSERT_TRUE(scene.warnings.empty()) << scene.warnings.front();
-        ASSERT_EQ(scene.materials.size(), 21u); // the default and one per triangle
+        SceneFile scene = triangleSoup(dir, seed, 20);
+        ASSERT_TRUE(scene.scene.warnings.empty()) << scene.scene.warnings.front();
+        ASSERT_EQ(scene.scene.materials.size(), 21u); // the default and one per triangle
         Image zbuffer = renderWith(scene, Hsr::ZBuffer);
         naiveWrong += differingPixels(zbuffer, renderWith(scene, Hsr::PainterNaive));
         Image painter = renderWith(scene, Hsr::Painter);
@@ -340,7 +344,7 @@ TEST(Painter, AgreesWithTheZBufferOnRandomTriangleSoups) {
 TEST(Painter, GalleryScenesShowTheNaivePaintersFailures) {
     for (const char* name :
          {"14-painter-cyclic-overlap.json", "15-painter-interpenetrating.json"}) {
-        Scene scene = loadScene(std::string(ILLUM_SOURCE_DIR) + "/scenes/" + name);
+        SceneFile scene = loadScene(std::string(ILLUM_SOURCE_DIR) + "/scenes/" + name);
         scene.options.width = 400;
         scene.options.height = 300;
         Image zbuffer = renderWith(scene, Hsr::ZBuffer);
@@ -353,10 +357,10 @@ TEST(Painter, GalleryScenesShowTheNaivePaintersFailures) {
 
 TEST(Painter, ThreadCountDoesNotChangeEitherVariant) {
     test::TempDir dir;
-    Scene crossing = sceneFromJson(interpenetratingScene(dir), dir.path().string());
-    Scene spheres = sceneFromJson(kSpheresScene);
+    SceneFile crossing = sceneFileFromJson(interpenetratingScene(dir), dir.path().string());
+    SceneFile spheres = sceneFileFromJson(kSpheresScene);
     spheres.options.samples = 4;
-    for (const Scene* scene : {&crossing, &spheres}) {
+    for (const SceneFile* scene : {&crossing, &spheres}) {
         for (Hsr hsr : {Hsr::Painter, Hsr::PainterNaive}) {
             Image one = renderWith(*scene, hsr, 1);
             EXPECT_TRUE(one.pixels == renderWith(*scene, hsr, 2).pixels);

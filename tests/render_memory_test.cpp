@@ -62,13 +62,14 @@ class RenderMemory : public testing::TestWithParam<MemoryCase> {};
 
 TEST_P(RenderMemory, EstimateBoundsWhatEveryAlgorithmAllocates) {
     const MemoryCase& c = GetParam();
-    Scene scene = test::sceneFromJson("{" + c.camera + ", " + c.json + "}");
+    const SceneFile file = test::sceneFileFromJson("{" + c.camera + ", " + c.json + "}");
+    const Scene& scene = file.scene;
     for (Hsr hsr : kAlgorithms) {
         for (Shadows shadows : {Shadows::None, Shadows::Map, Shadows::Ray}) {
             if (scene.lights.empty() && shadows != Shadows::None)
                 continue;
             SCOPED_TRACE(nameOf(kHsrNames, hsr) + " shadows " + nameOf(kShadowNames, shadows));
-            RenderOptions options = scene.options;
+            RenderOptions options = file.options;
             options.width = c.width;
             options.height = c.height;
             options.samples = c.samples;
@@ -92,7 +93,7 @@ TEST_P(RenderMemory, EstimateBoundsWhatEveryAlgorithmAllocates) {
 
 // The heap peak of rendering `scene` at 16 x 16 with shadow maps, and its estimate.
 std::pair<double, double> shadowMapPeakAndEstimate(const Scene& scene) {
-    RenderOptions options = scene.options;
+    RenderOptions options;
     options.width = options.height = 16;
     options.shadows = Shadows::Map;
     options.threads = 2;

@@ -11,32 +11,32 @@
 namespace illum {
 namespace {
 
-Scene streamedScene() {
-    return test::sceneFromJson(R"({
+SceneFile streamedScene() {
+    return test::sceneFileFromJson(R"({
       "camera": {"eye": [0, 1, 4], "target": [0, 0.5, 0]},
       "render": {"hsr": "scanline", "samples": 4},
       "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
       "objects": [{"mesh": "bunny.obj", "scale": 0.12}, {"plane": {"size": 6}}]
     })",
-                               std::string(ILLUM_SOURCE_DIR) + "/scenes/models");
+                                   std::string(ILLUM_SOURCE_DIR) + "/scenes/models");
 }
 
 // Heap bytes the scan-line render needs beyond what was allocated before it started.
-std::size_t peakHeapFor(const Scene& scene, int width, int height) {
-    RenderOptions options = scene.options;
+std::size_t peakHeapFor(const SceneFile& file, int width, int height) {
+    RenderOptions options = file.options;
     options.width = width;
     options.height = height;
     Stats stats;
     int rows = 0;
     std::size_t before = test::resetHeapPeak();
-    renderScanline(scene, options, stats, [&](int y, const Colour*) { EXPECT_EQ(y, rows++); });
+    renderScanline(file.scene, options, stats, [&](int y, const Colour*) { EXPECT_EQ(y, rows++); });
     EXPECT_EQ(rows, height);
     return test::heapPeak() - before;
 }
 
 TEST(Scanline, MemoryGrowsWithWidthNotHeight) {
     // Few triangles, so that the rows, not the triangle table, are what the render holds.
-    Scene scene = test::sceneFromJson(R"({
+    SceneFile scene = test::sceneFileFromJson(R"({
       "camera": {"eye": [0, 1, 4], "target": [0, 0.5, 0]},
       "render": {"hsr": "scanline", "samples": 4},
       "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
@@ -55,13 +55,13 @@ TEST(Scanline, MemoryGrowsWithWidthNotHeight) {
 }
 
 TEST(Scanline, NormalizeStreamsInTwoPassesAndMatchesTheInMemoryTone) {
-    Scene scene = streamedScene();
+    SceneFile scene = streamedScene();
     scene.options.tone = Tone::Normalize;
     scene.options.width = 96;
     scene.options.height = 64;
     test::TempDir dir;
     Stats stats;
-    renderToFile(scene, scene.options, (dir / "streamed.png").string(), stats);
+    renderToFile(scene.scene, scene.options, (dir / "streamed.png").string(), stats);
     Image inMemory = test::renderScene(scene); // render() tones the whole image at once
     writePng(inMemory, (dir / "whole.png").string());
     auto read = [](const std::filesystem::path& p) {

@@ -54,14 +54,15 @@ Vector3 geometricNormal(const Mesh& mesh, const std::array<std::uint32_t, 3>& t)
 }
 
 TEST(SceneLoader, AppliesTheContractDefaults) {
-    Scene scene = test::sceneFromJson(R"({
+    const SceneFile file = test::sceneFileFromJson(R"({
         "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
         "materials": {"plain": {}},
         "lights": [{"type": "point", "position": [1, 2, 3]},
                    {"type": "spot", "position": [0, 5, 0], "direction": [0, -1, 0], "angle": 30}],
         "objects": [{"cube": {}}]
     })");
-    const RenderOptions& o = scene.options;
+    const Scene& scene = file.scene;
+    const RenderOptions& o = file.options;
     EXPECT_EQ(o.width, 800);
     EXPECT_EQ(o.height, 600);
     expectNear(o.background, Colour(0));
@@ -116,7 +117,7 @@ TEST(SceneLoader, AppliesTheContractDefaults) {
 }
 
 TEST(SceneLoader, ReadsEveryKey) {
-    Scene scene = test::sceneFromJson(R"({
+    const SceneFile file = test::sceneFileFromJson(R"({
         "image": {"width": 320, "height": 200, "background": [0.1, 0.2, 0.3], "display": "srgb"},
         "camera": {"eye": [1, 2, 3], "target": [0, 0.5, 0], "up": [0, 0, 1],
                    "fov": 60, "near": 0.5, "far": 50},
@@ -142,7 +143,8 @@ TEST(SceneLoader, ReadsEveryKey) {
             {"cube": {"size": 3}, "scale": 2}
         ]
     })");
-    const RenderOptions& o = scene.options;
+    const Scene& scene = file.scene;
+    const RenderOptions& o = file.options;
     EXPECT_EQ(o.width, 320);
     EXPECT_EQ(o.height, 200);
     expectNear(o.background, Colour(0.1f, 0.2f, 0.3f));
@@ -393,7 +395,8 @@ TEST(SceneLoader, EveryCopyOfAMeshCountsAgainstTheLimitsBeforeItIsMade) {
         limits.maxMemoryBytes = 16 * scene(objects).size() + std::uint64_t(copies) * copy;
         limits.maxTriangles = triangles;
         try {
-            Scene s = parseScene(scene(objects), "test.json", dir.path().string(), limits);
+            const Scene s =
+                parseScene(scene(objects), "test.json", dir.path().string(), limits).scene;
             EXPECT_EQ(s.meshes.size(), std::size_t(objects));
             return "";
         } catch (const InputError& e) {

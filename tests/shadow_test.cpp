@@ -11,25 +11,24 @@ namespace illum {
 namespace {
 
 using test::renderScene;
-using test::sceneFromJson;
+using test::sceneFileFromJson;
 
 constexpr float kEdgePixels = 1.5f; // pixels this near the exact shadow edge may go either way
 
 const Point3 kCentre(0, 1.2f, 0);
 constexpr float kRadius = 0.6f;
 
-Scene sphereOverPlane(const std::string& light, const std::string& shadows) {
-    Scene scene = sceneFromJson(R"({
+SceneFile sphereOverPlane(const std::string& light, const std::string& shadows) {
+    return sceneFileFromJson(R"({
       "image": {"width": 200, "height": 200},
       "camera": {"eye": [0, 8, 0], "target": [0, 0, 0], "up": [0, 0, -1], "fov": 45},
       "render": {"shadows": ")" +
-                                shadows + R"("},
+                             shadows + R"("},
       "materials": {"white": {"color": [1, 1, 1], "ka": 0, "kd": 1}},
       "lights": [)" + light + R"(],
       "objects": [{"sphere": {"radius": 0.6, "segments": 128}, "material": "white", "translate": [0, 1.2, 0]},
                   {"plane": {"size": 8}, "material": "white"}]
     })");
-    return scene;
 }
 
 struct PixelRay {
@@ -38,12 +37,12 @@ struct PixelRay {
 };
 
 // The camera looks straight down; pixel (x, y) sees the plane at this point.
-PixelRay cameraRay(const Scene& scene, int x, int y) {
-    float half = std::tan(glm::radians(scene.camera.fov / 2));
-    float nx = (2 * (x + 0.5f) / scene.options.width - 1) * half;
-    float ny = (1 - 2 * (y + 0.5f) / scene.options.height) * half;
+PixelRay cameraRay(const SceneFile& file, int x, int y) {
+    float half = std::tan(glm::radians(file.scene.camera.fov / 2));
+    float nx = (2 * (x + 0.5f) / file.options.width - 1) * half;
+    float ny = (1 - 2 * (y + 0.5f) / file.options.height) * half;
     // Right is +x, up on screen is -z (camera up), forward is -y.
-    return {scene.camera.eye, glm::normalize(Vector3(nx, -1, -ny))};
+    return {file.scene.camera.eye, glm::normalize(Vector3(nx, -1, -ny))};
 }
 
 std::optional<float> hitSphere(Point3 origin, Vector3 direction) {
@@ -60,7 +59,7 @@ struct Tally {
 };
 
 // Compares each pixel with the exact answer; `toLight(q)` gives the unit direction and distance.
-template <class ToLight> Tally check(const Scene& scene, const Image& image, ToLight toLight) {
+template <class ToLight> Tally check(const SceneFile& scene, const Image& image, ToLight toLight) {
     Tally tally;
     const float pixel = 2 * 8 * std::tan(glm::radians(22.5f)) / 200; // on the plane
     for (int y = 0; y < image.height; ++y) {
@@ -98,7 +97,7 @@ template <class ToLight> Tally check(const Scene& scene, const Image& image, ToL
 
 // A light at a position: the plane is in shadow where the segment to the light meets the sphere.
 Tally checkPositionalLight(const std::string& lightJson, Point3 light, const char* method) {
-    Scene scene = sphereOverPlane(lightJson, method);
+    SceneFile scene = sphereOverPlane(lightJson, method);
     return check(scene, renderScene(scene), [&](Point3 q) {
         return std::pair{glm::normalize(light - q), glm::length(light - q)};
     });
@@ -115,7 +114,7 @@ class ShadowMethod : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ShadowMethod, DirectionalShadowIsTheSpheresExactProjection) {
     const Vector3 l = glm::normalize(Vector3(0.8f, 1, 0.5f));
-    Scene scene =
+    SceneFile scene =
         sphereOverPlane(R"({"type": "directional", "direction": [-0.8, -1, -0.5]})", GetParam());
     expectExact(check(scene, renderScene(scene), [&](Point3) { return std::pair{l, 1e30f}; }));
 }
@@ -138,17 +137,17 @@ INSTANTIATE_TEST_SUITE_P(Shadows, ShadowMethod, ::testing::Values("map", "ray"))
 TEST(ShadowMaps, AgreeWithShadowRaysBetterAsTheyGetFiner) {
     auto scene = [](int resolution) {
         std::string r = std::to_string(resolution);
-        return sceneFromJson(R"({
+        return sceneFileFromJson(R"({
           "image": {"width": 160, "height": 120},
           "camera": {"eye": [2, 3, 4], "target": [0, 0.4, 0]},
           "materials": {"m": {"color": [0.8, 0.8, 0.8], "ka": 0.1}},
           "lights": [{"type": "ambient"},
                      {"type": "spot", "position": [1, 4, 1], "direction": [-0.2, -1, -0.2], "angle": 40,
                       "shadow": {"resolution": )" +
-                             r + R"(, "filter": 1}},
+                                 r + R"(, "filter": 1}},
                      {"type": "directional", "direction": [1, -1, 0.5], "color": [0.5, 0.5, 0.5],
                       "shadow": {"resolution": )" +
-                             r + R"(, "filter": 1}}],
+                                 r + R"(, "filter": 1}}],
           "objects": [{"sphere": {"segments": 48}, "material": "m", "scale": 0.5, "translate": [0, 0.8, 0]},
                       {"cube": {"size": 0.6}, "material": "m", "translate": [0.8, 0.3, -0.5], "rotate": [0, 25, 0]},
                       {"plane": {"size": 6}, "material": "m"}]
@@ -156,12 +155,13 @@ TEST(ShadowMaps, AgreeWithShadowRaysBetterAsTheyGetFiner) {
     };
     std::vector<long> differing;
     for (int resolution : {128, 512, 2048}) {
-        Scene s = scene(resolution);
+        const SceneFile s = scene(resolution);
         RenderOptions map = s.options, ray = s.options;
         map.shadows = illum::Shadows::Map;
         ray.shadows = illum::Shadows::Ray;
         differing.push_back(
-            compareImages(renderScene(s, map), renderScene(s, ray), 0.05f).differingPixels);
+            compareImages(renderScene(s.scene, map), renderScene(s.scene, ray), 0.05f)
+                .differingPixels);
     }
     // Measured: 217, 49 and 11 of the 19200 pixels differ at 128, 512 and 2048 texels.
     EXPECT_GT(differing[0], differing[1]);

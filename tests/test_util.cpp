@@ -11,12 +11,16 @@
 
 namespace illum::test {
 
-Scene sceneFromJson(const std::string& json, const std::string& directory) {
+SceneFile sceneFileFromJson(const std::string& json, const std::string& directory) {
     return parseScene(json, "test.json", directory);
 }
 
-Image renderScene(const Scene& scene) {
-    return renderScene(scene, scene.options);
+Scene sceneFromJson(const std::string& json, const std::string& directory) {
+    return sceneFileFromJson(json, directory).scene;
+}
+
+Image renderScene(const SceneFile& file) {
+    return renderScene(file.scene, file.options);
 }
 
 Image renderScene(const Scene& scene, const RenderOptions& options) {

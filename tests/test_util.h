@@ -10,11 +10,13 @@
 
 namespace illum::test {
 
-/// Parses a scene from JSON text; relative mesh paths resolve against `directory`.
+/// Parses a scene file from JSON text; relative mesh paths resolve against `directory`.
+SceneFile sceneFileFromJson(const std::string& json, const std::string& directory = ".");
+/// The same, the scene alone (its render settings dropped).
 Scene sceneFromJson(const std::string& json, const std::string& directory = ".");
 
-/// Renders with the scene's own options, as the CLI would without flags.
-Image renderScene(const Scene& scene);
+/// Renders with the file's own options, as the CLI would without flags.
+Image renderScene(const SceneFile& file);
 Image renderScene(const Scene& scene, const RenderOptions& options);
 
 /// Triangles on screen, corners in pixels.

@@ -13,15 +13,15 @@ namespace illum {
 namespace {
 
 using test::renderScene;
-using test::sceneFromJson;
+using test::sceneFileFromJson;
 
 // The world-space ray through the centre of pixel (x, y) for a scene's camera.
 struct Ray {
     Point3 origin;
     Vector3 direction; // unit
 };
-Ray pixelRay(const Scene& scene, float x, float y) {
-    const Camera& c = scene.camera;
+Ray pixelRay(const SceneFile& scene, float x, float y) {
+    const Camera& c = scene.scene.camera;
     float aspect = float(scene.options.width) / float(scene.options.height);
     float t = std::tan(glm::radians(c.fov) / 2);
     float ndcX = 2 * x / scene.options.width - 1, ndcY = 1 - 2 * y / scene.options.height;
@@ -52,9 +52,9 @@ const char* kSphereScene = R"({
 })";
 
 TEST(ZBuffer, TessellatedSphereMatchesTheExactRaySphereAnswer) {
-    Scene scene = sceneFromJson(kSphereScene);
+    SceneFile scene = sceneFileFromJson(kSphereScene);
     Image image = renderScene(scene);
-    const Vector3 toLight = -scene.lights[0].direction;
+    const Vector3 toLight = -scene.scene.lights[0].direction;
     // A pixel is 2 * 5 * tan(20 deg) / 120 = 0.03 units across at the sphere; pixels whose ray
     // passes within two of them of the silhouette are partly covered by the polygonal outline.
     const float pixel = 2 * 5 * std::tan(glm::radians(20.0f)) / 120;
@@ -80,7 +80,7 @@ TEST(ZBuffer, TessellatedSphereMatchesTheExactRaySphereAnswer) {
 }
 
 TEST(ZBuffer, CoarseSphereSilhouetteLiesInsideTheExactOne) {
-    Scene scene = sceneFromJson(kSphereScene);
+    SceneFile scene = sceneFileFromJson(kSphereScene);
     Image image = renderScene(scene);
     // Coverage: a sample is lit (or at least ambient-black but covered) exactly where the ray
     // meets the sphere, up to the facets' inset at the silhouette.
@@ -108,7 +108,7 @@ std::string emissiveScene(const std::string& camera, const std::string& objects,
 
 TEST(ZBuffer, CameraInsideACubeSeesItEverywhere) {
     // Every pixel looks at a wall from inside; the near plane cuts the walls that pass the eye.
-    Scene scene = sceneFromJson(
+    SceneFile scene = sceneFileFromJson(
         emissiveScene(R"({"eye": [0.3, -0.2, 0.1], "target": [1, 0.4, -1], "fov": 100})",
                       R"([{"cube": {"size": 2}, "material": "glow"}])"));
     Image image = renderScene(scene);
@@ -119,7 +119,7 @@ TEST(ZBuffer, CameraInsideACubeSeesItEverywhere) {
 TEST(ZBuffer, NothingBehindTheEyeAppears) {
     // A large cube entirely behind the camera: its projection through the eye would fill the
     // screen if w < 0 were not clipped away.
-    Scene scene = sceneFromJson(
+    SceneFile scene = sceneFileFromJson(
         emissiveScene(R"({"eye": [0, 0, 0], "target": [0, 0, -1]})",
                       R"([{"cube": {"size": 4}, "material": "glow", "translate": [0, 0, 5]}])"));
     Image image = renderScene(scene);
@@ -146,11 +146,11 @@ std::optional<float> hitTriangle(const Ray& ray, Point3 a, Point3 b, Point3 c) {
 TEST(ZBuffer, TriangleThroughTheEyePlaneCoversExactlyItsVisiblePart) {
     // A ground plane far wider than the view, passing under and behind the eye: the near plane
     // cuts it. Each pixel is covered exactly when its ray hits the plane in front of the eye.
-    Scene scene = sceneFromJson(emissiveScene(
+    SceneFile scene = sceneFileFromJson(emissiveScene(
         R"({"eye": [0, 1, 0], "target": [0.3, 0.6, -1], "fov": 60, "near": 0.05})",
         R"([{"plane": {"size": 400}, "material": "glow", "rotate": [0, 17, 0]}])", 96, 72));
     Image image = renderScene(scene);
-    const Mesh& plane = scene.meshes[0];
+    const Mesh& plane = scene.scene.meshes[0];
     int wrong = 0;
     for (int y = 0; y < image.height; ++y) {
         for (int x = 0; x < image.width; ++x) {
@@ -172,7 +172,7 @@ TEST(ZBuffer, PerspectiveCorrectInterpolationMatchesTheRayHit) {
     // A receding floor with Gouraud shading under a point light: vertex colours are linear in
     // world space across each triangle, so the pixel value at a hit point is the barycentric
     // blend at the hit, which only perspective-correct interpolation reproduces.
-    Scene scene = sceneFromJson(R"({
+    SceneFile scene = sceneFileFromJson(R"({
       "image": {"width": 80, "height": 60},
       "camera": {"eye": [0, 1, 3], "target": [0, 0, -4], "fov": 60},
       "render": {"shading": "gouraud"},
@@ -181,12 +181,12 @@ TEST(ZBuffer, PerspectiveCorrectInterpolationMatchesTheRayHit) {
       "objects": [{"plane": {"size": 12}, "material": "m", "translate": [0, 0, -3]}]
     })");
     Image image = renderScene(scene);
-    const Mesh& floor = scene.meshes[0];
+    const Mesh& floor = scene.scene.meshes[0];
     std::vector<Colour> vertexColour;
     for (std::size_t v = 0; v < floor.positions.size(); ++v)
-        vertexColour.push_back(illuminate({floor.positions[v], floor.normals[v], true},
-                                          scene.materials[floor.material], SpecularModel::Phong,
-                                          scene.lights, scene.camera.eye));
+        vertexColour.push_back(illuminate(
+            {floor.positions[v], floor.normals[v], true}, scene.scene.materials[floor.material],
+            SpecularModel::Phong, scene.scene.lights, scene.scene.camera.eye));
     double worst = 0;
     int compared = 0;
     for (int y = 0; y < image.height; ++y) {
@@ -241,9 +241,9 @@ TEST(ZBuffer, GouraudEqualsPhongWhereLightingIsLinear) {
     // A plane under a directional light, no specular: the lit colour is the same at every point,
     // so Gouraud's interpolated vertex colours equal Phong's per-pixel lighting; fog still varies
     // per pixel in both. Flat shading agrees too.
-    Image phong = renderScene(sceneFromJson(withShading("phong")));
-    Image gouraud = renderScene(sceneFromJson(withShading("gouraud")));
-    Image flat = renderScene(sceneFromJson(withShading("flat")));
+    Image phong = renderScene(sceneFileFromJson(withShading("phong")));
+    Image gouraud = renderScene(sceneFileFromJson(withShading("gouraud")));
+    Image flat = renderScene(sceneFileFromJson(withShading("flat")));
     float worst = 0, worstFlat = 0;
     for (std::size_t i = 0; i < phong.pixels.size(); ++i) {
         worst = std::max(worst, glm::length(phong.pixels[i] - gouraud.pixels[i]));
@@ -255,7 +255,7 @@ TEST(ZBuffer, GouraudEqualsPhongWhereLightingIsLinear) {
 }
 
 TEST(ZBuffer, FlatShadingLightsOnceAtTheCentroid) {
-    Scene scene = sceneFromJson(R"({
+    SceneFile scene = sceneFileFromJson(R"({
       "image": {"width": 40, "height": 40},
       "camera": {"eye": [0, 5, 0.01], "target": [0, 0, 0], "fov": 30},
       "render": {"shading": "flat"},
@@ -266,17 +266,17 @@ TEST(ZBuffer, FlatShadingLightsOnceAtTheCentroid) {
     Image image = renderScene(scene);
     // The cube's top face is two triangles; each pixel of one shows that triangle's centroid
     // colour.
-    const Mesh& cube = scene.meshes[0];
+    const Mesh& cube = scene.scene.meshes[0];
     std::set<std::array<float, 3>> expected;
     for (const auto& t : cube.triangles) {
         Point3 a = cube.positions[t[0]], b = cube.positions[t[1]], c = cube.positions[t[2]];
         Normal3 n = glm::normalize(glm::cross(b - a, c - a));
         if (n.y < 0.5f)
             continue;
-        Colour col =
-            glm::clamp(illuminate({(a + b + c) / 3.0f, n, true}, scene.materials[cube.material],
-                                  SpecularModel::Phong, scene.lights, scene.camera.eye),
-                       0.0f, 1.0f);
+        Colour col = glm::clamp(
+            illuminate({(a + b + c) / 3.0f, n, true}, scene.scene.materials[cube.material],
+                       SpecularModel::Phong, scene.scene.lights, scene.scene.camera.eye),
+            0.0f, 1.0f);
         expected.insert({col.r, col.g, col.b});
     }
     ASSERT_EQ(expected.size(), 2u);
@@ -292,7 +292,7 @@ TEST(ZBuffer, SupersamplingAveragesCoverageOfTheFixedPattern) {
     // pixels: pixel 20 is covered by exactly the samples whose x offset is below 80/256 (a
     // sample on a right edge belongs to the neighbour).
     for (int samples : {4, 16, 5}) {
-        Scene scene = sceneFromJson(emissiveScene(
+        SceneFile scene = sceneFileFromJson(emissiveScene(
             R"({"eye": [0, 0, 1], "target": [0, 0, 0], "fov": 90})",
             R"([{"plane": {"size": 2}, "material": "glow", "rotate": [90, 0, 0], "translate": [-1.365234375, 0, 0]}])",
             64, 64));
@@ -311,7 +311,7 @@ TEST(ZBuffer, SupersamplingAveragesCoverageOfTheFixedPattern) {
 
 TEST(ZBuffer, SameImageForEveryThreadCount) {
     std::string bunny = std::string(ILLUM_SOURCE_DIR) + "/scenes/models";
-    Scene scene = sceneFromJson(R"({
+    SceneFile scene = sceneFileFromJson(R"({
       "image": {"width": 203, "height": 150},
       "camera": {"eye": [0.5, 1.2, 3], "target": [0, 0.4, 0]},
       "render": {"samples": 4},
@@ -325,12 +325,13 @@ TEST(ZBuffer, SameImageForEveryThreadCount) {
                   {"sphere": {"segments": 24}, "material": "b", "scale": 0.4, "translate": [1, 0.4, 0], "shading": "flat"},
                   {"plane": {"size": 6}, "material": "b"}]
     })",
-                                bunny);
+                                        bunny);
     RenderOptions one = scene.options, two = scene.options, three = scene.options;
     one.threads = 1;
     two.threads = 2;
     three.threads = 3;
-    Image a = renderScene(scene, one), b = renderScene(scene, two), c = renderScene(scene, three);
+    Image a = renderScene(scene.scene, one), b = renderScene(scene.scene, two),
+          c = renderScene(scene.scene, three);
     EXPECT_TRUE(a.pixels == b.pixels);
     EXPECT_TRUE(a.pixels == c.pixels);
 }

@@ -106,25 +106,30 @@ Limits limitsOf(const SceneFlags& flags) {
     return limits;
 }
 
-Scene loadFor(const SceneFlags& flags, RenderOptions& options) {
+// The scene and its render settings, the flags overriding the file.
+SceneFile loadFor(const SceneFlags& flags) {
     std::error_code error;
     if (std::filesystem::equivalent(flags.scene, flags.output, error))
         throw UsageError("the output " + excerpt(flags.output, kQuotedPath) +
                          " is the scene file itself");
     // Before the scene is read: a typo in the output's folder should not wait for a render.
     checkOutputPath(flags.output);
-    Scene scene = loadScene(flags.scene, limitsOf(flags));
-    for (const std::string& input : scene.inputs)
+    SceneFile file = loadScene(flags.scene, limitsOf(flags));
+    for (const std::string& input : file.scene.inputs)
         if (std::filesystem::equivalent(input, flags.output, error))
             throw UsageError("the output " + excerpt(flags.output, kQuotedPath) +
                              " is one of the scene's inputs (" + excerpt(input, kQuotedPath) + ")");
-    for (const std::string& warning : scene.warnings)
+    for (const std::string& warning : file.scene.warnings)
         std::fprintf(stderr, "illum: warning: %s\n", warning.c_str());
-    options = scene.options;
-    if (flags.width)
+    RenderOptions& options = file.options;
+    if (flags.width) {
         options.width = *flags.width;
-    if (flags.height)
+        options.widthAt = {};
+    }
+    if (flags.height) {
         options.height = *flags.height;
+        options.heightAt = {};
+    }
     if (flags.samples)
         options.samples = *flags.samples;
     if (flags.threads)
@@ -133,13 +138,12 @@ Scene loadFor(const SceneFlags& flags, RenderOptions& options) {
     override(flags.shading, kShadingNames, options.shading);
     override(flags.specular, kSpecularNames, options.specular);
     override(flags.shadows, kShadowNames, options.shadows);
-    return scene;
+    return file;
 }
 
 // Loads and renders; returns what --stats prints.
 std::string renderNow(const SceneFlags& flags) {
-    RenderOptions options;
-    Scene scene = loadFor(flags, options);
+    const auto [scene, options] = loadFor(flags);
     Stats stats;
     renderToFile(scene, options, flags.output, stats, limitsOf(flags));
     return flags.stats ? stats.report() : "";
@@ -168,8 +172,7 @@ int renderCommand(const SceneFlags& flags, std::optional<double> timeout) {
 }
 
 int compareCommand(const SceneFlags& flags, double timeout) {
-    RenderOptions options;
-    Scene scene = loadFor(flags, options);
+    const auto [scene, options] = loadFor(flags);
     std::vector<Hsr> all;
     for (const auto& [name, hsr] : kHsrNames)
         all.push_back(hsr);

@@ -29,11 +29,14 @@ add_library(illum
     raster/vertex.cpp
     hsr/painter.cpp
     hsr/raycast.cpp
+    hsr/render_shading.cpp
     hsr/scanline.cpp
     hsr/zbuffer.cpp
     ray/bvh.cpp
+    ray/camera_rays.cpp
     shadow/shadow_maps.cpp
     shadow/shadow_rays.cpp
+    shadow/shadows.cpp
     render.cpp
     render_memory.cpp
     report/compare.cpp

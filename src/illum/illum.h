@@ -10,6 +10,7 @@
 #include "image/tone.h"
 #include "render_options.h"
 #include "scene/scene.h"
+#include "scene/scene_loader.h"
 
 namespace illum {
 

@@ -31,9 +31,8 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
             "image";
         // At the side the scene file gives, if it is the one too large (not a flag's).
         const bool byWidth = options.width > limits.maxImageSide;
-        const SourceLocation& where = byWidth ? scene.widthAt : scene.heightAt;
-        const int fromFile = byWidth ? scene.options.width : scene.options.height;
-        if (where.line > 0 && (byWidth ? options.width : options.height) == fromFile)
+        const SourceLocation& where = byWidth ? options.widthAt : options.heightAt;
+        if (where.line > 0)
             throw InputError(where, message);
         throw UsageError(message);
     }

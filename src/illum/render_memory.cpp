@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "hsr/render_shading.h"
 #include "raster/assemble.h"
 #include "raster/rasterize.h"
 #include "raster/tile_renderer.h"
@@ -143,7 +144,7 @@ std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& optio
     std::uint64_t bytes = kBaseBytes + (c.vertices + c.triangles) * sizeof(Colour);
     if (options.shadows == Shadows::Map)
         bytes += shadowMapBytes(scene, options, c, threads);
-    else if (options.shadows == Shadows::Ray && options.hsr != Hsr::Raycast) // it shares one
+    if (tracesSecondaryRays(scene, options) && options.hsr != Hsr::Raycast) // it shares its own
         bytes += c.triangles * kBvhBytesPerTriangle;
 
     switch (options.hsr) {

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/error.h"
 #include "core/parallel.h"
 #include "core/types.h"
 #include "image/tone.h"
@@ -53,6 +54,9 @@ struct RenderOptions {
     Tone tone = Tone::Clamp;
     int samples = 1; // per pixel
     int threads = 0; // 0: one per core
+    // Where the scene file set image.width and image.height (line 0: not from the file, or a
+    // flag has overridden it), so that a side too large for the algorithm is reported there.
+    SourceLocation widthAt, heightAt;
 };
 
 /// The threads to use (options.threads, where 0 means one per core).

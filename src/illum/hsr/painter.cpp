@@ -9,6 +9,7 @@
 #include <queue>
 #include <tuple>
 
+#include "hsr/render_shading.h"
 #include "raster/setup.h"
 #include "raster/tile_renderer.h"
 
@@ -550,7 +551,7 @@ void clipCounted(const ClipTriangle& t, Viewport viewport, const DepthPlanes& de
 }
 
 // Draws triangles in the order given, each over the last (DepthTest::Always).
-Image drawInOrder(const std::vector<ClipTriangle>& triangles, std::size_t sceneTriangles,
+Image drawInOrder(const std::vector<ClipTriangle>& triangles, const Scene& scene,
                   const DepthPlanes& depth, const SurfaceShader& shader,
                   const RenderOptions& options, Stats& stats) {
     StageTimer timer;
@@ -560,12 +561,14 @@ Image drawInOrder(const std::vector<ClipTriangle>& triangles, std::size_t sceneT
     Stats assembly;
     const BinnedTriangles binned =
         assembleTriangles(triangles, viewport, depth, grid, threadCount(options), assembly);
-    stats.trianglesIn += std::int64_t(sceneTriangles);
+    stats.trianglesIn += std::int64_t(scene.triangleCount());
     stats.trianglesClipped += assembly.trianglesClipped;
     stats.trianglesCulled += assembly.trianglesCulled;
     stats.trianglesRasterized += assembly.trianglesRasterized;
     stats.addStage("setup, bin", timer.ms());
-    return renderTiles(binned, grid, DepthTest::Always, shader, options, stats);
+    return renderTiles(binned, grid, DepthTest::Always,
+                       CameraRays(scene.camera, options.width, options.height), shader, options,
+                       stats);
 }
 
 } // namespace
@@ -602,7 +605,7 @@ DepthSorted depthSort(const std::vector<ClipTriangle>& triangles, Viewport viewp
 
 Image renderPainter(const Scene& scene, const RenderOptions& options, Stats& stats) {
     StageTimer timer;
-    const SurfaceShader shader(scene, options);
+    const RenderShading shading(scene, options);
     stats.addStage("shading setup", timer.ms());
 
     const auto clip = cameraVertices(scene, options, stats);
@@ -610,12 +613,12 @@ Image renderPainter(const Scene& scene, const RenderOptions& options, Stats& sta
     const DepthPlanes depth = cameraPlanes(scene);
     const DepthSorted sorted =
         depthSort(clipTriangles(scene, clip), {options.width, options.height}, depth, stats);
-    return drawInOrder(sorted.triangles, scene.triangleCount(), depth, shader, options, stats);
+    return drawInOrder(sorted.triangles, scene, depth, shading.shader(), options, stats);
 }
 
 Image renderPainterNaive(const Scene& scene, const RenderOptions& options, Stats& stats) {
     StageTimer timer;
-    const SurfaceShader shader(scene, options);
+    const RenderShading shading(scene, options);
     stats.addStage("shading setup", timer.ms());
 
     const auto clip = cameraVertices(scene, options, stats);
@@ -648,7 +651,7 @@ Image renderPainterNaive(const Scene& scene, const RenderOptions& options, Stats
         ordered.push_back(triangles[key.second]);
     stats.addStage("sort", timer.ms());
 
-    return drawInOrder(ordered, scene.triangleCount(), depth, shader, options, stats);
+    return drawInOrder(ordered, scene, depth, shading.shader(), options, stats);
 }
 
 } // namespace illum

@@ -1,24 +1,11 @@
 #include "hsr/raycast.h"
 
 #include "core/parallel.h"
+#include "hsr/render_shading.h"
 #include "raster/sample_pattern.h"
-#include "shade/surface_shader.h"
+#include "ray/camera_rays.h"
 
 namespace illum {
-
-PrimaryRay primaryRay(const Camera& camera, int width, int height, float x, float y) {
-    // The frame glm::lookAt builds (in double, as Camera::cameraFromWorld does), and
-    // gluPerspective's extent at unit depth.
-    const glm::dvec3 f = glm::normalize(glm::dvec3(camera.target) - glm::dvec3(camera.eye));
-    const glm::dvec3 r = glm::normalize(glm::cross(f, glm::dvec3(camera.up)));
-    const Vector3 forward(f), right(r), up(glm::cross(r, f));
-    const float halfHeight = std::tan(glm::radians(camera.fov) / 2);
-    const float halfWidth = halfHeight * float(width) / float(height);
-    const float ndcX = 2 * x / float(width) - 1, ndcY = 1 - 2 * y / float(height);
-    // Unit length along `forward`: t is then the eye-space depth the rasteriser calls w.
-    const Vector3 direction = forward + ndcX * halfWidth * right + ndcY * halfHeight * up;
-    return {{camera.eye, direction}, camera.near, camera.far};
-}
 
 Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& stats) {
     StageTimer timer;
@@ -28,11 +15,13 @@ Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& sta
     stats.addStage("bvh build", timer.ms());
 
     timer = StageTimer();
-    const SurfaceShader shader(scene, options, &bvh); // shadow rays reuse the BVH
+    const RenderShading shading(scene, options, &bvh); // secondary rays reuse the BVH
+    const SurfaceShader& shader = shading.shader();
     stats.addStage("shading setup", timer.ms());
 
     timer = StageTimer();
     const std::vector<SampleOffset> pattern = samplePattern(options.samples);
+    const CameraRays camera(scene.camera, options.width, options.height);
     const int threads = threadCount(options);
     const float weight = 1.0f / float(pattern.size());
     Image image(options.width, options.height);
@@ -44,9 +33,8 @@ Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& sta
             for (int x = 0; x < options.width; ++x) {
                 Colour sum(0);
                 for (SampleOffset s : pattern) {
-                    PrimaryRay primary = primaryRay(scene.camera, options.width, options.height,
-                                                    float(x) + float(s.x) / kSubpixel,
-                                                    float(y) + float(s.y) / kSubpixel);
+                    const PrimaryRay primary = camera.at(float(x) + float(s.x) / kSubpixel,
+                                                         float(y) + float(s.y) / kSubpixel);
                     auto hit = bvh.intersect(primary.ray, primary.tMin, primary.tMax);
                     if (!hit) {
                         sum += options.background;
@@ -57,7 +45,8 @@ Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& sta
                     const auto& p = scene.meshes[hit->mesh].positions;
                     Vector3 geometricNormal = glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
                     bool frontFacing = glm::dot(geometricNormal, primary.ray.direction) < 0;
-                    sum += shader.shade(hit->mesh, hit->triangle, hit->bary, frontFacing, hit->t);
+                    sum += shader.shadeSample(
+                        {hit->mesh, hit->triangle, hit->bary, frontFacing, primary.ray}, hit->t);
                 }
                 image.at(x, y) = sum * weight;
             }

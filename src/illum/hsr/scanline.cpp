@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hsr/render_shading.h"
 #include "raster/assemble.h"
 #include "raster/sample_pattern.h"
 #include "raster/tile_renderer.h"
 #include "raster/vertex.h"
-#include "shade/surface_shader.h"
+#include "ray/camera_rays.h"
 
 namespace illum {
 
@@ -142,7 +143,8 @@ constexpr std::uint32_t kNone = 0xFFFFFFFF;
 class ScanlineRenderer {
 public:
     ScanlineRenderer(const Scene& scene, const RenderOptions& options, Stats& stats)
-        : m_options(options), m_stats(stats), m_shader(scene, options),
+        : m_options(options), m_stats(stats), m_shading(scene, options),
+          m_camera(scene.camera, options.width, options.height),
           m_rows(samplePattern(options.samples), options.height) {
         StageTimer timer;
         const Viewport viewport{options.width, options.height};
@@ -188,7 +190,7 @@ public:
             active.resize(kept);
             if (row % n == 0)
                 std::fill(colour.begin(), colour.end(), Colour(0));
-            shadeRow(depth, colour);
+            shadeRow(depth, row, colour);
             if (row % n == n - 1) {
                 for (Colour& c : colour)
                     c /= float(n);
@@ -259,7 +261,9 @@ private:
         }
     }
 
-    void shadeRow(const std::vector<RowSample>& depth, std::vector<Colour>& colour) {
+    void shadeRow(const std::vector<RowSample>& depth, std::int64_t row,
+                  std::vector<Colour>& colour) {
+        const float y = float(m_rows.y(row));
         for (std::size_t x = 0; x < depth.size(); ++x) {
             const RowSample& s = depth[x];
             if (s.triangle == kNone) {
@@ -268,14 +272,16 @@ private:
             }
             const ScanTriangle& t = m_triangles[s.triangle];
             double w = 1 / s.invW;
-            colour[x] += m_shader.shade(t.mesh, t.triangle, glm::vec3(s.baryOverW * w),
-                                        t.frontFacing, float(w));
+            const Ray ray = m_camera.at(float(double(x) + m_rows.offsetX(row)), y).ray;
+            colour[x] += m_shading.shader().shadeSample(
+                {t.mesh, t.triangle, glm::vec3(s.baryOverW * w), t.frontFacing, ray}, float(w));
         }
     }
 
     const RenderOptions& m_options;
     Stats& m_stats;
-    SurfaceShader m_shader;
+    RenderShading m_shading;
+    CameraRays m_camera;
     SampleRows m_rows;
     std::vector<ScanTriangle> m_triangles;
 };

@@ -1,12 +1,13 @@
 #include "hsr/zbuffer.h"
 
+#include "hsr/render_shading.h"
 #include "raster/tile_renderer.h"
 
 namespace illum {
 
 Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats) {
     StageTimer timer;
-    const SurfaceShader shader(scene, options);
+    const RenderShading shading(scene, options);
     stats.addStage("shading setup", timer.ms());
 
     const auto clip = cameraVertices(scene, options, stats);
@@ -18,7 +19,9 @@ Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& sta
                                                      grid, threadCount(options), stats);
     stats.addStage("clip, setup, bin", timer.ms());
 
-    return renderTiles(binned, grid, DepthTest::Nearer, shader, options, stats);
+    return renderTiles(binned, grid, DepthTest::Nearer,
+                       CameraRays(scene.camera, options.width, options.height), shading.shader(),
+                       options, stats);
 }
 
 } // namespace illum

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 #include "core/types.h"
@@ -14,6 +15,16 @@ namespace illum {
 struct Ray {
     Point3 origin;
     Vector3 direction;
+};
+
+/// Where a ray meets a triangle of the scene: which one, where in it, and the ray that found it,
+/// so that shading sees the point from the ray's origin (the eye, or the surface it left).
+struct SurfaceHit {
+    std::int32_t mesh;
+    std::uint32_t triangle;
+    glm::vec3 bary;   // weights of the triangle's corners
+    bool frontFacing; // the ray arrives on the side the winding calls outside
+    Ray ray;
 };
 
 /// A ray prepared for the watertight test: the axis of largest |direction| becomes z, and a

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/limits.h"
 #include "image/compare.h"
 #include "image/image.h"
 #include "render_options.h"

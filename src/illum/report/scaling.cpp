@@ -56,7 +56,7 @@ ScalingStudy runScalingStudy(const ScalingOptions& options,
     ScalingStudy study;
     auto measure = [&](bool triangleSweep, std::size_t triangles, int side) {
         Scene scene = sphereField(triangles);
-        RenderOptions o = scene.options;
+        RenderOptions o;
         o.width = o.height = side;
         o.threads = options.threads;
         for (Hsr hsr : options.algorithms) {

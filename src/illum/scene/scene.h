@@ -7,9 +7,6 @@
 #include <vector>
 
 #include "core/bounds.h"
-#include "core/error.h"
-#include "core/limits.h"
-#include "render_options.h"
 #include "scene/camera.h"
 #include "scene/light.h"
 #include "scene/material.h"
@@ -27,7 +24,6 @@ struct Fog {
 };
 
 struct Scene {
-    RenderOptions options; // as the file says; the CLI overrides fields
     Camera camera;
     std::optional<Fog> fog;
     std::vector<Material> materials; // materials[0] is the default material
@@ -35,17 +31,9 @@ struct Scene {
     std::vector<Mesh> meshes;
     std::vector<std::string> warnings; // worth telling the user, not worth stopping for
     std::vector<std::string> inputs;   // every file read: the scene, its OBJ and MTL files
-    SourceLocation widthAt, heightAt;  // image.width and image.height in the file, if given
 
     std::size_t triangleCount() const;
     Bounds bounds() const; ///< of every mesh vertex
 };
-
-/// Reads a JSON scene and every mesh it names; throws InputError on any bad input, and on any
-/// input that asks for more than `limits` allow, before the work it bounds is done.
-Scene loadScene(const std::string& path, const Limits& limits = {});
-/// The same, from text already in memory; relative paths resolve against `directory`.
-Scene parseScene(const std::string& text, const std::string& fileName, const std::string& directory,
-                 const Limits& limits = {});
 
 } // namespace illum

@@ -9,7 +9,7 @@
 #include "scene/json_reader.h"
 #include "scene/obj_loader.h"
 #include "scene/primitives.h"
-#include "scene/scene.h"
+#include "scene/scene_loader.h"
 #include "scene/transform.h"
 
 namespace illum {
@@ -64,7 +64,7 @@ public:
         : m_document(document), m_directory(std::move(directory)), m_limits(limits),
           m_bytes(documentBytes) {}
 
-    Scene load() {
+    SceneFile load() {
         JsonValue root(m_document, m_document.root(), {});
         if (!root.isObject())
             root.fail("a scene must be a JSON object");
@@ -90,23 +90,23 @@ public:
         for (JsonValue& object : root["objects"].items())
             readObject(object);
         root.rejectUnknownKeys();
-        return std::move(m_scene);
+        return {std::move(m_scene), m_options};
     }
 
 private:
     void readImage(JsonValue image) {
-        RenderOptions& o = m_scene.options;
+        RenderOptions& o = m_options;
         // Where they are, for render(): how large an image may be depends on the algorithm,
         // which a flag may still change.
         if (image.has("width")) {
             JsonValue width = image["width"];
             o.width = int(width.integer(1, m_limits.maxStreamedImageSide));
-            m_scene.widthAt = width.where();
+            o.widthAt = width.where();
         }
         if (image.has("height")) {
             JsonValue height = image["height"];
             o.height = int(height.integer(1, m_limits.maxStreamedImageSide));
-            m_scene.heightAt = height.where();
+            o.heightAt = height.where();
         }
         if (image.has("background"))
             o.background = image["background"].vec3(0, kBrightest);
@@ -147,7 +147,7 @@ private:
     }
 
     void readRender(JsonValue render) {
-        RenderOptions& o = m_scene.options;
+        RenderOptions& o = m_options;
         if (render.has("hsr"))
             o.hsr = pick<Hsr>(render["hsr"], {{"zbuffer", Hsr::ZBuffer},
                                               {"painter", Hsr::Painter},
@@ -477,6 +477,7 @@ private:
     const JsonDocument& m_document;
     std::string m_directory;
     Scene m_scene;
+    RenderOptions m_options;
     const Limits& m_limits;
     std::map<std::string, int> m_materialIndex;
     std::map<std::string, SharedModel> m_models; // by fileKey
@@ -493,8 +494,8 @@ std::size_t Scene::triangleCount() const {
     return n;
 }
 
-Scene parseScene(const std::string& text, const std::string& fileName, const std::string& directory,
-                 const Limits& limits) {
+SceneFile parseScene(const std::string& text, const std::string& fileName,
+                     const std::string& directory, const Limits& limits) {
     const std::uint64_t bytes = text.size() * kJsonBytesPerByte;
     if (bytes > limits.maxMemoryBytes)
         throw InputError({fileName, 0, 0, ""},
@@ -505,12 +506,12 @@ Scene parseScene(const std::string& text, const std::string& fileName, const std
     return Loader(document, directory, limits, bytes).load();
 }
 
-Scene loadScene(const std::string& path, const Limits& limits) {
+SceneFile loadScene(const std::string& path, const Limits& limits) {
     std::string text = readInputFile(path, limits.maxFileBytes);
     std::string directory = std::filesystem::path(path).parent_path().string();
-    Scene scene = parseScene(text, path, directory.empty() ? "." : directory, limits);
-    scene.inputs.insert(scene.inputs.begin(), path);
-    return scene;
+    SceneFile file = parseScene(text, path, directory.empty() ? "." : directory, limits);
+    file.scene.inputs.insert(file.scene.inputs.begin(), path);
+    return file;
 }
 
 } // namespace illum

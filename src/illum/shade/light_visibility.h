@@ -1,18 +1,35 @@
 // The one question shadows answer: how much of light i reaches a surface point.
-// In: a light's index and the point. Out: 1 where lit, 0 in shadow, between at a filtered edge.
+// In: a light's index, the point, and how the light arrives there. Out: 1 where lit, 0 in
+// shadow, between at a filtered edge.
 #pragma once
 
 #include <cstddef>
 
+#include "core/types.h"
+
 namespace illum {
 
-struct SurfacePoint;
+/// A point to be shaded; `normal` is unit length and faces out of the surface.
+struct SurfacePoint {
+    Point3 position;
+    Normal3 normal;
+    bool frontFacing = true; // the viewer is on the side the winding calls outside
+};
 
-/// Shadow maps and shadow rays answer this, so shading does not know which is in use.
+/// How one light (not ambient) arrives at a point; see incidence() in shade/lighting.h.
+struct Incidence {
+    Vector3 toLight; // unit, from the point toward the light
+    float distance;  // to the light; infinite for a directional light
+    float falloff;   // f_att times the spot factor (1 for a directional light)
+};
+
+/// Shadow maps and shadow rays answer this, so shading does not know which is in use; shadow/
+/// makes them and the visibility algorithm hands one to the shader.
 class LightVisibility {
 public:
     virtual ~LightVisibility() = default;
-    virtual float visible(std::size_t light, const SurfacePoint& point) const = 0;
+    virtual float visible(std::size_t light, const SurfacePoint& point,
+                          const Incidence& incidence) const = 0;
 };
 
 } // namespace illum

@@ -35,38 +35,44 @@ Colour emissiveAndAmbient(const Material& material, const std::vector<Light>& li
     return intensity;
 }
 
+std::optional<Incidence> incidence(const Light& light, Point3 point) {
+    switch (light.type) {
+    case LightType::Ambient: return std::nullopt;
+    case LightType::Directional:
+        return Incidence{-light.direction, std::numeric_limits<float>::infinity(), 1};
+    default: break;
+    }
+    const Vector3 offset = light.position - point;
+    const float distance = glm::length(offset);
+    if (distance == 0)
+        return std::nullopt;
+    Incidence in{offset / distance, distance, attenuation(light.attenuation, distance)};
+    if (light.type == LightType::Spot)
+        in.falloff *= spotFactor(light, -in.toLight);
+    return in;
+}
+
 Colour illuminate(const SurfacePoint& point, const Material& material, SpecularModel model,
-                  const std::vector<Light>& lights, Point3 eye, const LightVisibility* shadows) {
+                  const std::vector<Light>& lights, Point3 viewer, const LightVisibility* shadows) {
     Colour intensity = emissiveAndAmbient(material, lights);
     if (!point.frontFacing)
         return intensity;
-    const Vector3 toEye = glm::normalize(eye - point.position);
+    const Vector3 toViewer = glm::normalize(viewer - point.position);
     for (std::size_t i = 0; i < lights.size(); ++i) {
-        const Light& light = lights[i];
-        if (light.type == LightType::Ambient)
+        const std::optional<Incidence> in = incidence(lights[i], point.position);
+        if (!in)
             continue;
-        Vector3 toLight = -light.direction;
-        float factor = 1;
-        if (light.type != LightType::Directional) {
-            Vector3 offset = light.position - point.position;
-            float distance = glm::length(offset);
-            if (distance == 0)
-                continue;
-            toLight = offset / distance;
-            factor = attenuation(light.attenuation, distance);
-            if (light.type == LightType::Spot)
-                factor *= spotFactor(light, -toLight);
-        }
-        float diffuse = lambert(point.normal, toLight);
+        float factor = in->falloff;
+        float diffuse = lambert(point.normal, in->toLight);
         if (factor == 0 || diffuse == 0)
             continue;
-        if (shadows && (factor *= shadows->visible(i, point)) == 0) // asked only where it matters
+        if (shadows && (factor *= shadows->visible(i, point, *in)) == 0) // only where it matters
             continue;
         Colour term = material.kd * diffuse * material.colour;
         if (material.ks != Colour(0))
             term += material.ks *
-                    specularFactor(model, point.normal, toLight, toEye, material.shininess);
-        intensity += factor * light.colour * term;
+                    specularFactor(model, point.normal, in->toLight, toViewer, material.shininess);
+        intensity += factor * lights[i].colour * term;
     }
     return intensity;
 }

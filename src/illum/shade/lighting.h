@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <vector>
 
 #include "core/types.h"
@@ -14,13 +16,6 @@
 #include "shade/light_visibility.h"
 
 namespace illum {
-
-/// A point to be shaded; `normal` is unit length and faces out of the surface.
-struct SurfacePoint {
-    Point3 position;
-    Normal3 normal;
-    bool frontFacing = true; // the viewer is on the side the winding calls outside
-};
 
 /// Lambert 1760: diffuse factor = max(0, N.L).
 inline float lambert(Normal3 n, Vector3 toLight) {
@@ -84,6 +79,12 @@ inline float attenuation(const Attenuation& a, float distance) {
 /// spot's axis and the direction from the light to the point.
 float spotFactor(const Light& spot, Vector3 fromLight);
 
+/// Light evaluation, once for lighting, both shadow methods and the memory estimate: the unit
+/// direction L from `point` toward the light, the distance d, and f_att(d) times the spot factor
+/// (a directional light: L = -direction, d infinite, 1). Nothing for an ambient light, or at the
+/// light's own position, where no direction exists.
+std::optional<Incidence> incidence(const Light& light, Point3 point);
+
 /// Depth cueing: I' = s I + (1 - s) I_fog, s = s_front before z_front, s_back beyond z_back,
 /// linear between, z the eye-space depth along the view axis.
 float depthCueFactor(const Fog& fog, float zEye);
@@ -98,10 +99,10 @@ Colour emissiveAndAmbient(const Material& material, const std::vector<Light>& li
 /// The local illumination equation, per channel:
 /// I = ke + ka Ia Od + sum over lights of f_att spot S (kd Ip max(0, N.L) Od + ks Ip spec),
 /// with no specular where N.L <= 0, and only ke + ka Ia Od on a back face (one-sided lighting).
-/// S is the light's visibility from `shadows` (1 without shadows); ambient and emission are
-/// never shadowed.
+/// V points toward `viewer` (the eye, or where a reflected ray left); S is the light's visibility
+/// from `shadows` (1 without shadows); ambient and emission are never shadowed.
 Colour illuminate(const SurfacePoint& point, const Material& material, SpecularModel model,
-                  const std::vector<Light>& lights, Point3 eye,
+                  const std::vector<Light>& lights, Point3 viewer,
                   const LightVisibility* shadows = nullptr);
 
 } // namespace illum

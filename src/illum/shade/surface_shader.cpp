@@ -1,8 +1,6 @@
 #include "shade/surface_shader.h"
 
 #include "core/parallel.h"
-#include "shadow/shadow_maps.h"
-#include "shadow/shadow_rays.h"
 
 namespace illum {
 
@@ -22,76 +20,90 @@ template <class Body> void forEachChunked(std::size_t count, int threads, Body b
 
 } // namespace
 
-SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options, const Bvh* bvh)
-    : m_scene(scene) {
+std::optional<SurfacePoint> interpolatedPoint(const Mesh& mesh, const SurfaceHit& hit) {
+    const auto& t = mesh.triangles[hit.triangle];
+    const glm::vec3 b = hit.bary;
+    Point3 p =
+        b[0] * mesh.positions[t[0]] + b[1] * mesh.positions[t[1]] + b[2] * mesh.positions[t[2]];
+    Normal3 n = b[0] * mesh.normals[t[0]] + b[1] * mesh.normals[t[1]] + b[2] * mesh.normals[t[2]];
+    float length = glm::length(n);
+    if (length == 0)
+        return std::nullopt;
+    return SurfacePoint{p, n / length, true};
+}
+
+SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
+                             const LightVisibility* shadows)
+    : m_scene(scene), m_shadows(shadows) {
     const Point3 eye = scene.camera.eye;
     const int threads = threadCount(options);
-    if (options.shadows == Shadows::Map)
-        m_shadows = std::make_unique<ShadowMaps>(scene, options);
-    else if (options.shadows == Shadows::Ray)
-        m_shadows = std::make_unique<ShadowRays>(scene, bvh);
-    const LightVisibility* shadows = m_shadows.get();
-    for (const Mesh& mesh : scene.meshes) {
+    for (std::size_t index = 0; index < scene.meshes.size(); ++index) {
+        const Mesh& mesh = scene.meshes[index];
         const Material& material = scene.materials[mesh.material];
-        MeshShading s{mesh.shading.value_or(options.shading),
-                      material.specular.value_or(options.specular),
-                      emissiveAndAmbient(material, scene.lights),
-                      {},
-                      {}};
+        m_meshes.push_back({mesh.shading.value_or(options.shading),
+                            material.specular.value_or(options.specular),
+                            emissiveAndAmbient(material, scene.lights),
+                            {},
+                            {}});
+        MeshShading& s = m_meshes.back();
         if (s.shading == Shading::Gouraud) {
             s.vertexColours.resize(mesh.positions.size());
             forEachChunked(mesh.positions.size(), threads, [&](std::size_t v) {
-                s.vertexColours[v] = illuminate({mesh.positions[v], mesh.normals[v], true},
-                                                material, s.specular, scene.lights, eye, shadows);
+                s.vertexColours[v] = vertexColour(int(index), std::uint32_t(v), eye);
             });
         } else if (s.shading == Shading::Flat) {
             s.faceColours.resize(mesh.triangles.size());
             forEachChunked(mesh.triangles.size(), threads, [&](std::size_t f) {
-                const auto& t = mesh.triangles[f];
-                Point3 p0 = mesh.positions[t[0]], p1 = mesh.positions[t[1]],
-                       p2 = mesh.positions[t[2]];
-                Vector3 n = glm::cross(p1 - p0, p2 - p0);
-                float length = glm::length(n);
-                Point3 centroid = (p0 + p1 + p2) / 3.0f;
-                s.faceColours[f] = length > 0 ? illuminate({centroid, n / length, true}, material,
-                                                           s.specular, scene.lights, eye, shadows)
-                                              : s.unlit;
+                s.faceColours[f] = faceColour(int(index), std::uint32_t(f), eye);
             });
         }
-        m_meshes.push_back(std::move(s));
     }
 }
 
-SurfaceShader::~SurfaceShader() = default;
+Colour SurfaceShader::vertexColour(int mesh, std::uint32_t vertex, Point3 viewer) const {
+    const Mesh& m = m_scene.meshes[mesh];
+    return illuminate({m.positions[vertex], m.normals[vertex], true}, m_scene.materials[m.material],
+                      m_meshes[mesh].specular, m_scene.lights, viewer, m_shadows);
+}
 
-Colour SurfaceShader::shade(int mesh, std::uint32_t triangle, glm::vec3 bary, bool frontFacing,
-                            float zEye) const {
-    const MeshShading& s = m_meshes[mesh];
+Colour SurfaceShader::faceColour(int mesh, std::uint32_t triangle, Point3 viewer) const {
     const Mesh& m = m_scene.meshes[mesh];
     const auto& t = m.triangles[triangle];
-    Colour colour = s.unlit;
-    if (frontFacing) {
-        switch (s.shading) {
-        case Shading::Flat: colour = s.faceColours[triangle]; break;
-        case Shading::Gouraud:
-            colour = bary[0] * s.vertexColours[t[0]] + bary[1] * s.vertexColours[t[1]] +
-                     bary[2] * s.vertexColours[t[2]];
-            break;
-        case Shading::Phong: {
-            Point3 p = bary[0] * m.positions[t[0]] + bary[1] * m.positions[t[1]] +
-                       bary[2] * m.positions[t[2]];
-            Normal3 n =
-                bary[0] * m.normals[t[0]] + bary[1] * m.normals[t[1]] + bary[2] * m.normals[t[2]];
-            float length = glm::length(n);
-            colour = length > 0 ? illuminate({p, n / length, true}, m_scene.materials[m.material],
-                                             s.specular, m_scene.lights, m_scene.camera.eye,
-                                             m_shadows.get())
-                                : s.unlit;
-            break;
-        }
-        }
+    Point3 p0 = m.positions[t[0]], p1 = m.positions[t[1]], p2 = m.positions[t[2]];
+    Vector3 n = glm::cross(p1 - p0, p2 - p0);
+    float length = glm::length(n);
+    Point3 centroid = (p0 + p1 + p2) / 3.0f;
+    return length > 0 ? illuminate({centroid, n / length, true}, m_scene.materials[m.material],
+                                   m_meshes[mesh].specular, m_scene.lights, viewer, m_shadows)
+                      : m_meshes[mesh].unlit;
+}
+
+Colour SurfaceShader::shade(const SurfaceHit& hit) const {
+    const MeshShading& s = m_meshes[hit.mesh];
+    if (!hit.frontFacing)
+        return s.unlit;
+    const Mesh& m = m_scene.meshes[hit.mesh];
+    const Point3 viewer = hit.ray.origin;
+    // The colours computed up front are these same calls with the viewer at the eye.
+    const bool fromEye = viewer == m_scene.camera.eye;
+    switch (s.shading) {
+    case Shading::Flat:
+        return fromEye ? s.faceColours[hit.triangle] : faceColour(hit.mesh, hit.triangle, viewer);
+    case Shading::Gouraud: {
+        const auto& t = m.triangles[hit.triangle];
+        Colour c[3];
+        for (int i = 0; i < 3; ++i)
+            c[i] = fromEye ? s.vertexColours[t[i]] : vertexColour(hit.mesh, t[i], viewer);
+        return hit.bary[0] * c[0] + hit.bary[1] * c[1] + hit.bary[2] * c[2];
     }
-    return m_scene.fog ? depthCue(colour, zEye, *m_scene.fog) : colour;
+    case Shading::Phong: {
+        const std::optional<SurfacePoint> point = interpolatedPoint(m, hit);
+        return point ? illuminate(*point, m_scene.materials[m.material], s.specular, m_scene.lights,
+                                  viewer, m_shadows)
+                     : s.unlit;
+    }
+    }
+    return s.unlit;
 }
 
 } // namespace illum

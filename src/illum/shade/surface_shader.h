@@ -1,47 +1,54 @@
 // The three shading modes over any visibility algorithm: flat, Gouraud and Phong.
-// In: which triangle a sample sees and where in it (perspective-correct barycentrics), the eye
-// depth there. Out: the sample's colour, with depth cueing, before tone.
+// In: a surface hit (which triangle, where in it, the ray it came from) and, for a camera sample,
+// its eye depth. Out: the colour leaving the hit toward the ray's origin, before tone.
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
+#include "ray/ray.h"
 #include "render_options.h"
 #include "scene/scene.h"
 #include "shade/lighting.h"
 
 namespace illum {
 
-class Bvh;
-
-/// Shades points on the scene's triangles. Flat colours (lit once at each triangle's centroid)
-/// and Gouraud colours (lit at each vertex) are computed up front, in parallel; Phong lights
-/// every sample. Every mode calls illuminate(), so modes agree wherever lighting is linear.
-/// With options.shadows set, the shader owns the shadow maps or shadow rays every mode asks;
-/// shadow rays trace through `bvh` where the caller has one (the ray caster), else their own.
+/// Shades points on the scene's triangles, seen from the origin of the ray that found them, so
+/// one call shades a camera sample or a secondary ray. Flat colours (lit at each triangle's
+/// centroid) and Gouraud colours (lit at each vertex) seen from the eye are computed up front, in
+/// parallel, and looked up for camera samples; from anywhere else they are lit as asked. Phong
+/// lights every hit. Every mode calls illuminate(), so modes agree wherever lighting is linear.
 class SurfaceShader {
 public:
-    SurfaceShader(const Scene& scene, const RenderOptions& options, const Bvh* bvh = nullptr);
-    ~SurfaceShader();
+    /// `shadows` (null for none; it must outlive the shader) answers every mode's shadow queries.
+    SurfaceShader(const Scene& scene, const RenderOptions& options, const LightVisibility* shadows);
 
-    /// The colour of triangle `triangle` of mesh `mesh` at barycentrics `bary`.
-    Colour shade(int mesh, std::uint32_t triangle, glm::vec3 bary, bool frontFacing,
-                 float zEye) const;
-
-    Shading shadingOf(int mesh) const { return m_meshes[mesh].shading; }
+    /// The colour leaving the hit toward hit.ray.origin.
+    Colour shade(const SurfaceHit& hit) const;
+    /// A camera sample's colour: shade(hit), depth-cued at eye-space depth zEye.
+    Colour shadeSample(const SurfaceHit& hit, float zEye) const {
+        const Colour colour = shade(hit);
+        return m_scene.fog ? depthCue(colour, zEye, *m_scene.fog) : colour;
+    }
 
 private:
     struct MeshShading {
         Shading shading;
         SpecularModel specular;
         Colour unlit;                      // ke + ka Ia Od: all a back face gets
-        std::vector<Colour> vertexColours; // Gouraud
-        std::vector<Colour> faceColours;   // flat
+        std::vector<Colour> vertexColours; // Gouraud, seen from the eye
+        std::vector<Colour> faceColours;   // flat, seen from the eye
     };
+    Colour vertexColour(int mesh, std::uint32_t vertex, Point3 viewer) const;
+    Colour faceColour(int mesh, std::uint32_t triangle, Point3 viewer) const;
+
     const Scene& m_scene;
-    std::unique_ptr<LightVisibility> m_shadows;
+    const LightVisibility* m_shadows;
     std::vector<MeshShading> m_meshes;
 };
+
+/// The shading point of a hit on `mesh`: the position and the unit normal interpolated from the
+/// triangle's corners; nothing where the corners' normals cancel.
+std::optional<SurfacePoint> interpolatedPoint(const Mesh& mesh, const SurfaceHit& hit);
 
 } // namespace illum

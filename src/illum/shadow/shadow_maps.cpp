@@ -167,7 +167,7 @@ ShadowMaps::ShadowMaps(const Scene& scene, const RenderOptions& options) : m_sce
     }
 }
 
-float ShadowMaps::visible(std::size_t index, const SurfacePoint& point) const {
+float ShadowMaps::visible(std::size_t index, const SurfacePoint& point, const Incidence& in) const {
     const Light& light = m_scene.lights[index];
     const std::vector<DepthMap>& maps = m_maps[index];
     if (maps.empty())
@@ -175,9 +175,7 @@ float ShadowMaps::visible(std::size_t index, const SurfacePoint& point) const {
     // Pass 2: look up a point moved toward the light by the bias and along the normal by the
     // normal offset, in texels at the point's distance (larger where texels are coarse) and at
     // least half the filter's width, so the kernel's taps stay in front of the surface.
-    const Vector3 toLight = light.type == LightType::Directional
-                                ? -light.direction
-                                : glm::normalize(light.position - point.position);
+    const Vector3 toLight = in.toLight;
     auto texelAt = [&](const DepthMap& m) {
         return m.perspective ? m.texelAtUnitDistance *
                                    std::max(glm::dot(point.position - m.origin, m.axis), 0.0f)

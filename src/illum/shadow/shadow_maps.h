@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "raster/clip.h"
+#include "render_options.h"
 #include "scene/scene.h"
 #include "shade/light_visibility.h"
 
@@ -48,7 +49,8 @@ struct DepthMap {
 class ShadowMaps : public LightVisibility {
 public:
     ShadowMaps(const Scene& scene, const RenderOptions& options);
-    float visible(std::size_t light, const SurfacePoint& point) const override;
+    float visible(std::size_t light, const SurfacePoint& point,
+                  const Incidence& incidence) const override;
 
     /// The maps of light i: none for ambient, one for directional and spot, six for point.
     const std::vector<DepthMap>& maps(std::size_t light) const { return m_maps[light]; }
