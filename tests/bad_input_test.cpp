@@ -63,13 +63,21 @@ void meshScene(const fs::path& tmp, const std::string& mesh) {
                                       mesh + "\"}]}\n");
 }
 
+// A scene in {tmp}/scenes whose mesh `name` reaches {tmp}/mesh.obj, outside its folder.
+void meshOutside(const fs::path& tmp, const std::string& name) {
+    fs::copy_file(kInputs / "obj" / "four-triangles.obj", tmp / "mesh.obj");
+    fs::create_directories(tmp / "scenes");
+    meshScene(tmp / "scenes", name);
+}
+
 // A scene in {tmp} that uses the committed mesh obj/NAME by its absolute path.
 std::function<void(const fs::path&)> objRow(const std::string& name) {
     return [name](const fs::path& tmp) { meshScene(tmp, (kInputs / "obj" / name).string()); };
 }
 
+// The committed meshes are outside {tmp}, the scene's folder: their folder is allowed.
 std::string objArgs() {
-    return "{tmp}/scene.json";
+    return "{tmp}/scene.json --allow-path {in}/obj";
 }
 
 // A token of `size` bytes as a file may hold one, and the most of it a message may quote.
@@ -231,9 +239,32 @@ std::vector<BadInput> badInputs() {
              fs::create_directory(tmp / "folder.obj");
              meshScene(tmp, "folder.obj");
          }},
-        {"MeshIsADevice", "{tmp}/scene.json",
+        {"MeshIsADevice", "{tmp}/scene.json --allow-path /dev",
          "{tmp}/scene.json:2:23: mesh /dev/zero: is not a regular file (objects[0].mesh)",
          [](const fs::path& tmp) { meshScene(tmp, "/dev/zero"); }},
+
+        // Meshes are read from the scene's folder and below, and from folders --allow-path
+        // names: a scene from anywhere read the password database, and quoted its words.
+        {"MeshOutsideTheScenesFolder", "{tmp}/scene.json",
+         "{tmp}/scene.json:2:23: mesh /etc/passwd is outside the scene's folder; allow its "
+         "folder with --allow-path (objects[0].mesh)",
+         [](const fs::path& tmp) { meshScene(tmp, "/etc/passwd"); }},
+        {"MeshOutsideTheAllowedFolder", "{tmp}/scene.json --allow-path {tmp}/out",
+         "{tmp}/scene.json:2:23: mesh /etc/passwd is outside the scene's folder; allow its "
+         "folder with --allow-path (objects[0].mesh)",
+         [](const fs::path& tmp) { meshScene(tmp, "/etc/passwd"); }},
+        {"MeshUpThroughDotDot", "{tmp}/scenes/scene.json",
+         "{tmp}/scenes/scene.json:2:23: mesh {tmp}/scenes/../mesh.obj is outside the scene's "
+         "folder; allow its folder with --allow-path (objects[0].mesh)",
+         [](const fs::path& tmp) { meshOutside(tmp, "../mesh.obj"); }},
+        {"MeshThroughALinkOutOfTheFolder", "{tmp}/scenes/scene.json",
+         "{tmp}/scenes/scene.json:2:23: mesh {tmp}/scenes/mesh.obj is outside the scene's "
+         "folder; allow its folder with --allow-path (objects[0].mesh)",
+         [](const fs::path& tmp) {
+             fs::create_directory(tmp / "scenes");
+             fs::create_symlink(tmp / "mesh.obj", tmp / "scenes" / "mesh.obj");
+             meshOutside(tmp, "mesh.obj");
+         }},
         {"UnreadableScene", "{tmp}/secret.json",
          "{tmp}/secret.json: cannot open: Permission denied",
          [](const fs::path& tmp) {
@@ -418,6 +449,7 @@ TEST_P(BadInputTest, ExitsTwoWithTheExactErrorAndWritesNothing) {
         row.setup(tmp);
 
     std::string args = replaceAll(row.args, "{tmp}", tmp.string());
+    args = replaceAll(args, "{in}", kInputs.string());
     if (args.find(" -o ") == std::string::npos)
         args += " -o " + (tmp / "out" / "out.png").string();
     std::istringstream words(args);

@@ -92,6 +92,13 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr) {
     command->add_option("--max-file-size", flags.maxFileMiB, "Largest scene or OBJ file, MiB")
         ->default_str(std::to_string(defaults.maxFileBytes / kMiB))
         ->check(CLI::Range(1, 1 << 20));
+    // One folder an occurrence, so that the scene after it is not taken for a second.
+    command
+        ->add_option("--allow-path", flags.limits.allowedFolders,
+                     "Also read meshes from this folder and below (repeatable); by default only "
+                     "the scene's folder and below")
+        ->check(CLI::ExistingDirectory)
+        ->allow_extra_args(false);
     command->add_option("--max-json-depth", flags.limits.maxJsonDepth, "Deepest nesting in a scene")
         ->capture_default_str()
         ->check(CLI::Range(1, 4096));

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace illum {
 
@@ -27,6 +28,10 @@ struct Limits {
     std::uint64_t maxFileBytes = 1024 * kMiB;   // each scene or OBJ file
     int maxJsonDepth = 64;                      // nlohmann copies and dumps recursively
     std::uint64_t maxMtlBytes = 64 * kMiB;      // each MTL file; a larger one is ignored, warned
+
+    // Where a scene may read: its mesh files must lie in the scene's folder or below, or in one
+    // of these folders or below (--allow-path), links and dot-dots resolved.
+    std::vector<std::string> allowedFolders;
 };
 
 // Number limits, fixed because a float carries them through the renderer.

@@ -1,5 +1,6 @@
 #include "scene/input_file.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -23,6 +24,23 @@ struct Descriptor {
 };
 
 } // namespace
+
+std::filesystem::path resolvedPath(const std::filesystem::path& path) {
+    // The throwing forms would throw for a NUL or a name longer than the system allows.
+    std::error_code error;
+    std::filesystem::path resolved = std::filesystem::weakly_canonical(path, error);
+    if (!error)
+        return resolved;
+    resolved = std::filesystem::absolute(path, error);
+    return (error ? path : resolved).lexically_normal();
+}
+
+bool isInside(const std::filesystem::path& path, const std::filesystem::path& folder) {
+    const std::filesystem::path file = resolvedPath(path), within = resolvedPath(folder);
+    auto [stop, rest] = std::mismatch(within.begin(), within.end(), file.begin(), file.end());
+    // A trailing separator leaves an empty last element ("/a/b/" is "/", "a", "b", "").
+    return stop == within.end() || (std::next(stop) == within.end() && stop->empty());
+}
 
 std::string readInputFile(const std::string& path, std::uint64_t maxBytes) {
     SourceLocation where{path, 0, 0, ""};

@@ -4,9 +4,16 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 namespace illum {
+
+/// `path` with links and dot-dots resolved as far as it exists (the rest normalised), absolute.
+std::filesystem::path resolvedPath(const std::filesystem::path& path);
+
+/// Whether the resolved `path` lies in the resolved `folder` or below it.
+bool isInside(const std::filesystem::path& path, const std::filesystem::path& folder);
 
 /// The contents of a regular file of at most `maxBytes`, UTF-8 byte-order mark removed.
 std::string readInputFile(const std::string& path, std::uint64_t maxBytes);

@@ -393,6 +393,19 @@ private:
         return path.is_relative() ? std::filesystem::path(m_directory) / path : path;
     }
 
+    // A scene from anywhere must not read the machine's files (an absolute path to the password
+    // database was read, and its words quoted in the parse error): only in the scene's folder
+    // or an allowed one, links and dot-dots resolved before the check.
+    void confine(const JsonValue& value, const std::filesystem::path& path) const {
+        if (isInside(path, m_directory))
+            return;
+        for (const std::string& folder : m_limits.allowedFolders)
+            if (isInside(path, folder))
+                return;
+        value.fail("mesh " + excerpt(path.string(), kQuotedPath) +
+                   " is outside the scene's folder; allow its folder with --allow-path");
+    }
+
     // One key per file, however the scene spells its path ("a.obj", "./a.obj", a link).
     static std::string fileKey(const std::filesystem::path& path) {
         std::error_code error;
@@ -414,6 +427,7 @@ private:
     // object: each object gets its own copy of the meshes, and the last one takes the model's.
     std::vector<Mesh> readMesh(JsonValue value, std::optional<int> material) {
         const std::filesystem::path path = meshPath(value.string());
+        confine(value, path);
         SharedModel& shared = m_models[fileKey(path)];
         if (!shared.parsed) {
             parseMesh(value, path, shared); // checks the triangles against the limit
