@@ -4,9 +4,24 @@
 
 namespace illum {
 
+CaptionLine fitCaption(const Font& font, const std::string& text, int height, int width) {
+    for (int h = height; h >= kSmallestCaption; --h)
+        if (font.width(text, h) <= width)
+            return {text, h};
+    std::string cut = text;
+    while (!cut.empty() && font.width(cut + "...", kSmallestCaption) > width) {
+        cut.pop_back();
+        while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0) == 0x80)
+            cut.pop_back(); // a whole UTF-8 character at a time
+        if (!cut.empty() && static_cast<unsigned char>(cut.back()) >= 0xC0)
+            cut.pop_back();
+    }
+    return {cut.empty() ? "" : cut + "...", kSmallestCaption};
+}
+
 Image contactSheet(const std::vector<Captioned>& cells, int columns, const Font& font) {
     constexpr int kMargin = 12, kTitle = 18, kLine = 14;
-    int cellWidth = 0, cellHeight = 0;
+    int cellWidth = kCaptionWidth, cellHeight = 0;
     std::size_t lines = 0;
     for (const Captioned& c : cells) {
         cellWidth = std::max(cellWidth, c.image.width);
@@ -27,7 +42,10 @@ Image contactSheet(const std::vector<Captioned>& cells, int columns, const Font&
                 sheet.at(x0 + x, y0 + y) = image.at(x, y);
         int baseline = y0 + cellHeight + kTitle + 4;
         for (std::size_t l = 0; l < cells[i].lines.size(); ++l) {
-            font.draw(sheet, x0, baseline, cells[i].lines[l], l == 0 ? kTitle : kLine,
+            // Only ever smaller than the line's height, so lines cannot overlap either.
+            const CaptionLine line =
+                fitCaption(font, cells[i].lines[l], l == 0 ? kTitle : kLine, cellWidth);
+            font.draw(sheet, x0, baseline, line.text, line.height,
                       l == 0 ? Colour(1) : Colour(0.75f));
             baseline += kLine + 6;
         }
