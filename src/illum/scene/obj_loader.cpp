@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <set>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -275,10 +276,8 @@ private:
         if (names.empty())
             warn(s.line, "mtllib names no file");
         for (const std::string& name : names)
-            if (std::find(m_mtlNames.begin(), m_mtlNames.end(), name) == m_mtlNames.end()) {
-                m_mtlNames.push_back(name);
+            if (m_mtlNames.insert(name).second) // each file once
                 materialFile(name, s.line);
-            }
     }
 
     void materialFile(const std::string& name, int line) {
@@ -361,10 +360,10 @@ private:
                     triangulator.triangulate(polygon, triangles, testsLeft);
                 if (result.kind == PolygonKind::TooIntricate)
                     fail(face.offset, "this face of " + std::to_string(face.count) +
-                                          " corners is too intricate to triangulate (it would "
-                                          "take more than " +
+                                          " corners is too intricate to triangulate: the file's "
+                                          "faces would take more than " +
                                           std::to_string(kMaxTriangulationTests) +
-                                          " tests); split it into smaller faces");
+                                          " tests; split it into smaller faces");
                 testsLeft -= result.tests;
                 Noted* noted = result.kind == PolygonKind::Crossed  ? &crossed
                                : result.kind == PolygonKind::NoArea ? &noArea
@@ -434,7 +433,7 @@ private:
     std::vector<UsedName> m_usedNames;
     std::map<std::string, int> m_usedIndex;
     int m_material = -1;
-    std::vector<std::string> m_mtlNames;
+    std::set<std::string> m_mtlNames;
     MtlLibrary m_library;
     ObjModel m_model;
 };

@@ -7,6 +7,8 @@ namespace illum {
 
 namespace {
 
+constexpr std::uint32_t kNone = UINT32_MAX;
+
 // Twice the signed area of the triangle (a, b, c): positive when it turns counter-clockwise.
 double orient(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
     return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
@@ -51,19 +53,13 @@ PolygonTriangulator::triangulate(std::span<const Point3> corners,
     m_points.resize(n);
     m_prev.resize(n);
     m_next.resize(n);
-    m_removed.assign(n, 0);
-    m_reflex.clear();
     for (std::uint32_t i = 0; i < n; ++i) {
         m_points[i] = {double(corners[i][u]) - double(corners[0][u]),
                        double(corners[i][v]) - double(corners[0][v])};
         m_prev[i] = (i + n - 1) % n;
         m_next[i] = (i + 1) % n;
     }
-    // Only a reflex (or straight) corner can lie inside an ear of a simple polygon, so only
-    // those are tested: a convex polygon needs no test at all.
-    for (std::uint32_t i = 0; i < n; ++i)
-        if (orient(m_points[m_prev[i]], m_points[i], m_points[m_next[i]]) <= 0)
-            m_reflex.push_back(i);
+    listReflexCorners();
 
     // Starting at corner 1 and stepping on after each ear makes a convex polygon the fan
     // from corner 0, as OBJ readers have always split it.
@@ -137,17 +133,17 @@ bool PolygonTriangulator::isEar(std::uint32_t a, std::uint32_t b, std::uint32_t 
                                 std::uint64_t& tests) {
     const glm::dvec2 pa = m_points[a], pb = m_points[b], pc = m_points[c];
     const glm::dvec2 low = glm::min(pa, glm::min(pb, pc)), high = glm::max(pa, glm::max(pb, pc));
-    for (std::size_t k = 0; k < m_reflex.size();) {
-        const std::uint32_t p = m_reflex[k];
-        if (m_removed[p]) { // cut or passed over since it was listed
-            m_reflex[k] = m_reflex.back();
-            m_reflex.pop_back();
-            continue;
-        }
-        ++k;
+    // Every point of the box has a z-code between its corners' (Morton order keeps both axes'
+    // order), so the listed corners in it are in that run.
+    const std::uint32_t last = zCode(high);
+    const auto size = std::uint32_t(m_zCode.size());
+    auto first = std::uint32_t(std::lower_bound(m_zCode.begin(), m_zCode.end(), zCode(low)) -
+                               m_zCode.begin());
+    for (std::uint32_t k = liveFrom(first); k < size && m_zCode[k] <= last; k = liveFrom(k + 1)) {
+        const std::uint32_t p = m_zCorner[k];
+        ++tests;
         if (p == a || p == b || p == c)
             continue;
-        ++tests;
         const glm::dvec2 q = m_points[p];
         if (q.x < low.x || q.y < low.y || q.x > high.x || q.y > high.y)
             continue;
@@ -156,25 +152,82 @@ bool PolygonTriangulator::isEar(std::uint32_t a, std::uint32_t b, std::uint32_t 
         if (q == pa || q == pb || q == pc)
             continue;
         // Inside or on the boundary: a corner on the new edge (a, c) would be touched by it.
-        if (orient(pa, pb, q) >= 0 && orient(pb, pc, q) >= 0 && orient(pc, pa, q) >= 0) {
-            // Cutting ears beside it only ever makes a corner more convex: listed as reflex,
-            // it may be convex by now, and then it blocks nothing.
-            if (orient(m_points[m_prev[p]], q, m_points[m_next[p]]) > 0) {
-                m_reflex[k - 1] = m_reflex.back();
-                m_reflex.pop_back();
-                --k;
-                continue;
-            }
+        if (orient(pa, pb, q) >= 0 && orient(pb, pc, q) >= 0 && orient(pc, pa, q) >= 0)
             return false;
-        }
     }
     return true;
 }
 
 void PolygonTriangulator::unlink(std::uint32_t i) {
-    m_next[m_prev[i]] = m_next[i];
-    m_prev[m_next[i]] = m_prev[i];
-    m_removed[i] = 1;
+    const std::uint32_t a = m_prev[i], c = m_next[i];
+    m_next[a] = c;
+    m_prev[c] = a;
+    delist(i);
+    // Cutting an ear only ever makes its neighbours more convex (in a simple polygon): a reflex
+    // one that turns convex can no longer block an ear.
+    for (std::uint32_t j : {a, c})
+        if (m_zIndex[j] != kNone &&
+            orient(m_points[m_prev[j]], m_points[j], m_points[m_next[j]]) > 0)
+            delist(j);
+}
+
+void PolygonTriangulator::listReflexCorners() {
+    const auto n = std::uint32_t(m_points.size());
+    glm::dvec2 low = m_points[0], high = m_points[0];
+    for (glm::dvec2 p : m_points) {
+        low = glm::min(low, p);
+        high = glm::max(high, p);
+    }
+    m_zLow = low;
+    for (int axis = 0; axis < 2; ++axis)
+        m_zScale[axis] = high[axis] > low[axis] ? 65535 / (high[axis] - low[axis]) : 0;
+    // Only a reflex (or straight) corner can lie inside an ear of a simple polygon, so only
+    // those are listed: a convex polygon needs no test at all.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> listed; // (z-code, corner)
+    for (std::uint32_t i = 0; i < n; ++i)
+        if (orient(m_points[m_prev[i]], m_points[i], m_points[m_next[i]]) <= 0)
+            listed.emplace_back(zCode(m_points[i]), i);
+    std::sort(listed.begin(), listed.end());
+    const auto size = std::uint32_t(listed.size());
+    m_zCode.resize(size);
+    m_zCorner.resize(size);
+    m_zSkip.resize(size + 1);
+    m_zIndex.assign(n, kNone);
+    for (std::uint32_t k = 0; k < size; ++k) {
+        m_zCode[k] = listed[k].first;
+        m_zCorner[k] = listed[k].second;
+        m_zIndex[listed[k].second] = k;
+    }
+    for (std::uint32_t k = 0; k <= size; ++k)
+        m_zSkip[k] = k; // m_zSkip[size] ends every run
+}
+
+void PolygonTriangulator::delist(std::uint32_t i) {
+    if (m_zIndex[i] == kNone)
+        return;
+    m_zSkip[m_zIndex[i]] = m_zIndex[i] + 1;
+    m_zIndex[i] = kNone;
+}
+
+std::uint32_t PolygonTriangulator::liveFrom(std::uint32_t k) {
+    while (m_zSkip[k] != k) {
+        m_zSkip[k] = m_zSkip[m_zSkip[k]];
+        k = m_zSkip[k];
+    }
+    return k;
+}
+
+std::uint32_t PolygonTriangulator::zCode(glm::dvec2 p) const {
+    // 16 bits an axis over the polygon's box, interleaved (x in the even bits).
+    auto spread = [](std::uint32_t x) {
+        x = (x | (x << 8)) & 0x00FF00FFu;
+        x = (x | (x << 4)) & 0x0F0F0F0Fu;
+        x = (x | (x << 2)) & 0x33333333u;
+        x = (x | (x << 1)) & 0x55555555u;
+        return x;
+    };
+    const glm::dvec2 q = glm::clamp((p - m_zLow) * m_zScale, glm::dvec2(0), glm::dvec2(65535));
+    return spread(std::uint32_t(q.x)) | (spread(std::uint32_t(q.y)) << 1);
 }
 
 } // namespace illum

@@ -41,10 +41,18 @@ public:
 private:
     bool isEar(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint64_t& tests);
     void unlink(std::uint32_t i);
+    void listReflexCorners();
+    void delist(std::uint32_t i);
+    std::uint32_t liveFrom(std::uint32_t k);
+    std::uint32_t zCode(glm::dvec2 p) const;
 
     std::vector<glm::dvec2> m_points;
-    std::vector<std::uint32_t> m_prev, m_next, m_reflex;
-    std::vector<char> m_removed;
+    std::vector<std::uint32_t> m_prev, m_next;
+    // The reflex corners in z-order (Morton order of their position), so that the corners in
+    // an ear's box are found by one run along it, as earcut does; a corner leaves the list when
+    // it is cut or turns convex (m_zSkip: to the next one still listed, path-halved).
+    std::vector<std::uint32_t> m_zCode, m_zCorner, m_zSkip, m_zIndex;
+    glm::dvec2 m_zLow{0}, m_zScale{0};
 };
 
 /// Newell's normal of a polygon: twice its vector area (its length is twice the area of a planar
