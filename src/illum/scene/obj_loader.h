@@ -36,6 +36,6 @@ ObjModel parseObj(std::string text, const std::string& path, const Limits& limit
 
 /// The most corner-in-triangle tests ear clipping may make for one OBJ file (a few seconds); a
 /// face that would need more is refused at its line and column. A convex face needs none.
-inline constexpr std::uint64_t kMaxTriangulationTests = 1'000'000'000;
+inline constexpr std::uint64_t kMaxTriangulationTests = 200'000'000;
 
 } // namespace illum

@@ -131,29 +131,52 @@ PolygonTriangulator::triangulate(std::span<const Point3> corners,
 
 bool PolygonTriangulator::isEar(std::uint32_t a, std::uint32_t b, std::uint32_t c,
                                 std::uint64_t& tests) {
+    if (m_listed == 0) // every corner left is convex
+        return true;
     const glm::dvec2 pa = m_points[a], pb = m_points[b], pc = m_points[c];
     const glm::dvec2 low = glm::min(pa, glm::min(pb, pc)), high = glm::max(pa, glm::max(pb, pc));
-    // Every point of the box has a z-code between its corners' (Morton order keeps both axes'
-    // order), so the listed corners in it are in that run.
-    const std::uint32_t last = zCode(high);
-    const auto size = std::uint32_t(m_zCode.size());
-    auto first = std::uint32_t(std::lower_bound(m_zCode.begin(), m_zCode.end(), zCode(low)) -
-                               m_zCode.begin());
-    for (std::uint32_t k = liveFrom(first); k < size && m_zCode[k] <= last; k = liveFrom(k + 1)) {
-        const std::uint32_t p = m_zCorner[k];
-        ++tests;
-        if (p == a || p == b || p == c)
+    const glm::dvec2 triangle[3] = {pa, pb, pc};
+    for (std::uint32_t y = row(low.y), lastRow = row(high.y); y <= lastRow; ++y) {
+        // The triangle's extent in x within this row: at its corners and where its edges
+        // cross the row's lower and upper lines; a column more each side for the rounding.
+        const double y0 = std::max(low.y, m_gridLow.y + y / m_gridScale.y);
+        const double y1 = std::min(high.y, m_gridLow.y + (y + 1) / m_gridScale.y);
+        double x0 = high.x, x1 = low.x;
+        for (int e = 0; e < 3; ++e) {
+            const glm::dvec2 p = triangle[e], q = triangle[(e + 1) % 3];
+            if (p.y >= y0 && p.y <= y1) {
+                x0 = std::min(x0, p.x);
+                x1 = std::max(x1, p.x);
+            }
+            for (double line : {y0, y1})
+                if ((p.y < line) != (q.y < line)) {
+                    const double x = p.x + (q.x - p.x) * ((line - p.y) / (q.y - p.y));
+                    x0 = std::min(x0, x);
+                    x1 = std::max(x1, x);
+                }
+        }
+        if (x0 > x1)
             continue;
-        const glm::dvec2 q = m_points[p];
-        if (q.x < low.x || q.y < low.y || q.x > high.x || q.y > high.y)
-            continue;
-        // A corner at the same place as one of the ear's (a polygon that touches itself, as
-        // one with a hole cut in through a slit does) does not block it.
-        if (q == pa || q == pb || q == pc)
-            continue;
-        // Inside or on the boundary: a corner on the new edge (a, c) would be touched by it.
-        if (orient(pa, pb, q) >= 0 && orient(pb, pc, q) >= 0 && orient(pc, pa, q) >= 0)
-            return false;
+        const std::uint32_t first = column(x0) - (column(x0) > 0);
+        const std::uint32_t last = std::min(column(x1) + 1, m_columns - 1);
+        for (std::uint32_t x = first; x <= last; ++x) {
+            const std::uint32_t cell = y * m_columns + x;
+            ++tests;
+            for (std::uint32_t k = 0; k < m_cellCount[cell]; ++k) {
+                const std::uint32_t p = m_cellCorners[m_cellStart[cell] + k];
+                ++tests;
+                if (p == a || p == b || p == c)
+                    continue;
+                const glm::dvec2 q = m_points[p];
+                // A corner at the same place as one of the ear's (a polygon that touches
+                // itself, as one with a hole cut in through a slit does) does not block it.
+                if (q == pa || q == pb || q == pc)
+                    continue;
+                // Inside or on the boundary: a corner on the new edge (a, c) would be touched.
+                if (orient(pa, pb, q) >= 0 && orient(pb, pc, q) >= 0 && orient(pc, pa, q) >= 0)
+                    return false;
+            }
+        }
     }
     return true;
 }
@@ -166,7 +189,7 @@ void PolygonTriangulator::unlink(std::uint32_t i) {
     // Cutting an ear only ever makes its neighbours more convex (in a simple polygon): a reflex
     // one that turns convex can no longer block an ear.
     for (std::uint32_t j : {a, c})
-        if (m_zIndex[j] != kNone &&
+        if (m_slotOf[j] != kNone &&
             orient(m_points[m_prev[j]], m_points[j], m_points[m_next[j]]) > 0)
             delist(j);
 }
@@ -178,56 +201,61 @@ void PolygonTriangulator::listReflexCorners() {
         low = glm::min(low, p);
         high = glm::max(high, p);
     }
-    m_zLow = low;
-    for (int axis = 0; axis < 2; ++axis)
-        m_zScale[axis] = high[axis] > low[axis] ? 65535 / (high[axis] - low[axis]) : 0;
     // Only a reflex (or straight) corner can lie inside an ear of a simple polygon, so only
     // those are listed: a convex polygon needs no test at all.
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> listed; // (z-code, corner)
+    m_cellOf.assign(n, kNone);
+    std::uint32_t listed = 0;
     for (std::uint32_t i = 0; i < n; ++i)
-        if (orient(m_points[m_prev[i]], m_points[i], m_points[m_next[i]]) <= 0)
-            listed.emplace_back(zCode(m_points[i]), i);
-    std::sort(listed.begin(), listed.end());
-    const auto size = std::uint32_t(listed.size());
-    m_zCode.resize(size);
-    m_zCorner.resize(size);
-    m_zSkip.resize(size + 1);
-    m_zIndex.assign(n, kNone);
-    for (std::uint32_t k = 0; k < size; ++k) {
-        m_zCode[k] = listed[k].first;
-        m_zCorner[k] = listed[k].second;
-        m_zIndex[listed[k].second] = k;
-    }
-    for (std::uint32_t k = 0; k <= size; ++k)
-        m_zSkip[k] = k; // m_zSkip[size] ends every run
+        if (orient(m_points[m_prev[i]], m_points[i], m_points[m_next[i]]) <= 0) {
+            m_cellOf[i] = 0;
+            ++listed;
+        }
+    // About one corner a cell, the cells as square as the box allows.
+    const glm::dvec2 size = high - low;
+    const double aspect = size.y > 0 ? size.x / size.y : 1;
+    m_columns = std::uint32_t(std::clamp(std::sqrt(listed * aspect), 1.0, 4096.0));
+    m_rows = std::uint32_t(std::clamp(std::ceil(listed / double(m_columns)), 1.0, 4096.0));
+    m_gridLow = low;
+    m_gridScale = {size.x > 0 ? m_columns / size.x : 0, size.y > 0 ? m_rows / size.y : 0};
+    const std::uint32_t cells = m_columns * m_rows;
+    m_cellStart.assign(cells + 1, 0);
+    m_cellCount.assign(cells, 0);
+    for (std::uint32_t i = 0; i < n; ++i)
+        if (m_cellOf[i] != kNone) {
+            m_cellOf[i] = row(m_points[i].y) * m_columns + column(m_points[i].x);
+            ++m_cellStart[m_cellOf[i] + 1];
+        }
+    for (std::uint32_t cell = 0; cell < cells; ++cell)
+        m_cellStart[cell + 1] += m_cellStart[cell];
+    m_cellCorners.resize(listed);
+    m_listed = listed;
+    m_slotOf.assign(n, kNone);
+    for (std::uint32_t i = 0; i < n; ++i)
+        if (m_cellOf[i] != kNone) {
+            const std::uint32_t cell = m_cellOf[i];
+            m_slotOf[i] = m_cellCount[cell]++;
+            m_cellCorners[m_cellStart[cell] + m_slotOf[i]] = i;
+        }
 }
 
 void PolygonTriangulator::delist(std::uint32_t i) {
-    if (m_zIndex[i] == kNone)
+    if (m_slotOf[i] == kNone)
         return;
-    m_zSkip[m_zIndex[i]] = m_zIndex[i] + 1;
-    m_zIndex[i] = kNone;
+    // The cell's last corner takes its place.
+    const std::uint32_t cell = m_cellOf[i], last = --m_cellCount[cell];
+    const std::uint32_t moved = m_cellCorners[m_cellStart[cell] + last];
+    m_cellCorners[m_cellStart[cell] + m_slotOf[i]] = moved;
+    m_slotOf[moved] = m_slotOf[i];
+    m_slotOf[i] = kNone;
+    --m_listed;
 }
 
-std::uint32_t PolygonTriangulator::liveFrom(std::uint32_t k) {
-    while (m_zSkip[k] != k) {
-        m_zSkip[k] = m_zSkip[m_zSkip[k]];
-        k = m_zSkip[k];
-    }
-    return k;
+std::uint32_t PolygonTriangulator::column(double x) const {
+    return std::uint32_t(std::clamp((x - m_gridLow.x) * m_gridScale.x, 0.0, m_columns - 1.0));
 }
 
-std::uint32_t PolygonTriangulator::zCode(glm::dvec2 p) const {
-    // 16 bits an axis over the polygon's box, interleaved (x in the even bits).
-    auto spread = [](std::uint32_t x) {
-        x = (x | (x << 8)) & 0x00FF00FFu;
-        x = (x | (x << 4)) & 0x0F0F0F0Fu;
-        x = (x | (x << 2)) & 0x33333333u;
-        x = (x | (x << 1)) & 0x55555555u;
-        return x;
-    };
-    const glm::dvec2 q = glm::clamp((p - m_zLow) * m_zScale, glm::dvec2(0), glm::dvec2(65535));
-    return spread(std::uint32_t(q.x)) | (spread(std::uint32_t(q.y)) << 1);
+std::uint32_t PolygonTriangulator::row(double y) const {
+    return std::uint32_t(std::clamp((y - m_gridLow.y) * m_gridScale.y, 0.0, m_rows - 1.0));
 }
 
 } // namespace illum

@@ -43,16 +43,18 @@ private:
     void unlink(std::uint32_t i);
     void listReflexCorners();
     void delist(std::uint32_t i);
-    std::uint32_t liveFrom(std::uint32_t k);
-    std::uint32_t zCode(glm::dvec2 p) const;
+    std::uint32_t column(double x) const;
+    std::uint32_t row(double y) const;
 
     std::vector<glm::dvec2> m_points;
     std::vector<std::uint32_t> m_prev, m_next;
-    // The reflex corners in z-order (Morton order of their position), so that the corners in
-    // an ear's box are found by one run along it, as earcut does; a corner leaves the list when
-    // it is cut or turns convex (m_zSkip: to the next one still listed, path-halved).
-    std::vector<std::uint32_t> m_zCode, m_zCorner, m_zSkip, m_zIndex;
-    glm::dvec2 m_zLow{0}, m_zScale{0};
+    // The reflex corners in a grid of about one a cell over the polygon's box, so that the
+    // corners an ear might hold are found in the cells the ear's triangle touches, a few for an
+    // ear however thin and slanted; a corner leaves its cell when it is cut or turns convex.
+    // Cell c holds m_cellCorners[m_cellStart[c], m_cellStart[c] + m_cellCount[c]).
+    std::vector<std::uint32_t> m_cellStart, m_cellCount, m_cellCorners, m_cellOf, m_slotOf;
+    glm::dvec2 m_gridLow{0}, m_gridScale{0};
+    std::uint32_t m_columns = 1, m_rows = 1, m_listed = 0;
 };
 
 /// Newell's normal of a polygon: twice its vector area (its length is twice the area of a planar
