@@ -44,14 +44,14 @@ std::vector<ClipTriangle> sceneClipTriangles(const SceneFile& file) {
 DepthSorted sortScene(const SceneFile& file) {
     Stats stats;
     return depthSort(sceneClipTriangles(file), {file.options.width, file.options.height},
-                     cameraPlanes(file.scene), stats);
+                     cameraPlanes(file.scene), depthSortBudget(file.scene.triangleCount()), stats);
 }
 
 // Screen positions (pixels) of the corners of every triangle the depth sort draws: the scene's
 // triangles and, where it split them, their pieces.
 test::ScreenTriangles drawnTriangles(const SceneFile& file) {
     test::ScreenTriangles out;
-    for (const ClipTriangle& t : sortScene(file).triangles) {
+    for (const ClipTriangle& t : sortScene(file).ordered) {
         std::array<glm::vec2, 3> s;
         for (int i = 0; i < 3; ++i)
             s[i] = test::toScreen(t.corners[i].position, file.options.width, file.options.height);
@@ -115,7 +115,7 @@ TEST(Painter, MatchesTheZBufferBitForBitWhereNothingCrosses) {
         DepthSorted sorted = sortScene(scene);
         EXPECT_GT(sorted.counts.moves, 0);
         EXPECT_EQ(sorted.counts.splits, 0);
-        EXPECT_EQ(sorted.counts.fallbacks, 0);
+        EXPECT_EQ(sorted.counts.leftOver, 0);
     }
 }
 
@@ -147,9 +147,10 @@ Image paintMeshesInOrder(const SceneFile& file, const std::vector<int>& order) {
     const SurfaceShader shader(file.scene, options, nullptr);
     BinnedTriangles binned =
         assembleTriangles(ordered, viewport, cameraPlanes(file.scene), grid, 1, stats);
-    return renderTiles(binned, grid, DepthTest::Always,
-                       CameraRays(file.scene.camera, options.width, options.height), shader,
-                       options, stats);
+    for (BinnedTriangles::Chunk& chunk : binned.chunks)
+        chunk.test = DepthTest::Always;
+    return renderTiles(binned, grid, CameraRays(file.scene.camera, options.width, options.height),
+                       shader, options, stats);
 }
 
 TEST(Painter, NoOrderOfTheCyclicPlanksIsRightButTheDepthSortIs) {
@@ -174,7 +175,7 @@ TEST(Painter, NoOrderOfTheCyclicPlanksIsRightButTheDepthSortIs) {
 
     DepthSorted sorted = sortScene(scene);
     EXPECT_GE(sorted.counts.splits, 1) << "a cycle can only be broken by a split";
-    EXPECT_EQ(sorted.counts.fallbacks, 0);
+    EXPECT_EQ(sorted.counts.leftOver, 0);
 }
 
 // Two lit triangles that pass through each other along a line, and a third seen from behind
@@ -221,7 +222,7 @@ TEST(Painter, CutsInterpenetratingTrianglesAlongTheirCrossing) {
 
     DepthSorted sorted = sortScene(scene);
     EXPECT_GE(sorted.counts.splits, 2) << "each crossing needs a cut";
-    EXPECT_EQ(sorted.counts.fallbacks, 0);
+    EXPECT_EQ(sorted.counts.leftOver, 0);
 }
 
 TEST(Painter, SplitsOnlyWhatOverlapsOnScreen) {
@@ -247,7 +248,7 @@ f 4 5 6
     })",
                                         dir.path().string());
     DepthSorted sorted = sortScene(scene);
-    EXPECT_EQ(sorted.triangles.size(), 2u);
+    EXPECT_EQ(sorted.ordered.size(), 2u);
     EXPECT_EQ(sorted.counts.pairsTested, 1);
     EXPECT_EQ(sorted.counts.splits, 0);
     EXPECT_EQ(sorted.counts.moves, 0);
@@ -269,8 +270,8 @@ TEST(Painter, SplitPiecesKeepTheirTrianglesFacingAndCoverItExactly) {
     for (const ClipTriangle& t : sceneClipTriangles(scene))
         original[{t.mesh, t.triangle}] = screenArea(t);
     DepthSorted sorted = sortScene(scene);
-    ASSERT_GT(sorted.triangles.size(), original.size()) << "nothing was split";
-    for (const ClipTriangle& t : sorted.triangles) {
+    ASSERT_GT(sorted.ordered.size(), original.size()) << "nothing was split";
+    for (const ClipTriangle& t : sorted.ordered) {
         double area = screenArea(t), parent = original.at({t.mesh, t.triangle});
         // Facing comes from the winding: a piece must turn the way its triangle does.
         EXPECT_GT(area * parent, 0)
@@ -316,7 +317,7 @@ SceneFile triangleSoup(const test::TempDir& dir, unsigned seed, int count) {
 
 TEST(Painter, AgreesWithTheZBufferOnRandomTriangleSoups) {
     // Measured over these 40 soups of 20: 0 pixels differ away from edges, 11 in all (of 432000)
-    // near them, at most 2 in one soup; the naive sort gets 4735 wrong; no fallbacks.
+    // near them, at most 2 in one soup; the naive sort gets 4735 wrong; nothing left over.
     test::TempDir dir;
     long nearEdges = 0, mostInOne = 0, naiveWrong = 0;
     for (unsigned seed = 0; seed < 40; ++seed) {
@@ -331,7 +332,7 @@ TEST(Painter, AgreesWithTheZBufferOnRandomTriangleSoups) {
         nearEdges += differing;
         mostInOne = std::max(mostInOne, differing);
         DepthSorted sorted = sortScene(scene);
-        EXPECT_EQ(sorted.counts.fallbacks, 0) << "seed " << seed;
+        EXPECT_EQ(sorted.counts.leftOver, 0) << "seed " << seed;
     }
     // The soups must be ones where order matters, or agreement proves nothing.
     EXPECT_GT(naiveWrong, 2000);

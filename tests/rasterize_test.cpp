@@ -70,7 +70,7 @@ void expectCoveredExactlyOnce(Viewport viewport, int cells, int samples, unsigne
     for (const ScreenTriangle& t : triangles)
         ASSERT_EQ(t.frontFacing, triangles[0].frontFacing) << "the test mesh folded over";
     RasterCounters counters;
-    rasterizeTile(oneTile(triangles), 0, pattern, DepthTest::Nearer, tile, counters);
+    rasterizeTile(oneTile(triangles), 0, pattern, tile, counters);
     // Every sample covered, and no sample covered twice: the fragment count is exact.
     EXPECT_EQ(counters.fragments, std::int64_t(tile.samples.size()));
     std::size_t uncovered = 0;
@@ -111,7 +111,7 @@ TEST(Rasterize, EdgesThroughSampleCentresGoToOneSideOnly) {
     }
     TileBuffer tile{0, 0, 33, 33, 1, std::vector<VisibilitySample>(33 * 33)};
     RasterCounters counters;
-    rasterizeTile(oneTile(triangles), 0, samplePattern(1), DepthTest::Nearer, tile, counters);
+    rasterizeTile(oneTile(triangles), 0, samplePattern(1), tile, counters);
     // The grid spans centres 0.5 .. 32.5: pixels 0..31 in each axis have their centre inside
     // the half-open span, or on its top/left border. Exactly 32 x 32 samples.
     EXPECT_EQ(counters.fragments, 32 * 32);

@@ -22,6 +22,14 @@ std::ostream& operator<<(std::ostream& out, const MemoryCase& c) {
     return out << c.name;
 }
 
+// Many copies of one object, as a JSON list of objects.
+std::string copies(int count, const std::string& object) {
+    std::string objects = R"("objects": [)";
+    for (int i = 0; i < count; ++i)
+        objects += (i ? ", " : "") + object;
+    return objects + "]";
+}
+
 // Thin strips across the whole width of a wide image, one above the other: each triangle is
 // binned into every tile of its row (the z-buffer's bins once took 4.5 times the estimate
 // for triangles that each touch many tiles).
@@ -53,6 +61,11 @@ const MemoryCase kCases[] = {
         "lights": [{"type": "point", "position": [2, 3, 2], "shadow": {"resolution": 2048}}])",
      64, 64, 1},
     {"TrianglesEachInManyTiles", stripsAcross(4096), 16384, 64, 1,
+     R"("camera": {"eye": [0, 0, 5], "target": [0, 0, 0]})"},
+    // One screen-covering square many times over: every pair overlaps, so the painter's depth
+    // sort once listed each triangle in each of its n / 2 grid cells, n^2 / 2 entries in all.
+    {"ScreenCoveringTrianglesRepeated",
+     copies(500, R"({"plane": {"size": 40}, "rotate": [90, 0, 0]})"), 128, 128, 1,
      R"("camera": {"eye": [0, 0, 5], "target": [0, 0, 0]})"},
 };
 

@@ -153,6 +153,8 @@ std::string renderNow(const SceneFlags& flags) {
     const auto [scene, options] = loadFor(flags);
     Stats stats;
     renderToFile(scene, options, flags.output, stats, limitsOf(flags));
+    for (const std::string& warning : stats.warnings)
+        std::fprintf(stderr, "illum: warning: %s\n", warning.c_str());
     return flags.stats ? stats.report() : "";
 }
 

@@ -27,6 +27,7 @@ add_library(illum
     raster/setup.cpp
     raster/tile_renderer.cpp
     raster/vertex.cpp
+    hsr/depth_sort.cpp
     hsr/painter.cpp
     hsr/raycast.cpp
     hsr/render_shading.cpp

@@ -86,7 +86,7 @@ Image render(const Scene& scene, const RenderOptions& options, Stats& stats, con
     Image image;
     switch (options.hsr) {
     case Hsr::ZBuffer: image = renderZBuffer(scene, options, stats); break;
-    case Hsr::Painter: image = renderPainter(scene, options, stats); break;
+    case Hsr::Painter: image = renderPainter(scene, options, stats, limits); break;
     case Hsr::PainterNaive: image = renderPainterNaive(scene, options, stats); break;
     case Hsr::Scanline: image = renderScanline(scene, options, stats); break;
     case Hsr::Raycast: image = renderRaycast(scene, options, stats); break;

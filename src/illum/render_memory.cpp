@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hsr/render_shading.h"
+#include "hsr/depth_sort.h"
 #include "raster/assemble.h"
 #include "raster/rasterize.h"
 #include "raster/tile_renderer.h"
@@ -25,7 +26,6 @@ constexpr std::uint64_t kBinEntryBytes = 2 * 2;
 constexpr std::uint64_t kBvhBytesPerTriangle = 160;
 constexpr std::uint64_t kScanlineBytesPerTriangle = 1024; // measured about 800
 constexpr std::uint64_t kBaseBytes = 1 << 20; // sample patterns, counters, thread stacks' heap
-constexpr std::uint64_t kPainterBytesPerTriangle = 8 * sizeof(ClipTriangle);
 
 struct Counts {
     std::uint64_t vertices = 0, triangles = 0;
@@ -154,9 +154,10 @@ std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& optio
         break;
     case Hsr::Painter:
     case Hsr::PainterNaive:
-        // hsr/painter: the clip-space triangles, sorted and split, then drawn in order by the
-        // same back end as the z-buffer.
-        bytes += image + c.triangles * kPainterBytesPerTriangle +
+        // hsr/painter: the depth sort (what splits add is counted as it grows, against what the
+        // limit leaves), then the same back end as the z-buffer, with a chunk more for the
+        // triangles the sort leaves to the depth test.
+        bytes += image + depthSortBytes(c.triangles) + tilesOf(width, height) * kTileListBytes +
                  rasterBytes(c, cameraBinEntries(scene, options), width, height, samples, threads);
         break;
     case Hsr::Scanline:

@@ -19,9 +19,10 @@ std::string Stats::report() const {
     line("triangles rasterized", double(trianglesRasterized), "");
     line("fragments", double(fragments), "");
     line("depth-test passes", double(depthTestPasses), "");
-    if (depthSortSplits > 0 || depthSortFallbacks > 0) {
+    if (depthSortSteps > 0) {
+        line("depth-sort steps", double(depthSortSteps), "");
         line("depth-sort splits", double(depthSortSplits), "");
-        line("depth-sort fallbacks", double(depthSortFallbacks), "");
+        line("depth-sort left over", double(depthSortLeftOver), "");
     }
     if (bvhNodes > 0) {
         line("bvh nodes", double(bvhNodes), "");

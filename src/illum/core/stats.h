@@ -20,9 +20,11 @@ struct Stats {
     std::int64_t depthTestPasses = 0; // of those, the ones nearer than what was there
     std::int64_t bvhNodes = 0;
     std::int64_t rays = 0;
-    std::int64_t depthSortSplits = 0;    // painter: triangles cut by another's plane
-    std::int64_t depthSortFallbacks = 0; // painter: drawn out of order, no cut could help
+    std::int64_t depthSortSteps = 0;    // painter: grid and stack entries the sort went through
+    std::int64_t depthSortSplits = 0;   // painter: triangles cut by another's plane
+    std::int64_t depthSortLeftOver = 0; // painter: left unordered, drawn with a depth test
     std::vector<std::pair<std::string, double>> stageMs;
+    std::vector<std::string> warnings; // worth telling the user once, not worth stopping for
 
     void addStage(std::string name, double ms) { stageMs.emplace_back(std::move(name), ms); }
     std::string report() const;

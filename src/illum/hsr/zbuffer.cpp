@@ -19,9 +19,8 @@ Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& sta
                                                      grid, threadCount(options), stats);
     stats.addStage("clip, setup, bin", timer.ms());
 
-    return renderTiles(binned, grid, DepthTest::Nearer,
-                       CameraRays(scene.camera, options.width, options.height), shading.shader(),
-                       options, stats);
+    return renderTiles(binned, grid, CameraRays(scene.camera, options.width, options.height),
+                       shading.shader(), options, stats);
 }
 
 } // namespace illum

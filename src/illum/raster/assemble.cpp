@@ -145,4 +145,21 @@ bool clipForSetup(const ClipTriangle& triangle, Viewport viewport, const DepthPl
     return n > 0;
 }
 
+void clipForSetup(const ClipTriangle& triangle, Viewport viewport, const DepthPlanes& depth,
+                  std::vector<ClipTriangle>& out, Stats& stats) {
+    const std::size_t before = out.size();
+    if (!clipForSetup(triangle, viewport, depth, out)) {
+        ++stats.trianglesCulled;
+        return;
+    }
+    auto same = [](const ClipTriangle& a, const ClipTriangle& b) {
+        for (int i = 0; i < 3; ++i)
+            if (a.corners[i].position != b.corners[i].position)
+                return false;
+        return true;
+    };
+    if (out.size() != before + 1 || !same(out.back(), triangle))
+        ++stats.trianglesClipped;
+}
+
 } // namespace illum

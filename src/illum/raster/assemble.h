@@ -23,6 +23,10 @@ struct TileGrid {
     int count() const { return columns * rows; }
 };
 
+/// Nearer: a sample takes a triangle only if it is strictly nearer (the z-buffer; of two at equal
+/// depth the first drawn wins). Always: the last drawn wins (the painter's algorithm).
+enum class DepthTest { Nearer, Always };
+
 /// Screen triangles in chunks of consecutive input triangles, each chunk with its own per-tile
 /// lists; a tile draws chunk 0's list, then chunk 1's, and so on: submission order. Nothing is
 /// concatenated, so no triangle is copied after setup.
@@ -31,6 +35,7 @@ struct BinnedTriangles {
         std::vector<ScreenTriangle> triangles;
         std::vector<std::vector<std::uint16_t>> tiles; // per tile, indices into triangles
         std::int64_t clipped = 0, culled = 0;
+        DepthTest test = DepthTest::Nearer; // how its triangles take samples
     };
     std::vector<Chunk> chunks;
 
@@ -71,5 +76,9 @@ std::vector<ClipTriangle> clipTriangles(const Scene& scene,
 /// Returns false if the triangle is wholly outside the view volume.
 bool clipForSetup(const ClipTriangle& triangle, Viewport viewport, const DepthPlanes& depth,
                   std::vector<ClipTriangle>& out);
+
+/// The same, counting the triangle in `stats` as clipped or culled as assembleTriangles would.
+void clipForSetup(const ClipTriangle& triangle, Viewport viewport, const DepthPlanes& depth,
+                  std::vector<ClipTriangle>& out, Stats& stats);
 
 } // namespace illum

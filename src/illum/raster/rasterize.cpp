@@ -71,13 +71,13 @@ TileBuffer TileBuffer::of(const TileGrid& grid, int index, Viewport viewport, in
 }
 
 void rasterizeTile(const BinnedTriangles& binned, int tileIndex,
-                   const std::vector<SampleOffset>& pattern, DepthTest test, TileBuffer& tile,
+                   const std::vector<SampleOffset>& pattern, TileBuffer& tile,
                    RasterCounters& counters) {
-    auto draw = test == DepthTest::Nearer ? rasterizeTriangle<DepthTest::Nearer>
-                                          : rasterizeTriangle<DepthTest::Always>;
     std::vector<std::int64_t> offsets(pattern.size() * 3);
     for (std::size_t c = 0; c < binned.chunks.size(); ++c) {
         const BinnedTriangles::Chunk& chunk = binned.chunks[c];
+        auto draw = chunk.test == DepthTest::Nearer ? rasterizeTriangle<DepthTest::Nearer>
+                                                    : rasterizeTriangle<DepthTest::Always>;
         for (std::uint16_t index : chunk.tiles[tileIndex])
             draw(chunk.triangles[index], BinnedTriangles::id(c, index), pattern, offsets, tile,
                  counters);

@@ -41,13 +41,10 @@ struct RasterCounters {
     std::int64_t fragments = 0, depthTestPasses = 0;
 };
 
-/// Nearer: a sample takes a triangle only if it is strictly nearer (the z-buffer; of two at equal
-/// depth the first drawn wins). Always: the last drawn wins (the painter's algorithm).
-enum class DepthTest { Nearer, Always };
-
-/// Rasterises the triangles binned to tile `tileIndex`, in submission order, into `tile`.
+/// Rasterises the triangles binned to tile `tileIndex`, in submission order, into `tile`, each
+/// chunk's under its own depth test.
 void rasterizeTile(const BinnedTriangles& binned, int tileIndex,
-                   const std::vector<SampleOffset>& pattern, DepthTest test, TileBuffer& tile,
+                   const std::vector<SampleOffset>& pattern, TileBuffer& tile,
                    RasterCounters& counters);
 
 /// Edge function values of triangle t at sample s of pixel (x, y).

@@ -23,14 +23,14 @@ std::vector<std::vector<Point4>> cameraVertices(const Scene& scene, const Render
     return clip;
 }
 
-void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid, DepthTest test,
+void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid,
                     const std::vector<SampleOffset>& pattern, const RenderOptions& options,
                     Stats& stats, const std::function<void(const TileBuffer&)>& resolve) {
     std::vector<RasterCounters> counters(grid.count());
     parallelFor(grid.count(), threadCount(options), [&](int index) {
         TileBuffer tile =
             TileBuffer::of(grid, index, {options.width, options.height}, int(pattern.size()));
-        rasterizeTile(binned, index, pattern, test, tile, counters[index]);
+        rasterizeTile(binned, index, pattern, tile, counters[index]);
         resolve(tile);
     });
     for (const RasterCounters& c : counters) {

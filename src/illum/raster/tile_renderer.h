@@ -28,22 +28,21 @@ concept SampleShader = requires(const S& shader, const SurfaceHit& hit, float zE
 
 /// Rasterises every tile of `grid` in parallel and calls `resolve` on each finished tile's
 /// visibility buffer, on the thread that drew it; counts fragments into `stats`.
-void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid, DepthTest test,
+void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid,
                     const std::vector<SampleOffset>& pattern, const RenderOptions& options,
                     Stats& stats, const std::function<void(const TileBuffer&)>& resolve);
 
 /// The image: each visible sample shaded (a shader template, so no call per sample is
 /// indirect), each pixel the box filter of its samples.
 template <SampleShader Shader>
-Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, DepthTest test,
-                  const CameraRays& camera, const Shader& shader, const RenderOptions& options,
+Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const CameraRays& camera, const Shader& shader, const RenderOptions& options,
                   Stats& stats) {
     StageTimer timer;
     const std::vector<SampleOffset> pattern = samplePattern(options.samples);
     const int n = int(pattern.size());
     const float weight = 1.0f / float(n);
     Image image(options.width, options.height, options.background);
-    rasterizeTiles(binned, grid, test, pattern, options, stats, [&](const TileBuffer& tile) {
+    rasterizeTiles(binned, grid, pattern, options, stats, [&](const TileBuffer& tile) {
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x) {
                 Colour sum(0);

@@ -50,7 +50,7 @@ DepthMap renderDepth(const Scene& scene, const ShadowView& view, int threads) {
     parallelFor(grid.count(), threads, [&](int index) {
         TileBuffer tile = TileBuffer::of(grid, index, viewport, 1);
         RasterCounters counters;
-        rasterizeTile(binned, index, centre, DepthTest::Nearer, tile, counters);
+        rasterizeTile(binned, index, centre, tile, counters);
         for (int y = tile.y0; y < tile.y1; ++y)
             for (int x = tile.x0; x < tile.x1; ++x)
                 map.depth[std::size_t(y) * resolution + x] =
