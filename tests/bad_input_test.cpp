@@ -416,6 +416,16 @@ std::vector<BadInput> badInputs() {
              writeFile(tmp / "scene.json", "// " + std::string(100'000, '-') + "\n" +
                                                readFile(kInputs / "scenes" / "sphere.json"));
          }},
+        // 60 large triangles that all cross one another: the estimate (7 MiB) fits, but the
+        // depth sort's pieces outgrow what is left, and are counted as they grow.
+        {"PainterSplitsBeyondTheMemoryFlag",
+         "{tmp}/scene.json --hsr painter --threads 2 --max-memory 8",
+         "the painter's depth sort grew past the memory limit of 8 MiB; raise it with "
+         "--max-memory",
+         [](const fs::path& tmp) {
+             writeFile(tmp / "crossing.obj", test::crossingTrianglesObj(60));
+             meshScene(tmp, "crossing.obj");
+         }},
     };
 }
 

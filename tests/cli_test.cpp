@@ -463,6 +463,19 @@ TEST_F(Cli, StatsPrintsThePipelineCounters) {
     EXPECT_EQ(quiet.out, "") << "counters only with --stats";
 }
 
+TEST_F(Cli, PainterSaysOnceWhenItLeavesTrianglesToADepthTest) {
+    m_dir.write("crossing.obj", test::crossingTrianglesObj(60));
+    std::string scene = m_dir.write("crossing.json", R"({"image": {"width": 64, "height": 48},
+ "camera": {"eye": [0, 0, 8], "target": [0, 0, 0]}, "objects": [{"mesh": "crossing.obj"}]})");
+    CliResult r = render(scene, "--hsr painter --stats");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(startsWith(r.err, "illum: warning: the painter's depth sort left ")) << r.err;
+    EXPECT_TRUE(contains(r.err, "triangles to a depth test: its budget for 60 triangles")) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(contains(r.out, "depth-sort left over")) << r.out;
+    EXPECT_TRUE(fs::exists(m_output));
+}
+
 TEST_F(Cli, WarningsGoToStderrAndTheRenderGoesOn) {
     fs::create_directory(m_dir / "model");
     m_dir.write("x.mtl", "newmtl evil\nKd 1 0 0\n");

@@ -7,6 +7,7 @@
 #include <map>
 #include <random>
 
+#include "heap_counter.h"
 #include "hsr/painter.h"
 #include "image/compare.h"
 #include "raster/sample_pattern.h"
@@ -47,15 +48,18 @@ DepthSorted sortScene(const SceneFile& file) {
                      cameraPlanes(file.scene), depthSortBudget(file.scene.triangleCount()), stats);
 }
 
-// Screen positions (pixels) of the corners of every triangle the depth sort draws: the scene's
+// Screen positions (pixels) of the corners of every triangle a depth sort draws: the scene's
 // triangles and, where it split them, their pieces.
-test::ScreenTriangles drawnTriangles(const SceneFile& file) {
+test::ScreenTriangles drawnTriangles(const SceneFile& file, const DepthSorted& sorted) {
     test::ScreenTriangles out;
-    for (const ClipTriangle& t : sortScene(file).ordered) {
-        std::array<glm::vec2, 3> s;
-        for (int i = 0; i < 3; ++i)
-            s[i] = test::toScreen(t.corners[i].position, file.options.width, file.options.height);
-        out.push_back(s);
+    for (const auto* list : {&sorted.ordered, &sorted.leftOver}) {
+        for (const ClipTriangle& t : *list) {
+            std::array<glm::vec2, 3> s;
+            for (int i = 0; i < 3; ++i)
+                s[i] =
+                    test::toScreen(t.corners[i].position, file.options.width, file.options.height);
+            out.push_back(s);
+        }
     }
     return out;
 }
@@ -68,9 +72,13 @@ test::ScreenTriangles drawnTriangles(const SceneFile& file) {
 // - a cut along the line where two triangles cross: there they are at the same depth, and the
 //   z-buffer's float 1/w and the cut's rounding may decide a sample next to it differently.
 // Away from those edges nothing may differ.
-int differencesAwayFromEdges(const SceneFile& file, const Image& a, const Image& b) {
-    return test::differencesAwayFromEdges(a, b, drawnTriangles(file), file.options.samples,
+int differencesAwayFromEdges(const SceneFile& file, const DepthSorted& sorted, const Image& a,
+                             const Image& b) {
+    return test::differencesAwayFromEdges(a, b, drawnTriangles(file, sorted), file.options.samples,
                                           kColourThreshold, kEdgeDistance);
+}
+int differencesAwayFromEdges(const SceneFile& file, const Image& a, const Image& b) {
+    return differencesAwayFromEdges(file, sortScene(file), a, b);
 }
 
 // Spheres that overlap on screen at different depths, a cube in front of one and behind another,
@@ -354,6 +362,124 @@ TEST(Painter, GalleryScenesShowTheNaivePaintersFailures) {
         EXPECT_EQ(differencesAwayFromEdges(scene, zbuffer, painter), 0) << name;
         EXPECT_LE(differingPixels(zbuffer, painter), 2) << name;
     }
+}
+
+// Large lit triangles through one point, each in its own plane: every pair crosses, and the
+// pieces of each split cross the rest again (issue 12: 60 such triangles took 48 s of CPU).
+SceneFile crossingTriangles(const test::TempDir& dir, int count) {
+    dir.write("crossing.obj", test::crossingTrianglesObj(count));
+    return sceneFileFromJson(R"({
+      "image": {"width": 120, "height": 90},
+      "camera": {"eye": [0, 0, 8], "target": [0, 0, 0], "fov": 40},
+      "materials": {"m": {"color": [0.8, 0.6, 0.3], "ka": 0.2, "kd": 0.8}},
+      "lights": [{"type": "ambient", "color": [0.3, 0.3, 0.3]},
+                 {"type": "directional", "direction": [-0.3, -0.4, -1]}],
+      "objects": [{"mesh": "crossing.obj", "material": "m"}]
+    })",
+                             dir.path().string());
+}
+
+DepthSorted sortScene(const SceneFile& file, const DepthSortBudget& budget) {
+    Stats stats;
+    return depthSort(sceneClipTriangles(file), {file.options.width, file.options.height},
+                     cameraPlanes(file.scene), budget, stats);
+}
+
+TEST(Painter, MutuallyCrossingTrianglesSpendTheBudgetAndStillDrawTheZBuffersPicture) {
+    test::TempDir dir;
+    const int count = 60;
+    SceneFile scene = crossingTriangles(dir, count);
+    const DepthSortBudget budget = depthSortBudget(count);
+    DepthSorted sorted = sortScene(scene, budget);
+    // Measured: 1627 splits and 4.26 million steps, then 2042 of 2793 triangles left over.
+    EXPECT_TRUE(sorted.counts.budgetSpent);
+    EXPECT_GT(sorted.counts.leftOver, 0);
+    EXPECT_LE(sorted.counts.splits, budget.splits);
+    // A scan stops at a cell's start, so the steps pass the budget by at most one cell's list,
+    // which holds at most every triangle there ever was (each split adds at most 3).
+    EXPECT_LE(sorted.counts.steps, budget.steps + count + 3 * sorted.counts.splits);
+
+    Image zbuffer = renderWith(scene, Hsr::ZBuffer);
+    EXPECT_GT(differingPixels(zbuffer, renderWith(scene, Hsr::PainterNaive)), 1000);
+    Stats stats;
+    RenderOptions options = scene.options;
+    options.hsr = Hsr::Painter;
+    Image painter = render(scene.scene, options, stats);
+    // Measured: no pixel differs. Drawn out of order instead of left over, as the depth sort
+    // once drew what no cut could order and what it reached past its budget, 2197 of the 10800
+    // differ (the naive sort: 1561).
+    EXPECT_EQ(differencesAwayFromEdges(scene, sorted, zbuffer, painter), 0);
+    EXPECT_LE(differingPixels(zbuffer, painter), 20);
+    ASSERT_EQ(stats.warnings.size(), 1u);
+    EXPECT_NE(stats.warnings[0].find("left " + std::to_string(sorted.counts.leftOver) + " of"),
+              std::string::npos)
+        << stats.warnings[0];
+    EXPECT_EQ(stats.depthSortLeftOver, sorted.counts.leftOver);
+}
+
+TEST(Painter, AnyBudgetDrawsTheZBuffersPicture) {
+    // Whatever the budget, what was ordered is painted in order and the rest is depth-tested
+    // against it: from nothing ordered (a z-buffer) to everything. Measured: at most 1 pixel
+    // differs, next to an edge; 20 crossing triangles leave 136 pieces that no cut orders even
+    // with the whole budget.
+    test::TempDir dir;
+    std::vector<SceneFile> scenes = {crossingTriangles(dir, 20)};
+    for (unsigned seed = 0; seed < 3; ++seed)
+        scenes.push_back(triangleSoup(dir, seed, 20));
+    for (const SceneFile& scene : scenes) {
+        Image zbuffer = renderWith(scene, Hsr::ZBuffer);
+        for (std::int64_t steps : {0, 100, 1000, 10000, 1 << 22}) {
+            for (std::int64_t splits : {0, 5, 50, 4096}) {
+                DepthSorted sorted = sortScene(scene, {splits, steps});
+                Stats stats;
+                Image painter = drawDepthSorted(scene.scene, scene.options, sorted, stats);
+                const std::string budget =
+                    std::to_string(steps) + " steps, " + std::to_string(splits) + " splits";
+                EXPECT_EQ(differencesAwayFromEdges(scene, sorted, zbuffer, painter), 0) << budget;
+                EXPECT_LE(differingPixels(zbuffer, painter), 12) << budget;
+            }
+        }
+    }
+}
+
+TEST(Painter, PiecesPastTheMemoryLimitStopNamingTheFlag) {
+    test::TempDir dir;
+    SceneFile scene = crossingTriangles(dir, 60);
+    DepthSortBudget budget = depthSortBudget(60);
+    budget.bytes = 64 << 10;
+    budget.limitBytes = 64 * kMiB;
+    try {
+        sortScene(scene, budget);
+        ADD_FAILURE() << "no error";
+    } catch (const UsageError& e) {
+        EXPECT_STREQ(e.what(), "the painter's depth sort grew past the memory limit of 64 MiB; "
+                               "raise it with --max-memory");
+    }
+}
+
+TEST(Painter, APileOfScreenCoveringTrianglesTakesMemoryLinearInItsSize) {
+    // Every pair overlaps and none crosses. The screen grid used to list each triangle in each
+    // of its n / 2 cells (20,000 reached 2 GB); now its entries are at most 8 a triangle, and
+    // the depth sort takes no more than depthSortBytes, which the memory estimate counts.
+    const int count = 2000;
+    test::TempDir dir;
+    std::string obj = "v -10 -10 0\nv 10 -10 0\nv 0 10 0\n";
+    for (int i = 0; i < count; ++i)
+        obj += "f 1 2 3\n";
+    dir.write("pile.obj", obj);
+    SceneFile scene = sceneFileFromJson(R"({"image": {"width": 64, "height": 48},
+      "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "objects": [{"mesh": "pile.obj"}]})",
+                                        dir.path().string());
+    const std::vector<ClipTriangle> triangles = sceneClipTriangles(scene);
+    const std::size_t before = test::resetHeapPeak();
+    Stats stats;
+    DepthSorted sorted =
+        depthSort(triangles, {64, 48}, cameraPlanes(scene.scene), depthSortBudget(count), stats);
+    const std::size_t peak = test::heapPeak() - before;
+    // The input is the caller's here; depthSortBytes counts it too.
+    EXPECT_LE(peak, depthSortBytes(count)) << "peak " << peak;
+    EXPECT_EQ(sorted.ordered.size() + sorted.leftOver.size(), std::size_t(count));
+    EXPECT_EQ(sorted.counts.splits, 0);
 }
 
 TEST(Painter, ThreadCountDoesNotChangeEitherVariant) {

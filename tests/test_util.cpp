@@ -3,6 +3,7 @@
 #include "raster/sample_pattern.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -59,6 +60,28 @@ int differencesAwayFromEdges(const Image& a, const Image& b, const ScreenTriangl
         }
     }
     return count;
+}
+
+std::string crossingTrianglesObj(int count) {
+    std::string obj;
+    for (int i = 0; i < count; ++i) {
+        // A Fibonacci spiral over the normals with z in [0.5, 1], the triangle turned a little more
+        // each time, so that no two are alike.
+        const double z = 0.5 + 0.5 * (i + 0.5) / count, r = std::sqrt(1 - z * z);
+        const double phi = 2.399963 * i;
+        const glm::dvec3 n(r * std::cos(phi), r * std::sin(phi), z);
+        const glm::dvec3 u = glm::normalize(glm::cross(n, glm::dvec3(0, 0, 1)));
+        const glm::dvec3 v = glm::cross(n, u);
+        for (int k = 0; k < 3; ++k) {
+            const double t = 0.7 * i + 2 * 3.14159265358979 * k / 3;
+            const glm::dvec3 p = 2.0 * (std::cos(t) * u + std::sin(t) * v);
+            obj += "v " + std::to_string(p.x) + " " + std::to_string(p.y) + " " +
+                   std::to_string(p.z) + "\n";
+        }
+        obj += "f " + std::to_string(3 * i + 1) + " " + std::to_string(3 * i + 2) + " " +
+               std::to_string(3 * i + 3) + "\n";
+    }
+    return obj;
 }
 
 TempDir::TempDir() {

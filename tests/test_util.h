@@ -34,6 +34,11 @@ int differencesAwayFromEdges(const Image& a, const Image& b, const ScreenTriangl
 /// 2 n^2 triangles.
 std::string gridObj(int n);
 
+/// An OBJ of `count` equilateral triangles of circumradius 2 about the origin, each in its own
+/// plane (normals spread over the half sphere facing +z): every pair crosses along a line
+/// through the origin, and cycles run through them all, the depth sort's worst case.
+std::string crossingTrianglesObj(int count);
+
 /// A file's bytes, or "" if it cannot be read.
 std::string readFile(const std::filesystem::path& path);
 

@@ -64,6 +64,12 @@ Image renderPainter(const Scene& scene, const RenderOptions& options, Stats& sta
     return drawInOrder(sorted, scene, depth, shading.shader(), options, stats);
 }
 
+Image drawDepthSorted(const Scene& scene, const RenderOptions& options, const DepthSorted& sorted,
+                      Stats& stats) {
+    const RenderShading shading(scene, options);
+    return drawInOrder(sorted, scene, cameraPlanes(scene), shading.shader(), options, stats);
+}
+
 Image renderPainterNaive(const Scene& scene, const RenderOptions& options, Stats& stats) {
     StageTimer timer;
     const RenderShading shading(scene, options);

@@ -19,6 +19,11 @@ namespace illum {
 Image renderPainter(const Scene& scene, const RenderOptions& options, Stats& stats,
                     const Limits& limits = {});
 
+/// Draws what a depth sort gave for the scene's camera: its ordered triangles each over the
+/// last, then its left-over ones with the depth test (renderPainter's last stage).
+Image drawDepthSorted(const Scene& scene, const RenderOptions& options, const DepthSorted& sorted,
+                      Stats& stats);
+
 /// The painter's algorithm as often taught: triangles sorted by their centroids' depth and
 /// nothing more, which is wrong wherever that order is not a visibility order.
 Image renderPainterNaive(const Scene& scene, const RenderOptions& options, Stats& stats);
