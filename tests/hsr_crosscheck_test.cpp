@@ -99,7 +99,7 @@ TEST_P(FarPlane, HoldsAtAnyRatioOfFarToNear) {
     const SceneFile file = sceneFileFromJson(R"({
       "image": {"width": 64, "height": 64, "background": [0, 0, 1]},
       "camera": {"eye": [0, 0, 0], "target": [0, 0, -1], "fov": 60, "near": )" +
-                                std::string(GetParam()) + R"(, "far": 100},
+                                             std::string(GetParam()) + R"(, "far": 100},
       "materials": {"beyond": {"color": [1, 0, 0], "ka": 1}, "before": {"color": [0, 1, 0], "ka": 1},
                     "floor": {"color": [1, 1, 1], "ka": 1}},
       "lights": [{"type": "ambient", "color": [1, 1, 1]}],
