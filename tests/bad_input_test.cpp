@@ -106,6 +106,13 @@ std::vector<BadInput> badInputs() {
         {"IntegerBeyond64Bits", "scenes/integer-beyond-64-bits.json",
          "scenes/integer-beyond-64-bits.json:2:24: value 1e+20 is out of range [1, 256] "
          "(render.samples)"},
+        {"IorZero", "scenes/ior-zero.json",
+         "scenes/ior-zero.json:2:52: ior must be greater than 0 (materials.glass.ior)"},
+        {"NegativeReflectivity", "scenes/negative-reflectivity.json",
+         "scenes/negative-reflectivity.json:2:43: value -0.5 is out of range [0, 1] "
+         "(materials.mirror.reflectivity)"},
+        {"MaxDepthBeyond64", "scenes/max-depth-65.json",
+         "scenes/max-depth-65.json:2:26: value 65 is out of range [0, 64] (render.max_depth)"},
         {"NegativeSize", "scenes/negative-size.json",
          "scenes/negative-size.json:2:32: value -2 is out of range [1e-12, 1e+12] "
          "(objects[0].cube.size)"},

@@ -52,8 +52,9 @@ struct RenderOptions {
     SpecularModel specular = SpecularModel::Phong;
     Shadows shadows = Shadows::None;
     Tone tone = Tone::Clamp;
-    int samples = 1; // per pixel
-    int threads = 0; // 0: one per core
+    int samples = 1;  // per pixel
+    int maxDepth = 5; // render.max_depth: reflected and refracted rays traced at most this deep
+    int threads = 0;  // 0: one per core
     // Where the scene file set image.width and image.height (line 0: not from the file, or a
     // flag has overridden it), so that a side too large for the algorithm is reported there.
     SourceLocation widthAt, heightAt;

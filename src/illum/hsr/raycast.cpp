@@ -32,7 +32,9 @@ Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& sta
         for (int y = band * kRows; y < std::min(options.height, (band + 1) * kRows); ++y) {
             for (int x = 0; x < options.width; ++x) {
                 Colour sum(0);
+                std::uint32_t sample = 0;
                 for (SampleOffset s : pattern) {
+                    const std::uint32_t index = sample++;
                     const PrimaryRay primary = camera.at(float(x) + float(s.x) / kSubpixel,
                                                          float(y) + float(s.y) / kSubpixel);
                     auto hit = bvh.intersect(primary.ray, primary.tMin, primary.tMax);
@@ -45,8 +47,10 @@ Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& sta
                     const auto& p = scene.meshes[hit->mesh].positions;
                     Vector3 geometricNormal = glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
                     bool frontFacing = glm::dot(geometricNormal, primary.ray.direction) < 0;
-                    sum += shader.shadeSample(
-                        {hit->mesh, hit->triangle, hit->bary, frontFacing, primary.ray}, hit->t);
+                    sum += shader.shadeSample({hit->mesh, hit->triangle, hit->bary, frontFacing,
+                                               primary.ray, std::uint32_t(y * options.width + x),
+                                               index},
+                                              hit->t);
                 }
                 image.at(x, y) = sum * weight;
             }

@@ -13,7 +13,8 @@
 
 namespace illum {
 
-/// Whether a render traces rays beyond the camera's (shadow rays), and so needs a BVH.
+/// Whether a render traces rays beyond the camera's (shadow rays; reflected or transmitted rays of
+/// a material that has them, with render.max_depth above 0), and so needs a BVH.
 bool tracesSecondaryRays(const Scene& scene, const RenderOptions& options);
 
 class RenderShading {

@@ -274,7 +274,10 @@ private:
             double w = 1 / s.invW;
             const Ray ray = m_camera.at(float(double(x) + m_rows.offsetX(row)), y).ray;
             colour[x] += m_shading.shader().shadeSample(
-                {t.mesh, t.triangle, glm::vec3(s.baryOverW * w), t.frontFacing, ray}, float(w));
+                {t.mesh, t.triangle, glm::vec3(s.baryOverW * w), t.frontFacing, ray,
+                 std::uint32_t(row / m_rows.perPixel() * m_options.width + std::int64_t(x)),
+                 std::uint32_t(row % m_rows.perPixel())},
+                float(w));
         }
     }
 

@@ -60,8 +60,10 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Cam
                                         .at(float(x) + float(pattern[s].x) / kSubpixel,
                                             float(y) + float(pattern[s].y) / kSubpixel)
                                         .ray;
-                    sum +=
-                        shader.shadeSample({t.mesh, t.triangle, at.bary, t.frontFacing, ray}, at.w);
+                    const auto pixel = std::uint32_t(y * options.width + x);
+                    sum += shader.shadeSample(
+                        {t.mesh, t.triangle, at.bary, t.frontFacing, ray, pixel, std::uint32_t(s)},
+                        at.w);
                 }
                 image.at(x, y) = sum * weight;
             }

@@ -25,6 +25,9 @@ struct SurfaceHit {
     glm::vec3 bary;   // weights of the triangle's corners
     bool frontFacing; // the ray arrives on the side the winding calls outside
     Ray ray;
+    // Which pixel and which of its samples the ray serves: distribution rays are stratified
+    // over a pixel's samples and seeded from these, never from the thread.
+    std::uint32_t pixel = 0, sample = 0;
 };
 
 /// A ray prepared for the watertight test: the axis of largest |direction| becomes z, and a

@@ -435,6 +435,12 @@ std::string JsonValue::string() const {
     return m_value->get<std::string>();
 }
 
+bool JsonValue::boolean() const {
+    if (!m_value->is_boolean())
+        fail("expected true or false, found " + describe(*m_value));
+    return m_value->get<bool>();
+}
+
 std::string JsonValue::choice(const std::vector<std::string>& choices) const {
     std::string value = string();
     std::string list;

@@ -60,6 +60,7 @@ public:
     float number(double min = -kLargestCoordinate, double max = kLargestCoordinate) const;
     std::int64_t integer(std::int64_t min, std::int64_t max) const;
     std::string string() const;
+    bool boolean() const;
     /// One of `choices`; an error listing them otherwise.
     std::string choice(const std::vector<std::string>& choices) const;
     glm::vec3 vec3(double min = -kLargestCoordinate, double max = kLargestCoordinate) const;

@@ -21,6 +21,18 @@ struct Material {
     Colour ke{0.0f};                       // emission
     float shininess = 32;                  // specular exponent n
     std::optional<SpecularModel> specular; // overrides render.specular where set
+    Colour reflectivity{0.0f};             // k_r: mirror reflection (Whitted 1980)
+    float gloss = 0;                       // degrees: reflected rays spread over this cone
+    Colour transparency{0.0f};             // k_t: refracted transmission
+    float ior = 1;                         // index of refraction inside the surface
+    bool fresnel = false;                  // reflection vs transmission by Schlick; k_r from ior
+    Colour translucency{0.0f};             // k_tl: diffuse transmission of a thin surface
+
+    /// Whether shading this material traces rays of its own (reflected or transmitted).
+    bool tracesRays() const {
+        return reflectivity != Colour(0) || transparency != Colour(0) ||
+               translucency != Colour(0) || fresnel;
+    }
 };
 
 } // namespace illum

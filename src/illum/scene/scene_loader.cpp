@@ -167,6 +167,8 @@ private:
                                 {{"clamp", Tone::Clamp}, {"normalize", Tone::Normalize}});
         if (render.has("samples"))
             o.samples = int(render["samples"].integer(1, m_limits.maxSamples));
+        if (render.has("max_depth"))
+            o.maxDepth = int(render["max_depth"].integer(0, 64));
         render.rejectUnknownKeys();
     }
 
@@ -205,6 +207,22 @@ private:
                 material.shininess = m["shininess"].number(0, 1e6);
             if (m.has("specular"))
                 material.specular = pick(m["specular"], kSpeculars);
+            if (m.has("reflectivity"))
+                material.reflectivity = m["reflectivity"].vec3OrNumber(0, 1);
+            if (m.has("gloss"))
+                material.gloss = m["gloss"].number(0, 90);
+            if (m.has("transparency"))
+                material.transparency = m["transparency"].vec3OrNumber(0, 1);
+            if (m.has("translucency"))
+                material.translucency = m["translucency"].vec3OrNumber(0, 1);
+            if (m.has("ior")) {
+                JsonValue ior = m["ior"];
+                material.ior = ior.number(-1e6, 1e6);
+                if (!(material.ior > 0))
+                    ior.fail("ior must be greater than 0");
+            }
+            if (m.has("fresnel"))
+                material.fresnel = m["fresnel"].boolean();
             m.rejectUnknownKeys();
             m_materialIndex[name] = int(m_scene.materials.size());
             m_scene.materials.push_back(material);

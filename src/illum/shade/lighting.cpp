@@ -35,6 +35,14 @@ Colour emissiveAndAmbient(const Material& material, const std::vector<Light>& li
     return intensity;
 }
 
+std::optional<Vector3> refract(Vector3 d, Normal3 n, float eta) {
+    const float cosIn = -glm::dot(n, d);
+    const float k = 1 - eta * eta * (1 - cosIn * cosIn);
+    if (k < 0)
+        return std::nullopt;
+    return eta * d + (eta * cosIn - std::sqrt(k)) * n;
+}
+
 std::optional<Incidence> incidence(const Light& light, Point3 point) {
     switch (light.type) {
     case LightType::Ambient: return std::nullopt;
@@ -64,6 +72,16 @@ Colour illuminate(const SurfacePoint& point, const Material& material, SpecularM
             continue;
         float factor = in->falloff;
         float diffuse = lambert(point.normal, in->toLight);
+        if (diffuse == 0 && material.translucency != Colour(0) && factor != 0) {
+            // A light behind a thin surface: what passes through, diffusely. Shadows are asked
+            // from the side the light is on.
+            const float through = lambert(-point.normal, in->toLight);
+            const SurfacePoint behind{point.position, -point.normal, true};
+            if (through > 0 && shadows)
+                factor *= shadows->visible(i, behind, *in);
+            intensity += factor * through * lights[i].colour * material.translucency;
+            continue;
+        }
         if (factor == 0 || diffuse == 0)
             continue;
         if (shadows && (factor *= shadows->visible(i, point, *in)) == 0) // only where it matters

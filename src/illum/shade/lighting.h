@@ -58,6 +58,25 @@ inline float specularFactor(SpecularModel model, Normal3 n, Vector3 toLight, Vec
     }
 }
 
+/// The mirror direction of a ray's unit direction D about the normal N: R = D - 2 (N.D) N.
+inline Vector3 mirror(Vector3 d, Normal3 n) {
+    return d - 2 * glm::dot(n, d) * n;
+}
+
+/// Snell 1621, n1 sin(theta) = n2 sin(theta'): the refracted direction of unit D through a surface
+/// whose unit normal N faces D's side, eta = n1 / n2, T = eta D + (eta cos(theta) - cos(theta')) N
+/// with cos(theta')^2 = 1 - eta^2 (1 - cos(theta)^2); nothing past the critical angle
+/// sin(theta) = n2 / n1, where all of it reflects (total internal reflection).
+std::optional<Vector3> refract(Vector3 d, Normal3 n, float eta);
+
+/// Schlick 1994: F = R0 + (1 - R0) (1 - cos(theta))^5, R0 = ((n1 - n2) / (n1 + n2))^2, the share
+/// of light reflected at an interface; theta is the angle on the side of the smaller index.
+inline float schlick(float cosTheta, float n1, float n2) {
+    const float r0 = ((n1 - n2) / (n1 + n2)) * ((n1 - n2) / (n1 + n2));
+    const float m = 1 - std::clamp(cosTheta, 0.0f, 1.0f);
+    return r0 + (1 - r0) * m * m * m * m * m;
+}
+
 /// Light attenuation: f_att = min(1, 1 / (c1 + c2 d + c3 d^2)); inverse-square: min(1, 1 / d^2).
 inline float attenuation(const Attenuation& a, float distance) {
     switch (a.kind) {
@@ -100,7 +119,8 @@ Colour emissiveAndAmbient(const Material& material, const std::vector<Light>& li
 /// I = ke + ka Ia Od + sum over lights of f_att spot S (kd Ip max(0, N.L) Od + ks Ip spec),
 /// with no specular where N.L <= 0, and only ke + ka Ia Od on a back face (one-sided lighting).
 /// V points toward `viewer` (the eye, or where a reflected ray left); S is the light's visibility
-/// from `shadows` (1 without shadows); ambient and emission are never shadowed.
+/// from `shadows` (1 without shadows); ambient and emission are never shadowed. A translucent
+/// material (k_tl) adds f_att spot S k_tl Ip max(0, -N.L) for each light behind the surface.
 Colour illuminate(const SurfacePoint& point, const Material& material, SpecularModel model,
                   const std::vector<Light>& lights, Point3 viewer,
                   const LightVisibility* shadows = nullptr);

@@ -1,5 +1,9 @@
 #include "shade/surface_shader.h"
 
+#include <limits>
+
+#include <glm/gtc/constants.hpp>
+
 #include "core/parallel.h"
 
 namespace illum {
@@ -33,8 +37,11 @@ std::optional<SurfacePoint> interpolatedPoint(const Mesh& mesh, const SurfaceHit
 }
 
 SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
-                             const LightVisibility* shadows)
-    : m_scene(scene), m_shadows(shadows) {
+                             const LightVisibility* shadows, const Bvh* bvh)
+    : m_scene(scene), m_shadows(shadows), m_bvh(bvh), m_background(options.background),
+      m_maxDepth(options.maxDepth), m_samples(std::max(1, options.samples)) {
+    const Bounds b = scene.bounds();
+    m_offset = b.empty() ? 1e-4f : 1e-4f * glm::length(b.hi - b.lo);
     const Point3 eye = scene.camera.eye;
     const int threads = threadCount(options);
     for (std::size_t index = 0; index < scene.meshes.size(); ++index) {
@@ -78,7 +85,15 @@ Colour SurfaceShader::faceColour(int mesh, std::uint32_t triangle, Point3 viewer
                       : m_meshes[mesh].unlit;
 }
 
-Colour SurfaceShader::shade(const SurfaceHit& hit) const {
+Colour SurfaceShader::shade(const SurfaceHit& hit, int depth, float weight) const {
+    Colour colour = local(hit);
+    if (m_bvh && depth < m_maxDepth &&
+        m_scene.materials[m_scene.meshes[hit.mesh].material].tracesRays())
+        colour += secondary(hit, depth, weight);
+    return colour;
+}
+
+Colour SurfaceShader::local(const SurfaceHit& hit) const {
     const MeshShading& s = m_meshes[hit.mesh];
     if (!hit.frontFacing)
         return s.unlit;
@@ -104,6 +119,118 @@ Colour SurfaceShader::shade(const SurfaceHit& hit) const {
     }
     }
     return s.unlit;
+}
+
+namespace {
+
+constexpr float kLeastWeight = 1.0f / 256; // Hall & Greenberg 1983: fainter rays are not traced
+
+float largest(Colour c) {
+    return std::max({c.r, c.g, c.b});
+}
+
+std::uint32_t mix(std::uint32_t x) {
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+
+// Two numbers in [0, 1) from (pixel, sample, depth, which ray): a hash, never the thread.
+glm::vec2 jitter(std::uint32_t pixel, std::uint32_t sample, int depth, std::uint32_t which) {
+    const std::uint32_t a =
+        mix(pixel * 0x9e3779b9u ^
+            mix(sample + 0x632be5abu * std::uint32_t(depth) + 0x85ebca6bu * which));
+    const std::uint32_t b = mix(a ^ 0x27d4eb2fu);
+    return {float(a >> 8) / 16777216.0f, float(b >> 8) / 16777216.0f};
+}
+
+// A direction in the cone of half-angle `degrees` about unit `axis`, uniform over its cap: sample
+// `stratum` of `strata` (stratified in the polar angle, spread by the golden ratio in azimuth),
+// jittered within its stratum by `u`.
+Vector3 inCone(Vector3 axis, float degrees, int stratum, int strata, glm::vec2 u) {
+    const float cosMax = std::cos(glm::radians(degrees));
+    const float s1 = (float(stratum) + u.x) / float(strata);
+    const float s2 = std::fmod(float(stratum) * 0.618034f + u.y, 1.0f);
+    const float cosTheta = 1 - s1 * (1 - cosMax);
+    const float sinTheta = std::sqrt(std::max(0.0f, 1 - cosTheta * cosTheta));
+    const float phi = 2 * glm::pi<float>() * s2;
+    const Vector3 helper = std::abs(axis.x) > 0.9f ? Vector3(0, 1, 0) : Vector3(1, 0, 0);
+    const Vector3 t = glm::normalize(glm::cross(helper, axis)), b = glm::cross(axis, t);
+    return glm::normalize(sinTheta * std::cos(phi) * t + sinTheta * std::sin(phi) * b +
+                          cosTheta * axis);
+}
+
+} // namespace
+
+Colour SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight) const {
+    const Mesh& m = m_scene.meshes[hit.mesh];
+    const Material& material = m_scene.materials[m.material];
+    const std::optional<SurfacePoint> point = interpolatedPoint(m, hit);
+    const auto& t = m.triangles[hit.triangle];
+    Vector3 ng =
+        glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]);
+    if (!point || glm::length(ng) == 0 || glm::length(hit.ray.direction) == 0)
+        return Colour(0);
+    // Both normals on the side the ray arrives from; inside a closed mesh (a back face) the ray
+    // leaves through it, from ior to 1.
+    const float side = hit.frontFacing ? 1.0f : -1.0f;
+    const Normal3 n = side * point->normal;
+    ng = side * glm::normalize(ng);
+    const Vector3 d = glm::normalize(hit.ray.direction);
+    const float n1 = hit.frontFacing ? 1 : material.ior, n2 = hit.frontFacing ? material.ior : 1;
+    Colour kr = material.reflectivity, kt = material.transparency;
+    const std::optional<Vector3> refracted = refract(d, n, n1 / n2);
+    if (material.fresnel) {
+        // Schlick's cosine is the one on the side of the smaller index.
+        const float cosIn = std::max(0.0f, -glm::dot(n, d));
+        const float cosOut = refracted ? std::max(0.0f, -glm::dot(n, *refracted)) : 0;
+        const float f = refracted ? schlick(n1 <= n2 ? cosIn : cosOut, n1, n2) : 1;
+        kr = Colour(f);
+        kt *= 1 - f;
+    }
+    if (!refracted) { // total internal reflection: what would pass reflects
+        kr += kt;
+        kt = Colour(0);
+    }
+    Colour colour(0);
+    const Point3 above = point->position + m_offset * ng, below = point->position - m_offset * ng;
+    auto spread = [&](Vector3 axis, std::uint32_t which) {
+        return material.gloss > 0 ? inCone(axis, material.gloss, int(hit.sample % m_samples),
+                                           m_samples, jitter(hit.pixel, hit.sample, depth, which))
+                                  : axis;
+    };
+    if (largest(kr) * weight >= kLeastWeight) {
+        Vector3 r = spread(mirror(d, n), 0);
+        if (glm::dot(r, ng) <= 0) // the cone reaches below the surface: keep the mirror ray
+            r = mirror(d, n);
+        colour += kr * trace({above, r}, hit, depth, weight * largest(kr));
+    }
+    if (refracted && largest(kt) * weight >= kLeastWeight)
+        colour += kt * trace({below, glm::normalize(*refracted)}, hit, depth, weight * largest(kt));
+    const Colour ktl = material.translucency;
+    if (largest(ktl) * weight >= kLeastWeight) {
+        Vector3 through = spread(d, 1);
+        if (glm::dot(through, ng) >= 0)
+            through = d;
+        colour += ktl * trace({below, through}, hit, depth, weight * largest(ktl));
+    }
+    return colour;
+}
+
+Colour SurfaceShader::trace(const Ray& ray, const SurfaceHit& from, int depth, float weight) const {
+    const std::optional<Hit> hit = m_bvh->intersect(ray, 0, std::numeric_limits<float>::infinity());
+    if (!hit)
+        return m_background;
+    const Mesh& m = m_scene.meshes[hit->mesh];
+    const auto& t = m.triangles[hit->triangle];
+    const Vector3 ng =
+        glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]);
+    return shade({hit->mesh, hit->triangle, hit->bary, glm::dot(ng, ray.direction) < 0, ray,
+                  from.pixel, from.sample},
+                 depth + 1, weight);
 }
 
 } // namespace illum

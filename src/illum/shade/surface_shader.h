@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "ray/bvh.h"
 #include "ray/ray.h"
 #include "render_options.h"
 #include "scene/scene.h"
@@ -18,13 +19,20 @@ namespace illum {
 /// centroid) and Gouraud colours (lit at each vertex) seen from the eye are computed up front, in
 /// parallel, and looked up for camera samples; from anywhere else they are lit as asked. Phong
 /// lights every hit. Every mode calls illuminate(), so modes agree wherever lighting is linear.
+/// Where a material reflects or transmits (k_r, k_t, k_tl) and `bvh` is given, Whitted 1980:
+/// I = I_local + k_r I(reflected ray) + k_t I(refracted ray) + k_tl I(diffusely transmitted ray),
+/// the rays traced through `bvh` and shaded by this same call, up to render.max_depth deep and
+/// while their weight is at least 1/256 (Hall & Greenberg 1983); a ray that escapes sees the
+/// background. Glossy reflection and translucent transmission spread over a cone, one ray per
+/// pixel sample, stratified over the pixel's samples (Cook, Porter & Carpenter 1984).
 class SurfaceShader {
 public:
-    /// `shadows` (null for none; it must outlive the shader) answers every mode's shadow queries.
-    SurfaceShader(const Scene& scene, const RenderOptions& options, const LightVisibility* shadows);
+    /// `shadows` (null for none) and `bvh` (null: no secondary rays) must outlive the shader.
+    SurfaceShader(const Scene& scene, const RenderOptions& options, const LightVisibility* shadows,
+                  const Bvh* bvh = nullptr);
 
     /// The colour leaving the hit toward hit.ray.origin.
-    Colour shade(const SurfaceHit& hit) const;
+    Colour shade(const SurfaceHit& hit) const { return shade(hit, 0, 1); }
     /// A camera sample's colour: shade(hit), depth-cued at eye-space depth zEye.
     Colour shadeSample(const SurfaceHit& hit, float zEye) const {
         const Colour colour = shade(hit);
@@ -41,10 +49,19 @@ private:
     };
     Colour vertexColour(int mesh, std::uint32_t vertex, Point3 viewer) const;
     Colour faceColour(int mesh, std::uint32_t triangle, Point3 viewer) const;
+    Colour local(const SurfaceHit& hit) const;
+    // `depth`: rays traced before this hit; `weight`: what its colour is multiplied by at the eye.
+    Colour shade(const SurfaceHit& hit, int depth, float weight) const;
+    Colour secondary(const SurfaceHit& hit, int depth, float weight) const;
+    Colour trace(const Ray& ray, const SurfaceHit& from, int depth, float weight) const;
 
     const Scene& m_scene;
     const LightVisibility* m_shadows;
+    const Bvh* m_bvh;
     std::vector<MeshShading> m_meshes;
+    Colour m_background;
+    int m_maxDepth, m_samples;
+    float m_offset; // how far secondary rays start off the surface, relative to the scene's size
 };
 
 /// The shading point of a hit on `mesh`: the position and the unit normal interpolated from the

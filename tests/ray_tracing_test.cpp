@@ -1,0 +1,125 @@
+// Reflection and refraction: Snell, total internal reflection and Schlick against their closed
+// forms; glass of ior 1 that nothing can see; every algorithm agreeing with the z-buffer.
+#include <gtest/gtest.h>
+
+#include "image/compare.h"
+#include "shade/lighting.h"
+#include "test_util.h"
+
+namespace illum {
+namespace {
+
+TEST(RayTracing, SchlickAtNormalIncidenceIsR0) {
+    for (float n : {1.33f, 1.5f, 2.4f})
+        EXPECT_NEAR(schlick(1, 1, n), ((n - 1) / (n + 1)) * ((n - 1) / (n + 1)), 1e-7f) << n;
+    EXPECT_FLOAT_EQ(schlick(0, 1, 1.5f), 1); // grazing: everything reflects
+}
+
+TEST(RayTracing, SnellsLawAndTotalInternalReflectionAtTheCriticalAngle) {
+    const Normal3 n(0, 1, 0);
+    auto from = [](float degrees) { // a unit direction arriving at `degrees` from the normal
+        const float a = glm::radians(degrees);
+        return Vector3(std::sin(a), -std::cos(a), 0);
+    };
+    // Into glass at 30 degrees: sin(theta') = sin(30) / 1.5.
+    const auto t = refract(from(30), n, 1 / 1.5f);
+    ASSERT_TRUE(t);
+    EXPECT_NEAR(glm::length(*t), 1, 1e-6f);
+    EXPECT_NEAR(t->x, 0.5f / 1.5f, 1e-6f);
+    // Out of glass: the critical angle asin(1 / 1.5) = 41.81 degrees.
+    const float critical = glm::degrees(std::asin(1 / 1.5f));
+    EXPECT_TRUE(refract(from(critical - 0.01f), n, 1.5f));
+    EXPECT_FALSE(refract(from(critical + 0.01f), n, 1.5f));
+}
+
+// A sphere over a chequered floor, seen from above at an angle; `sphere` is its material.
+SceneFile sphereOverFloor(const std::string& sphere) {
+    std::string floor;
+    for (int i = -3; i < 3; ++i)
+        for (int j = -3; j < 3; ++j)
+            floor += std::string(R"({"plane": {"size": 1}, "material": ")") +
+                     ((i + j) % 2 ? "a" : "b") + R"(", "translate": [)" + std::to_string(i + 0.5) +
+                     ", 0, " + std::to_string(j + 0.5) + "]},";
+    return test::sceneFileFromJson(R"({
+      "image": {"width": 96, "height": 72, "background": [0.2, 0.3, 0.5]},
+      "camera": {"eye": [0, 2.5, 4], "target": [0, 0.3, 0], "fov": 45},
+      "materials": {"a": {"color": [0.9, 0.2, 0.1]}, "b": {"color": [0.9, 0.9, 0.2]},
+                    "s": )" + sphere +
+                                   R"(},
+      "lights": [{"type": "ambient", "color": [0.3, 0.3, 0.3]},
+                 {"type": "directional", "direction": [-0.4, -1, -0.3]}],
+      "objects": [)" + floor +
+                                   R"({"sphere": {"radius": 0.6, "segments": 64}, "material": "s",
+                                     "translate": [0, 0.7, 0]}]
+    })");
+}
+
+TEST(RayTracing, GlassOfIndexOneIsInvisible) {
+    // k_t = 1, ior 1, nothing local: every ray through the sphere goes on as if it were not
+    // there. Only its silhouette, where a sample's ray grazes a facet, may differ.
+    const SceneFile glass = sphereOverFloor(R"({"ka": 0, "kd": 0, "transparency": 1, "ior": 1})");
+    const SceneFile none = sphereOverFloor(R"({"ka": 0, "kd": 0})");
+    for (Hsr hsr : {Hsr::ZBuffer, Hsr::Raycast}) {
+        RenderOptions options = glass.options;
+        options.hsr = hsr;
+        Image withGlass = test::renderScene(glass.scene, options);
+        // Without the sphere: the same scene with the sphere's triangles removed.
+        Scene empty = none.scene;
+        empty.meshes.pop_back();
+        Image without = test::renderScene(empty, options);
+        const ImageDifference d = compareImages(withGlass, without, 1.0f / 255);
+        EXPECT_LT(d.differingPixels, 40) << nameOf(kHsrNames, hsr) << ": " << d.largestError;
+        // And the sphere is there: drawn opaque black, it differs a lot.
+        EXPECT_GT(compareImages(test::renderScene(none.scene, options), without, 1.0f / 255)
+                      .differingPixels,
+                  300); // measured: 456 of 6912 pixels
+    }
+}
+
+TEST(RayTracing, EveryAlgorithmAgreesWithTheZBuffer) {
+    for (const char* material : {R"({"ka": 0.1, "kd": 0.1, "reflectivity": 0.9})",
+                                 R"({"ka": 0, "kd": 0, "transparency": 0.9, "ior": 1.5,
+                                     "fresnel": true})",
+                                 R"({"ka": 0.1, "kd": 0.3, "translucency": 0.5})"}) {
+        const SceneFile file = sphereOverFloor(material);
+        const Image reference = test::renderScene(file);
+        for (Hsr hsr : {Hsr::Painter, Hsr::Scanline, Hsr::Raycast}) {
+            RenderOptions options = file.options;
+            options.hsr = hsr;
+            const ImageDifference d =
+                compareImages(reference, test::renderScene(file.scene, options), 1.5f / 255);
+            // Edges may go either way (as in hsr_crosscheck_test); nothing else.
+            EXPECT_LT(d.differingPixels, 60) << nameOf(kHsrNames, hsr) << " " << material;
+        }
+    }
+}
+
+TEST(RayTracing, TheWhittedGallerySceneAgreesUnderEveryAlgorithm) {
+    SceneFile file =
+        loadScene(std::string(ILLUM_SOURCE_DIR) + "/scenes/21-whitted-mirror-and-glass.json");
+    file.options.width = 160;
+    file.options.height = 120;
+    const Image reference = test::renderScene(file);
+    // Not a black picture: the mirror and the glass show the sky and the board.
+    EXPECT_GT(compareImages(reference, Image(160, 120, Colour(0)), 0.1f).differingPixels, 15000);
+    for (Hsr hsr : {Hsr::Painter, Hsr::PainterNaive, Hsr::Scanline, Hsr::Raycast}) {
+        RenderOptions options = file.options;
+        options.hsr = hsr;
+        const ImageDifference d =
+            compareImages(reference, test::renderScene(file.scene, options), 1.5f / 255);
+        EXPECT_LT(d.differingPixels, 160 * 120 / 50) << nameOf(kHsrNames, hsr);
+    }
+}
+
+TEST(RayTracing, SameBytesOnEveryThreadCount) {
+    SceneFile file = sphereOverFloor(R"({"ka": 0.1, "kd": 0.1, "reflectivity": 0.9, "gloss": 10})");
+    file.options.samples = 4;
+    RenderOptions one = file.options, two = file.options;
+    one.threads = 1;
+    two.threads = 2;
+    EXPECT_TRUE(test::renderScene(file.scene, one).pixels ==
+                test::renderScene(file.scene, two).pixels);
+}
+
+} // namespace
+} // namespace illum
