@@ -230,7 +230,7 @@ int benchCommand(const ScalingOptions& options, const std::string& hsrList, cons
         std::ofstream out(table);
         out << markdown;
         if (!out)
-            throw std::runtime_error("cannot write " + table);
+            throw std::runtime_error("cannot write " + excerpt(table, kQuotedPath));
     }
     if (!plot.empty())
         writePng(scalingPlot(study), plot);

@@ -38,20 +38,18 @@ std::string printable(std::string_view text) {
 }
 
 std::string excerpt(std::string_view token, std::size_t limit) {
-    // A continuation byte belongs to the character before it only after a lead byte (0xC0 and
-    // up) and at most three times; otherwise (not UTF-8) it counts as a character itself.
-    std::size_t end = 0, characters = 0, continuations = 0;
-    bool lead = false;
+    // A continuation byte belongs to the character before it only as one of the bytes its lead
+    // byte announces; otherwise (not UTF-8) it counts as a character itself.
+    std::size_t end = 0, characters = 0, awaited = 0;
     for (; end < token.size(); ++end) {
         const auto byte = static_cast<unsigned char>(token[end]);
-        if ((byte & 0xC0) == 0x80 && lead && continuations < 3) {
-            ++continuations;
+        if ((byte & 0xC0) == 0x80 && awaited > 0) {
+            --awaited;
             continue;
         }
         if (characters++ == limit)
             break; // at the first byte of the character after the limit
-        lead = byte >= 0xC0;
-        continuations = 0;
+        awaited = byte >= 0xF0 ? 3 : byte >= 0xE0 ? 2 : byte >= 0xC0 ? 1 : 0;
     }
     if (end == token.size())
         return printable(token);

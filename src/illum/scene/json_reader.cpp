@@ -180,7 +180,7 @@ private:
             std::string inner;
             if (open == '{') {
                 std::string name = key(i);
-                inner = path.empty() ? name : path + "." + name;
+                inner = path.empty() ? excerpt(name) : path + "." + excerpt(name);
                 if (!names.insert(name).second)
                     return Duplicate{i, name, inner};
                 i = skipSpace(skipSpace(skipString(i)) + 1); // past the ':'
