@@ -111,6 +111,14 @@ std::vector<BadInput> badInputs() {
         {"NegativeReflectivity", "scenes/negative-reflectivity.json",
          "scenes/negative-reflectivity.json:2:43: value -0.5 is out of range [0, 1] "
          "(materials.mirror.reflectivity)"},
+        {"IorNegative", "scenes/ior-negative.json",
+         "scenes/ior-negative.json:2:52: ior must be greater than 0 (materials.glass.ior)"},
+        {"NegativeReflectivityChannel", "scenes/negative-reflectivity-channel.json",
+         "scenes/negative-reflectivity-channel.json:2:49: value -0.1 is out of range [0, 1] "
+         "(materials.mirror.reflectivity[1])"},
+        {"GlossBeyond90", "scenes/gloss-above-90.json",
+         "scenes/gloss-above-90.json:2:55: value 91 is out of range [0, 90] "
+         "(materials.mirror.gloss)"},
         {"MaxDepthBeyond64", "scenes/max-depth-65.json",
          "scenes/max-depth-65.json:2:26: value 65 is out of range [0, 64] (render.max_depth)"},
         {"NegativeSize", "scenes/negative-size.json",
@@ -235,6 +243,19 @@ std::vector<BadInput> badInputs() {
          "{in}/obj/kd-two-numbers.mtl:2:1: Kd of material shiny needs 1 or 3 numbers, this one "
          "has 2",
          objRow("kd-two-numbers.obj")},
+        {"MtlIorZero", objArgs(),
+         "{in}/obj/ni-zero.mtl:3:4: Ni of material glass must be a number greater than 0, at most "
+         "1e+06",
+         objRow("ni-zero.obj")},
+        {"MtlDissolveAboveOne", objArgs(),
+         "{in}/obj/d-above-one.mtl:3:3: d of material glass must be a number from 0 to 1",
+         objRow("d-above-one.obj")},
+        {"MtlTransparencyNegative", objArgs(),
+         "{in}/obj/tr-negative.mtl:3:4: Tr of material glass must be a number from 0 to 1",
+         objRow("tr-negative.obj")},
+        {"MtlTransmissionFilterAboveOne", objArgs(),
+         "{in}/obj/tf-above-one.mtl:3:8: Tf of material glass must be a number from 0 to 1",
+         objRow("tf-above-one.obj")},
 
         // Files that are not what they should be.
         {"SceneIsAFolder", "{tmp}/folder.json", "{tmp}/folder.json: is a directory, not a file",

@@ -213,6 +213,68 @@ TEST(ObjLoader, OneMeshPerMaterialMappedFromMtl) {
     EXPECT_FLOAT_EQ(matte.shininess, 10);
 }
 
+// The MTL specification's ray-traced illumination models, 3 to 7, onto illum's k_r, k_t, ior
+// and Fresnel: Ks is the mirror's colour, (1 - d) Tf (or Tr Tf) what passes through, Ni the
+// index where the model refracts or weighs by Fresnel; 0 to 2 trace nothing whatever d and Ni say.
+TEST(ObjLoader, MtlIllumThreeToSevenTraceRays) {
+    test::TempDir dir;
+    std::string mtl;
+    for (int model = 0; model <= 8; ++model)
+        mtl += "newmtl m" + std::to_string(model) + "\nKd 0.5 0.5 0.5\nKs 0.3 0.2 0.1\nNi 1.5\n" +
+               (model % 2 ? "Tr 0.8\n" : "d 0.2\n") + "Tf 1 0.5 0.25\nillum " +
+               std::to_string(model) + "\n";
+    dir.write("rt.mtl", mtl);
+    std::string obj = "mtllib rt.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    for (int model = 0; model <= 8; ++model)
+        obj += "usemtl m" + std::to_string(model) + "\nf 1 2 3\n";
+    ObjModel model = loadObj(dir.write("rt.obj", obj));
+    EXPECT_TRUE(model.warnings.empty()) << model.warnings.front();
+    ASSERT_EQ(model.materials.size(), 9u);
+    const Colour ks(0.3f, 0.2f, 0.1f), through = 0.8f * Colour(1, 0.5f, 0.25f);
+    for (int i : {0, 1, 2, 8}) { // no rays: as before d, Tf and Ni were read
+        SCOPED_TRACE(i);
+        EXPECT_FALSE(model.materials[i].tracesRays());
+        EXPECT_EQ(model.materials[i].ior, 1);
+    }
+    const Material* m = model.materials.data();
+    expectNear(m[3].reflectivity, ks); // reflection, ray traced
+    expectNear(m[3].transparency, Colour(0));
+    EXPECT_FALSE(m[3].fresnel);
+    expectNear(m[4].reflectivity, ks); // glass: the dissolve passes straight through
+    expectNear(m[4].transparency, through);
+    EXPECT_EQ(m[4].ior, 1);
+    EXPECT_TRUE(m[5].fresnel); // Fresnel reflection: k_r from Ni, nothing passes
+    expectNear(m[5].transparency, Colour(0));
+    EXPECT_FLOAT_EQ(m[5].ior, 1.5f);
+    expectNear(m[6].reflectivity, ks); // refraction
+    expectNear(m[6].transparency, through);
+    EXPECT_FLOAT_EQ(m[6].ior, 1.5f);
+    EXPECT_FALSE(m[6].fresnel);
+    EXPECT_TRUE(m[7].fresnel); // Fresnel refraction
+    expectNear(m[7].transparency, through);
+    EXPECT_FLOAT_EQ(m[7].ior, 1.5f);
+    for (int i = 0; i <= 8; ++i)
+        expectNear(m[i].ks, i == 0 || i == 1 ? Colour(0) : ks); // highlights as before
+}
+
+// A dissolve written `d -halo` is not read (illum has no halo): a warning, and it stays opaque;
+// the last of d and Tr in a block counts.
+TEST(ObjLoader, MtlDissolveHaloIsAWarningAndTheLastDissolveCounts) {
+    test::TempDir dir;
+    std::string mtl =
+        std::filesystem::weakly_canonical(dir.write("h.mtl", "newmtl h\nillum 4\nd -halo 0.5\n"
+                                                             "newmtl t\nillum 4\nd 0.25\nTr 0.5\n"))
+            .string();
+    ObjModel model = loadObj(dir.write(
+        "h.obj",
+        "mtllib h.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl h\nf 1 2 3\nusemtl t\nf 1 3 2\n"));
+    ASSERT_EQ(model.warnings.size(), 1u);
+    EXPECT_EQ(model.warnings[0], mtl + ":3: d -halo is not supported; ignored");
+    ASSERT_EQ(model.materials.size(), 2u);
+    expectNear(model.materials[0].transparency, Colour(0));
+    expectNear(model.materials[1].transparency, Colour(0.5f));
+}
+
 TEST(ObjLoader, MtlWithoutIllumOrNsIsAnOrdinaryLitMaterial) {
     // tinyobjloader reported a missing illum as 0 (unlit) and a missing Ns as 1; exporters that
     // leave them out mean a lit surface with the usual highlight.
@@ -475,6 +537,18 @@ TEST(ObjLoader, MtlValuesMustBeInRange) {
         {"Ns high", "3:6: Ns of material shiny: \"high\" is not a number"},
         {"illum 2.5", "3:9: illum of material shiny must be a whole number from 0 to 10"},
         {"illum 11", "3:9: illum of material shiny must be a whole number from 0 to 10"},
+        {"Ni 0", "3:6: Ni of material shiny must be a number greater than 0, at most 1e+06"},
+        {"Ni -1.5", "3:6: Ni of material shiny must be a number greater than 0, at most 1e+06"},
+        {"Ni 2e6", "3:6: Ni of material shiny must be a number greater than 0, at most 1e+06"},
+        {"Ni nan", "3:6: Ni of material shiny must be a number greater than 0, at most 1e+06"},
+        {"d 1.01", "3:5: d of material shiny must be a number from 0 to 1"},
+        {"d -0.5", "3:5: d of material shiny must be a number from 0 to 1"},
+        {"d 0.5 0.5", "3:9: d of material shiny has more than 1 number"},
+        {"d", "3:3: d of material shiny needs a number"},
+        {"Tr 2", "3:6: Tr of material shiny must be a number from 0 to 1"},
+        {"Tr clear", "3:6: Tr of material shiny: \"clear\" is not a number"},
+        {"Tf 1 1 1.5", "3:10: Tf of material shiny must be a number from 0 to 1"},
+        {"Tf 0.5 0.5", "3:3: Tf of material shiny needs 1 or 3 numbers, this one has 2"},
     };
     for (const auto& [statement, expected] : rows) {
         SCOPED_TRACE(statement);

@@ -12,15 +12,11 @@ namespace illum {
 
 namespace {
 
-// The statements of one newmtl block illum uses, with the MTL specification's defaults where a
-// block leaves one out: colours black, illum 2 (what exporters that leave it out mean), and
-// illum's own shininess.
+// One newmtl block being read: its name and line, and its statements.
 struct MtlBlock {
     std::string name;
     int line = 0;
-    Colour Ka{0}, Kd{0}, Ks{0}, Ke{0};
-    float Ns = Material{}.shininess;
-    int illum = 2;
+    MtlStatements statements;
 };
 
 class MtlReader {
@@ -38,25 +34,34 @@ public:
                 std::string_view name = restOfLine(m_text, s.rest, s.end);
                 if (name.empty())
                     fail(s.start, "newmtl needs a material name");
-                m_block = MtlBlock{std::string(name), s.line};
+                m_block = MtlBlock{std::string(name), s.line, {}};
                 m_open = true;
                 return;
             }
             bool used = true;
+            MtlStatements& b = m_block.statements;
             if (s.keyword == "Ka")
-                colour(s, m_block.Ka);
+                colour(s, b.Ka, kBrightest);
             else if (s.keyword == "Kd")
-                colour(s, m_block.Kd);
+                colour(s, b.Kd, kBrightest);
             else if (s.keyword == "Ks")
-                colour(s, m_block.Ks);
+                colour(s, b.Ks, kBrightest);
             else if (s.keyword == "Ke")
-                colour(s, m_block.Ke);
+                colour(s, b.Ke, kBrightest);
+            else if (s.keyword == "Tf")
+                colour(s, b.Tf, 1);
             else if (s.keyword == "Ns")
-                m_block.Ns = float(numbers(s, 1, 1, kLargestCoordinate)[0]);
+                b.Ns = float(numbers(s, 1, 1, kLargestCoordinate)[0]);
+            else if (s.keyword == "Ni")
+                b.Ni = float(numbers(s, 1, 1, kLargestIor, Lowest::AboveZero)[0]);
+            else if (s.keyword == "d")
+                dissolve(s, false);
+            else if (s.keyword == "Tr")
+                dissolve(s, true);
             else if (s.keyword == "illum")
-                m_block.illum = illumModel(s);
+                b.illum = illumModel(s);
             else
-                used = false; // d, Ni, map_Kd, ...: not used by illum, so not checked
+                used = false; // map_Kd, ...: not used by illum, so not checked
             if (used && !m_open)
                 warn(s.line, std::string(s.keyword) + " comes before any newmtl; ignored");
         });
@@ -77,31 +82,42 @@ private:
         return std::string(s.keyword) + (m_open ? " of material " + excerpt(m_block.name) : "");
     }
 
-    // `Kd r g b`, or `Kd r` for grey (the MTL specification: g and b default to r).
-    void colour(const ObjStatement& s, Colour& target) {
+    std::string_view firstToken(const ObjStatement& s) const {
         std::string_view first;
         forEachToken(m_text, s.rest, s.end, [&](std::size_t, std::string_view token) {
             if (first.empty())
                 first = token;
         });
+        return first;
+    }
+
+    // `Kd r g b`, or `Kd r` for grey (the MTL specification: g and b default to r), each channel
+    // from 0 to `largest`.
+    void colour(const ObjStatement& s, Colour& target, double largest) {
+        const std::string_view first = firstToken(s);
         if (first == "spectral" || first == "xyz") {
             warn(s.line, std::string(s.keyword) + " " + excerpt(first) +
                              " is not supported; the colour stays black");
             return;
         }
-        std::vector<double> values = numbers(s, 1, 3, kBrightest);
+        std::vector<double> values = numbers(s, 1, 3, largest);
         if (values.size() == 2)
             fail(s.start, of(s) + " needs 1 or 3 numbers, this one has 2");
         target = values.size() == 1 ? Colour(float(values[0]))
                                     : Colour(float(values[0]), float(values[1]), float(values[2]));
     }
 
-    // From `fewest` to `most` numbers, each from 0 to `largest`.
+    enum class Lowest { Zero, AboveZero };
+
+    // From `fewest` to `most` numbers, each from 0 (or above 0) to `largest`.
     std::vector<double> numbers(const ObjStatement& s, std::size_t fewest, std::size_t most,
-                                double largest) const {
+                                double largest, Lowest lowest = Lowest::Zero) const {
         std::vector<double> values;
         std::ostringstream range;
-        range << " must be a number from 0 to " << largest;
+        if (lowest == Lowest::Zero)
+            range << " must be a number from 0 to " << largest;
+        else
+            range << " must be a number greater than 0, at most " << largest;
         forEachToken(m_text, s.rest, s.end, [&](std::size_t at, std::string_view token) {
             if (values.size() == most)
                 fail(at, of(s) + " has more than " + std::to_string(most) +
@@ -110,13 +126,25 @@ private:
             if (number.problem == NumberToken::Problem::NotANumber)
                 fail(at, of(s) + ": \"" + excerpt(token) + "\" is not a number");
             if (number.problem != NumberToken::Problem::None ||
-                !(number.value >= 0 && number.value <= largest))
+                !(lowest == Lowest::Zero ? number.value >= 0 : number.value > 0) ||
+                !(number.value <= largest))
                 fail(at, of(s) + range.str());
             values.push_back(number.value);
         });
         if (values.size() < fewest)
             fail(s.start, of(s) + " needs a number");
         return values;
+    }
+
+    // `d factor` (opaque at 1) or `Tr factor` (its complement, as some exporters write it); the
+    // last of them in a block counts. `d -halo factor` is not supported: a warning, nothing read.
+    void dissolve(const ObjStatement& s, bool complement) {
+        if (firstToken(s) == "-halo") {
+            warn(s.line, std::string(s.keyword) + " -halo is not supported; ignored");
+            return;
+        }
+        const float factor = float(numbers(s, 1, 1, 1)[0]);
+        m_block.statements.d = complement ? 1 - factor : factor;
     }
 
     int illumModel(const ObjStatement& s) const {
@@ -143,8 +171,7 @@ private:
             return;
         }
         m_library.index.emplace(b.name, int(m_library.materials.size()));
-        m_library.materials.push_back(
-            materialFromMtl(b.name, b.Ka, b.Kd, b.Ks, b.Ke, b.Ns, b.illum));
+        m_library.materials.push_back(materialFromMtl(b.name, b.statements));
     }
 
     const std::string& m_text;
@@ -162,21 +189,45 @@ void readMtl(const std::string& text, const std::string& file, MtlLibrary& libra
     MtlReader(text, file, library, warnings).run();
 }
 
-Material materialFromMtl(const std::string& name, const Colour& Ka, const Colour& Kd,
-                         const Colour& Ks, const Colour& Ke, float Ns, int illum) {
+Material materialFromMtl(const std::string& name, const MtlStatements& mtl) {
     Material m;
     m.name = name;
-    m.colour = Kd;
+    m.colour = mtl.Kd;
     m.kd = Colour(1);
-    m.ka = Ka;
-    m.ks = Ks;
-    m.ke = Ke;
-    m.shininess = std::max(0.0f, Ns);
-    if (illum == 0) { // constant colour: Kd, unlit
+    m.ka = mtl.Ka;
+    m.ks = mtl.Ks;
+    m.ke = mtl.Ke;
+    m.shininess = std::max(0.0f, mtl.Ns);
+    // The MTL specification's illumination models: 3 ray-traced reflection (Ks), 4 glass (Ks,
+    // and the dissolve passing straight through), 5 Fresnel reflection, 6 refraction, 7 Fresnel
+    // refraction; where a model refracts or weighs by Fresnel, Ni is the index.
+    const Colour transmitted = (1 - mtl.d) * mtl.Tf;
+    switch (mtl.illum) {
+    case 0: // constant colour: Kd, unlit
         m.ke += m.colour;
         m.ka = m.kd = m.ks = Colour(0);
-    } else if (illum == 1) { // no highlights
-        m.ks = Colour(0);
+        break;
+    case 1: m.ks = Colour(0); break; // no highlights
+    case 3: m.reflectivity = mtl.Ks; break;
+    case 4:
+        m.reflectivity = mtl.Ks;
+        m.transparency = transmitted;
+        break;
+    case 5:
+        m.fresnel = true;
+        m.ior = mtl.Ni;
+        break;
+    case 6:
+        m.reflectivity = mtl.Ks;
+        m.transparency = transmitted;
+        m.ior = mtl.Ni;
+        break;
+    case 7:
+        m.fresnel = true;
+        m.transparency = transmitted;
+        m.ior = mtl.Ni;
+        break;
+    default: break; // 2, and 8 to 10 (reflection maps, which illum has not): the whole equation
     }
     return m;
 }

@@ -22,8 +22,25 @@ struct MtlLibrary {
 void readMtl(const std::string& text, const std::string& file, MtlLibrary& library,
              std::vector<std::string>& warnings);
 
-/// The illum material for an MTL material (Kd -> colour, Ka -> ka, Ks, Ke, Ns, illum 0/1/2).
-Material materialFromMtl(const std::string& name, const Colour& Ka, const Colour& Kd,
-                         const Colour& Ks, const Colour& Ke, float Ns, int illum);
+/// The statements of one newmtl block illum uses, with the MTL specification's defaults where a
+/// block leaves one out: colours black, Tf white, opaque (d 1), Ni 1, illum 2 (what exporters
+/// that leave it out mean), and illum's own shininess.
+struct MtlStatements {
+    Colour Ka{0}, Kd{0}, Ks{0}, Ke{0};
+    Colour Tf{1}; // transmission filter: the colour of what passes through
+    float Ns = Material{}.shininess;
+    float Ni = 1; // index of refraction
+    float d = 1;  // dissolve: 1 opaque, 0 clear (Tr = 1 - d)
+    int illum = 2;
+};
+
+/// The largest Ni an MTL file may give (the scene's "ior" has the same bound).
+inline constexpr double kLargestIor = 1e6;
+
+/// The illum material for an MTL material: Kd -> colour, Ka -> ka, Ks, Ke, Ns, and by the
+/// illumination model (docs/scene-format.md): 0 unlit, 1 no highlights, 2 everything, 3 k_r = Ks,
+/// 4 k_r = Ks and k_t = (1 - d) Tf at ior 1, 5 Fresnel at ior Ni, 6 k_r = Ks and k_t = (1 - d) Tf
+/// at ior Ni, 7 Fresnel and k_t = (1 - d) Tf at ior Ni.
+Material materialFromMtl(const std::string& name, const MtlStatements& mtl);
 
 } // namespace illum
