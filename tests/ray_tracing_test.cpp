@@ -121,5 +121,85 @@ TEST(RayTracing, SameBytesOnEveryThreadCount) {
                 test::renderScene(file.scene, two).pixels);
 }
 
+// --stats counts rays by kind. Whole-screen scenes with no edge in view, so every sample takes
+// the same path and the counts are known by hand, equal under every algorithm and thread count.
+struct CountedRender {
+    Image image;
+    RayCounts rays;
+};
+
+CountedRender renderCounted(const SceneFile& file, Hsr hsr, int threads) {
+    RenderOptions options = file.options;
+    options.hsr = hsr;
+    options.threads = threads;
+    Stats stats;
+    Image image = render(file.scene, options, stats);
+    return {std::move(image), stats.rays};
+}
+
+TEST(RayTracing, StatsCountRaysByKindAndTheDepthReached) {
+    constexpr int kWidth = 24, kHeight = 16, kSamples = 4,
+                  kSamplesTotal = kWidth * kHeight * kSamples;
+    auto scene = [](const std::string& render, const std::string& material,
+                    const std::string& object) {
+        return test::sceneFileFromJson(R"({
+          "image": {"width": 24, "height": 16},
+          "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "fov": 20},
+          "render": {"samples": 4)" + render +
+                                       R"(},
+          "materials": {"m": )" + material +
+                                       R"(},
+          "lights": [{"type": "directional", "direction": [0, 0, -1]}],
+          "objects": [)" + object + R"(]})");
+    };
+    // A mirror square facing the camera: each sample reflects once, straight back, into the sky;
+    // with shadow rays each sample's point asks for one (the reflected rays meet nothing).
+    const std::string mirror = R"({"reflectivity": 0.5})";
+    const std::string square = R"({"plane": {"size": 8}, "material": "m", "rotate": [90, 0, 0]})";
+    // A glass cube the camera looks into: in through the front face, out through the back.
+    const std::string glass = R"({"ka": 0, "kd": 0, "transparency": 1, "ior": 1.5})";
+    const std::string cube = R"({"cube": {"size": 4}, "material": "m"})";
+    struct Row {
+        const char* name;
+        SceneFile file;
+        RayCounts expected;
+    };
+    const Row rows[] = {
+        {"mirror", scene("", mirror, square), {kSamplesTotal, kSamplesTotal, 0, 0, 1}},
+        {"mirror, shadow rays",
+         scene(R"(, "shadows": "ray")", mirror, square),
+         {kSamplesTotal, kSamplesTotal, 0, kSamplesTotal, 1}},
+        {"mirror, max_depth 0",
+         scene(R"(, "max_depth": 0)", mirror, square),
+         {kSamplesTotal, 0, 0, 0, 0}},
+        {"glass", scene("", glass, cube), {kSamplesTotal, 0, 2 * kSamplesTotal, 0, 2}},
+        {"glass, max_depth 1",
+         scene(R"(, "max_depth": 1)", glass, cube),
+         {kSamplesTotal, 0, kSamplesTotal, 0, 1}},
+        {"nothing traced", scene("", R"({})", square), {kSamplesTotal, 0, 0, 0, 0}},
+        // Flat and Gouraud colours are lit up front, once per triangle (2) or vertex (4).
+        {"flat, shadow rays",
+         scene(R"(, "shadows": "ray", "shading": "flat")", "{}", square),
+         {kSamplesTotal, 0, 0, 2, 0}},
+        {"gouraud, shadow rays",
+         scene(R"(, "shadows": "ray", "shading": "gouraud")", "{}", square),
+         {kSamplesTotal, 0, 0, 4, 0}},
+    };
+    for (const Row& row : rows) {
+        for (Hsr hsr : {Hsr::ZBuffer, Hsr::Painter, Hsr::Scanline, Hsr::Raycast}) {
+            for (int threads : {1, 2}) {
+                SCOPED_TRACE(std::string(row.name) + ", " + nameOf(kHsrNames, hsr) + ", " +
+                             std::to_string(threads) + " threads");
+                const RayCounts r = renderCounted(row.file, hsr, threads).rays;
+                EXPECT_EQ(r.primary, row.expected.primary);
+                EXPECT_EQ(r.reflection, row.expected.reflection);
+                EXPECT_EQ(r.refraction, row.expected.refraction);
+                EXPECT_EQ(r.shadow, row.expected.shadow);
+                EXPECT_EQ(r.deepest, row.expected.deepest);
+            }
+        }
+    }
+}
+
 } // namespace
 } // namespace illum

@@ -24,10 +24,14 @@ std::string Stats::report() const {
         line("depth-sort splits", double(depthSortSplits), "");
         line("depth-sort left over", double(depthSortLeftOver), "");
     }
-    if (bvhNodes > 0) {
+    if (bvhNodes > 0)
         line("bvh nodes", double(bvhNodes), "");
-        line("rays", double(rays), "");
-    }
+    out += "rays:\n";
+    line("primary", double(rays.primary), "");
+    line("reflection", double(rays.reflection), "");
+    line("refraction", double(rays.refraction), "");
+    line("shadow", double(rays.shadow), "");
+    line("deepest", double(rays.deepest), "");
     out += "time:\n";
     double total = 0;
     for (const auto& [name, ms] : stageMs) {

@@ -10,6 +10,27 @@
 
 namespace illum {
 
+/// Rays by kind. Each thread's task (a tile, a band of rows, a chunk of vertices) counts its own,
+/// and the tasks' counts are summed after, so counting takes no atomics and gives the same totals
+/// on any thread count.
+struct RayCounts {
+    std::int64_t primary = 0;    // one per camera sample: traced by the ray caster, else rasterised
+    std::int64_t reflection = 0; // mirror and glossy reflection, total internal reflection
+    std::int64_t refraction = 0; // refracted and translucently transmitted rays
+    std::int64_t shadow = 0;     // shadow rays (--shadows ray), whoever asked for them
+    int deepest = 0; // the longest chain of reflected and refracted rays after a camera sample
+
+    RayCounts& operator+=(const RayCounts& o) {
+        primary += o.primary;
+        reflection += o.reflection;
+        refraction += o.refraction;
+        shadow += o.shadow;
+        deepest = deepest > o.deepest ? deepest : o.deepest;
+        return *this;
+    }
+    std::int64_t total() const { return primary + reflection + refraction + shadow; }
+};
+
 /// What one render did: counts per stage and milliseconds per stage, in pipeline order.
 struct Stats {
     std::int64_t trianglesIn = 0;
@@ -19,7 +40,7 @@ struct Stats {
     std::int64_t fragments = 0;       // samples covered by some triangle
     std::int64_t depthTestPasses = 0; // of those, the ones nearer than what was there
     std::int64_t bvhNodes = 0;
-    std::int64_t rays = 0;
+    RayCounts rays;
     std::int64_t depthSortSteps = 0;    // painter: grid and stack entries the sort went through
     std::int64_t depthSortSplits = 0;   // painter: triangles cut by another's plane
     std::int64_t depthSortLeftOver = 0; // painter: left unordered, drawn with a depth test

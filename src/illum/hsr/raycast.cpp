@@ -28,6 +28,7 @@ Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& sta
     constexpr int kRows = 8; // a band of rows per task
     const int bands = (options.height + kRows - 1) / kRows;
     std::vector<std::int64_t> hits(bands);
+    std::vector<RayCounts> rays(bands);
     parallelFor(bands, threads, [&](int band) {
         for (int y = band * kRows; y < std::min(options.height, (band + 1) * kRows); ++y) {
             for (int x = 0; x < options.width; ++x) {
@@ -50,13 +51,17 @@ Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& sta
                     sum += shader.shadeSample({hit->mesh, hit->triangle, hit->bary, frontFacing,
                                                primary.ray, std::uint32_t(y * options.width + x),
                                                index},
-                                              hit->t);
+                                              hit->t, rays[band]);
                 }
                 image.at(x, y) = sum * weight;
             }
         }
     });
-    stats.rays = std::int64_t(options.width) * options.height * std::int64_t(pattern.size());
+    stats.rays += shader.setupRays();
+    stats.rays.primary +=
+        std::int64_t(options.width) * options.height * std::int64_t(pattern.size());
+    for (const RayCounts& r : rays)
+        stats.rays += r;
     for (std::int64_t h : hits)
         stats.fragments += h;
     stats.addStage("cast, shade", timer.ms());

@@ -197,6 +197,8 @@ public:
                 sink(int(row / n), colour.data());
             }
         }
+        m_stats.rays += m_shading.shader().setupRays();
+        m_stats.rays.primary += m_rows.count() * width;
         m_stats.addStage("scan, shade", timer.ms());
     }
 
@@ -277,7 +279,7 @@ private:
                 {t.mesh, t.triangle, glm::vec3(s.baryOverW * w), t.frontFacing, ray,
                  std::uint32_t(row / m_rows.perPixel() * m_options.width + std::int64_t(x)),
                  std::uint32_t(row % m_rows.perPixel())},
-                float(w));
+                float(w), m_stats.rays);
         }
     }
 

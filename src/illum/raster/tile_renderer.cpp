@@ -25,13 +25,13 @@ std::vector<std::vector<Point4>> cameraVertices(const Scene& scene, const Render
 
 void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid,
                     const std::vector<SampleOffset>& pattern, const RenderOptions& options,
-                    Stats& stats, const std::function<void(const TileBuffer&)>& resolve) {
+                    Stats& stats, const std::function<void(const TileBuffer&, int)>& resolve) {
     std::vector<RasterCounters> counters(grid.count());
     parallelFor(grid.count(), threadCount(options), [&](int index) {
         TileBuffer tile =
             TileBuffer::of(grid, index, {options.width, options.height}, int(pattern.size()));
         rasterizeTile(binned, index, pattern, tile, counters[index]);
-        resolve(tile);
+        resolve(tile, index);
     });
     for (const RasterCounters& c : counters) {
         stats.fragments += c.fragments;

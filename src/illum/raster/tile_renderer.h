@@ -20,29 +20,34 @@ namespace illum {
 inline constexpr int kTileSize = 64;
 
 /// What the tile loop needs of a shader: the colour of a camera sample, from its surface hit and
-/// its eye-space depth (shade/surface_shader.h is the one there is).
+/// its eye-space depth, counting the rays it takes (shade/surface_shader.h is the one there is),
+/// and the rays it took before any sample.
 template <class S>
-concept SampleShader = requires(const S& shader, const SurfaceHit& hit, float zEye) {
-    { shader.shadeSample(hit, zEye) } -> std::convertible_to<Colour>;
+concept SampleShader = requires(const S& shader, const SurfaceHit& hit, float zEye,
+                                RayCounts& rays) {
+    { shader.shadeSample(hit, zEye, rays) } -> std::convertible_to<Colour>;
+    { shader.setupRays() } -> std::convertible_to<RayCounts>;
 };
 
 /// Rasterises every tile of `grid` in parallel and calls `resolve` on each finished tile's
-/// visibility buffer, on the thread that drew it; counts fragments into `stats`.
+/// visibility buffer with the tile's index, on the thread that drew it; counts fragments into
+/// `stats`.
 void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid,
                     const std::vector<SampleOffset>& pattern, const RenderOptions& options,
-                    Stats& stats, const std::function<void(const TileBuffer&)>& resolve);
+                    Stats& stats, const std::function<void(const TileBuffer&, int)>& resolve);
 
 /// The image: each visible sample shaded (a shader template, so no call per sample is
 /// indirect), each pixel the box filter of its samples.
 template <SampleShader Shader>
-Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const CameraRays& camera, const Shader& shader, const RenderOptions& options,
-                  Stats& stats) {
+Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const CameraRays& camera,
+                  const Shader& shader, const RenderOptions& options, Stats& stats) {
     StageTimer timer;
     const std::vector<SampleOffset> pattern = samplePattern(options.samples);
     const int n = int(pattern.size());
     const float weight = 1.0f / float(n);
     Image image(options.width, options.height, options.background);
-    rasterizeTiles(binned, grid, pattern, options, stats, [&](const TileBuffer& tile) {
+    std::vector<RayCounts> rays(grid.count()); // each tile its own
+    rasterizeTiles(binned, grid, pattern, options, stats, [&](const TileBuffer& tile, int index) {
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x) {
                 Colour sum(0);
@@ -63,12 +68,16 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Cam
                     const auto pixel = std::uint32_t(y * options.width + x);
                     sum += shader.shadeSample(
                         {t.mesh, t.triangle, at.bary, t.frontFacing, ray, pixel, std::uint32_t(s)},
-                        at.w);
+                        at.w, rays[index]);
                 }
                 image.at(x, y) = sum * weight;
             }
         }
     });
+    stats.rays += shader.setupRays();
+    stats.rays.primary += std::int64_t(options.width) * options.height * n;
+    for (const RayCounts& r : rays)
+        stats.rays += r;
     stats.addStage("rasterize, shade", timer.ms());
     return image;
 }

@@ -12,15 +12,36 @@ namespace {
 
 constexpr int kChunk = 4096;
 
-// Runs body(i) for i in [0, count) in parallel chunks of kChunk.
-template <class Body> void forEachChunked(std::size_t count, int threads, Body body) {
+// Runs body(i, rays) for i in [0, count) in parallel chunks of kChunk, each chunk counting into
+// its own RayCounts; adds them all to `total`.
+template <class Body>
+void forEachChunked(std::size_t count, int threads, RayCounts& total, Body body) {
     int chunks = int((count + kChunk - 1) / kChunk);
+    std::vector<RayCounts> rays(chunks);
     parallelFor(chunks, threads, [&](int c) {
         std::size_t end = std::min(count, std::size_t(c + 1) * kChunk);
         for (std::size_t i = std::size_t(c) * kChunk; i < end; ++i)
-            body(i);
+            body(i, rays[c]);
     });
+    for (const RayCounts& r : rays)
+        total += r;
 }
+
+// A shadow query that counts each question it passes on as one shadow ray.
+class CountedShadowRays final : public LightVisibility {
+public:
+    CountedShadowRays(const LightVisibility& rays, RayCounts& counts)
+        : m_rays(rays), m_counts(counts) {}
+    float visible(std::size_t light, const SurfacePoint& point,
+                  const Incidence& incidence) const override {
+        ++m_counts.shadow;
+        return m_rays.visible(light, point, incidence);
+    }
+
+private:
+    const LightVisibility& m_rays;
+    RayCounts& m_counts;
+};
 
 } // namespace
 
@@ -38,8 +59,9 @@ std::optional<SurfacePoint> interpolatedPoint(const Mesh& mesh, const SurfaceHit
 
 SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
                              const LightVisibility* shadows, const Bvh* bvh)
-    : m_scene(scene), m_shadows(shadows), m_bvh(bvh), m_background(options.background),
-      m_maxDepth(options.maxDepth), m_samples(std::max(1, options.samples)) {
+    : m_scene(scene), m_shadows(shadows), m_shadowRays(shadows && options.shadows == Shadows::Ray),
+      m_bvh(bvh), m_background(options.background), m_maxDepth(options.maxDepth),
+      m_samples(std::max(1, options.samples)) {
     const Bounds b = scene.bounds();
     m_offset = b.empty() ? 1e-4f : 1e-4f * glm::length(b.hi - b.lo);
     const Point3 eye = scene.camera.eye;
@@ -55,45 +77,58 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
         MeshShading& s = m_meshes.back();
         if (s.shading == Shading::Gouraud) {
             s.vertexColours.resize(mesh.positions.size());
-            forEachChunked(mesh.positions.size(), threads, [&](std::size_t v) {
-                s.vertexColours[v] = vertexColour(int(index), std::uint32_t(v), eye);
-            });
+            forEachChunked(
+                mesh.positions.size(), threads, m_setupRays, [&](std::size_t v, RayCounts& rays) {
+                    s.vertexColours[v] = vertexColour(int(index), std::uint32_t(v), eye, rays);
+                });
         } else if (s.shading == Shading::Flat) {
             s.faceColours.resize(mesh.triangles.size());
-            forEachChunked(mesh.triangles.size(), threads, [&](std::size_t f) {
-                s.faceColours[f] = faceColour(int(index), std::uint32_t(f), eye);
-            });
+            forEachChunked(
+                mesh.triangles.size(), threads, m_setupRays, [&](std::size_t f, RayCounts& rays) {
+                    s.faceColours[f] = faceColour(int(index), std::uint32_t(f), eye, rays);
+                });
         }
     }
 }
 
-Colour SurfaceShader::vertexColour(int mesh, std::uint32_t vertex, Point3 viewer) const {
-    const Mesh& m = m_scene.meshes[mesh];
-    return illuminate({m.positions[vertex], m.normals[vertex], true}, m_scene.materials[m.material],
-                      m_meshes[mesh].specular, m_scene.lights, viewer, m_shadows);
+Colour SurfaceShader::illuminateCounted(const SurfacePoint& point, const Material& material,
+                                        SpecularModel model, Point3 viewer, RayCounts& rays) const {
+    if (!m_shadowRays)
+        return illuminate(point, material, model, m_scene.lights, viewer, m_shadows);
+    const CountedShadowRays counted(*m_shadows, rays);
+    return illuminate(point, material, model, m_scene.lights, viewer, &counted);
 }
 
-Colour SurfaceShader::faceColour(int mesh, std::uint32_t triangle, Point3 viewer) const {
+Colour SurfaceShader::vertexColour(int mesh, std::uint32_t vertex, Point3 viewer,
+                                   RayCounts& rays) const {
+    const Mesh& m = m_scene.meshes[mesh];
+    return illuminateCounted({m.positions[vertex], m.normals[vertex], true},
+                             m_scene.materials[m.material], m_meshes[mesh].specular, viewer, rays);
+}
+
+Colour SurfaceShader::faceColour(int mesh, std::uint32_t triangle, Point3 viewer,
+                                 RayCounts& rays) const {
     const Mesh& m = m_scene.meshes[mesh];
     const auto& t = m.triangles[triangle];
     Point3 p0 = m.positions[t[0]], p1 = m.positions[t[1]], p2 = m.positions[t[2]];
     Vector3 n = glm::cross(p1 - p0, p2 - p0);
     float length = glm::length(n);
     Point3 centroid = (p0 + p1 + p2) / 3.0f;
-    return length > 0 ? illuminate({centroid, n / length, true}, m_scene.materials[m.material],
-                                   m_meshes[mesh].specular, m_scene.lights, viewer, m_shadows)
-                      : m_meshes[mesh].unlit;
+    return length > 0
+               ? illuminateCounted({centroid, n / length, true}, m_scene.materials[m.material],
+                                   m_meshes[mesh].specular, viewer, rays)
+               : m_meshes[mesh].unlit;
 }
 
-Colour SurfaceShader::shade(const SurfaceHit& hit, int depth, float weight) const {
-    Colour colour = local(hit);
+Colour SurfaceShader::shade(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const {
+    Colour colour = local(hit, rays);
     if (m_bvh && depth < m_maxDepth &&
         m_scene.materials[m_scene.meshes[hit.mesh].material].tracesRays())
-        colour += secondary(hit, depth, weight);
+        colour += secondary(hit, depth, weight, rays);
     return colour;
 }
 
-Colour SurfaceShader::local(const SurfaceHit& hit) const {
+Colour SurfaceShader::local(const SurfaceHit& hit, RayCounts& rays) const {
     const MeshShading& s = m_meshes[hit.mesh];
     if (!hit.frontFacing)
         return s.unlit;
@@ -103,18 +138,19 @@ Colour SurfaceShader::local(const SurfaceHit& hit) const {
     const bool fromEye = viewer == m_scene.camera.eye;
     switch (s.shading) {
     case Shading::Flat:
-        return fromEye ? s.faceColours[hit.triangle] : faceColour(hit.mesh, hit.triangle, viewer);
+        return fromEye ? s.faceColours[hit.triangle]
+                       : faceColour(hit.mesh, hit.triangle, viewer, rays);
     case Shading::Gouraud: {
         const auto& t = m.triangles[hit.triangle];
         Colour c[3];
         for (int i = 0; i < 3; ++i)
-            c[i] = fromEye ? s.vertexColours[t[i]] : vertexColour(hit.mesh, t[i], viewer);
+            c[i] = fromEye ? s.vertexColours[t[i]] : vertexColour(hit.mesh, t[i], viewer, rays);
         return hit.bary[0] * c[0] + hit.bary[1] * c[1] + hit.bary[2] * c[2];
     }
     case Shading::Phong: {
         const std::optional<SurfacePoint> point = interpolatedPoint(m, hit);
-        return point ? illuminate(*point, m_scene.materials[m.material], s.specular, m_scene.lights,
-                                  viewer, m_shadows)
+        return point ? illuminateCounted(*point, m_scene.materials[m.material], s.specular, viewer,
+                                         rays)
                      : s.unlit;
     }
     }
@@ -165,7 +201,8 @@ Vector3 inCone(Vector3 axis, float degrees, int stratum, int strata, glm::vec2 u
 
 } // namespace
 
-Colour SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight) const {
+Colour SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight,
+                                RayCounts& rays) const {
     const Mesh& m = m_scene.meshes[hit.mesh];
     const Material& material = m_scene.materials[m.material];
     const std::optional<SurfacePoint> point = interpolatedPoint(m, hit);
@@ -206,21 +243,28 @@ Colour SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight) 
         Vector3 r = spread(mirror(d, n), 0);
         if (glm::dot(r, ng) <= 0) // the cone reaches below the surface: keep the mirror ray
             r = mirror(d, n);
-        colour += kr * trace({above, r}, hit, depth, weight * largest(kr));
+        ++rays.reflection;
+        colour += kr * trace({above, r}, hit, depth, weight * largest(kr), rays);
     }
-    if (refracted && largest(kt) * weight >= kLeastWeight)
-        colour += kt * trace({below, glm::normalize(*refracted)}, hit, depth, weight * largest(kt));
+    if (refracted && largest(kt) * weight >= kLeastWeight) {
+        ++rays.refraction;
+        colour +=
+            kt * trace({below, glm::normalize(*refracted)}, hit, depth, weight * largest(kt), rays);
+    }
     const Colour ktl = material.translucency;
     if (largest(ktl) * weight >= kLeastWeight) {
         Vector3 through = spread(d, 1);
         if (glm::dot(through, ng) >= 0)
             through = d;
-        colour += ktl * trace({below, through}, hit, depth, weight * largest(ktl));
+        ++rays.refraction;
+        colour += ktl * trace({below, through}, hit, depth, weight * largest(ktl), rays);
     }
     return colour;
 }
 
-Colour SurfaceShader::trace(const Ray& ray, const SurfaceHit& from, int depth, float weight) const {
+Colour SurfaceShader::trace(const Ray& ray, const SurfaceHit& from, int depth, float weight,
+                            RayCounts& rays) const {
+    rays.deepest = std::max(rays.deepest, depth + 1);
     const std::optional<Hit> hit = m_bvh->intersect(ray, 0, std::numeric_limits<float>::infinity());
     if (!hit)
         return m_background;
@@ -230,7 +274,7 @@ Colour SurfaceShader::trace(const Ray& ray, const SurfaceHit& from, int depth, f
         glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]);
     return shade({hit->mesh, hit->triangle, hit->bary, glm::dot(ng, ray.direction) < 0, ray,
                   from.pixel, from.sample},
-                 depth + 1, weight);
+                 depth + 1, weight, rays);
 }
 
 } // namespace illum

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/stats.h"
 #include "ray/bvh.h"
 #include "ray/ray.h"
 #include "render_options.h"
@@ -24,20 +25,27 @@ namespace illum {
 /// the rays traced through `bvh` and shaded by this same call, up to render.max_depth deep and
 /// while their weight is at least 1/256 (Hall & Greenberg 1983); a ray that escapes sees the
 /// background. Glossy reflection and translucent transmission spread over a cone, one ray per
-/// pixel sample, stratified over the pixel's samples (Cook, Porter & Carpenter 1984).
+/// pixel sample, stratified over the pixel's samples (Cook, Porter & Carpenter 1984). Every ray
+/// it traces, and every shadow ray it asks for, is counted into the caller's RayCounts.
 class SurfaceShader {
 public:
     /// `shadows` (null for none) and `bvh` (null: no secondary rays) must outlive the shader.
     SurfaceShader(const Scene& scene, const RenderOptions& options, const LightVisibility* shadows,
                   const Bvh* bvh = nullptr);
 
-    /// The colour leaving the hit toward hit.ray.origin.
-    Colour shade(const SurfaceHit& hit) const { return shade(hit, 0, 1); }
+    /// The colour leaving the hit toward hit.ray.origin; the rays it takes counted into `rays`.
+    Colour shade(const SurfaceHit& hit, RayCounts& rays) const { return shade(hit, 0, 1, rays); }
+    Colour shade(const SurfaceHit& hit) const {
+        RayCounts ignored;
+        return shade(hit, ignored);
+    }
     /// A camera sample's colour: shade(hit), depth-cued at eye-space depth zEye.
-    Colour shadeSample(const SurfaceHit& hit, float zEye) const {
-        const Colour colour = shade(hit);
+    Colour shadeSample(const SurfaceHit& hit, float zEye, RayCounts& rays) const {
+        const Colour colour = shade(hit, rays);
         return m_scene.fog ? depthCue(colour, zEye, *m_scene.fog) : colour;
     }
+    /// The shadow rays the flat and Gouraud colours seen from the eye took, up front.
+    const RayCounts& setupRays() const { return m_setupRays; }
 
 private:
     struct MeshShading {
@@ -47,18 +55,24 @@ private:
         std::vector<Colour> vertexColours; // Gouraud, seen from the eye
         std::vector<Colour> faceColours;   // flat, seen from the eye
     };
-    Colour vertexColour(int mesh, std::uint32_t vertex, Point3 viewer) const;
-    Colour faceColour(int mesh, std::uint32_t triangle, Point3 viewer) const;
-    Colour local(const SurfaceHit& hit) const;
+    Colour vertexColour(int mesh, std::uint32_t vertex, Point3 viewer, RayCounts& rays) const;
+    Colour faceColour(int mesh, std::uint32_t triangle, Point3 viewer, RayCounts& rays) const;
+    Colour local(const SurfaceHit& hit, RayCounts& rays) const;
     // `depth`: rays traced before this hit; `weight`: what its colour is multiplied by at the eye.
-    Colour shade(const SurfaceHit& hit, int depth, float weight) const;
-    Colour secondary(const SurfaceHit& hit, int depth, float weight) const;
-    Colour trace(const Ray& ray, const SurfaceHit& from, int depth, float weight) const;
+    Colour shade(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const;
+    Colour secondary(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const;
+    Colour trace(const Ray& ray, const SurfaceHit& from, int depth, float weight,
+                 RayCounts& rays) const;
+    // Lights a point with the shadow query counting each of its shadow rays into `rays`.
+    Colour illuminateCounted(const SurfacePoint& point, const Material& material,
+                             SpecularModel model, Point3 viewer, RayCounts& rays) const;
 
     const Scene& m_scene;
     const LightVisibility* m_shadows;
+    bool m_shadowRays; // m_shadows traces a ray for each query (else it looks up a map)
     const Bvh* m_bvh;
     std::vector<MeshShading> m_meshes;
+    RayCounts m_setupRays;
     Colour m_background;
     int m_maxDepth, m_samples;
     float m_offset; // how far secondary rays start off the surface, relative to the scene's size
