@@ -3,14 +3,14 @@
 # (default 15: CI's smoke run), two at a time, from the seed corpora. Fails if any target finds
 # a crash; the crashing input is then in build-fuzz/artifacts/TARGET/ (docs/robustness.md says
 # how to keep it as a regression input).
-#   scripts/fuzz.sh [SECONDS] [TARGET...]      TARGET: scene obj mtl render (default: all)
+#   scripts/fuzz.sh [SECONDS] [TARGET...]      TARGET: scene obj mtl render ply (default: all)
 #   FUZZ_FLAGS="-runs=1000000" scripts/fuzz.sh 1800   more libFuzzer flags (here: stop at 1M)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-15}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene obj mtl render)
+[ ${#targets[@]} -gt 0 ] || targets=(scene obj mtl render ply)
 
 scripts/deps.sh fuzz
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -20,15 +20,19 @@ cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/%/_fuzz}"
 # Seeds by kind: assimp's OBJ folder mixes OBJ, MTL and JPEG files, so each target gets a copy
 # of the ones it reads; its invalid/ folder is broken models of many formats, all fair as OBJ.
 assimp=/usr/share/assimp/models
-mkdir -p build-fuzz/seeds/obj build-fuzz/seeds/mtl
+mkdir -p build-fuzz/seeds/obj build-fuzz/seeds/mtl build-fuzz/seeds/ply
 cp -f "$assimp"/OBJ/*.obj "$assimp"/invalid/* scenes/models/*.obj build-fuzz/seeds/obj/
 cp -f "$assimp"/OBJ/*.mtl fuzz/seeds/mtl/*.mtl build-fuzz/seeds/mtl/
+# PLY: assimp's models but the two large ones (0.9 and 2 MB, beyond -max_len), and illum's own.
+find "$assimp"/PLY -name '*.ply' -size -128k -exec cp -f {} build-fuzz/seeds/ply/ \;
+cp -f "$assimp"/invalid/empty.ply fuzz/seeds/ply/*.ply build-fuzz/seeds/ply/
 seeds_for() {
     case $1 in
     scene | render)
         echo scenes bench/scenes tests/fuzz_regressions/scene tests/fuzz_regressions/render ;;
     obj) echo build-fuzz/seeds/obj tests/fuzz_regressions/obj ;;
     mtl) echo build-fuzz/seeds/mtl tests/fuzz_regressions/mtl ;;
+    ply) echo build-fuzz/seeds/ply tests/fuzz_regressions/ply ;;
     esac
 }
 

@@ -88,6 +88,13 @@ std::string quoted(char c) {
     return std::string(kQuotedToken, c) + "...";
 }
 
+// The header of a PLY file of `vertices` vertices (x, y, z floats) and one face.
+std::string plyTriangleHeader(const std::string& format, const std::string& vertices) {
+    return "ply\nformat " + format + " 1.0\nelement vertex " + vertices +
+           "\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+           "property list uchar int vertex_indices\nend_header\n";
+}
+
 const std::string kNotUtf8Name = "sc\xE8ne-\xFF.json"; // Latin-1 and a byte no UTF-8 has
 
 std::vector<BadInput> badInputs() {
@@ -232,6 +239,34 @@ std::vector<BadInput> badInputs() {
         {"FaceWithOneVertex", objArgs(),
          "{in}/obj/face-with-one-vertex.obj:4:1: a face needs at least 3 vertices, this one has 1",
          objRow("face-with-one-vertex.obj")},
+        // PLY files: the header's counts held to the file's size, then every value where it is
+        // (line and column in ASCII, byte offset in binary); the scene points at a binary one.
+        {"PlyCountBeyondTheFile", "{tmp}/scene.json",
+         "{tmp}/mesh.ply:3:1: the header declares 4000000000 \"vertex\" rows of at least 12 "
+         "bytes, more than the 12 bytes of data the file holds",
+         [](const fs::path& tmp) {
+             writeFile(tmp / "mesh.ply", plyTriangleHeader("binary_little_endian", "4000000000") +
+                                             std::string(12, '\0'));
+             meshScene(tmp, "mesh.ply");
+         }},
+        {"PlyIndexOutOfRange", "{tmp}/scene.json",
+         "{tmp}/mesh.PLY:13:7: vertex index 3 of face 0 is out of range (3 vertices)",
+         [](const fs::path& tmp) {
+             writeFile(tmp / "mesh.PLY",
+                       plyTriangleHeader("ascii", "3") + "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
+             meshScene(tmp, "mesh.PLY");
+         }},
+        {"PlyNanInBinary", "{tmp}/scene.json",
+         "{tmp}/scene.json:2:23: mesh {tmp}/mesh.ply: byte 173: y of vertex 0 is not a finite "
+         "number (objects[0].mesh)",
+         [](const fs::path& tmp) {
+             std::string data(3 * 12 + 13, '\0');
+             data.replace(4, 4, "\x00\x00\xc0\x7f", 4); // a quiet NaN, little-endian
+             data.replace(36, 13, "\x03\x00\x00\x00\x00\x01\x00\x00\x00\x02\x00\x00\x00", 13);
+             writeFile(tmp / "mesh.ply", plyTriangleHeader("binary_little_endian", "3") + data);
+             meshScene(tmp, "mesh.ply");
+         }},
+
         // MTL values: each number illum uses is checked, at its line and column in the MTL.
         {"MtlColourIsNan", objArgs(),
          "{in}/obj/kd-nan.mtl:3:4: Kd of material shiny must be a number from 0 to 1e+09",

@@ -11,9 +11,11 @@ add_library(illum
     scene/camera.cpp
     scene/input_file.cpp
     scene/json_reader.cpp
+    scene/load_budget.cpp
     scene/mesh.cpp
     scene/mtl_loader.cpp
     scene/obj_loader.cpp
+    scene/ply_loader.cpp
     scene/primitives.cpp
     scene/scene_loader.cpp
     scene/transform.cpp

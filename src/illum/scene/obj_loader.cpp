@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "scene/input_file.h"
+#include "scene/load_budget.h"
 #include "scene/mtl_loader.h"
 #include "scene/obj_text.h"
 #include "scene/triangulate.h"
@@ -42,22 +43,6 @@ std::uint64_t objLoadBytes(std::uint64_t textBytes, const ObjCounts& counts) {
     return textBytes + counts.vertices * 12 + counts.normals * 12 + counts.faces * 24 +
            counts.corners * 8 + meshVertices * (2 * 24 + 48 + 24 + 12) + 2 * counts.triangles * 12 +
            counts.largestFace * 64;
-}
-
-// Refuses a load that would take `bytes`, with the scene's `bytesBefore`, beyond the limit.
-void checkLoadMemory(const std::string& path, std::uint64_t bytes, std::uint64_t bytesBefore,
-                     const Limits& limits, const char* estimate) {
-    if (bytesBefore + bytes <= limits.maxMemoryBytes)
-        return;
-    throw InputError({path, 0, 0, ""},
-                     "loading it would take " + std::string(estimate) +
-                         std::to_string(bytes / kMiB + 1) + " MiB" +
-                         (bytesBefore > 0
-                              ? ", with the scene loaded before it " +
-                                    std::to_string((bytesBefore + bytes) / kMiB + 1) + " MiB"
-                              : std::string()) +
-                         ", more than the limit of " + formatBytes(limits.maxMemoryBytes) +
-                         "; raise it with --max-memory");
 }
 
 // One face corner: a position and a normal (-1 for none), 0-based. Texture coordinates are
@@ -136,9 +121,7 @@ private:
                 counts.triangles += corners > 2 ? corners - 2 : 0;
                 counts.largestFace = std::max(counts.largestFace, corners);
                 if (m_trianglesBefore + counts.triangles > m_limits.maxTriangles)
-                    fail(s.start, "the scene has more than " +
-                                      std::to_string(m_limits.maxTriangles) +
-                                      " triangles; raise the limit with --max-triangles");
+                    fail(s.start, triangleLimitMessage(m_limits));
             }
         });
         return counts;
@@ -340,37 +323,17 @@ private:
             std::unordered_map<std::uint64_t, std::uint32_t> vertexOf;
         };
         std::map<int, Part> parts;
-        PolygonTriangulator triangulator;
+        FaceSplitter splitter;
         std::vector<Point3> polygon;
         std::vector<std::array<std::uint32_t, 3>> triangles;
-        std::uint64_t testsLeft = kMaxTriangulationTests;
-        struct Noted {
-            int count = 0, line = 0;
-        } crossed, noArea;
         for (const Face& face : m_faces) {
             const Corner* corners = m_corners.data() + face.first;
+            polygon.clear();
+            for (std::uint32_t c = 0; c < face.count; ++c)
+                polygon.push_back(m_positions[corners[c].vertex]);
             triangles.clear();
-            if (face.count == 3) {
-                triangles.push_back({0, 1, 2}); // as written, even without area
-            } else {
-                polygon.clear();
-                for (std::uint32_t c = 0; c < face.count; ++c)
-                    polygon.push_back(m_positions[corners[c].vertex]);
-                PolygonTriangulation result =
-                    triangulator.triangulate(polygon, triangles, testsLeft);
-                if (result.kind == PolygonKind::TooIntricate)
-                    fail(face.offset, "this face of " + std::to_string(face.count) +
-                                          " corners is too intricate to triangulate: the file's "
-                                          "faces would take more than " +
-                                          std::to_string(kMaxTriangulationTests) +
-                                          " tests; split it into smaller faces");
-                testsLeft -= result.tests;
-                Noted* noted = result.kind == PolygonKind::Crossed  ? &crossed
-                               : result.kind == PolygonKind::NoArea ? &noArea
-                                                                    : nullptr;
-                if (noted && noted->count++ == 0)
-                    noted->line = face.line;
-            }
+            if (!splitter.split(polygon, triangles, std::size_t(face.line)))
+                fail(face.offset, FaceSplitter::tooIntricate(face.count));
             const int material = face.material < 0 ? -1 : materialOf[std::size_t(face.material)];
             Part& part = parts[material];
             auto vertex = [&](const Corner& corner) {
@@ -389,16 +352,8 @@ private:
                 part.mesh.triangles.push_back(
                     {vertex(corners[t[0]]), vertex(corners[t[1]]), vertex(corners[t[2]])});
         }
-        if (crossed.count)
-            warn(crossed.line, std::to_string(crossed.count) +
-                                   (crossed.count == 1 ? " face crosses or touches itself"
-                                                       : " faces cross or touch themselves") +
-                                   " (the first here); split as well as can be, the triangles "
-                                   "may overlap");
-        if (noArea.count)
-            warn(noArea.line, std::to_string(noArea.count) +
-                                  (noArea.count == 1 ? " face has" : " faces have") +
-                                  " no area (the first here); left out");
+        for (const FaceSplitter::Warning& warning : splitter.warnings())
+            warn(int(warning.place), warning.message);
 
         for (auto& [material, part] : parts) {
             part.vertexOf = {};

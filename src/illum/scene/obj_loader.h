@@ -11,6 +11,7 @@
 #include "core/limits.h"
 #include "scene/material.h"
 #include "scene/mesh.h"
+#include "scene/triangulate.h" // kMaxTriangulationTests
 
 namespace illum {
 
@@ -33,9 +34,5 @@ ObjModel loadObj(const std::string& path, const Limits& limits = {},
 /// MTL files are read from (only from there).
 ObjModel parseObj(std::string text, const std::string& path, const Limits& limits = {},
                   std::uint64_t trianglesBefore = 0, std::uint64_t bytesBefore = 0);
-
-/// The most corner-in-triangle tests ear clipping may make for one OBJ file (a few seconds); a
-/// face that would need more is refused at its line and column. A convex face needs none.
-inline constexpr std::uint64_t kMaxTriangulationTests = 200'000'000;
 
 } // namespace illum

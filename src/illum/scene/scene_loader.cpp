@@ -1,13 +1,16 @@
 // The JSON scene loader: the contract of docs/scene-format.md, key by key.
 // In: a scene file and the meshes it names. Out: a Scene in world space, or an InputError.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
 
 #include "scene/input_file.h"
 #include "scene/json_reader.h"
+#include "scene/load_budget.h"
 #include "scene/obj_loader.h"
+#include "scene/ply_loader.h"
 #include "scene/primitives.h"
 #include "scene/scene_loader.h"
 #include "scene/transform.h"
@@ -24,17 +27,23 @@ inline constexpr double kSmallestFov = 1e-3, kLargestFov = 179.999;
 // 600 MB, mostly small arrays of numbers), so a huge scene is refused before it is parsed.
 inline constexpr std::uint64_t kJsonBytesPerByte = 16;
 
-std::string triangleLimitMessage(const Limits& limits) {
-    return "the scene has more than " + std::to_string(limits.maxTriangles) +
-           " triangles; raise the limit with --max-triangles";
-}
-
 bool withinLargestCoordinate(const std::vector<Vector3>& values) {
     for (const Vector3& v : values)
         for (int axis = 0; axis < 3; ++axis)
             if (!(std::abs(v[axis]) <= kLargestCoordinate))
                 return false;
     return true;
+}
+
+// A mesh file by its extension, in any case: .ply is PLY, anything else OBJ.
+ObjModel loadModel(const std::filesystem::path& path, const Limits& limits,
+                   std::uint64_t trianglesBefore, std::uint64_t bytesBefore) {
+    std::string extension = path.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    if (extension == ".ply")
+        return loadPly(path.string(), limits, trianglesBefore, bytesBefore);
+    return loadObj(path.string(), limits, trianglesBefore, bytesBefore);
 }
 
 template <class Enum>
@@ -478,7 +487,7 @@ private:
 
     void parseMesh(JsonValue& value, const std::filesystem::path& path, SharedModel& shared) {
         try {
-            shared.model = loadObj(path.string(), m_limits, m_triangles, m_bytes);
+            shared.model = loadModel(path, m_limits, m_triangles, m_bytes);
         } catch (const InputError& e) {
             // A file-level problem: point at the scene's reference, naming the MTL file where
             // it is that one's.

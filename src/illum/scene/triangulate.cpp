@@ -258,4 +258,44 @@ std::uint32_t PolygonTriangulator::row(double y) const {
     return std::uint32_t(std::clamp((y - m_gridLow.y) * m_gridScale.y, 0.0, m_rows - 1.0));
 }
 
+bool FaceSplitter::split(std::span<const Point3> corners,
+                         std::vector<std::array<std::uint32_t, 3>>& out, std::size_t place) {
+    if (corners.size() == 3) {
+        out.push_back({0, 1, 2});
+        return true;
+    }
+    const PolygonTriangulation result = m_triangulator.triangulate(corners, out, m_testsLeft);
+    if (result.kind == PolygonKind::TooIntricate)
+        return false;
+    m_testsLeft -= result.tests;
+    Noted* noted = result.kind == PolygonKind::Crossed  ? &m_crossed
+                   : result.kind == PolygonKind::NoArea ? &m_noArea
+                                                        : nullptr;
+    if (noted && noted->count++ == 0)
+        noted->place = place;
+    return true;
+}
+
+std::vector<FaceSplitter::Warning> FaceSplitter::warnings() const {
+    std::vector<Warning> out;
+    if (m_crossed.count)
+        out.push_back(
+            {m_crossed.place,
+             std::to_string(m_crossed.count) +
+                 (m_crossed.count == 1 ? " face crosses or touches itself"
+                                       : " faces cross or touch themselves") +
+                 " (the first here); split as well as can be, the triangles may overlap"});
+    if (m_noArea.count)
+        out.push_back({m_noArea.place, std::to_string(m_noArea.count) +
+                                           (m_noArea.count == 1 ? " face has" : " faces have") +
+                                           " no area (the first here); left out"});
+    return out;
+}
+
+std::string FaceSplitter::tooIntricate(std::size_t corners) {
+    return "this face of " + std::to_string(corners) +
+           " corners is too intricate to triangulate: the file's faces would take more than " +
+           std::to_string(kMaxTriangulationTests) + " tests; split it into smaller faces";
+}
+
 } // namespace illum

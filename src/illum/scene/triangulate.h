@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "core/types.h"
@@ -55,6 +56,39 @@ private:
     std::vector<std::uint32_t> m_cellStart, m_cellCount, m_cellCorners, m_cellOf, m_slotOf;
     glm::dvec2 m_gridLow{0}, m_gridScale{0};
     std::uint32_t m_columns = 1, m_rows = 1, m_listed = 0;
+};
+
+/// The most corner-in-triangle tests ear clipping may make for one model file (a few seconds);
+/// a face that would need more is refused at its place in the file. A convex face needs none.
+inline constexpr std::uint64_t kMaxTriangulationTests = 200'000'000;
+
+/// A model file's faces split one after another under one budget of kMaxTriangulationTests,
+/// the first face of each kind of trouble kept for the file's warnings. `place` is the loader's
+/// own (a line, a byte offset), handed back in those warnings.
+class FaceSplitter {
+public:
+    /// Appends the triangles of the polygon `corners` to `out` as indices into `corners` (a
+    /// triangle as it is, even without area); false where the file's budget ran out.
+    bool split(std::span<const Point3> corners, std::vector<std::array<std::uint32_t, 3>>& out,
+               std::size_t place);
+
+    struct Warning {
+        std::size_t place; // of the first such face
+        std::string message;
+    };
+    /// One warning for each kind of trouble met: crossed faces, faces without area.
+    std::vector<Warning> warnings() const;
+
+    /// Why split() refused a face of `corners` corners.
+    static std::string tooIntricate(std::size_t corners);
+
+private:
+    PolygonTriangulator m_triangulator;
+    std::uint64_t m_testsLeft = kMaxTriangulationTests;
+    struct Noted {
+        std::uint64_t count = 0;
+        std::size_t place = 0;
+    } m_crossed, m_noArea;
 };
 
 /// Newell's normal of a polygon: twice its vector area (its length is twice the area of a planar

@@ -1,0 +1,27 @@
+#include "scene/load_budget.h"
+
+#include "core/error.h"
+
+namespace illum {
+
+void checkLoadMemory(const std::string& path, std::uint64_t bytes, std::uint64_t bytesBefore,
+                     const Limits& limits, const char* estimate) {
+    if (bytesBefore + bytes <= limits.maxMemoryBytes)
+        return;
+    throw InputError({path, 0, 0, ""},
+                     "loading it would take " + std::string(estimate) +
+                         std::to_string(bytes / kMiB + 1) + " MiB" +
+                         (bytesBefore > 0
+                              ? ", with the scene loaded before it " +
+                                    std::to_string((bytesBefore + bytes) / kMiB + 1) + " MiB"
+                              : std::string()) +
+                         ", more than the limit of " + formatBytes(limits.maxMemoryBytes) +
+                         "; raise it with --max-memory");
+}
+
+std::string triangleLimitMessage(const Limits& limits) {
+    return "the scene has more than " + std::to_string(limits.maxTriangles) +
+           " triangles; raise the limit with --max-triangles";
+}
+
+} // namespace illum
