@@ -128,6 +128,40 @@ std::vector<BadInput> badInputs() {
          "(materials.mirror.gloss)"},
         {"MaxDepthBeyond64", "scenes/max-depth-65.json",
          "scenes/max-depth-65.json:2:26: value 65 is out of range [0, 64] (render.max_depth)"},
+        // The eye: each value in its range, and the combinations that mean something.
+        {"EyeSeverityAboveOne", "scenes/eye-severity-above-one.json",
+         "scenes/eye-severity-above-one.json:2:47: value 1.5 is out of range [0, 1] "
+         "(eye.severity)"},
+        {"EyeUnknownVision", "scenes/eye-unknown-vision.json",
+         "scenes/eye-unknown-vision.json:2:20: unknown value \"colourblind\"; expected one of "
+         "normal, protanopia, deuteranopia, tritanopia, protanomaly, deuteranomaly, tritanomaly, "
+         "achromatopsia (eye.vision)"},
+        {"EyeNegativeFilter", "scenes/eye-negative-filter.json",
+         "scenes/eye-negative-filter.json:2:24: value -0.5 is out of range [0, 1] "
+         "(eye.filter[1])"},
+        {"EyeSeverityForADichromacy", "scenes/eye-severity-for-a-dichromacy.json",
+         "scenes/eye-severity-for-a-dichromacy.json:2:46: only protanomaly, deuteranomaly and "
+         "tritanomaly take a severity (protanopia, deuteranopia and tritanopia are their "
+         "severity 1) (eye.severity)"},
+        {"EyeAnomalyWithoutSeverity", "scenes/eye-anomaly-without-severity.json",
+         "scenes/eye-anomaly-without-severity.json:2:20: protanomaly, deuteranomaly and "
+         "tritanomaly need a severity from 0 to 1 (\"severity\", or --vision NAME:SEVERITY) "
+         "(eye.vision)"},
+        {"EyeBrettelForAnAnomaly", "scenes/eye-brettel-for-an-anomaly.json",
+         "scenes/eye-brettel-for-an-anomaly.json:2:61: the brettel model simulates the "
+         "dichromacies only (protanopia, deuteranopia, tritanopia); use machado for the others "
+         "(eye.model)"},
+        {"VisionFlagSeverityAboveOne", "scenes/sphere.json --vision protanomaly:2",
+         "--vision: the severity \"2\" is not a number from 0 to 1"},
+        {"VisionFlagUnknownName", "scenes/sphere.json --vision purple",
+         "--vision: unknown vision \"purple\"; expected one of normal, protanopia, "
+         "deuteranopia, tritanopia, protanomaly, deuteranomaly, tritanomaly, achromatopsia"},
+        {"EyeFilterFlagNegative", "scenes/sphere.json --eye-filter 1,-1,1",
+         "--eye-filter: expected R,G,B, three numbers from 0 to 1, found \"1,-1,1\""},
+        {"VisionModelFlagForAnAnomaly",
+         "scenes/sphere.json --vision tritanomaly:0.3 --vision-model brettel",
+         "--vision-model: the brettel model simulates the dichromacies only (protanopia, "
+         "deuteranopia, tritanopia); use machado for the others"},
         {"NegativeSize", "scenes/negative-size.json",
          "scenes/negative-size.json:2:32: value -2 is out of range [1e-12, 1e+12] "
          "(objects[0].cube.size)"},

@@ -507,5 +507,59 @@ TEST_F(Cli, ModelWarningsArePrintedOnceWithTheirLine) {
                          "get the default material\n");
 }
 
+// The eye's flags mean what the eye block means: the same render, byte for byte.
+TEST_F(Cli, EyeFlagsRenderAsTheEyeBlockDoes) {
+    const std::string withEye = m_dir.write("eye.json", R"({"image": {"width": 8, "height": 6},
+ "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+ "eye": {"filter": [0.5, 1, 0.25], "vision": "protanomaly", "severity": 0.35},
+ "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [1, 0.3, 0.2]}],
+ "objects": [{"cube": {}}]})");
+    ASSERT_EQ(render(withEye).status, 0);
+    const std::string fromBlock = readFile(m_output);
+    CliResult r = render(m_scene, "--eye-filter 0.5,1,0.25 --vision protanomaly:0.35 "
+                                  "--shading phong");
+    ASSERT_EQ(r.status, 0) << r.err;
+    // m_scene's light is white: the same cube under the eye block's red light differs...
+    EXPECT_NE(readFile(m_output), fromBlock);
+    // ...and under the same light, flags and block agree.
+    const std::string plain = m_dir.write("plain.json", R"({"image": {"width": 8, "height": 6},
+ "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+ "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [1, 0.3, 0.2]}],
+ "objects": [{"cube": {}}]})");
+    r = render(plain, "--eye-filter 0.5,1,0.25 --vision protanomaly:0.35");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(readFile(m_output), fromBlock);
+    // A flag replaces the block's vision and severity together, and its model separately.
+    r = render(withEye, "--vision deuteranopia --vision-model brettel");
+    EXPECT_EQ(r.status, 0) << r.err;
+}
+
+TEST_F(Cli, CompareVisionShowsOneRenderAsEachVisionSeesIt) {
+    CliResult r = run("compare " + quote(m_scene) + " -o " + quote(m_output) + " --vision all");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "seen by 11 visions")) << r.out;
+    const std::string all = readFile(m_output);
+    EXPECT_EQ(all.substr(0, 8), kPngSignature);
+    r = run("compare " + quote(m_scene) + " -o " + quote(m_output) +
+            " --vision normal,deuteranomaly:0.4 --vision-model brettel");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "seen by 2 visions")) << r.out;
+    // Two cells in a row are narrower than four.
+    EXPECT_LT(bigEndian(readFile(m_output), 16), bigEndian(all, 16));
+    r = run("compare " + quote(m_scene) + " -o " + quote(m_output) + " --vision protanopia:0.5");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(contains(r.err, "only protanomaly, deuteranomaly and tritanomaly take a "
+                                "severity"))
+        << r.err;
+}
+
+TEST_F(Cli, RenderTakesOneVision) {
+    CliResult r = render(m_scene, "--vision all");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "illum: error: --vision all is for illum compare; render takes one vision, "
+                     "NAME[:SEVERITY]\n");
+    EXPECT_FALSE(fs::exists(m_output));
+}
+
 } // namespace
 } // namespace illum

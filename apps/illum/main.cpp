@@ -13,6 +13,7 @@
 #include "illum.h"
 #include "report/compare.h"
 #include "report/scaling.h"
+#include "report/vision_sheet.h"
 
 namespace {
 
@@ -23,6 +24,7 @@ struct SceneFlags {
     std::string scene, output;
     std::optional<int> width, height, samples, threads;
     std::optional<std::string> hsr, shading, specular, shadows;
+    std::optional<std::string> eyeFilter, vision, visionModel;
     bool stats = false;
     std::optional<std::uint64_t> maxMemoryMiB, maxFileMiB;
     Limits limits;
@@ -72,6 +74,23 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr) {
         ->check(CLI::IsMember(keys(kSpecularNames)));
     command->add_option("--shadows", flags.shadows, "Shadows")
         ->check(CLI::IsMember(keys(kShadowNames)));
+    command
+        ->add_option("--eye-filter", flags.eyeFilter,
+                     "The eye's filter: R,G,B from 0 to 1, times the light arriving, before tone")
+        ->type_name("R,G,B");
+    command
+        ->add_option("--vision", flags.vision,
+                     withHsr ? "Colour vision: normal, protanopia, deuteranopia, tritanopia, "
+                               "achromatopsia, or protanomaly, deuteranomaly, tritanomaly with "
+                               ":SEVERITY from 0 to 1"
+                             : "Instead of the algorithms, the render as each vision sees it: "
+                               "all, or a comma-separated list of NAME[:SEVERITY]")
+        ->type_name(withHsr ? "NAME[:SEVERITY]" : "all|LIST");
+    command
+        ->add_option("--vision-model", flags.visionModel,
+                     "How a dichromacy is simulated: machado (Machado et al. 2009) or brettel "
+                     "(Brettel et al. 1997)")
+        ->check(CLI::IsMember(keys(kVisionModelNames)));
     command->add_option("--samples", flags.samples, "Samples per pixel")
         ->check(CLI::Range(1, defaults.maxSamples));
     command->add_option("--threads", flags.threads, "Threads (0: one per core)")
@@ -104,6 +123,58 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr) {
         ->check(CLI::Range(1, 4096));
 }
 
+// --eye-filter's R,G,B: three numbers from 0 to 1.
+Colour parseFilter(const std::string& text) {
+    Colour filter;
+    const char* at = text.c_str();
+    for (int c = 0; c < 3; ++c) {
+        char* end = nullptr;
+        const double value = std::strtod(at, &end);
+        if (end == at || !(value >= 0 && value <= 1) || *end != (c < 2 ? ',' : '\0'))
+            throw UsageError("--eye-filter: expected R,G,B, three numbers from 0 to 1, found \"" +
+                             excerpt(text) + "\"");
+        filter[c] = float(value);
+        at = end + 1;
+    }
+    return filter;
+}
+
+// One --vision entry, NAME[:SEVERITY], into `eye` (vision and severity; the rest is kept).
+Eye parseVision(const std::string& entry, Eye eye = {}) {
+    const std::size_t colon = entry.find(':');
+    const std::string name = entry.substr(0, colon);
+    bool known = false;
+    for (const auto& [n, vision] : kVisionNames)
+        if (n == name) {
+            eye.vision = vision;
+            known = true;
+        }
+    if (!known) {
+        std::string choices;
+        for (const auto& [n, vision] : kVisionNames)
+            choices += (choices.empty() ? "" : ", ") + n;
+        throw UsageError("--vision: unknown vision \"" + excerpt(name) + "\"; expected one of " +
+                         choices);
+    }
+    eye.severity.reset();
+    if (colon != std::string::npos) {
+        const std::string text = entry.substr(colon + 1);
+        char* end = nullptr;
+        const double severity = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !(severity >= 0 && severity <= 1))
+            throw UsageError("--vision: the severity \"" + excerpt(text) +
+                             "\" is not a number from 0 to 1");
+        eye.severity = float(severity);
+    }
+    return eye;
+}
+
+void checkEye(const Eye& eye) {
+    if (const EyeProblem problem = eyeProblem(eye); !problem.message.empty())
+        throw UsageError("--" + std::string(problem.key == "model" ? "vision-model" : "vision") +
+                         ": " + problem.message);
+}
+
 Limits limitsOf(const SceneFlags& flags) {
     Limits limits = flags.limits;
     if (flags.maxMemoryMiB)
@@ -113,14 +184,22 @@ Limits limitsOf(const SceneFlags& flags) {
     return limits;
 }
 
-// The scene and its render settings, the flags overriding the file.
-SceneFile loadFor(const SceneFlags& flags) {
+// The scene and its render settings, the flags overriding the file (--vision too, unless it is
+// compare's list of visions).
+SceneFile loadFor(const SceneFlags& flags, bool oneVision = true) {
     std::error_code error;
     if (std::filesystem::equivalent(flags.scene, flags.output, error))
         throw UsageError("the output " + excerpt(flags.output, kQuotedPath) +
                          " is the scene file itself");
-    // Before the scene is read: a typo in the output's folder should not wait for a render.
+    // Before the scene is read: a typo in the output's folder or a flag should not wait for it.
     checkOutputPath(flags.output);
+    const std::optional<Colour> filter =
+        flags.eyeFilter ? std::optional(parseFilter(*flags.eyeFilter)) : std::nullopt;
+    const bool visionFlag = flags.vision && oneVision;
+    if (visionFlag && *flags.vision == "all")
+        throw UsageError("--vision all is for illum compare; render takes one vision, "
+                         "NAME[:SEVERITY]");
+    const Eye vision = visionFlag ? parseVision(*flags.vision) : Eye();
     SceneFile file = loadScene(flags.scene, limitsOf(flags));
     for (const std::string& input : file.scene.inputs)
         if (std::filesystem::equivalent(input, flags.output, error))
@@ -145,6 +224,16 @@ SceneFile loadFor(const SceneFlags& flags) {
     override(flags.shading, kShadingNames, options.shading);
     override(flags.specular, kSpecularNames, options.specular);
     override(flags.shadows, kShadowNames, options.shadows);
+    Eye& eye = options.eye;
+    if (filter)
+        eye.filter = *filter;
+    if (visionFlag) {
+        eye.vision = vision.vision;
+        eye.severity = vision.severity;
+    }
+    override(flags.visionModel, kVisionModelNames, eye.model);
+    if (visionFlag || (flags.visionModel && oneVision))
+        checkEye(eye);
     return file;
 }
 
@@ -180,7 +269,42 @@ int renderCommand(const SceneFlags& flags, std::optional<double> timeout) {
     return 0;
 }
 
+// compare --vision: one render (the scene's algorithm), as each vision in the list sees it.
+int compareVisions(const SceneFlags& flags, double timeout) {
+    const auto [scene, options] = loadFor(flags, false);
+    std::vector<Eye> eyes;
+    if (*flags.vision == "all") {
+        eyes = everyVision(options.eye);
+    } else {
+        std::stringstream list(*flags.vision);
+        for (std::string entry; std::getline(list, entry, ',');) {
+            Eye eye = parseVision(entry, options.eye);
+            if (!brettelSimulates(eye.vision))
+                eye.model = VisionModel::Machado; // --vision-model is for the dichromacies
+            checkEye(eye);
+            eyes.push_back(eye);
+        }
+        if (eyes.empty())
+            throw UsageError("--vision: expected all, or a comma-separated list of visions");
+    }
+    RenderOptions normal = options;
+    normal.eye = Eye();
+    normal.eye.filter = options.eye.filter;
+    const AlgorithmRun run =
+        runAlgorithms(scene, normal, {normal.hsr}, timeout, limitsOf(flags)).front();
+    if (!run.ok && run.usersMistake)
+        throw UsageError(run.error);
+    if (!run.ok)
+        throw std::runtime_error(run.error);
+    std::printf("%-14s %10.1f ms, seen by %zu visions\n", nameOf(kHsrNames, run.hsr).c_str(),
+                run.ms, eyes.size());
+    writePng(visionSheet(run.image, eyes), flags.output, options.display);
+    return 0;
+}
+
 int compareCommand(const SceneFlags& flags, double timeout) {
+    if (flags.vision)
+        return compareVisions(flags, timeout);
     const auto [scene, options] = loadFor(flags);
     std::vector<Hsr> all;
     for (const auto& [name, hsr] : kHsrNames)

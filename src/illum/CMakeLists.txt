@@ -8,6 +8,7 @@ add_library(illum
     image/text.cpp
     image/contact_sheet.cpp
     image/tone.cpp
+    image/eye.cpp
     scene/camera.cpp
     scene/input_file.cpp
     scene/json_reader.cpp
@@ -45,6 +46,7 @@ add_library(illum
     report/compare.cpp
     report/plot.cpp
     report/scaling.cpp
+    report/vision_sheet.cpp
 )
 target_include_directories(illum PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum

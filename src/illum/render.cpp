@@ -1,4 +1,5 @@
-// The one switch: RenderOptions::hsr picks the visibility algorithm; tone comes after, for all.
+// The one switch: RenderOptions::hsr picks the visibility algorithm; the eye and tone come
+// after, for all: the eye's filter on the linear image, tone, then the eye's vision.
 #include "illum.h"
 
 #include <vector>
@@ -36,6 +37,14 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
             throw InputError(where, message);
         throw UsageError(message);
     }
+    const Eye& eye = options.eye;
+    if (!(glm::all(glm::greaterThanEqual(eye.filter, Colour(0))) &&
+          glm::all(glm::lessThanEqual(eye.filter, Colour(1)))))
+        throw UsageError("the eye's filter must be from 0 to 1 in each channel");
+    if (eye.severity && !(*eye.severity >= 0 && *eye.severity <= 1))
+        throw UsageError("the eye's severity must be from 0 to 1");
+    if (const EyeProblem problem = eyeProblem(eye); !problem.message.empty())
+        throw UsageError("the eye: " + problem.message);
     if (options.samples < 1 || options.samples > limits.maxSamples)
         throw UsageError("samples must be between 1 and " + std::to_string(limits.maxSamples));
     if (scene.lights.size() > limits.maxLights)
@@ -58,22 +67,28 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
 // before the first row is written, so it renders twice, the first time only to find it.
 void streamScanline(const Scene& scene, const RenderOptions& options, PngWriter& writer,
                     Stats& stats) {
+    const Colour filter = options.eye.filter;
     float scale = 1;
     if (options.tone == Tone::Normalize) {
         float largest = 0;
         Stats firstPass;
         renderScanline(scene, options, firstPass, [&](int, const Colour* row) {
-            for (int x = 0; x < options.width; ++x)
-                largest = std::max({largest, row[x].r, row[x].g, row[x].b});
+            for (int x = 0; x < options.width; ++x) {
+                const Colour seen = row[x] * filter;
+                largest = std::max({largest, seen.r, seen.g, seen.b});
+            }
         });
         scale = normalizeScale(largest);
         stats.addStage("normalize pass",
                        firstPass.stageMs.empty() ? 0 : firstPass.stageMs.back().second);
     }
+    const VisionSimulation vision(options.eye);
     std::vector<Colour> toned(options.width);
     renderScanline(scene, options, stats, [&](int, const Colour* row) {
         std::copy(row, row + options.width, toned.begin());
+        applyEyeFilter(toned.data(), toned.size(), filter);
         scaleAndClamp(toned.data(), toned.size(), scale);
+        applyVision(toned.data(), toned.size(), vision);
         writer.writeRow(toned.data());
     });
     writer.commit();
@@ -92,7 +107,9 @@ Image render(const Scene& scene, const RenderOptions& options, Stats& stats, con
     case Hsr::Raycast: image = renderRaycast(scene, options, stats); break;
     }
     StageTimer timer;
+    applyEyeFilter(image.pixels.data(), image.pixels.size(), options.eye.filter);
     applyTone(image, options.tone);
+    applyVision(image.pixels.data(), image.pixels.size(), VisionSimulation(options.eye));
     stats.addStage("tone", timer.ms());
     return image;
 }

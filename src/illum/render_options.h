@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/types.h"
+#include "image/eye.h"
 #include "image/tone.h"
 #include "scene/material.h"
 #include "scene/mesh.h"
@@ -33,6 +34,16 @@ inline const Names<SpecularModel> kSpecularNames = {{"phong", SpecularModel::Pho
 inline const Names<Shadows> kShadowNames = {
     {"none", Shadows::None}, {"map", Shadows::Map}, {"ray", Shadows::Ray}};
 inline const Names<Tone> kToneNames = {{"clamp", Tone::Clamp}, {"normalize", Tone::Normalize}};
+inline const Names<Vision> kVisionNames = {{"normal", Vision::Normal},
+                                           {"protanopia", Vision::Protanopia},
+                                           {"deuteranopia", Vision::Deuteranopia},
+                                           {"tritanopia", Vision::Tritanopia},
+                                           {"protanomaly", Vision::Protanomaly},
+                                           {"deuteranomaly", Vision::Deuteranomaly},
+                                           {"tritanomaly", Vision::Tritanomaly},
+                                           {"achromatopsia", Vision::Achromatopsia}};
+inline const Names<VisionModel> kVisionModelNames = {{"machado", VisionModel::Machado},
+                                                     {"brettel", VisionModel::Brettel}};
 
 /// The name of an enum value in its table.
 template <class Enum> const std::string& nameOf(const Names<Enum>& names, Enum value) {
@@ -52,6 +63,7 @@ struct RenderOptions {
     SpecularModel specular = SpecularModel::Phong;
     Shadows shadows = Shadows::None;
     Tone tone = Tone::Clamp;
+    Eye eye;          // the filter before tone, the vision after it
     int samples = 1;  // per pixel
     int maxDepth = 5; // render.max_depth: reflected and refracted rays traced at most this deep
     int threads = 0;  // 0: one per core

@@ -50,7 +50,7 @@ std::vector<AlgorithmRun> runAlgorithms(const Scene& scene, const RenderOptions&
                 return serialize(render(scene, o, stats, limits));
             },
             timeoutSeconds);
-        AlgorithmRun run{hsr, m.ok, m.ok ? "" : m.result, m.ms, m.peakBytes, {}, {}};
+        AlgorithmRun run{hsr, m.ok, m.ok ? "" : m.result, m.inputError, m.ms, m.peakBytes, {}, {}};
         if (m.ok)
             run.image = deserialize(m.result);
         runs.push_back(std::move(run));

@@ -17,10 +17,11 @@ namespace illum {
 struct AlgorithmRun {
     Hsr hsr;
     bool ok = false;
-    std::string error;    // why it did not run, if !ok
-    double ms = 0;        // render time, tone included
-    double peakBytes = 0; // peak memory of the render above the loaded scene
-    Image image;          // toned
+    std::string error;         // why it did not run, if !ok
+    bool usersMistake = false; // it failed on an InputError or UsageError (a limit refused it)
+    double ms = 0;             // render time, tone included
+    double peakBytes = 0;      // peak memory of the render above the loaded scene
+    Image image;               // toned
     ImageDifference fromZBuffer;
 };
 

@@ -85,6 +85,8 @@ public:
             readRender(root["render"]);
         if (root.has("fog"))
             readFog(root["fog"]);
+        if (root.has("eye"))
+            readEye(root["eye"]);
         if (root.has("materials"))
             readMaterials(root["materials"]);
         if (root.has("lights")) {
@@ -195,6 +197,24 @@ private:
             f.sBack = fog["s_back"].number(0, 1);
         fog.rejectUnknownKeys();
         m_scene.fog = f;
+    }
+
+    void readEye(JsonValue eye) {
+        Eye& e = m_options.eye;
+        if (eye.has("filter"))
+            e.filter = eye["filter"].vec3(0, 1);
+        if (eye.has("vision"))
+            e.vision = pick(eye["vision"], kVisionNames);
+        if (eye.has("severity"))
+            e.severity = eye["severity"].number(0, 1);
+        if (eye.has("model"))
+            e.model = pick(eye["model"], kVisionModelNames);
+        eye.rejectUnknownKeys();
+        if (const EyeProblem problem = eyeProblem(e); !problem.message.empty()) {
+            if (eye.has(problem.key))
+                eye[problem.key].fail(problem.message);
+            eye.fail(problem.message);
+        }
     }
 
     void readMaterials(JsonValue materials) {
