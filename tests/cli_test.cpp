@@ -445,10 +445,10 @@ TEST_F(Cli, LimitFlagsRaiseTheirLimits) {
 TEST_F(Cli, StatsPrintsThePipelineCounters) {
     CliResult r = render(m_scene, "--stats");
     ASSERT_EQ(r.status, 0) << r.err;
-    for (const char* counter : {"triangles in", "triangles clipped", "triangles culled",
-                                "triangles rasterized", "fragments", "depth-test passes", "rays:",
-                                "primary", "reflection", "refraction", "shadow", "deepest",
-                                "total"})
+    for (const char* counter :
+         {"triangles in", "triangles clipped", "triangles culled", "triangles rasterized",
+          "fragments", "depth-test passes", "rays:", "primary", "reflection", "refraction",
+          "shadow", "deepest", "total"})
         EXPECT_TRUE(contains(r.out, counter)) << counter << " missing from:\n" << r.out;
     // The cube is 12 triangles.
     std::istringstream lines(r.out);

@@ -17,13 +17,16 @@ using test::sceneFileFromJson;
 constexpr float kEdgeDistance = 0.02f;         // pixels; 5 units of the 1/256 snapping grid
 constexpr float kColourThreshold = 1.5f / 255; // what shows in 8 bits
 
-SceneFile crossCheckScene(int samples) {
+constexpr const char* kPlainBlue = R"({"color": [0.2, 0.5, 0.9], "ks": 0.3, "specular": "blinn"})";
+
+// `b` is the material of the smooth sphere and the cube.
+SceneFile crossCheckScene(int samples, const std::string& b = kPlainBlue) {
     SceneFile file = sceneFileFromJson(R"({
       "image": {"width": 160, "height": 120, "background": [0.1, 0.1, 0.2]},
       "camera": {"eye": [0.4, 1.3, 3.2], "target": [0, 0.4, 0], "fov": 50},
       "fog": {"color": [0.5, 0.5, 0.6], "z_front": 2, "z_back": 8},
       "materials": {"a": {"color": [0.9, 0.3, 0.2], "ks": 0.6, "shininess": 30},
-                    "b": {"color": [0.2, 0.5, 0.9], "ks": 0.3, "specular": "blinn"},
+                    "b": )" + b + R"(,
                     "c": {"color": [0.7, 0.7, 0.6]}},
       "lights": [{"type": "ambient", "color": [0.15, 0.15, 0.15]},
                  {"type": "point", "position": [2, 3, 2], "attenuation": [1, 0.05, 0.02]},
@@ -39,24 +42,8 @@ SceneFile crossCheckScene(int samples) {
     return file;
 }
 
-// Screen positions of every triangle's corners (all in front of the near plane here).
-test::ScreenTriangles screenTriangles(const SceneFile& file) {
-    const Matrix4 clipFromWorldMatrix = clipFromWorld(file.scene, file.options);
-    test::ScreenTriangles out;
-    for (const Mesh& mesh : file.scene.meshes) {
-        for (const auto& t : mesh.triangles) {
-            std::array<glm::vec2, 3> s;
-            for (int i = 0; i < 3; ++i)
-                s[i] = test::toScreen(clipFromWorldMatrix * Point4(mesh.positions[t[i]], 1),
-                                      file.options.width, file.options.height);
-            out.push_back(s);
-        }
-    }
-    return out;
-}
-
 int differencesAwayFromEdges(const SceneFile& file, const Image& a, const Image& b) {
-    return test::differencesAwayFromEdges(a, b, screenTriangles(file), file.options.samples,
+    return test::differencesAwayFromEdges(a, b, test::screenTriangles(file), file.options.samples,
                                           kColourThreshold, kEdgeDistance);
 }
 
@@ -75,6 +62,31 @@ TEST_P(CrossCheck, AgreesWithTheZBufferAwayFromEdges) {
             << " pixels differ in all, largest error " << d.largestError;
         // Near edges a few pixels may go either way (1 or 2 of 19200 when measured), no more.
         EXPECT_LT(d.differingPixels, 10) << samples << " samples";
+    }
+}
+
+// The same with the sphere and the cube a mirror, a glossy mirror, glass, or translucent: their
+// secondary rays see the bunny, the floor and each other, and agree wherever the camera's samples
+// do (every algorithm's secondary rays leave from the point the ray caster would find, shade/
+// surface_shader.cpp), so again nothing differs away from the edges in view.
+TEST_P(CrossCheck, MirrorGlassAndTranslucencyAgreeAwayFromEdges) {
+    for (const char* material :
+         {R"({"color": [0.2, 0.5, 0.9], "ka": 0.1, "kd": 0.2, "reflectivity": 0.8})",
+          R"({"color": [0.2, 0.5, 0.9], "ka": 0.1, "kd": 0.2, "reflectivity": 0.8, "gloss": 8})",
+          R"({"ka": 0, "kd": 0, "ks": 0.5, "transparency": 0.9, "ior": 1.5, "fresnel": true})",
+          R"({"color": [0.9, 0.8, 0.5], "ka": 0.1, "kd": 0.4, "translucency": 0.5})"}) {
+        for (int samples : {1, 8}) { // 8: the scan-line visits samples out of pattern order
+            SCOPED_TRACE(std::string(material) + ", " + std::to_string(samples) + " samples");
+            const SceneFile file = crossCheckScene(samples, material);
+            RenderOptions options = file.options;
+            const Image reference = renderScene(file.scene, options);
+            options.hsr = GetParam();
+            const Image other = renderScene(file.scene, options);
+            const ImageDifference d = compareImages(reference, other, kColourThreshold);
+            EXPECT_EQ(differencesAwayFromEdges(file, reference, other), 0)
+                << d.differingPixels << " pixels differ in all, largest error " << d.largestError;
+            EXPECT_LT(d.differingPixels, 10);
+        }
     }
 }
 

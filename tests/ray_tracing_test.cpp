@@ -76,6 +76,12 @@ TEST(RayTracing, GlassOfIndexOneIsInvisible) {
     }
 }
 
+// Pixels that differ by more than 8 bits show, with no sample within 0.02 px of an edge in view.
+int awayFromEdges(const SceneFile& file, const Image& a, const Image& b) {
+    return test::differencesAwayFromEdges(a, b, test::screenTriangles(file), file.options.samples,
+                                          1.5f / 255, 0.02f);
+}
+
 TEST(RayTracing, EveryAlgorithmAgreesWithTheZBuffer) {
     for (const char* material : {R"({"ka": 0.1, "kd": 0.1, "reflectivity": 0.9})",
                                  R"({"ka": 0, "kd": 0, "transparency": 0.9, "ior": 1.5,
@@ -86,10 +92,12 @@ TEST(RayTracing, EveryAlgorithmAgreesWithTheZBuffer) {
         for (Hsr hsr : {Hsr::Painter, Hsr::Scanline, Hsr::Raycast}) {
             RenderOptions options = file.options;
             options.hsr = hsr;
-            const ImageDifference d =
-                compareImages(reference, test::renderScene(file.scene, options), 1.5f / 255);
+            const Image other = test::renderScene(file.scene, options);
+            const ImageDifference d = compareImages(reference, other, 1.5f / 255);
             // Edges may go either way (as in hsr_crosscheck_test); nothing else.
-            EXPECT_LT(d.differingPixels, 60) << nameOf(kHsrNames, hsr) << " " << material;
+            EXPECT_EQ(awayFromEdges(file, reference, other), 0)
+                << nameOf(kHsrNames, hsr) << " " << material;
+            EXPECT_LT(d.differingPixels, 10) << nameOf(kHsrNames, hsr) << " " << material;
         }
     }
 }
@@ -105,9 +113,10 @@ TEST(RayTracing, TheWhittedGallerySceneAgreesUnderEveryAlgorithm) {
     for (Hsr hsr : {Hsr::Painter, Hsr::PainterNaive, Hsr::Scanline, Hsr::Raycast}) {
         RenderOptions options = file.options;
         options.hsr = hsr;
-        const ImageDifference d =
-            compareImages(reference, test::renderScene(file.scene, options), 1.5f / 255);
-        EXPECT_LT(d.differingPixels, 160 * 120 / 50) << nameOf(kHsrNames, hsr);
+        const Image other = test::renderScene(file.scene, options);
+        const ImageDifference d = compareImages(reference, other, 1.5f / 255);
+        EXPECT_EQ(awayFromEdges(file, reference, other), 0) << nameOf(kHsrNames, hsr);
+        EXPECT_LT(d.differingPixels, 10) << nameOf(kHsrNames, hsr);
     }
 }
 

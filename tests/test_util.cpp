@@ -1,6 +1,7 @@
 #include "test_util.h"
 
 #include "raster/sample_pattern.h"
+#include "raster/tile_renderer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,6 +33,21 @@ Image renderScene(const Scene& scene, const RenderOptions& options) {
 glm::vec2 toScreen(Point4 clip, int width, int height) {
     return {(clip.x / clip.w * 0.5f + 0.5f) * float(width),
             (0.5f - clip.y / clip.w * 0.5f) * float(height)};
+}
+
+ScreenTriangles screenTriangles(const SceneFile& file) {
+    const Matrix4 clipFromWorldMatrix = clipFromWorld(file.scene, file.options);
+    ScreenTriangles out;
+    for (const Mesh& mesh : file.scene.meshes) {
+        for (const auto& t : mesh.triangles) {
+            std::array<glm::vec2, 3> s;
+            for (int i = 0; i < 3; ++i)
+                s[i] = toScreen(clipFromWorldMatrix * Point4(mesh.positions[t[i]], 1),
+                                file.options.width, file.options.height);
+            out.push_back(s);
+        }
+    }
+    return out;
 }
 
 static float distanceToSegment(glm::vec2 p, glm::vec2 a, glm::vec2 b) {

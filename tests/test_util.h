@@ -25,6 +25,10 @@ using ScreenTriangles = std::vector<std::array<glm::vec2, 3>>;
 /// Where a clip-space point lands on a width x height screen, in pixels (y down).
 glm::vec2 toScreen(Point4 clip, int width, int height);
 
+/// Screen positions of every triangle's corners under the file's camera and image size (all
+/// corners must be in front of the eye).
+ScreenTriangles screenTriangles(const SceneFile& file);
+
 /// Pixels of `a` and `b` whose channels differ by more than `threshold` and all of whose
 /// samples lie farther than `edgeDistance` pixels from every edge of `edges`.
 int differencesAwayFromEdges(const Image& a, const Image& b, const ScreenTriangles& edges,

@@ -63,6 +63,8 @@ public:
         return double(row / perPixel()) + m_offsetY[row % perPixel()];
     }
     double offsetX(std::int64_t row) const { return m_offsetX[row % perPixel()]; }
+    // Which sample of the pattern the row holds: distribution rays are stratified by it.
+    int sample(std::int64_t row) const { return m_order[row % perPixel()]; }
     // The first row at or below y (top-inclusive, like the top-left rule).
     std::int64_t firstAtOrBelow(double yTop) const {
         std::int64_t row = std::max<std::int64_t>(0, std::int64_t(std::floor(yTop)) * perPixel());
@@ -278,7 +280,7 @@ private:
             colour[x] += m_shading.shader().shadeSample(
                 {t.mesh, t.triangle, glm::vec3(s.baryOverW * w), t.frontFacing, ray,
                  std::uint32_t(row / m_rows.perPixel() * m_options.width + std::int64_t(x)),
-                 std::uint32_t(row % m_rows.perPixel())},
+                 std::uint32_t(m_rows.sample(row))},
                 float(w), m_stats.rays);
         }
     }

@@ -205,8 +205,19 @@ Colour SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight,
                                 RayCounts& rays) const {
     const Mesh& m = m_scene.meshes[hit.mesh];
     const Material& material = m_scene.materials[m.material];
-    const std::optional<SurfacePoint> point = interpolatedPoint(m, hit);
     const auto& t = m.triangles[hit.triangle];
+    // Rays leave from where hit.ray meets the triangle, found again here: a rasteriser's
+    // barycentrics are those of its corners snapped to 1/256 pixel, up to that far from the exact
+    // point, and through a lens (a glass ball) or off a curved mirror that much moves what a ray
+    // sees by whole checker squares. Found again, the point is the ray caster's own, whichever
+    // algorithm found the triangle. A sample the snapped triangle covers and the exact one does
+    // not (a hair from an edge) keeps its barycentrics.
+    SurfaceHit exact = hit;
+    if (const std::optional<TriangleHit> again =
+            intersectTriangle(ShearedRay(hit.ray), m.positions[t[0]], m.positions[t[1]],
+                              m.positions[t[2]], 0, std::numeric_limits<float>::infinity()))
+        exact.bary = again->bary;
+    const std::optional<SurfacePoint> point = interpolatedPoint(m, exact);
     Vector3 ng =
         glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]);
     if (!point || glm::length(ng) == 0 || glm::length(hit.ray.direction) == 0)
