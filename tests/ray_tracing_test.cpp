@@ -130,6 +130,106 @@ TEST(RayTracing, SameBytesOnEveryThreadCount) {
                 test::renderScene(file.scene, two).pixels);
 }
 
+// A flat mirror: what the plane y = 0 (k_r = 1, nothing local) shows of two spheres above it is a
+// render of their mirrored copies, y -> -y, seen directly. The lights come in mirrored pairs, so a
+// copy is lit as its original's reflection is; two spheres of two colours make the picture
+// asymmetric, so a reflection upside down would not pass. The eye is lower than the spheres'
+// lowest point, so every ray that goes down meets the mirror (or, in the copy, the copies) and
+// every ray that goes up the originals.
+TEST(RayTracing, AFlatMirrorShowsTheMirroredSceneSeenDirectly) {
+    const std::string head = R"({
+      "image": {"width": 128, "height": 96, "background": [0.2, 0.3, 0.5]},
+      "camera": {"eye": [0, 0.08, 4], "target": [0, 0.08, 0], "fov": 40},
+      "materials": {"mirror": {"ka": 0, "kd": 0, "reflectivity": 1},
+                    "red": {"color": [0.9, 0.2, 0.1]}, "blue": {"color": [0.2, 0.4, 0.9]}},
+      "lights": [{"type": "ambient", "color": [0.2, 0.2, 0.2]},
+                 {"type": "directional", "direction": [0.5, -1, -0.4], "color": [0.9, 0.6, 0.4]},
+                 {"type": "directional", "direction": [0.5, 1, -0.4], "color": [0.9, 0.6, 0.4]}],
+      "objects": [{"sphere": {"segments": 48}, "material": "red", "scale": 0.45,
+                   "translate": [0, 0.55, 0]},
+                  {"sphere": {"segments": 48}, "material": "blue", "scale": 0.2,
+                   "translate": [0.5, 1.05, 0]},)";
+    const SceneFile mirrored = test::sceneFileFromJson(
+        head + R"({"plane": {"size": 10}, "material": "mirror", "translate": [0, 0, 2]}]})");
+    const SceneFile direct = test::sceneFileFromJson(head + R"(
+                  {"sphere": {"segments": 48}, "material": "red", "scale": [0.45, -0.45, 0.45],
+                   "translate": [0, -0.55, 0]},
+                  {"sphere": {"segments": 48}, "material": "blue", "scale": [0.2, -0.2, 0.2],
+                   "translate": [0.5, -1.05, 0]}]})");
+    // Edges in view: the spheres, the copies (the reflection's edges) and the mirror's. Rays
+    // leave the mirror 1e-4 of the scene's diagonal above it (1.4e-3 here, 0.05 px at the
+    // spheres), which moves the reflection by as much: the mask is widened by that.
+    test::ScreenTriangles edges = test::screenTriangles(direct);
+    const test::ScreenTriangles mirrorEdges = test::screenTriangles(mirrored);
+    edges.insert(edges.end(), mirrorEdges.begin(), mirrorEdges.end());
+    for (Hsr hsr : {Hsr::ZBuffer, Hsr::Scanline, Hsr::Raycast}) {
+        SCOPED_TRACE(nameOf(kHsrNames, hsr));
+        RenderOptions options = mirrored.options;
+        options.hsr = hsr;
+        const Image reflection = test::renderScene(mirrored.scene, options);
+        const Image seen = test::renderScene(direct.scene, options);
+        EXPECT_EQ(test::differencesAwayFromEdges(reflection, seen, edges, options.samples,
+                                                 1.0f / 255, 0.07f),
+                  0);
+        // Not a sky-only picture: below the horizon the copies fill many pixels.
+        int below = 0;
+        for (int y = 48; y < 96; ++y)
+            for (int x = 0; x < 128; ++x)
+                below += seen.at(x, y) != options.background;
+        EXPECT_GT(below, 600) << "measured: 853";
+    }
+}
+
+// A slab of glass of thickness d, its faces turned theta from the view, shifts what is behind it
+// sideways by d sin(theta - theta') / cos(theta'), sin(theta) = n sin(theta') (Snell): a thin
+// bright bar behind the slab, seen through it, stands that far from where it is seen past the
+// slab's top. The eye is far and the view narrow (0.9 degrees), so the rays meet the slab within
+// 0.5 degrees of theta. The bar's place on a row is its brightness-weighted centre, to a fraction
+// of a pixel with 16 samples a pixel (measured within 0.08 px).
+TEST(RayTracing, AGlassSlabShiftsALineBehindItSideways) {
+    constexpr int kWidth = 240, kHeight = 160;
+    constexpr float kDistance = 200, kFov = 0.9f, kThickness = 0.5f, kIor = 1.5f;
+    auto centre = [](const Image& image, int y) {
+        double sum = 0, weighted = 0;
+        for (int x = 0; x < image.width; ++x) {
+            sum += image.at(x, y).g;
+            weighted += image.at(x, y).g * (x + 0.5);
+        }
+        return sum > 0 ? weighted / sum : -1;
+    };
+    for (float theta : {20.0f, 40.0f, 60.0f}) {
+        SCOPED_TRACE(theta);
+        const SceneFile file = test::sceneFileFromJson(R"({
+          "image": {"width": 240, "height": 160},
+          "render": {"samples": 16},
+          "camera": {"eye": [0, 0, 200], "target": [0, 0, 0], "fov": 0.9, "far": 1000},
+          "materials": {"glass": {"ka": 0, "kd": 0, "transparency": 1, "ior": 1.5},
+                        "bar": {"ka": 0, "kd": 0, "ke": [0, 1, 0]}},
+          "objects": [{"cube": {}, "material": "glass", "scale": [2, 1, 0.5],
+                       "rotate": [0, )" + std::to_string(theta) +
+                                                       R"(, 0]},
+                      {"cube": {}, "material": "bar", "scale": [0.1, 4, 0.1],
+                       "translate": [0, 0, -2]}]})");
+        const float t = glm::radians(theta), tPrime = std::asin(std::sin(t) / kIor);
+        const float shift = kThickness * std::sin(t - tPrime) / std::cos(tPrime);
+        // World units to pixels at the bar's depth.
+        const float perPixel =
+            2 * (kDistance + 2) * std::tan(glm::radians(kFov / 2)) / float(kHeight);
+        for (Hsr hsr : {Hsr::ZBuffer, Hsr::Raycast}) {
+            SCOPED_TRACE(nameOf(kHsrNames, hsr));
+            RenderOptions options = file.options;
+            options.hsr = hsr;
+            const Image image = test::renderScene(file.scene, options);
+            const double direct = centre(image, 10), through = centre(image, kHeight / 2);
+            ASSERT_GT(direct, 0);
+            ASSERT_GT(through, 0);
+            EXPECT_NEAR(direct, kWidth / 2, 0.05);
+            EXPECT_NEAR(through - direct, shift / perPixel, 0.15)
+                << "expected " << shift << " world units, " << shift / perPixel << " px";
+        }
+    }
+}
+
 // --stats counts rays by kind. Whole-screen scenes with no edge in view, so every sample takes
 // the same path and the counts are known by hand, equal under every algorithm and thread count.
 struct CountedRender {
