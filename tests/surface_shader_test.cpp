@@ -116,5 +116,48 @@ TEST(Lighting, IncidenceIsDirectionDistanceAndFalloff) {
     EXPECT_FALSE(incidence(ambient, {0, 0, 0}));
 }
 
+// A surface that lets light through or mirrors it is seen from both sides, and lit on the side it
+// is seen from: the square seen from below, lit from below, is the square seen from above, lit
+// from above, in every shading mode (a lampshade's inside, glass seen from within). A plain
+// material's back face stays one-sided: ke + ka Ia Od only.
+TEST(SurfaceShader, BackFacesOfThinSurfacesAreLitLikeFrontFaces) {
+    auto square = [](const std::string& shading, const std::string& material) {
+        return test::sceneFileFromJson(R"({
+          "camera": {"eye": [3, 1, 0], "target": [0, 0, 0]},
+          "render": {"shading": ")" + shading +
+                                       R"("},
+          "materials": {"m": )" + material +
+                                       R"(},
+          "lights": [{"type": "ambient", "color": [0.1, 0.1, 0.1]},
+                     {"type": "point", "position": [0.2, 2, 0.1]},
+                     {"type": "point", "position": [0.2, -2, 0.1], "color": [0.3, 0.3, 0.3]}],
+          "objects": [{"plane": {"size": 1}, "material": "m"}]
+        })");
+    };
+    const std::string shade = R"({"color": [0.9, 0.8, 0.6], "ka": 0.5, "kd": 0.7, "ks": 0.4,
+                                  "shininess": 8, "translucency": 0.4})";
+    for (const char* shading : {"flat", "gouraud", "phong"}) {
+        SCOPED_TRACE(shading);
+        // Above: lit by the bright light, the dim one behind. Below: the scene turned upside
+        // down, the bright light below and the dim one above, seen from below.
+        const SceneFile file = square(shading, shade);
+        const SurfaceShader shader(file.scene, file.options, nullptr);
+        SurfaceHit above = hitAtCentreFrom(file.scene, {1, 1.5f, 0.5f});
+        const Colour fromAbove = shader.shade(above);
+        Scene flipped = file.scene;
+        for (Light& light : flipped.lights)
+            light.position.y = -light.position.y;
+        const SurfaceShader flippedShader(flipped, file.options, nullptr);
+        SurfaceHit below = hitAtCentreFrom(flipped, {1, -1.5f, 0.5f});
+        below.frontFacing = false;
+        test::expectNear(flippedShader.shade(below), fromAbove);
+        EXPECT_GT(fromAbove.r, 0.5f); // lit, not only ambient (0.5 * 0.1 * 0.9)
+        // A plain material's back face: its ambient term alone.
+        const SceneFile plain = square(shading, R"({"color": [0.9, 0.8, 0.6], "ka": 0.5})");
+        const SurfaceShader plainShader(plain.scene, plain.options, nullptr);
+        test::expectNear(plainShader.shade(below), 0.5f * 0.1f * Colour(0.9f, 0.8f, 0.6f));
+    }
+}
+
 } // namespace
 } // namespace illum

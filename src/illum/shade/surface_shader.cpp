@@ -72,6 +72,7 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
         m_meshes.push_back({mesh.shading.value_or(options.shading),
                             material.specular.value_or(options.specular),
                             emissiveAndAmbient(material, scene.lights),
+                            material.tracesRays(),
                             {},
                             {}});
         MeshShading& s = m_meshes.back();
@@ -79,13 +80,13 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
             s.vertexColours.resize(mesh.positions.size());
             forEachChunked(
                 mesh.positions.size(), threads, m_setupRays, [&](std::size_t v, RayCounts& rays) {
-                    s.vertexColours[v] = vertexColour(int(index), std::uint32_t(v), eye, rays);
+                    s.vertexColours[v] = vertexColour(int(index), std::uint32_t(v), eye, 1, rays);
                 });
         } else if (s.shading == Shading::Flat) {
             s.faceColours.resize(mesh.triangles.size());
             forEachChunked(
                 mesh.triangles.size(), threads, m_setupRays, [&](std::size_t f, RayCounts& rays) {
-                    s.faceColours[f] = faceColour(int(index), std::uint32_t(f), eye, rays);
+                    s.faceColours[f] = faceColour(int(index), std::uint32_t(f), eye, 1, rays);
                 });
         }
     }
@@ -99,14 +100,14 @@ Colour SurfaceShader::illuminateCounted(const SurfacePoint& point, const Materia
     return illuminate(point, material, model, m_scene.lights, viewer, &counted);
 }
 
-Colour SurfaceShader::vertexColour(int mesh, std::uint32_t vertex, Point3 viewer,
+Colour SurfaceShader::vertexColour(int mesh, std::uint32_t vertex, Point3 viewer, float side,
                                    RayCounts& rays) const {
     const Mesh& m = m_scene.meshes[mesh];
-    return illuminateCounted({m.positions[vertex], m.normals[vertex], true},
+    return illuminateCounted({m.positions[vertex], side * m.normals[vertex], true},
                              m_scene.materials[m.material], m_meshes[mesh].specular, viewer, rays);
 }
 
-Colour SurfaceShader::faceColour(int mesh, std::uint32_t triangle, Point3 viewer,
+Colour SurfaceShader::faceColour(int mesh, std::uint32_t triangle, Point3 viewer, float side,
                                  RayCounts& rays) const {
     const Mesh& m = m_scene.meshes[mesh];
     const auto& t = m.triangles[triangle];
@@ -114,10 +115,10 @@ Colour SurfaceShader::faceColour(int mesh, std::uint32_t triangle, Point3 viewer
     Vector3 n = glm::cross(p1 - p0, p2 - p0);
     float length = glm::length(n);
     Point3 centroid = (p0 + p1 + p2) / 3.0f;
-    return length > 0
-               ? illuminateCounted({centroid, n / length, true}, m_scene.materials[m.material],
-                                   m_meshes[mesh].specular, viewer, rays)
-               : m_meshes[mesh].unlit;
+    return length > 0 ? illuminateCounted({centroid, side * n / length, true},
+                                          m_scene.materials[m.material], m_meshes[mesh].specular,
+                                          viewer, rays)
+                      : m_meshes[mesh].unlit;
 }
 
 Colour SurfaceShader::shade(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const {
@@ -130,28 +131,32 @@ Colour SurfaceShader::shade(const SurfaceHit& hit, int depth, float weight, RayC
 
 Colour SurfaceShader::local(const SurfaceHit& hit, RayCounts& rays) const {
     const MeshShading& s = m_meshes[hit.mesh];
-    if (!hit.frontFacing)
+    if (!hit.frontFacing && !s.twoSided)
         return s.unlit;
     const Mesh& m = m_scene.meshes[hit.mesh];
     const Point3 viewer = hit.ray.origin;
-    // The colours computed up front are these same calls with the viewer at the eye.
-    const bool fromEye = viewer == m_scene.camera.eye;
+    // A two-sided back face is lit as a front face whose normals are turned toward the viewer.
+    const float side = hit.frontFacing ? 1.0f : -1.0f;
+    // The colours computed up front are these same calls, front side, with the viewer at the eye.
+    const bool upFront = hit.frontFacing && viewer == m_scene.camera.eye;
     switch (s.shading) {
     case Shading::Flat:
-        return fromEye ? s.faceColours[hit.triangle]
-                       : faceColour(hit.mesh, hit.triangle, viewer, rays);
+        return upFront ? s.faceColours[hit.triangle]
+                       : faceColour(hit.mesh, hit.triangle, viewer, side, rays);
     case Shading::Gouraud: {
         const auto& t = m.triangles[hit.triangle];
         Colour c[3];
         for (int i = 0; i < 3; ++i)
-            c[i] = fromEye ? s.vertexColours[t[i]] : vertexColour(hit.mesh, t[i], viewer, rays);
+            c[i] =
+                upFront ? s.vertexColours[t[i]] : vertexColour(hit.mesh, t[i], viewer, side, rays);
         return hit.bary[0] * c[0] + hit.bary[1] * c[1] + hit.bary[2] * c[2];
     }
     case Shading::Phong: {
-        const std::optional<SurfacePoint> point = interpolatedPoint(m, hit);
-        return point ? illuminateCounted(*point, m_scene.materials[m.material], s.specular, viewer,
-                                         rays)
-                     : s.unlit;
+        std::optional<SurfacePoint> point = interpolatedPoint(m, hit);
+        if (!point)
+            return s.unlit;
+        point->normal *= side;
+        return illuminateCounted(*point, m_scene.materials[m.material], s.specular, viewer, rays);
     }
     }
     return s.unlit;

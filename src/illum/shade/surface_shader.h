@@ -51,12 +51,16 @@ private:
     struct MeshShading {
         Shading shading;
         SpecularModel specular;
-        Colour unlit;                      // ke + ka Ia Od: all a back face gets
+        Colour unlit;  // ke + ka Ia Od: all a one-sided back face gets
+        bool twoSided; // reflects or lets light through, so seen and lit from either side
         std::vector<Colour> vertexColours; // Gouraud, seen from the eye
         std::vector<Colour> faceColours;   // flat, seen from the eye
     };
-    Colour vertexColour(int mesh, std::uint32_t vertex, Point3 viewer, RayCounts& rays) const;
-    Colour faceColour(int mesh, std::uint32_t triangle, Point3 viewer, RayCounts& rays) const;
+    // `side` 1 lights the front, -1 the back (the normal turned round).
+    Colour vertexColour(int mesh, std::uint32_t vertex, Point3 viewer, float side,
+                        RayCounts& rays) const;
+    Colour faceColour(int mesh, std::uint32_t triangle, Point3 viewer, float side,
+                      RayCounts& rays) const;
     Colour local(const SurfaceHit& hit, RayCounts& rays) const;
     // `depth`: rays traced before this hit; `weight`: what its colour is multiplied by at the eye.
     Colour shade(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const;
