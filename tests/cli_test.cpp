@@ -561,5 +561,49 @@ TEST_F(Cli, RenderTakesOneVision) {
     EXPECT_FALSE(fs::exists(m_output));
 }
 
+// A flag is for the whole scene: --shading and --specular win over an object's own "shading"
+// and a material's own "specular" too, so the render is the one of a file that sets neither.
+TEST_F(Cli, ShadingAndSpecularFlagsWinOverObjectsAndMaterials) {
+    auto scene = [&](const std::string& name, const std::string& own, const std::string& mine) {
+        return m_dir.write(name, R"({"image": {"width": 16, "height": 12},
+ "camera": {"eye": [0, 1, 3], "target": [0, 0, 0]},
+ "materials": {"shiny": {"ks": 0.8, "shininess": 8)" +
+                                     own + R"(}},
+ "lights": [{"type": "point", "position": [1, 2, 2]}],
+ "objects": [{"sphere": {"segments": 8}, "material": "shiny")" +
+                                     mine + "}]}");
+    };
+    const std::string plain = scene("plain.json", "", "");
+    const std::string own = scene("own.json", R"(, "specular": "fast")", R"(, "shading": "flat")");
+    ASSERT_EQ(render(plain, "--shading gouraud --specular blinn").status, 0);
+    const std::string expected = readFile(m_output);
+    CliResult r = render(own, "--shading gouraud --specular blinn");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(readFile(m_output), expected);
+    // Without the flags the file's own settings hold.
+    ASSERT_EQ(render(own).status, 0);
+    EXPECT_NE(readFile(m_output), expected);
+}
+
+TEST_F(Cli, ToneFlagOverridesTheScene) {
+    const std::string bright = m_dir.write("bright.json", R"({"image": {"width": 8, "height": 6},
+ "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+ "render": {"tone": "normalize"},
+ "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [3, 2, 1]}],
+ "objects": [{"cube": {}}]})");
+    const std::string clamped = m_dir.write("clamped.json", R"({"image": {"width": 8, "height": 6},
+ "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+ "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [3, 2, 1]}],
+ "objects": [{"cube": {}}]})");
+    ASSERT_EQ(render(clamped).status, 0);
+    const std::string expected = readFile(m_output);
+    ASSERT_EQ(render(bright, "--tone clamp").status, 0);
+    EXPECT_EQ(readFile(m_output), expected);
+    ASSERT_EQ(render(bright).status, 0);
+    EXPECT_NE(readFile(m_output), expected);
+    EXPECT_EQ(render(bright, "--tone exposure").status, 2);
+}
+
 } // namespace
 } // namespace illum

@@ -23,7 +23,7 @@ using namespace illum;
 struct SceneFlags {
     std::string scene, output;
     std::optional<int> width, height, samples, threads;
-    std::optional<std::string> hsr, shading, specular, shadows;
+    std::optional<std::string> hsr, shading, specular, shadows, tone;
     std::optional<std::string> eyeFilter, vision, visionModel;
     bool stats = false;
     std::optional<std::uint64_t> maxMemoryMiB, maxFileMiB;
@@ -66,12 +66,19 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr) {
     if (withHsr)
         command->add_option("--hsr", flags.hsr, "Hidden-surface algorithm")
             ->check(CLI::IsMember(keys(kHsrNames)));
-    command->add_option("--shading", flags.shading, "Shading mode")
+    command
+        ->add_option("--shading", flags.shading,
+                     "Shading mode, for every object (an object's own \"shading\" included)")
         ->check(CLI::IsMember(keys(kShadingNames)));
     command
         ->add_option("--specular", flags.specular,
-                     "Specular model: phong (R.V)^n, blinn (N.H)^n, fast t/(n-nt+t)")
+                     "Specular model, for every material (its own \"specular\" included): "
+                     "phong (R.V)^n, blinn (N.H)^n, fast t/(n-nt+t)")
         ->check(CLI::IsMember(keys(kSpecularNames)));
+    command
+        ->add_option("--tone", flags.tone,
+                     "Tone: clamp, or normalize (divide by the image's largest value)")
+        ->check(CLI::IsMember(keys(kToneNames)));
     command->add_option("--shadows", flags.shadows, "Shadows")
         ->check(CLI::IsMember(keys(kShadowNames)));
     command
@@ -221,8 +228,17 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision = true) {
     if (flags.threads)
         options.threads = *flags.threads;
     override(flags.hsr, kHsrNames, options.hsr);
+    // A flag is for the whole scene: it wins over the file's defaults and over what an object
+    // or a material sets for itself.
     override(flags.shading, kShadingNames, options.shading);
+    if (flags.shading)
+        for (Mesh& mesh : file.scene.meshes)
+            mesh.shading.reset();
     override(flags.specular, kSpecularNames, options.specular);
+    if (flags.specular)
+        for (Material& material : file.scene.materials)
+            material.specular.reset();
+    override(flags.tone, kToneNames, options.tone);
     override(flags.shadows, kShadowNames, options.shadows);
     Eye& eye = options.eye;
     if (filter)

@@ -23,6 +23,7 @@ add_library(illum
     scene/triangulate.cpp
     shade/lighting.cpp
     shade/surface_shader.cpp
+    shade/spot_sampling.cpp
     raster/assemble.cpp
     raster/clip.cpp
     raster/rasterize.cpp

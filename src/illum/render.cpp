@@ -9,6 +9,7 @@
 #include "hsr/scanline.h"
 #include "hsr/zbuffer.h"
 #include "render_memory.h"
+#include "shade/spot_sampling.h"
 
 namespace illum {
 
@@ -94,10 +95,16 @@ void streamScanline(const Scene& scene, const RenderOptions& options, PngWriter&
     writer.commit();
 }
 
+void warnOfMissedSpots(const Scene& scene, const RenderOptions& options, Stats& stats) {
+    for (std::string& warning : missedSpotWarnings(scene, options))
+        stats.warnings.push_back(std::move(warning));
+}
+
 } // namespace
 
 Image render(const Scene& scene, const RenderOptions& options, Stats& stats, const Limits& limits) {
     checkOptions(scene, options, limits, false);
+    warnOfMissedSpots(scene, options, stats);
     Image image;
     switch (options.hsr) {
     case Hsr::ZBuffer: image = renderZBuffer(scene, options, stats); break;
@@ -122,6 +129,7 @@ void renderToFile(const Scene& scene, const RenderOptions& options, const std::s
     // reported at once, not after minutes of work.
     PngWriter writer(path, options.width, options.height, options.display);
     if (streamed) {
+        warnOfMissedSpots(scene, options, stats);
         streamScanline(scene, options, writer, stats);
         return;
     }

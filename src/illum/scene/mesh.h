@@ -20,6 +20,7 @@ struct Mesh {
     std::vector<std::array<std::uint32_t, 3>> triangles;
     int material = 0;               // index into Scene::materials
     std::optional<Shading> shading; // overrides render.shading where set
+    int object = -1;                // which of the scene's "objects" it came from, for messages
 };
 
 /// How many vertices and triangles a mesh has, or will have: what its memory is sized by.

@@ -365,6 +365,7 @@ private:
             if (material)
                 mesh.material = *material;
             mesh.shading = shading;
+            mesh.object = m_objects;
             transformMesh(mesh, m);
             // An OBJ's coordinates may reach a float's largest, and scaling multiplies them.
             if (!withinLargestCoordinate(mesh.positions))
@@ -373,6 +374,7 @@ private:
             m_bytes += sizeOf(mesh).bytes();
             m_scene.meshes.push_back(std::move(mesh));
         }
+        ++m_objects;
     }
 
     // The limits are checked on the size a shape or a mesh's copy will have, before it is made.
@@ -543,6 +545,7 @@ private:
     std::map<std::string, int> m_materialIndex;
     std::map<std::string, SharedModel> m_models; // by fileKey
     std::uint64_t m_triangles = 0;
+    int m_objects = 0; // objects read so far
     std::uint64_t m_bytes; // the JSON, the meshes so far, and the models kept for later objects
 };
 
