@@ -1,5 +1,7 @@
-// Frame times of the z-buffer renderer at 1920x1080: the showcase, and a 1-million-triangle
-// sphere field, at 1 and 2 threads. Run: ./build/bench/illum_bench
+// Frame times at 1920x1080: the showcase and a 1-million-triangle sphere field under the
+// z-buffer, at 1 and 2 threads; and Whitted's mirror and glass balls (scene 21), with and
+// without shadow rays, under the z-buffer and the ray caster, with its rays per second by kind.
+// Run: ./build/bench/illum_bench
 #include <benchmark/benchmark.h>
 
 #include "illum.h"
@@ -21,6 +23,36 @@ void renderFrame(benchmark::State& state, const char* file) {
     state.counters["samples"] = options.samples;
 }
 
+// Scene 21 as it is (Phong, 4 samples, max_depth 5), at 1920x1080. Arguments: threads, shadow
+// rays (0 none, 1 ray), algorithm (0 z-buffer, 1 ray casting). The counters are each kind's
+// rays in one frame and ("/s") per second of wall time.
+void BM_Whitted(benchmark::State& state) {
+    auto [scene, options] = illum::loadScene(std::string(ILLUM_SOURCE_DIR) +
+                                             "/scenes/21-whitted-mirror-and-glass.json");
+    options.width = 1920;
+    options.height = 1080;
+    options.threads = int(state.range(0));
+    options.shadows = state.range(1) ? illum::Shadows::Ray : illum::Shadows::None;
+    options.hsr = state.range(2) ? illum::Hsr::Raycast : illum::Hsr::ZBuffer;
+    illum::RayCounts rays;
+    for (auto _ : state) {
+        illum::Stats stats;
+        illum::Image image = illum::render(scene, options, stats);
+        benchmark::DoNotOptimize(image.pixels.data());
+        rays = stats.rays;
+    }
+    const std::pair<const char*, std::int64_t> kinds[] = {{"primary", rays.primary},
+                                                          {"reflection", rays.reflection},
+                                                          {"refraction", rays.refraction},
+                                                          {"shadow", rays.shadow}};
+    for (const auto& [kind, count] : kinds) {
+        state.counters[kind] = double(count);
+        state.counters[std::string(kind) + "/s"] =
+            benchmark::Counter(double(count), benchmark::Counter::kIsIterationInvariantRate);
+    }
+    state.counters["deepest"] = rays.deepest;
+}
+
 void BM_Showcase(benchmark::State& state) {
     renderFrame(state, "scenes/showcase.json");
 }
@@ -30,6 +62,15 @@ void BM_SphereField1M(benchmark::State& state) {
 
 BENCHMARK(BM_Showcase)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SphereField1M)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Whitted)
+    ->ArgNames({"threads", "shadow_rays", "raycast"})
+    ->Args({1, 0, 0})
+    ->Args({2, 0, 0})
+    ->Args({1, 1, 0})
+    ->Args({2, 1, 0})
+    ->Args({2, 1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 } // namespace
 
