@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "image/compare.h"
+#include "ray/bvh.h"
 #include "shade/lighting.h"
+#include "shade/surface_shader.h"
 #include "test_util.h"
 
 namespace illum {
@@ -30,6 +32,33 @@ TEST(RayTracing, SnellsLawAndTotalInternalReflectionAtTheCriticalAngle) {
     const float critical = glm::degrees(std::asin(1 / 1.5f));
     EXPECT_TRUE(refract(from(critical - 0.01f), n, 1.5f));
     EXPECT_FALSE(refract(from(critical + 0.01f), n, 1.5f));
+}
+
+// The same in the shader: a ray inside a glass cube meets its top face at theta from the normal;
+// a hair under the critical angle it leaves (one refracted ray), a hair over it all of it
+// reflects (one reflected ray, k_t added to k_r), as the ray counts say.
+TEST(RayTracing, TotalInternalReflectionBeginsAtTheCriticalAngleInTheShader) {
+    const SceneFile file = test::sceneFileFromJson(R"({
+      "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+      "render": {"max_depth": 1},
+      "materials": {"glass": {"ka": 0, "kd": 0, "transparency": 1, "ior": 1.5}},
+      "objects": [{"cube": {"size": 2}, "material": "glass"}]})");
+    const Bvh bvh(file.scene);
+    const SurfaceShader shader(file.scene, file.options, nullptr, &bvh);
+    const float critical = glm::degrees(std::asin(1 / 1.5f));
+    for (const auto& [degrees, reflects] :
+         {std::pair{critical - 0.01f, false}, std::pair{critical + 0.01f, true}}) {
+        SCOPED_TRACE(degrees);
+        const Ray ray{Point3(0),
+                      Vector3(std::sin(glm::radians(degrees)), std::cos(glm::radians(degrees)), 0)};
+        const std::optional<Hit> hit = bvh.intersect(ray, 0, 10);
+        ASSERT_TRUE(hit);
+        ASSERT_NEAR(hit->t * ray.direction.y, 1, 1e-5f); // the top face
+        RayCounts rays;
+        shader.shade({hit->mesh, hit->triangle, hit->bary, false, ray}, rays);
+        EXPECT_EQ(rays.reflection, reflects ? 1 : 0);
+        EXPECT_EQ(rays.refraction, reflects ? 0 : 1);
+    }
 }
 
 // A sphere over a chequered floor, seen from above at an angle; `sphere` is its material.
