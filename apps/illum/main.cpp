@@ -8,6 +8,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <unistd.h>
 
 #include "core/measure.h"
 #include "illum.h"
@@ -25,7 +26,7 @@ struct SceneFlags {
     std::optional<int> width, height, samples, threads;
     std::optional<std::string> hsr, shading, specular, shadows, tone;
     std::optional<std::string> eyeFilter, vision, visionModel;
-    bool stats = false;
+    bool stats = false, quiet = false;
     std::optional<std::uint64_t> maxMemoryMiB, maxFileMiB;
     Limits limits;
 };
@@ -255,9 +256,15 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision = true) {
 
 // Loads and renders; returns what --stats prints.
 std::string renderNow(const SceneFlags& flags) {
-    const auto [scene, options] = loadFor(flags);
+    auto [scene, options] = loadFor(flags);
+    // The line is for a person watching: on a terminal only, and not with --quiet.
+    std::optional<ProgressLine> progress;
+    if (!flags.quiet && ::isatty(STDERR_FILENO))
+        options.progress = &progress.emplace(stderr);
     Stats stats;
     renderToFile(scene, options, flags.output, stats, limitsOf(flags));
+    if (progress)
+        progress->finish();
     for (const std::string& warning : stats.warnings)
         std::fprintf(stderr, "illum: warning: %s\n", warning.c_str());
     return flags.stats ? stats.report() : "";
@@ -409,6 +416,8 @@ int main(int argc, char** argv) {
         ->add_option("--timeout", renderTimeout,
                      "Seconds loading and rendering may take; then exit 1, the output untouched")
         ->check(kSeconds);
+    render->add_flag("--quiet", renderFlags.quiet,
+                     "No progress line (a long render on a terminal shows one on stderr)");
 
     SceneFlags compareFlags;
     double timeout = 300;

@@ -2,6 +2,7 @@ add_library(illum
     core/error.cpp
     core/measure.cpp
     core/parallel.cpp
+    core/progress.cpp
     core/stats.cpp
     image/compare.cpp
     image/png_writer.cpp

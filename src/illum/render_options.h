@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "core/progress.h"
 #include "core/types.h"
 #include "image/eye.h"
 #include "image/tone.h"
@@ -67,6 +68,7 @@ struct RenderOptions {
     int samples = 1;  // per pixel
     int maxDepth = 5; // render.max_depth: reflected and refracted rays traced at most this deep
     int threads = 0;  // 0: one per core
+    Progress* progress = nullptr; // told how far the render has got (the CLI's line), or none
     // Where the scene file set image.width and image.height (line 0: not from the file, or a
     // flag has overridden it), so that a side too large for the algorithm is reported there.
     SourceLocation widthAt, heightAt;

@@ -29,6 +29,8 @@ Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& sta
     const int bands = (options.height + kRows - 1) / kRows;
     std::vector<std::int64_t> hits(bands);
     std::vector<RayCounts> rays(bands);
+    if (options.progress)
+        options.progress->expect(bands);
     parallelFor(bands, threads, [&](int band) {
         for (int y = band * kRows; y < std::min(options.height, (band + 1) * kRows); ++y) {
             for (int x = 0; x < options.width; ++x) {
@@ -56,6 +58,8 @@ Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& sta
                 image.at(x, y) = sum * weight;
             }
         }
+        if (options.progress)
+            options.progress->done();
     });
     stats.rays += shader.setupRays();
     stats.rays.primary +=

@@ -297,7 +297,15 @@ private:
 
 void renderScanline(const Scene& scene, const RenderOptions& options, Stats& stats,
                     const RowSink& sink) {
-    ScanlineRenderer(scene, options, stats).run(sink);
+    if (!options.progress) {
+        ScanlineRenderer(scene, options, stats).run(sink);
+        return;
+    }
+    options.progress->expect(options.height);
+    ScanlineRenderer(scene, options, stats).run([&](int y, const Colour* row) {
+        sink(y, row);
+        options.progress->done();
+    });
 }
 
 Image renderScanline(const Scene& scene, const RenderOptions& options, Stats& stats) {

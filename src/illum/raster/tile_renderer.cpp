@@ -27,11 +27,15 @@ void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid,
                     const std::vector<SampleOffset>& pattern, const RenderOptions& options,
                     Stats& stats, const std::function<void(const TileBuffer&, int)>& resolve) {
     std::vector<RasterCounters> counters(grid.count());
+    if (options.progress)
+        options.progress->expect(grid.count());
     parallelFor(grid.count(), threadCount(options), [&](int index) {
         TileBuffer tile =
             TileBuffer::of(grid, index, {options.width, options.height}, int(pattern.size()));
         rasterizeTile(binned, index, pattern, tile, counters[index]);
         resolve(tile, index);
+        if (options.progress)
+            options.progress->done();
     });
     for (const RasterCounters& c : counters) {
         stats.fragments += c.fragments;
