@@ -126,6 +126,14 @@ std::vector<BadInput> badInputs() {
         {"GlossBeyond90", "scenes/gloss-above-90.json",
          "scenes/gloss-above-90.json:2:55: value 91 is out of range [0, 90] "
          "(materials.mirror.gloss)"},
+        {"UnknownTexture", "scenes/unknown-texture.json",
+         "scenes/unknown-texture.json:2:35: unknown texture \"wood\" (materials.m.color_map)"},
+        {"CheckerWithOneColour", "scenes/checker-one-colour.json",
+         "scenes/checker-one-colour.json:2:43: a checker needs two colors "
+         "(textures.c.checker.colors)"},
+        {"CheckerBeyond256Squares", "scenes/checker-257-squares.json",
+         "scenes/checker-257-squares.json:2:44: value 257 is out of range [1, 256] "
+         "(textures.c.checker.squares)"},
         {"MaxDepthBeyond64", "scenes/max-depth-65.json",
          "scenes/max-depth-65.json:2:26: value 65 is out of range [0, 64] (render.max_depth)"},
         // The eye: each value in its range, and the combinations that mean something.
@@ -476,18 +484,20 @@ std::vector<BadInput> badInputs() {
          "scenes/sphere.json --width 4096 --height 4096 --threads 1 --max-memory 64",
          "the render would take about 195 MiB, more than the limit of 64 MiB; raise it with "
          "--max-memory"},
-        // Counted before the shape or the copy is made: 4097 x 4097 vertices of 24 bytes and
-        // 2 x 4096 x 4096 triangles of 12 are 768.2 MiB (it peaked at 1.5 GB before the check).
+        // Counted before the shape or the copy is made: 4097 x 4097 vertices of 32 bytes (a
+        // position, a normal, a texture coordinate) and 2 x 4096 x 4096 triangles of 12 are
+        // 896.2 MiB (it peaked at 1.5 GB before the check).
         {"PrimitiveBeyondTheMemoryFlag", "scenes/plane-of-4096-segments.json --max-memory 64",
-         "scenes/plane-of-4096-segments.json:2:24: loading the scene would take about 769 MiB "
+         "scenes/plane-of-4096-segments.json:2:24: loading the scene would take about 897 MiB "
          "with this plane, more than the limit of 64 MiB; raise it with --max-memory "
          "(objects[0].plane)"},
-        // A 50 x 50 grid is 2601 x 24 + 5000 x 12 = 122,424 bytes a copy; with the model kept for
-        // the objects still to come and the JSON's 16 x 2066 bytes, the copy for objects[32]
-        // makes 34 x 122,424 + 33,056 bytes = 4.001 MiB, beyond 4 MiB. The file is parsed once.
+        // A 50 x 50 grid is 2601 x 32 + 5000 x 12 = 143,232 bytes a copy (a vertex has a texture
+        // coordinate); with the model kept for the objects still to come and the JSON's
+        // 16 x 2066 bytes, the copy for objects[28] makes 30 x 143,232 + 33,056 bytes =
+        // 4.13 MiB, beyond 4 MiB. The file is parsed once.
         {"MeshCopiesBeyondTheMemoryFlag", "{tmp}/scene.json --max-memory 4",
-         "{tmp}/scene.json:35:12: loading the scene would take about 5 MiB with this mesh, more "
-         "than the limit of 4 MiB; raise it with --max-memory (objects[32].mesh)",
+         "{tmp}/scene.json:31:12: loading the scene would take about 5 MiB with this mesh, more "
+         "than the limit of 4 MiB; raise it with --max-memory (objects[28].mesh)",
          [](const fs::path& tmp) {
              writeFile(tmp / "grid.obj", test::gridObj(50));
              std::string scene = "{\"camera\": {\"eye\": [0, 0, 5], \"target\": [0, 0, 0]},\n"

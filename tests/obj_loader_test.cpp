@@ -62,6 +62,32 @@ TEST(ObjLoader, FanTriangulatesQuadsAndPolygons) {
     EXPECT_EQ(mesh.material, -1);
 }
 
+// Texture coordinates are kept per corner: a position used with two texture coordinates is two
+// vertices; a mesh none of whose corners names one has none; a corner without one in a mesh that
+// has them gets (0, 0); a w after u v is checked, not kept.
+TEST(ObjLoader, KeepsTextureCoordinatesPerCorner) {
+    test::TempDir dir;
+    std::string path = dir.write("uv.obj", "mtllib uv.mtl\n"
+                                           "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                                           "vt 0.25 0.5\nvt 1 0 0.7\nvt 0.5 0.75\n"
+                                           "f 1/1 2/2 3/3\n"
+                                           "f 1/3 3/3 4\n"
+                                           "usemtl m\n"
+                                           "f 1 2 3\n");
+    dir.write("uv.mtl", "newmtl m\nKd 1 1 1\n");
+    ObjModel model = loadObj(path);
+    ASSERT_EQ(model.meshes.size(), 2u);
+    const Mesh& textured = model.meshes[0];
+    ASSERT_EQ(textured.positions.size(), 5u); // v1 with vt1 and with vt3 are two vertices
+    ASSERT_EQ(textured.uvs.size(), 5u);
+    EXPECT_EQ(textured.uvs[0], TexCoord(0.25f, 0.5f));
+    EXPECT_EQ(textured.uvs[1], TexCoord(1, 0));
+    EXPECT_EQ(textured.uvs[2], TexCoord(0.5f, 0.75f));
+    EXPECT_EQ(textured.uvs[3], TexCoord(0.5f, 0.75f)); // v1 again, with vt3
+    EXPECT_EQ(textured.uvs[4], TexCoord(0, 0));        // v4 names none
+    EXPECT_TRUE(model.meshes[1].uvs.empty());
+}
+
 TEST(ObjLoader, AcceptsEveryOrdinaryNumberForm) {
     // Signs, exponents, an underflow to 0, vertex colours, comments, tabs and CRLF line ends.
     test::TempDir dir;

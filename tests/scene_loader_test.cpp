@@ -376,13 +376,13 @@ TEST(SceneLoader, AMeshFileNamedSeveralTimesIsReadOnceAndEachObjectHasItsOwnCopy
 }
 
 // A mesh file's triangles and bytes count against the limits at each object that names it,
-// before its copy is made: 24 bytes a vertex and 12 a triangle, in the scene's meshes and in the
-// model kept for the objects still to come (the last object takes the model instead of a copy),
-// on top of the parsed JSON's 16 bytes a byte.
+// before its copy is made: 32 bytes a vertex (a position, a normal and a texture coordinate) and
+// 12 a triangle, in the scene's meshes and in the model kept for the objects still to come (the
+// last object takes the model instead of a copy), on top of the parsed JSON's 16 bytes a byte.
 TEST(SceneLoader, EveryCopyOfAMeshCountsAgainstTheLimitsBeforeItIsMade) {
     test::TempDir dir;
     dir.write("grid.obj", test::gridObj(20));           // 21 x 21 vertices, 800 triangles
-    const std::uint64_t copy = 21 * 21 * 24 + 800 * 12; // 20,184 bytes
+    const std::uint64_t copy = 21 * 21 * 32 + 800 * 12; // 23,712 bytes
     auto scene = [&](int objects) {
         std::string json = R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "objects": [)";
         for (int i = 0; i < objects; ++i)
@@ -426,9 +426,9 @@ TEST(SceneLoader, APrimitiveBeyondTheMemoryLimitIsRefusedBeforeItIsMade) {
                    "test.json", ".", limits);
         FAIL() << "expected an InputError";
     } catch (const InputError& e) {
-        // 4097 x 4097 x 24 + 2 x 4096 x 4096 x 12 bytes, the cube's 720 and the JSON's
-        // 16 x 170: 768.2 MiB.
-        EXPECT_EQ(e.message(), "loading the scene would take about 769 MiB with this plane, "
+        // 4097 x 4097 x 32 + 2 x 4096 x 4096 x 12 bytes, the cube's 912 and the JSON's
+        // 16 x 170: 896.2 MiB.
+        EXPECT_EQ(e.message(), "loading the scene would take about 897 MiB with this plane, "
                                "more than the limit of 64 MiB; raise it with --max-memory");
         EXPECT_EQ(e.where().path, "objects[1].plane");
     }

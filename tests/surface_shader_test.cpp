@@ -37,6 +37,35 @@ SurfaceHit hitAtCentreFrom(const Scene& scene, Point3 viewer) {
     return {0, 0, bary, true, {viewer, Point3(0) - viewer}};
 }
 
+// A 2 x 2 checker on a plane seen straight down, lit by ambient light alone (ka = 1, kd = 0),
+// so each pixel is Od, the texel under it: the first colour at the bottom-left (u, v < 1/2),
+// where the plane's -x and +z lie. Every visibility algorithm and every shading mode (flat and
+// Gouraud modulate the lit colour by the texel) shows the same squares.
+TEST(SurfaceShader, AColourMapDrivesOdInEveryAlgorithmAndShadingMode) {
+    for (const auto& [hsr, algorithm] : kHsrNames)
+        for (const auto& [shading, mode] : kShadingNames) {
+            SCOPED_TRACE(hsr + " " + shading);
+            const SceneFile file = test::sceneFileFromJson(R"({
+              "image": {"width": 32, "height": 32},
+              "camera": {"eye": [0, 10, 0], "target": [0, 0, 0], "up": [0, 0, -1], "fov": 10},
+              "render": {"hsr": ")" + hsr + R"(", "shading": ")" +
+                                                           shading +
+                                                           R"("},
+              "textures": {"checks": {"checker": {"colors": [[1, 0, 0], [0, 0, 1]], "squares": 2},
+                                      "filter": "nearest"}},
+              "materials": {"m": {"color_map": "checks", "ka": 1, "kd": 0}},
+              "lights": [{"type": "ambient"}],
+              "objects": [{"plane": {"size": 2}, "material": "m"}]
+            })");
+            const Image image = test::renderScene(file);
+            const Colour red(1, 0, 0), blue(0, 0, 1);
+            EXPECT_EQ(image.at(8, 8), blue);   // top-left: -x, -z
+            EXPECT_EQ(image.at(24, 8), red);   // top-right: +x, -z
+            EXPECT_EQ(image.at(8, 24), red);   // bottom-left: -x, +z
+            EXPECT_EQ(image.at(24, 24), blue); // bottom-right
+        }
+}
+
 TEST(SurfaceShader, ShadesFromTheRaysOriginNotTheEye) {
     const SceneFile file = litSquare("phong");
     const SurfaceShader shader(file.scene, file.options, nullptr);

@@ -22,6 +22,8 @@ add_library(illum
     scene/scene_loader.cpp
     scene/transform.cpp
     scene/triangulate.cpp
+    texture/sampler.cpp
+    texture/texture.cpp
     shade/lighting.cpp
     shade/surface_shader.cpp
     shade/spot_sampling.cpp

@@ -2,14 +2,35 @@
 // In: the scene's "materials" or an OBJ's MTL. Out: what shade/ multiplies light by.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "core/types.h"
+#include "texture/sampler.h"
 
 namespace illum {
 
 enum class SpecularModel { Phong, Blinn, Fast };
+
+/// A material's texture slot: which texture, how it is filtered and wrapped, and where on the
+/// mesh's texture coordinates it lies: it is looked up at uv * scale + offset (MTL -s, -o).
+struct TextureMap {
+    std::shared_ptr<const Texture> texture; // none where null
+    TextureSampling sampling;
+    TexCoord scale{1}, offset{0};
+
+    explicit operator bool() const { return texture != nullptr; }
+};
+
+/// What textures may drive: each multiplies its coefficient per channel (shininess and alpha by
+/// the first channel).
+struct MaterialMaps {
+    TextureMap colour; // Od: MTL map_Kd, since Kd becomes Od
+    TextureMap ka, kd, ks, ke, shininess;
+
+    bool any() const { return colour || ka || kd || ks || ke || shininess; }
+};
 
 /// ka, kd, ks are per channel; colour (Od) tints ambient and diffuse, never specular.
 struct Material {
@@ -27,6 +48,7 @@ struct Material {
     float ior = 1;                         // index of refraction inside the surface
     bool fresnel = false;                  // reflection vs transmission by Schlick; k_r from ior
     Colour translucency{0.0f};             // k_tl: diffuse transmission of a thin surface
+    MaterialMaps maps;                     // textures over the coefficients above
 
     /// Whether shading this material traces rays of its own (reflected or transmitted).
     bool tracesRays() const {

@@ -13,10 +13,12 @@ namespace illum {
 
 enum class Shading { Flat, Gouraud, Phong };
 
-/// Triangles wind counter-clockwise seen from outside; normals[i] belongs to positions[i].
+/// Triangles wind counter-clockwise seen from outside; normals[i] and uvs[i] belong to
+/// positions[i].
 struct Mesh {
     std::vector<Point3> positions;
     std::vector<Normal3> normals; // unit, per vertex
+    std::vector<TexCoord> uvs;    // per vertex, or empty: the mesh has no texture coordinates
     std::vector<std::array<std::uint32_t, 3>> triangles;
     int material = 0;               // index into Scene::materials
     std::optional<Shading> shading; // overrides render.shading where set
@@ -26,18 +28,19 @@ struct Mesh {
 /// How many vertices and triangles a mesh has, or will have: what its memory is sized by.
 struct MeshSize {
     std::uint64_t vertices = 0, triangles = 0;
+    bool uvs = true; // whether each vertex has a texture coordinate
 
-    /// The heap bytes of a Mesh of this size whose vectors hold no spare room: a position and a
-    /// normal per vertex, three indices per triangle.
+    /// The heap bytes of a Mesh of this size whose vectors hold no spare room: a position, a
+    /// normal and perhaps a texture coordinate per vertex, three indices per triangle.
     std::uint64_t bytes() const {
-        return vertices * (sizeof(Point3) + sizeof(Normal3)) +
+        return vertices * (sizeof(Point3) + sizeof(Normal3) + (uvs ? sizeof(TexCoord) : 0)) +
                triangles * sizeof(std::array<std::uint32_t, 3>);
     }
 };
 
 /// The size of `mesh`.
 inline MeshSize sizeOf(const Mesh& mesh) {
-    return {mesh.positions.size(), mesh.triangles.size()};
+    return {mesh.positions.size(), mesh.triangles.size(), !mesh.uvs.empty()};
 }
 
 /// `n` at unit length, or nothing where it has no direction (zero, or not finite). Scaled by its

@@ -29,27 +29,27 @@ struct ObjCounts {
     std::uint64_t materials = 0; // usemtl statements, which bound the meshes
 };
 
-// What loading a checked OBJ allocates at its peak, from its counts: the text, the positions
-// and normals, per corner its indices, per face its record, per mesh vertex its position and
-// normal (twice: vectors grow by doubling), its vertex-map entry and its computed normal's sum,
-// the triangles (twice), and ear clipping's scratch for the largest face. A mesh vertex is one
-// (position, normal) pair of one material's mesh: at most one per corner, and at most one per
-// such pair and material.
+// What loading a checked OBJ allocates at its peak, from its counts: the text, the positions,
+// texture coordinates and normals, per corner its indices, per face its record, per mesh vertex
+// its position, normal and texture coordinate (twice: vectors grow by doubling), its vertex-map
+// entry and its computed normal's sum, the triangles (twice), and ear clipping's scratch for the
+// largest face. A mesh vertex is one (position, texture coordinate, normal) triple of one
+// material's mesh: at most one per corner, and at most one per such triple and material.
 std::uint64_t objLoadBytes(std::uint64_t textBytes, const ObjCounts& counts) {
-    const double pairs = double(counts.vertices) * double(counts.normals + 1) *
-                         double(counts.materials + 1); // in double: the product may pass 2^64
+    const double triples = double(counts.vertices) * double(counts.textures + 1) *
+                           double(counts.normals + 1) *
+                           double(counts.materials + 1); // in double: the product may pass 2^64
     const std::uint64_t meshVertices =
-        pairs < double(counts.corners) ? std::uint64_t(pairs) : counts.corners;
-    return textBytes + counts.vertices * 12 + counts.normals * 12 + counts.faces * 24 +
-           counts.corners * 8 + meshVertices * (2 * 24 + 48 + 24 + 12) + 2 * counts.triangles * 12 +
-           counts.largestFace * 64;
+        triples < double(counts.corners) ? std::uint64_t(triples) : counts.corners;
+    return textBytes + counts.vertices * 12 + counts.textures * 8 + counts.normals * 12 +
+           counts.faces * 24 + counts.corners * 12 + meshVertices * (2 * 32 + 56 + 24 + 12) +
+           2 * counts.triangles * 12 + counts.largestFace * 64;
 }
 
-// One face corner: a position and a normal (-1 for none), 0-based. Texture coordinates are
-// checked but not kept.
+// One face corner: a position, a texture coordinate and a normal (-1 for none), 0-based.
 struct Corner {
     std::uint32_t vertex;
-    std::int32_t normal;
+    std::int32_t texture, normal;
 };
 
 struct Face {
@@ -79,6 +79,7 @@ public:
         checkLoadMemory(m_file, objLoadBytes(m_text.size(), counts), m_bytesBefore, m_limits,
                         "about ");
         m_positions.reserve(counts.vertices);
+        m_textures.reserve(counts.textures);
         m_normals.reserve(counts.normals);
         m_faces.reserve(counts.faces);
         m_corners.reserve(counts.corners);
@@ -132,8 +133,8 @@ private:
             const std::array<double, 3> xyz = coordinates(s, "vertex", 3);
             m_positions.emplace_back(float(xyz[0]), float(xyz[1]), float(xyz[2]));
         } else if (s.keyword == "vt") {
-            coordinates(s, "texture", 1);
-            ++m_textureCount;
+            const std::array<double, 3> uvw = coordinates(s, "texture", 1);
+            m_textures.emplace_back(float(uvw[0]), float(uvw[1])); // a w is checked, not kept
         } else if (s.keyword == "vn") {
             const std::array<double, 3> xyz = coordinates(s, "normal", 3);
             m_normals.emplace_back(float(xyz[0]), float(xyz[1]), float(xyz[2]));
@@ -194,11 +195,12 @@ private:
                 at += found;
                 return found;
             };
-            Corner corner{0, -1};
+            Corner corner{0, -1, -1};
             corner.vertex = std::uint32_t(index(at, end, 0, m_positions.size(), m_counts[0]));
             if (slash()) {
                 if (!slash()) {
-                    index(at, end, 1, m_textureCount, m_counts[1]);
+                    corner.texture =
+                        std::int32_t(index(at, end, 1, m_textures.size(), m_counts[1]));
                     if (slash())
                         corner.normal =
                             std::int32_t(index(at, end, 2, m_normals.size(), m_counts[2]));
@@ -302,8 +304,9 @@ private:
         return error ? fs::absolute(given, error).lexically_normal() : resolved;
     }
 
-    // One mesh per material; a vertex is one (position, normal) pair, numbered in order of
-    // first use.
+    // One mesh per material; a vertex is one (position, texture coordinate, normal) triple,
+    // numbered in order of first use. A mesh whose corners name no texture coordinate has none;
+    // in one that has them, a corner without one gets (0, 0).
     void buildMeshes() {
         // usemtl names, resolved once every mtllib is read (wherever in the file it stands).
         std::vector<int> materialOf(m_usedNames.size(), -1);
@@ -318,9 +321,22 @@ private:
         }
         m_model.materials = std::move(m_library.materials);
 
+        struct CornerHash {
+            std::size_t operator()(const Corner& c) const {
+                return std::hash<std::uint64_t>()((std::uint64_t(c.vertex) << 32) ^
+                                                  (std::uint64_t(std::uint32_t(c.texture)) << 16) ^
+                                                  std::uint32_t(c.normal));
+            }
+        };
+        struct CornerEqual {
+            bool operator()(const Corner& a, const Corner& b) const {
+                return a.vertex == b.vertex && a.texture == b.texture && a.normal == b.normal;
+            }
+        };
         struct Part {
             Mesh mesh;
-            std::unordered_map<std::uint64_t, std::uint32_t> vertexOf;
+            std::unordered_map<Corner, std::uint32_t, CornerHash, CornerEqual> vertexOf;
+            bool textured = false;
         };
         std::map<int, Part> parts;
         FaceSplitter splitter;
@@ -337,12 +353,13 @@ private:
             const int material = face.material < 0 ? -1 : materialOf[std::size_t(face.material)];
             Part& part = parts[material];
             auto vertex = [&](const Corner& corner) {
-                const std::uint64_t key =
-                    (std::uint64_t(corner.vertex) << 32) | std::uint32_t(corner.normal);
                 auto [found, inserted] =
-                    part.vertexOf.try_emplace(key, std::uint32_t(part.mesh.positions.size()));
+                    part.vertexOf.try_emplace(corner, std::uint32_t(part.mesh.positions.size()));
                 if (inserted) {
                     part.mesh.positions.push_back(m_positions[corner.vertex]);
+                    part.mesh.uvs.push_back(
+                        corner.texture < 0 ? TexCoord(0) : m_textures[std::size_t(corner.texture)]);
+                    part.textured |= corner.texture >= 0;
                     part.mesh.normals.push_back(
                         corner.normal < 0 ? Normal3(0) : m_normals[std::size_t(corner.normal)]);
                 }
@@ -357,6 +374,8 @@ private:
 
         for (auto& [material, part] : parts) {
             part.vertexOf = {};
+            if (!part.textured)
+                part.mesh.uvs = {};
             // Keep normals the file gave; compute the rest from the faces around each vertex.
             std::vector<Normal3> computed = vertexNormals(part.mesh.positions, part.mesh.triangles);
             for (std::size_t i = 0; i < part.mesh.normals.size(); ++i)
@@ -376,7 +395,7 @@ private:
 
     std::vector<Point3> m_positions;
     std::vector<Normal3> m_normals;
-    std::size_t m_textureCount = 0;
+    std::vector<TexCoord> m_textures;
     std::vector<Corner> m_corners;
     std::vector<Face> m_faces;
     std::uint64_t m_counts[3] = {0, 0, 0}; // of v, vt and vn in the whole file

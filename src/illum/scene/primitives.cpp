@@ -19,6 +19,7 @@ Mesh reserved(MeshSize size) {
     Mesh mesh;
     mesh.positions.reserve(size.vertices);
     mesh.normals.reserve(size.vertices);
+    mesh.uvs.reserve(size.vertices);
     mesh.triangles.reserve(size.triangles);
     return mesh;
 }
@@ -54,6 +55,8 @@ Mesh makeSphere(float radius, int segments) {
                       std::sin(theta) * std::cos(phi));
             mesh.positions.push_back(radius * n);
             mesh.normals.push_back(n);
+            // Longitude and latitude: u around from +z toward +x, v from the south pole up.
+            mesh.uvs.emplace_back(float(j) / float(slices), 1 - float(i) / float(stacks));
         }
     }
     auto vertex = [slices](int i, int j) { return std::uint32_t(i * (slices + 1) + j); };
@@ -79,6 +82,9 @@ Mesh makePlane(float size, int segments) {
             float z = size * (float(i) / float(n) - 0.5f);
             mesh.positions.emplace_back(x, 0, z);
             mesh.normals.emplace_back(0, 1, 0);
+            // The extent: u along +x, v along -z, so an image reads upright seen from +y with
+            // -z up the page.
+            mesh.uvs.emplace_back(float(j) / float(n), 1 - float(i) / float(n));
         }
     }
     auto vertex = [n](int i, int j) { return std::uint32_t(i * (n + 1) + j); };
@@ -105,6 +111,7 @@ Mesh makeCube(float size) {
             for (auto [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
                 mesh.positions.push_back(h * (n + float(a) * u + float(b) * v));
                 mesh.normals.push_back(n);
+                mesh.uvs.emplace_back(float(a + 1) / 2, float(b + 1) / 2); // per face, unmirrored
             }
             addQuad(mesh, first, first + 1, first + 2, first + 3);
         }

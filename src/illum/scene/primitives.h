@@ -1,5 +1,6 @@
 // The built-in shapes, tessellated in object space, centred at the origin.
-// In: the scene's "sphere", "plane", "cube". Out: Meshes with exact normals.
+// In: the scene's "sphere", "plane", "cube". Out: Meshes with exact normals and texture
+// coordinates (sphere: longitude and latitude; plane: its extent; cube: [0, 1]^2 on each face).
 #pragma once
 
 #include <cstdint>

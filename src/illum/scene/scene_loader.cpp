@@ -87,6 +87,8 @@ public:
             readFog(root["fog"]);
         if (root.has("eye"))
             readEye(root["eye"]);
+        if (root.has("textures"))
+            readTextures(root["textures"]);
         if (root.has("materials"))
             readMaterials(root["materials"]);
         if (root.has("lights")) {
@@ -217,6 +219,65 @@ private:
         }
     }
 
+    // A texture coordinate pair, or one number for both.
+    static TexCoord uvPair(JsonValue value, double min, double max) {
+        if (value.isNumber())
+            return TexCoord(value.number(min, max));
+        std::vector<JsonValue> items = value.items();
+        if (items.size() != 2)
+            value.fail("expected a number or [u, v]");
+        return {items[0].number(min, max), items[1].number(min, max)};
+    }
+
+    // "textures": each a checker (or, later, an image file) with its filter, wrap and placement,
+    // for materials' *_map keys to name.
+    void readTextures(JsonValue textures) {
+        for (const std::string& name : textures.keys()) {
+            JsonValue t = textures[name];
+            TextureMap map;
+            JsonValue checker = t["checker"];
+            Colour first(1), second(0);
+            if (checker.has("colors")) {
+                std::vector<JsonValue> colours = checker["colors"].items();
+                if (colours.size() != 2)
+                    checker["colors"].fail("a checker needs two colors");
+                first = colours[0].vec3(0, kBrightest);
+                second = colours[1].vec3(0, kBrightest);
+            }
+            const int squares =
+                checker.has("squares") ? int(checker["squares"].integer(1, kMaxCheckerSquares)) : 8;
+            checker.rejectUnknownKeys();
+            if (t.has("filter"))
+                map.sampling.filter =
+                    pick<TextureFilter>(t["filter"], {{"nearest", TextureFilter::Nearest},
+                                                      {"bilinear", TextureFilter::Bilinear},
+                                                      {"trilinear", TextureFilter::Trilinear},
+                                                      {"anisotropic", TextureFilter::Anisotropic}});
+            if (t.has("wrap"))
+                map.sampling.wrap = pick<TextureWrap>(t["wrap"], {{"repeat", TextureWrap::Repeat},
+                                                                  {"clamp", TextureWrap::Clamp},
+                                                                  {"mirror", TextureWrap::Mirror}});
+            if (t.has("scale"))
+                map.scale = uvPair(t["scale"], -1e6, 1e6);
+            if (t.has("offset"))
+                map.offset = uvPair(t["offset"], -1e6, 1e6);
+            const auto side = std::uint64_t(checkerSide(squares));
+            reserveMemory(t, Texture::bytes(side, side), "texture");
+            m_bytes += Texture::bytes(side, side);
+            map.texture = std::make_shared<const Texture>(makeChecker(first, second, squares));
+            t.rejectUnknownKeys();
+            m_textures[name] = map;
+        }
+    }
+
+    // A material's "*_map" key: the name of one of the scene's textures.
+    TextureMap textureMap(JsonValue value) const {
+        auto found = m_textures.find(value.string());
+        if (found == m_textures.end())
+            value.fail("unknown texture \"" + excerpt(value.string()) + "\"");
+        return found->second;
+    }
+
     void readMaterials(JsonValue materials) {
         for (const std::string& name : materials.keys()) {
             JsonValue m = materials[name];
@@ -252,6 +313,15 @@ private:
             }
             if (m.has("fresnel"))
                 material.fresnel = m["fresnel"].boolean();
+            MaterialMaps& maps = material.maps;
+            for (auto [key, slot] : {std::pair{"color_map", &maps.colour},
+                                     {"ka_map", &maps.ka},
+                                     {"kd_map", &maps.kd},
+                                     {"ks_map", &maps.ks},
+                                     {"ke_map", &maps.ke},
+                                     {"shininess_map", &maps.shininess}})
+                if (m.has(key))
+                    *slot = textureMap(m[key]);
             m.rejectUnknownKeys();
             m_materialIndex[name] = int(m_scene.materials.size());
             m_scene.materials.push_back(material);
@@ -524,6 +594,7 @@ private:
             // doubling), within the loading's own peak.
             mesh.positions.shrink_to_fit();
             mesh.normals.shrink_to_fit();
+            mesh.uvs.shrink_to_fit();
             mesh.triangles.shrink_to_fit();
             shared.triangles += mesh.triangles.size();
             shared.bytes += sizeOf(mesh).bytes();
@@ -543,6 +614,7 @@ private:
     RenderOptions m_options;
     const Limits& m_limits;
     std::map<std::string, int> m_materialIndex;
+    std::map<std::string, TextureMap> m_textures;
     std::map<std::string, SharedModel> m_models; // by fileKey
     std::uint64_t m_triangles = 0;
     int m_objects = 0; // objects read so far

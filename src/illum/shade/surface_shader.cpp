@@ -57,6 +57,46 @@ std::optional<SurfacePoint> interpolatedPoint(const Mesh& mesh, const SurfaceHit
     return SurfacePoint{p, n / length, true};
 }
 
+TexCoord interpolatedUv(const Mesh& mesh, const SurfaceHit& hit) {
+    if (mesh.uvs.empty())
+        return TexCoord(0);
+    const auto& t = mesh.triangles[hit.triangle];
+    return hit.bary[0] * mesh.uvs[t[0]] + hit.bary[1] * mesh.uvs[t[1]] +
+           hit.bary[2] * mesh.uvs[t[2]];
+}
+
+namespace {
+
+// The value of each texture map of `maps` at `uv`: 1 where there is none.
+struct MapValues {
+    Colour colour{1}, ka{1}, kd{1}, ks{1}, ke{1};
+    float shininess = 1;
+};
+
+MapValues lookUp(const MaterialMaps& maps, TexCoord uv, UvFootprint footprint) {
+    auto at = [&](const TextureMap& map) {
+        const UvFootprint scaled{footprint.dx * map.scale, footprint.dy * map.scale};
+        return glm::vec4(
+            sampleTexture(*map.texture, map.sampling, uv * map.scale + map.offset, scaled));
+    };
+    MapValues v;
+    if (maps.colour)
+        v.colour = Colour(at(maps.colour));
+    if (maps.ka)
+        v.ka = Colour(at(maps.ka));
+    if (maps.kd)
+        v.kd = Colour(at(maps.kd));
+    if (maps.ks)
+        v.ks = Colour(at(maps.ks));
+    if (maps.ke)
+        v.ke = Colour(at(maps.ke));
+    if (maps.shininess)
+        v.shininess = at(maps.shininess).r;
+    return v;
+}
+
+} // namespace
+
 SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
                              const LightVisibility* shadows, const Bvh* bvh)
     : m_scene(scene), m_shadows(shadows), m_shadowRays(shadows && options.shadows == Shadows::Ray),
@@ -66,27 +106,54 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
     m_offset = b.empty() ? 1e-4f : 1e-4f * glm::length(b.hi - b.lo);
     const Point3 eye = scene.camera.eye;
     const int threads = threadCount(options);
+    m_plain.resize(scene.materials.size());
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        if (!scene.materials[i].maps.any())
+            continue;
+        Material& plain = m_plain[i].plain;
+        plain = scene.materials[i];
+        plain.name.clear();
+        plain.maps = {};
+        m_plain[i].unshiny = plain;
+        m_plain[i].unshiny.ks = Colour(0);
+    }
     for (std::size_t index = 0; index < scene.meshes.size(); ++index) {
         const Mesh& mesh = scene.meshes[index];
         const Material& material = scene.materials[mesh.material];
-        m_meshes.push_back({mesh.shading.value_or(options.shading),
-                            material.specular.value_or(options.specular),
-                            emissiveAndAmbient(material, scene.lights),
-                            material.tracesRays(),
-                            {},
-                            {}});
-        MeshShading& s = m_meshes.back();
+        MeshShading& s = m_meshes.emplace_back();
+        s.shading = mesh.shading.value_or(options.shading);
+        s.specular = material.specular.value_or(options.specular);
+        s.unlit = emissiveAndAmbient(material, scene.lights);
+        s.twoSided = material.tracesRays();
+        s.textured = material.maps.any();
+        const PlainMaterial& p = m_plain[std::size_t(mesh.material)];
+        // A textured flat or Gouraud mesh keeps its lit colours without specular, and the
+        // specular apart, so that a sample can modulate the one and add the other.
+        const Material& lit = s.textured ? p.unshiny : material;
         if (s.shading == Shading::Gouraud) {
             s.vertexColours.resize(mesh.positions.size());
+            if (s.textured)
+                s.vertexSpeculars.resize(mesh.positions.size());
             forEachChunked(
                 mesh.positions.size(), threads, m_setupRays, [&](std::size_t v, RayCounts& rays) {
-                    s.vertexColours[v] = vertexColour(int(index), std::uint32_t(v), eye, 1, rays);
+                    const auto vertex = std::uint32_t(v);
+                    s.vertexColours[v] = vertexColour(int(index), vertex, eye, 1, lit, rays);
+                    if (s.textured)
+                        s.vertexSpeculars[v] =
+                            vertexColour(int(index), vertex, eye, 1, p.plain, rays) -
+                            s.vertexColours[v];
                 });
         } else if (s.shading == Shading::Flat) {
             s.faceColours.resize(mesh.triangles.size());
+            if (s.textured)
+                s.faceSpeculars.resize(mesh.triangles.size());
             forEachChunked(
                 mesh.triangles.size(), threads, m_setupRays, [&](std::size_t f, RayCounts& rays) {
-                    s.faceColours[f] = faceColour(int(index), std::uint32_t(f), eye, 1, rays);
+                    const auto face = std::uint32_t(f);
+                    s.faceColours[f] = faceColour(int(index), face, eye, 1, lit, rays);
+                    if (s.textured)
+                        s.faceSpeculars[f] =
+                            faceColour(int(index), face, eye, 1, p.plain, rays) - s.faceColours[f];
                 });
         }
     }
@@ -101,24 +168,23 @@ Colour SurfaceShader::illuminateCounted(const SurfacePoint& point, const Materia
 }
 
 Colour SurfaceShader::vertexColour(int mesh, std::uint32_t vertex, Point3 viewer, float side,
-                                   RayCounts& rays) const {
+                                   const Material& material, RayCounts& rays) const {
     const Mesh& m = m_scene.meshes[mesh];
-    return illuminateCounted({m.positions[vertex], side * m.normals[vertex], true},
-                             m_scene.materials[m.material], m_meshes[mesh].specular, viewer, rays);
+    return illuminateCounted({m.positions[vertex], side * m.normals[vertex], true}, material,
+                             m_meshes[mesh].specular, viewer, rays);
 }
 
 Colour SurfaceShader::faceColour(int mesh, std::uint32_t triangle, Point3 viewer, float side,
-                                 RayCounts& rays) const {
+                                 const Material& material, RayCounts& rays) const {
     const Mesh& m = m_scene.meshes[mesh];
     const auto& t = m.triangles[triangle];
     Point3 p0 = m.positions[t[0]], p1 = m.positions[t[1]], p2 = m.positions[t[2]];
     Vector3 n = glm::cross(p1 - p0, p2 - p0);
     float length = glm::length(n);
     Point3 centroid = (p0 + p1 + p2) / 3.0f;
-    return length > 0 ? illuminateCounted({centroid, side * n / length, true},
-                                          m_scene.materials[m.material], m_meshes[mesh].specular,
-                                          viewer, rays)
-                      : m_meshes[mesh].unlit;
+    return length > 0 ? illuminateCounted({centroid, side * n / length, true}, material,
+                                          m_meshes[mesh].specular, viewer, rays)
+                      : emissiveAndAmbient(material, m_scene.lights);
 }
 
 Colour SurfaceShader::shade(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const {
@@ -131,9 +197,12 @@ Colour SurfaceShader::shade(const SurfaceHit& hit, int depth, float weight, RayC
 
 Colour SurfaceShader::local(const SurfaceHit& hit, RayCounts& rays) const {
     const MeshShading& s = m_meshes[hit.mesh];
+    if (s.textured)
+        return texturedLocal(hit, rays);
     if (!hit.frontFacing && !s.twoSided)
         return s.unlit;
     const Mesh& m = m_scene.meshes[hit.mesh];
+    const Material& material = m_scene.materials[m.material];
     const Point3 viewer = hit.ray.origin;
     // A two-sided back face is lit as a front face whose normals are turned toward the viewer.
     const float side = hit.frontFacing ? 1.0f : -1.0f;
@@ -142,13 +211,13 @@ Colour SurfaceShader::local(const SurfaceHit& hit, RayCounts& rays) const {
     switch (s.shading) {
     case Shading::Flat:
         return upFront ? s.faceColours[hit.triangle]
-                       : faceColour(hit.mesh, hit.triangle, viewer, side, rays);
+                       : faceColour(hit.mesh, hit.triangle, viewer, side, material, rays);
     case Shading::Gouraud: {
         const auto& t = m.triangles[hit.triangle];
         Colour c[3];
         for (int i = 0; i < 3; ++i)
-            c[i] =
-                upFront ? s.vertexColours[t[i]] : vertexColour(hit.mesh, t[i], viewer, side, rays);
+            c[i] = upFront ? s.vertexColours[t[i]]
+                           : vertexColour(hit.mesh, t[i], viewer, side, material, rays);
         return hit.bary[0] * c[0] + hit.bary[1] * c[1] + hit.bary[2] * c[2];
     }
     case Shading::Phong: {
@@ -156,10 +225,64 @@ Colour SurfaceShader::local(const SurfaceHit& hit, RayCounts& rays) const {
         if (!point)
             return s.unlit;
         point->normal *= side;
-        return illuminateCounted(*point, m_scene.materials[m.material], s.specular, viewer, rays);
+        return illuminateCounted(*point, material, s.specular, viewer, rays);
     }
     }
     return s.unlit;
+}
+
+Colour SurfaceShader::texturedLocal(const SurfaceHit& hit, RayCounts& rays) const {
+    const MeshShading& s = m_meshes[hit.mesh];
+    const Mesh& m = m_scene.meshes[hit.mesh];
+    const MapValues map = lookUp(m_scene.materials[m.material].maps, interpolatedUv(m, hit), {});
+    const PlainMaterial& p = m_plain[std::size_t(m.material)];
+    Material surface = p.plain;
+    surface.colour *= map.colour;
+    surface.ka *= map.ka;
+    surface.kd *= map.kd;
+    surface.ks *= map.ks;
+    surface.ke *= map.ke;
+    surface.shininess *= map.shininess;
+    if (!hit.frontFacing && !s.twoSided)
+        return emissiveAndAmbient(surface, m_scene.lights);
+    const Point3 viewer = hit.ray.origin;
+    const float side = hit.frontFacing ? 1.0f : -1.0f;
+    const bool upFront = hit.frontFacing && viewer == m_scene.camera.eye;
+    // Flat and Gouraud: OpenGL's modulate with separate specular, C = T (lit without specular)
+    // + T_ks (specular), T the colour and kd maps' product; the other maps need Phong.
+    const Colour modulate = map.colour * map.kd;
+    switch (s.shading) {
+    case Shading::Flat: {
+        if (upFront)
+            return modulate * s.faceColours[hit.triangle] + map.ks * s.faceSpeculars[hit.triangle];
+        const Colour rest = faceColour(hit.mesh, hit.triangle, viewer, side, p.unshiny, rays);
+        return modulate * rest +
+               map.ks * (faceColour(hit.mesh, hit.triangle, viewer, side, p.plain, rays) - rest);
+    }
+    case Shading::Gouraud: {
+        const auto& t = m.triangles[hit.triangle];
+        Colour rest(0), specular(0);
+        for (int i = 0; i < 3; ++i) {
+            Colour r, sp;
+            if (upFront) {
+                r = s.vertexColours[t[i]];
+                sp = s.vertexSpeculars[t[i]];
+            } else {
+                r = vertexColour(hit.mesh, t[i], viewer, side, p.unshiny, rays);
+                sp = vertexColour(hit.mesh, t[i], viewer, side, p.plain, rays) - r;
+            }
+            rest += hit.bary[i] * r;
+            specular += hit.bary[i] * sp;
+        }
+        return modulate * rest + map.ks * specular;
+    }
+    case Shading::Phong: break;
+    }
+    std::optional<SurfacePoint> point = interpolatedPoint(m, hit);
+    if (!point)
+        return emissiveAndAmbient(surface, m_scene.lights);
+    point->normal *= side;
+    return illuminateCounted(*point, surface, s.specular, viewer, rays);
 }
 
 namespace {

@@ -53,15 +53,26 @@ private:
         SpecularModel specular;
         Colour unlit;  // ke + ka Ia Od: all a one-sided back face gets
         bool twoSided; // reflects or lets light through, so seen and lit from either side
-        std::vector<Colour> vertexColours; // Gouraud, seen from the eye
-        std::vector<Colour> faceColours;   // flat, seen from the eye
+        std::vector<Colour> vertexColours; // Gouraud, seen from the eye (textured: no specular)
+        std::vector<Colour> faceColours;   // flat, seen from the eye (textured: no specular)
+        // Textured flat and Gouraud: the specular, apart (seen from the eye).
+        bool textured = false;
+        std::vector<Colour> vertexSpeculars, faceSpeculars;
     };
-    // `side` 1 lights the front, -1 the back (the normal turned round).
+    // A textured material's coefficients without its name and maps, which a sample copies at no
+    // cost and textures; and the same with ks = 0, which flat and Gouraud light apart from the
+    // specular that is added after.
+    struct PlainMaterial {
+        Material plain, unshiny;
+    };
+    // `side` 1 lights the front, -1 the back (the normal turned round), with `material` (the
+    // mesh's, or its plain coefficients where it is textured).
     Colour vertexColour(int mesh, std::uint32_t vertex, Point3 viewer, float side,
-                        RayCounts& rays) const;
+                        const Material& material, RayCounts& rays) const;
     Colour faceColour(int mesh, std::uint32_t triangle, Point3 viewer, float side,
-                      RayCounts& rays) const;
+                      const Material& material, RayCounts& rays) const;
     Colour local(const SurfaceHit& hit, RayCounts& rays) const;
+    Colour texturedLocal(const SurfaceHit& hit, RayCounts& rays) const;
     // `depth`: rays traced before this hit; `weight`: what its colour is multiplied by at the eye.
     Colour shade(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const;
     Colour secondary(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const;
@@ -76,6 +87,7 @@ private:
     bool m_shadowRays; // m_shadows traces a ray for each query (else it looks up a map)
     const Bvh* m_bvh;
     std::vector<MeshShading> m_meshes;
+    std::vector<PlainMaterial> m_plain; // per material; filled for textured ones
     RayCounts m_setupRays;
     Colour m_background;
     int m_maxDepth, m_samples;
@@ -85,5 +97,10 @@ private:
 /// The shading point of a hit on `mesh`: the position and the unit normal interpolated from the
 /// triangle's corners; nothing where the corners' normals cancel.
 std::optional<SurfacePoint> interpolatedPoint(const Mesh& mesh, const SurfaceHit& hit);
+
+/// The texture coordinate of a hit on `mesh`, interpolated from the triangle's corners by the
+/// hit's barycentrics (perspective-correct: every visibility algorithm gives them in the
+/// triangle's own space); (0, 0) where the mesh has none.
+TexCoord interpolatedUv(const Mesh& mesh, const SurfaceHit& hit);
 
 } // namespace illum

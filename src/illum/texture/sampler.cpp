@@ -1,0 +1,102 @@
+#include "texture/sampler.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace illum {
+
+namespace {
+
+// An integer texel index wrapped into [0, n).
+int wrapIndex(long long i, int n, TextureWrap wrap) {
+    switch (wrap) {
+    case TextureWrap::Clamp: return int(std::clamp<long long>(i, 0, n - 1));
+    case TextureWrap::Mirror: {
+        const long long period = 2 * (long long)n;
+        long long m = ((i % period) + period) % period;
+        return int(m < n ? m : period - 1 - m);
+    }
+    default: return int(((i % n) + n) % n);
+    }
+}
+
+// A coordinate brought near [0, 1] first where the wrap repeats, so that a large u keeps its
+// fraction's precision and the texel index fits an integer; a clamped one is clamped just
+// outside [0, 1]. Not finite: 0.
+float reduce(float u, TextureWrap wrap) {
+    if (!std::isfinite(u))
+        return 0;
+    switch (wrap) {
+    case TextureWrap::Clamp: return std::clamp(u, -1.0f, 2.0f);
+    case TextureWrap::Mirror: return u - 2 * std::floor(u / 2);
+    default: return u - std::floor(u);
+    }
+}
+
+glm::vec4 trilinear(const Texture& texture, TextureWrap wrap, TexCoord uv, float lambda) {
+    const float top = float(texture.levels() - 1);
+    lambda = std::clamp(lambda, 0.0f, top);
+    const int fine = int(lambda);
+    const float f = lambda - float(fine);
+    const glm::vec4 a = bilinear(texture.level(fine), wrap, uv);
+    return f > 0 ? glm::mix(a, bilinear(texture.level(fine + 1), wrap, uv), f) : a;
+}
+
+} // namespace
+
+glm::vec4 nearest(const TextureLevel& level, TextureWrap wrap, TexCoord uv) {
+    const float u = reduce(uv.x, wrap), v = reduce(uv.y, wrap);
+    const auto x = (long long)std::floor(u * float(level.width));
+    const auto y = (long long)std::floor((1 - v) * float(level.height));
+    return level.at(wrapIndex(x, level.width, wrap), wrapIndex(y, level.height, wrap));
+}
+
+glm::vec4 bilinear(const TextureLevel& level, TextureWrap wrap, TexCoord uv) {
+    const float s = reduce(uv.x, wrap) * float(level.width) - 0.5f;
+    const float t = (1 - reduce(uv.y, wrap)) * float(level.height) - 0.5f;
+    const float x0 = std::floor(s), y0 = std::floor(t);
+    const float fx = s - x0, fy = t - y0;
+    const int xa = wrapIndex((long long)x0, level.width, wrap);
+    const int xb = wrapIndex((long long)x0 + 1, level.width, wrap);
+    const int ya = wrapIndex((long long)y0, level.height, wrap);
+    const int yb = wrapIndex((long long)y0 + 1, level.height, wrap);
+    const glm::vec4 top = glm::mix(level.at(xa, ya), level.at(xb, ya), fx);
+    const glm::vec4 bottom = glm::mix(level.at(xa, yb), level.at(xb, yb), fx);
+    return glm::mix(top, bottom, fy);
+}
+
+float mipLevel(const Texture& texture, UvFootprint footprint) {
+    const glm::vec2 size(float(texture.width()), float(texture.height()));
+    const float rho = std::max(glm::length(footprint.dx * size), glm::length(footprint.dy * size));
+    return rho > 0 && std::isfinite(rho) ? std::log2(rho) : 0.0f;
+}
+
+glm::vec4 sampleTexture(const Texture& texture, TextureSampling sampling, TexCoord uv,
+                        UvFootprint footprint) {
+    switch (sampling.filter) {
+    case TextureFilter::Nearest: return nearest(texture.level(0), sampling.wrap, uv);
+    case TextureFilter::Bilinear: return bilinear(texture.level(0), sampling.wrap, uv);
+    case TextureFilter::Trilinear:
+        return trilinear(texture, sampling.wrap, uv, mipLevel(texture, footprint));
+    case TextureFilter::Anisotropic: break;
+    }
+    // A line of probes along the footprint's longer axis, each a trilinear lookup at the level of
+    // the shorter one (at most kMaxAnisotropy probes; beyond that the level rises to cover it).
+    const glm::vec2 size(float(texture.width()), float(texture.height()));
+    const float lx = glm::length(footprint.dx * size), ly = glm::length(footprint.dy * size);
+    const glm::vec2 major = lx >= ly ? footprint.dx : footprint.dy;
+    const float longer = std::max(lx, ly), shorter = std::min(lx, ly);
+    if (!(longer > 0) || !std::isfinite(longer))
+        return trilinear(texture, sampling.wrap, uv, 0);
+    const int probes =
+        std::clamp(int(std::ceil(longer / std::max(shorter, 1e-6f))), 1, kMaxAnisotropy);
+    const float lambda = std::log2(std::max(longer / float(probes), shorter));
+    glm::vec4 sum(0);
+    for (int i = 0; i < probes; ++i) {
+        const float offset = (float(i) + 0.5f) / float(probes) - 0.5f;
+        sum += trilinear(texture, sampling.wrap, uv + offset * major, lambda);
+    }
+    return sum / float(probes);
+}
+
+} // namespace illum
