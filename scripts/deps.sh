@@ -3,6 +3,7 @@
 # `scripts/deps.sh fuzz` adds the fuzzing seeds (assimp-testmodels), which only fuzz.sh needs.
 set -euo pipefail
 packages=(cmake g++ make pkg-config libglm-dev nlohmann-json3-dev libpng-dev
+          libjpeg62-turbo-dev
           libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libfreetype-dev fonts-dejavu-core
           clang-14 libclang-rt-14-dev)
 if [ "${1:-}" = fuzz ]; then

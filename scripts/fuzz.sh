@@ -3,14 +3,14 @@
 # (default 15: CI's smoke run), two at a time, from the seed corpora. Fails if any target finds
 # a crash; the crashing input is then in build-fuzz/artifacts/TARGET/ (docs/robustness.md says
 # how to keep it as a regression input).
-#   scripts/fuzz.sh [SECONDS] [TARGET...]      TARGET: scene obj mtl render ply (default: all)
+#   scripts/fuzz.sh [SECONDS] [TARGET...]      TARGET: scene obj mtl render ply image (default: all)
 #   FUZZ_FLAGS="-runs=1000000" scripts/fuzz.sh 1800   more libFuzzer flags (here: stop at 1M)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-15}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene obj mtl render ply)
+[ ${#targets[@]} -gt 0 ] || targets=(scene obj mtl render ply image)
 
 scripts/deps.sh fuzz
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -26,6 +26,9 @@ cp -f "$assimp"/OBJ/*.mtl fuzz/seeds/mtl/*.mtl build-fuzz/seeds/mtl/
 # PLY: assimp's models but the two large ones (0.9 and 2 MB, beyond -max_len), and illum's own.
 find "$assimp"/PLY -name '*.ply' -size -128k -exec cp -f {} build-fuzz/seeds/ply/ \;
 cp -f "$assimp"/invalid/empty.ply fuzz/seeds/ply/*.ply build-fuzz/seeds/ply/
+# Images: assimp's small PNG and JPEG textures.
+mkdir -p build-fuzz/seeds/image
+find "$assimp" \( -iname '*.png' -o -iname '*.jpg' \) -size -128k -exec cp -f {} build-fuzz/seeds/image/ \;
 seeds_for() {
     case $1 in
     scene | render)
@@ -33,6 +36,7 @@ seeds_for() {
     obj) echo build-fuzz/seeds/obj tests/fuzz_regressions/obj ;;
     mtl) echo build-fuzz/seeds/mtl tests/fuzz_regressions/mtl ;;
     ply) echo build-fuzz/seeds/ply tests/fuzz_regressions/ply ;;
+    image) echo build-fuzz/seeds/image fuzz/seeds/image tests/fuzz_regressions/image ;;
     esac
 }
 

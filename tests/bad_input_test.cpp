@@ -128,6 +128,9 @@ std::vector<BadInput> badInputs() {
          "(materials.mirror.gloss)"},
         {"UnknownTexture", "scenes/unknown-texture.json",
          "scenes/unknown-texture.json:2:35: unknown texture \"wood\" (materials.m.color_map)"},
+        {"TextureFileMissing", "scenes/texture-file-missing.json",
+         "scenes/texture-file-missing.json:2:32: texture scenes/no-such-wood.png: cannot open: "
+         "No such file or directory (textures.wood.file)"},
         {"CheckerWithOneColour", "scenes/checker-one-colour.json",
          "scenes/checker-one-colour.json:2:43: a checker needs two colors "
          "(textures.c.checker.colors)"},

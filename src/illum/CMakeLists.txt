@@ -22,6 +22,7 @@ add_library(illum
     scene/scene_loader.cpp
     scene/transform.cpp
     scene/triangulate.cpp
+    texture/image_file.cpp
     texture/sampler.cpp
     texture/texture.cpp
     shade/lighting.cpp
@@ -55,5 +56,5 @@ add_library(illum
 target_include_directories(illum PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum
     PUBLIC glm::glm nlohmann_json::nlohmann_json
-    PRIVATE PNG::PNG Freetype::Freetype Threads::Threads illum_warnings illum_sanitizers)
+    PRIVATE PNG::PNG JPEG::JPEG Freetype::Freetype Threads::Threads illum_warnings illum_sanitizers)
 target_link_libraries(illum INTERFACE illum_sanitizers)

@@ -14,6 +14,7 @@
 #include "scene/primitives.h"
 #include "scene/scene_loader.h"
 #include "scene/transform.h"
+#include "texture/image_file.h"
 
 namespace illum {
 
@@ -229,12 +230,25 @@ private:
         return {items[0].number(min, max), items[1].number(min, max)};
     }
 
-    // "textures": each a checker (or, later, an image file) with its filter, wrap and placement,
-    // for materials' *_map keys to name.
+    // "textures": each a checker or an image file with its filter, wrap and placement, for
+    // materials' *_map keys to name. A file is decoded where a material first uses it, as colour
+    // or as data, and once for each.
     void readTextures(JsonValue textures) {
         for (const std::string& name : textures.keys()) {
             JsonValue t = textures[name];
-            TextureMap map;
+            SceneTexture& entry = m_textures[name];
+            TextureMap& map = entry.map;
+            readSampling(t, map);
+            if (t.has("file") == t.has("checker"))
+                t.fail("a texture needs exactly one of \"file\", \"checker\"");
+            if (t.has("file")) {
+                JsonValue file = t["file"];
+                entry.path = meshPath(file.string());
+                confine(file, entry.path, "texture");
+                entry.where = file.where();
+                t.rejectUnknownKeys();
+                continue;
+            }
             JsonValue checker = t["checker"];
             Colour first(1), second(0);
             if (checker.has("colors")) {
@@ -247,35 +261,60 @@ private:
             const int squares =
                 checker.has("squares") ? int(checker["squares"].integer(1, kMaxCheckerSquares)) : 8;
             checker.rejectUnknownKeys();
-            if (t.has("filter"))
-                map.sampling.filter =
-                    pick<TextureFilter>(t["filter"], {{"nearest", TextureFilter::Nearest},
-                                                      {"bilinear", TextureFilter::Bilinear},
-                                                      {"trilinear", TextureFilter::Trilinear},
-                                                      {"anisotropic", TextureFilter::Anisotropic}});
-            if (t.has("wrap"))
-                map.sampling.wrap = pick<TextureWrap>(t["wrap"], {{"repeat", TextureWrap::Repeat},
-                                                                  {"clamp", TextureWrap::Clamp},
-                                                                  {"mirror", TextureWrap::Mirror}});
-            if (t.has("scale"))
-                map.scale = uvPair(t["scale"], -1e6, 1e6);
-            if (t.has("offset"))
-                map.offset = uvPair(t["offset"], -1e6, 1e6);
             const auto side = std::uint64_t(checkerSide(squares));
             reserveMemory(t, Texture::bytes(side, side), "texture");
             m_bytes += Texture::bytes(side, side);
             map.texture = std::make_shared<const Texture>(makeChecker(first, second, squares));
+            entry.colour = entry.data = map.texture; // its colours are linear already
             t.rejectUnknownKeys();
-            m_textures[name] = map;
         }
     }
 
-    // A material's "*_map" key: the name of one of the scene's textures.
-    TextureMap textureMap(JsonValue value) const {
+    static void readSampling(JsonValue& t, TextureMap& map) {
+        if (t.has("filter"))
+            map.sampling.filter =
+                pick<TextureFilter>(t["filter"], {{"nearest", TextureFilter::Nearest},
+                                                  {"bilinear", TextureFilter::Bilinear},
+                                                  {"trilinear", TextureFilter::Trilinear},
+                                                  {"anisotropic", TextureFilter::Anisotropic}});
+        if (t.has("wrap"))
+            map.sampling.wrap = pick<TextureWrap>(t["wrap"], {{"repeat", TextureWrap::Repeat},
+                                                              {"clamp", TextureWrap::Clamp},
+                                                              {"mirror", TextureWrap::Mirror}});
+        if (t.has("scale"))
+            map.scale = uvPair(t["scale"], -1e6, 1e6);
+        if (t.has("offset"))
+            map.offset = uvPair(t["offset"], -1e6, 1e6);
+    }
+
+    // A material's "*_map" key: the name of one of the scene's textures, its values read as
+    // colours (sRGB-decoded) or as data.
+    TextureMap textureMap(JsonValue value, TextureValues values) {
         auto found = m_textures.find(value.string());
         if (found == m_textures.end())
             value.fail("unknown texture \"" + excerpt(value.string()) + "\"");
-        return found->second;
+        SceneTexture& entry = found->second;
+        std::shared_ptr<const Texture>& decoded =
+            values == TextureValues::Srgb ? entry.colour : entry.data;
+        if (!decoded) {
+            const std::uint64_t left =
+                m_limits.maxMemoryBytes > m_bytes ? m_limits.maxMemoryBytes - m_bytes : 0;
+            try {
+                decoded = std::make_shared<const Texture>(
+                    decodeTexture(readInputFile(entry.path.string(), m_limits.maxFileBytes),
+                                  entry.path.string(), values, left));
+            } catch (const InputError& e) {
+                throw InputError(entry.where, "texture " +
+                                                  excerpt(entry.path.string(), kQuotedPath) + ": " +
+                                                  e.message());
+            }
+            m_bytes +=
+                Texture::bytes(std::uint64_t(decoded->width()), std::uint64_t(decoded->height()));
+            m_scene.inputs.push_back(entry.path.string());
+        }
+        TextureMap map = entry.map;
+        map.texture = decoded;
+        return map;
     }
 
     void readMaterials(JsonValue materials) {
@@ -321,7 +360,8 @@ private:
                                      {"ke_map", &maps.ke},
                                      {"shininess_map", &maps.shininess}})
                 if (m.has(key))
-                    *slot = textureMap(m[key]);
+                    *slot = textureMap(m[key], slot == &maps.shininess ? TextureValues::AsStored
+                                                                       : TextureValues::Srgb);
             m.rejectUnknownKeys();
             m_materialIndex[name] = int(m_scene.materials.size());
             m_scene.materials.push_back(material);
@@ -515,13 +555,14 @@ private:
     // A scene from anywhere must not read the machine's files (an absolute path to the password
     // database was read, and its words quoted in the parse error): only in the scene's folder
     // or an allowed one, links and dot-dots resolved before the check.
-    void confine(const JsonValue& value, const std::filesystem::path& path) const {
+    void confine(const JsonValue& value, const std::filesystem::path& path,
+                 const char* what = "mesh") const {
         if (isInside(path, m_directory))
             return;
         for (const std::string& folder : m_limits.allowedFolders)
             if (isInside(path, folder))
                 return;
-        value.fail("mesh " + excerpt(path.string(), kQuotedPath) +
+        value.fail(what + (" " + excerpt(path.string(), kQuotedPath)) +
                    " is outside the scene's folder; allow its folder with --allow-path");
     }
 
@@ -614,10 +655,17 @@ private:
     RenderOptions m_options;
     const Limits& m_limits;
     std::map<std::string, int> m_materialIndex;
-    std::map<std::string, TextureMap> m_textures;
+    // A scene texture: its sampling, and its image decoded as colour and as data where used.
+    struct SceneTexture {
+        TextureMap map;
+        std::filesystem::path path; // a file's; empty for a checker
+        SourceLocation where;       // of its "file"
+        std::shared_ptr<const Texture> colour, data;
+    };
+    std::map<std::string, SceneTexture> m_textures;
     std::map<std::string, SharedModel> m_models; // by fileKey
     std::uint64_t m_triangles = 0;
-    int m_objects = 0; // objects read so far
+    int m_objects = 0;     // objects read so far
     std::uint64_t m_bytes; // the JSON, the meshes so far, and the models kept for later objects
 };
 

@@ -1,0 +1,110 @@
+// Image textures: PNG of 8 and 16 bits, grey to RGBA, sRGB-decoded as colour and taken as stored
+// as data; a truncated or oversized file is an InputError before its texels are allocated, and a
+// broken JPEG is one too (libjpeg's own error handler would exit the process).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <png.h>
+
+#include "core/error.h"
+#include "core/limits.h"
+#include "texture/image_file.h"
+
+namespace illum {
+namespace {
+
+// A PNG in memory: `samples` row by row, `channels` a texel, of `bits` bits (16: big-endian).
+std::string pngOf(int width, int height, int colourType, int bits,
+                  const std::vector<unsigned char>& samples) {
+    std::string out;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png_create_info_struct(png);
+    png_set_write_fn(
+        png, &out,
+        [](png_structp p, png_bytep data, png_size_t n) {
+            static_cast<std::string*>(png_get_io_ptr(p))->append(reinterpret_cast<char*>(data), n);
+        },
+        nullptr);
+    png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), bits, colourType,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    const std::size_t row = samples.size() / std::size_t(height);
+    for (int y = 0; y < height; ++y)
+        png_write_row(png, samples.data() + std::size_t(y) * row);
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    return out;
+}
+
+// CRC-32 as PNG chunks carry it (ISO 3309), bit by bit.
+std::uint32_t crc32(const std::string& bytes) {
+    std::uint32_t c = 0xffffffffu;
+    for (unsigned char byte : bytes) {
+        c ^= byte;
+        for (int k = 0; k < 8; ++k)
+            c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
+    }
+    return c ^ 0xffffffffu;
+}
+
+std::string errorOf(const std::string& bytes, std::uint64_t maxBytes = 64 * kMiB) {
+    try {
+        decodeTexture(bytes, "t.png", TextureValues::Srgb, maxBytes);
+    } catch (const InputError& e) {
+        return e.message();
+    }
+    return "(decoded)";
+}
+
+TEST(ImageFile, EightBitRgbaIsSrgbDecodedAsColourAndKeptAsData) {
+    // 2 x 1: (188, 0, 255, 128) and (0, 10, 255, 255); row 0 the top.
+    const std::string png =
+        pngOf(2, 1, PNG_COLOR_TYPE_RGBA, 8, {188, 0, 255, 128, 0, 10, 255, 255});
+    const Texture colour = decodeTexture(png, "t.png", TextureValues::Srgb, 64 * kMiB);
+    ASSERT_EQ(colour.width(), 2);
+    EXPECT_EQ(colour.channels(), 4);
+    EXPECT_TRUE(colour.hasAlpha());
+    const glm::vec4 a = colour.level(0).at(0, 0);
+    EXPECT_NEAR(a.r, std::pow((188 / 255.0f + 0.055f) / 1.055f, 2.4f), 1e-6f);
+    EXPECT_NEAR(a.r, 0.5029f, 1e-3f); // sRGB 188 is about half the light
+    EXPECT_EQ(a.g, 0);
+    EXPECT_EQ(a.b, 1);
+    EXPECT_NEAR(a.a, 128 / 255.0f, 1e-6f); // alpha is never decoded
+    EXPECT_NEAR(colour.level(0).at(1, 0).g, (10 / 255.0f) / 12.92f, 1e-6f); // the linear toe
+    const Texture data = decodeTexture(png, "t.png", TextureValues::AsStored, 64 * kMiB);
+    EXPECT_NEAR(data.level(0).at(0, 0).r, 188 / 255.0f, 1e-6f);
+}
+
+TEST(ImageFile, SixteenBitGreyAndAlphaKeepsItsPrecision) {
+    // One texel: grey 0x1234, alpha 0xffff.
+    const std::string png = pngOf(1, 1, PNG_COLOR_TYPE_GRAY_ALPHA, 16, {0x12, 0x34, 0xff, 0xff});
+    const Texture t = decodeTexture(png, "t.png", TextureValues::AsStored, 64 * kMiB);
+    EXPECT_EQ(t.channels(), 2);
+    const glm::vec4 texel = t.level(0).at(0, 0);
+    EXPECT_NEAR(texel.r, 0x1234 / 65535.0f, 1e-7f);
+    EXPECT_EQ(texel.r, texel.g);
+    EXPECT_EQ(texel.r, texel.b);
+    EXPECT_EQ(texel.a, 1);
+}
+
+TEST(ImageFile, BadFilesAreInputErrors) {
+    const std::string png = pngOf(4, 4, PNG_COLOR_TYPE_GRAY, 8, std::vector<unsigned char>(16, 7));
+    EXPECT_EQ(errorOf("hello"), "not a PNG or JPEG file");
+    EXPECT_EQ(errorOf(png.substr(0, png.size() / 2)).rfind("not a readable PNG: ", 0), 0u);
+    // The header claims 20000 x 10: refused before any texel is allocated.
+    std::string wide = png;
+    const unsigned char width[4] = {0, 0, 0x4e, 0x20};
+    std::memcpy(wide.data() + 16, width, 4);
+    const std::uint32_t crc = crc32(wide.substr(12, 17)); // IHDR's type and data
+    for (int i = 0; i < 4; ++i)
+        wide[std::size_t(29 + i)] = char(crc >> (24 - 8 * i));
+    EXPECT_NE(errorOf(wide).find("20000 x 4 texels, more than 16384 a side"), std::string::npos)
+        << errorOf(wide);
+    // Within the sides but beyond the memory left.
+    EXPECT_NE(errorOf(png, 100).find("more than the memory left"), std::string::npos);
+    // A JPEG that breaks off after its signature: an error, not libjpeg's exit().
+    EXPECT_EQ(errorOf("\xff\xd8\xff\xe0 broken").rfind("not a readable JPEG: ", 0), 0u);
+}
+
+} // namespace
+} // namespace illum
