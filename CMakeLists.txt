@@ -12,6 +12,7 @@ find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json 3.11 CONFIG REQUIRED)
 find_package(PNG 1.6 REQUIRED)
 find_package(JPEG REQUIRED) # libjpeg-turbo, for JPEG textures
+find_package(TinyGLTF 2.7 CONFIG REQUIRED) # glTF models; the sanitized builds compile its header
 find_package(Freetype REQUIRED) # labels on contact sheets and plots
 find_package(Threads REQUIRED)
 

@@ -1,7 +1,7 @@
 # One program per fuzz target. With ILLUM_FUZZ (clang) each links libFuzzer's main and fuzzes;
 # otherwise each links replay_main.cpp and runs the files it is given once, through the same
 # code, which is how CTest replays the crashers kept in tests/fuzz_regressions/<target>/.
-set(illum_fuzz_targets scene obj mtl render ply image)
+set(illum_fuzz_targets scene obj mtl render ply image gltf)
 # The folders each target replays: a scene that breaks the loader reaches the renderer first.
 set(illum_replay_scene scene)
 set(illum_replay_obj obj)
@@ -9,6 +9,7 @@ set(illum_replay_mtl mtl)
 set(illum_replay_render render scene)
 set(illum_replay_ply ply)
 set(illum_replay_image image)
+set(illum_replay_gltf gltf)
 foreach(name IN LISTS illum_fuzz_targets)
     if(ILLUM_FUZZ)
         add_executable(${name}_fuzz ${name}_fuzz.cpp fuzz_support.cpp)

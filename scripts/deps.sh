@@ -1,14 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages illum builds with, if any is missing (needs root or sudo).
-# `scripts/deps.sh fuzz` adds the fuzzing seeds (assimp-testmodels), which only fuzz.sh needs.
+# assimp-testmodels: the real models the tests render (BoxTextured, the spider, Wuson, ...) and
+# the fuzzers' seeds.
 set -euo pipefail
 packages=(cmake g++ make pkg-config libglm-dev nlohmann-json3-dev libpng-dev
           libjpeg62-turbo-dev
           libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libfreetype-dev fonts-dejavu-core
-          clang-14 libclang-rt-14-dev)
-if [ "${1:-}" = fuzz ]; then
-    packages+=(assimp-testmodels)
-fi
+          clang-14 libclang-rt-14-dev libtinygltf-dev libstb-dev assimp-testmodels)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

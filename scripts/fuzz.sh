@@ -3,14 +3,14 @@
 # (default 15: CI's smoke run), two at a time, from the seed corpora. Fails if any target finds
 # a crash; the crashing input is then in build-fuzz/artifacts/TARGET/ (docs/robustness.md says
 # how to keep it as a regression input).
-#   scripts/fuzz.sh [SECONDS] [TARGET...]      TARGET: scene obj mtl render ply image (default: all)
+#   scripts/fuzz.sh [SECONDS] [TARGET...]      TARGET: scene obj mtl render ply image gltf (default: all)
 #   FUZZ_FLAGS="-runs=1000000" scripts/fuzz.sh 1800   more libFuzzer flags (here: stop at 1M)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-15}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene obj mtl render ply image)
+[ ${#targets[@]} -gt 0 ] || targets=(scene obj mtl render ply image gltf)
 
 scripts/deps.sh fuzz
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -20,7 +20,7 @@ cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/%/_fuzz}"
 # Seeds by kind: assimp's OBJ folder mixes OBJ, MTL and JPEG files, so each target gets a copy
 # of the ones it reads; its invalid/ folder is broken models of many formats, all fair as OBJ.
 assimp=/usr/share/assimp/models
-mkdir -p build-fuzz/seeds/obj build-fuzz/seeds/mtl build-fuzz/seeds/ply
+mkdir -p build-fuzz/seeds/obj build-fuzz/seeds/mtl build-fuzz/seeds/ply build-fuzz/seeds/gltf
 cp -f "$assimp"/OBJ/*.obj "$assimp"/invalid/* scenes/models/*.obj build-fuzz/seeds/obj/
 cp -f "$assimp"/OBJ/*.mtl fuzz/seeds/mtl/*.mtl build-fuzz/seeds/mtl/
 # PLY: assimp's models but the two large ones (0.9 and 2 MB, beyond -max_len), and illum's own.
@@ -29,6 +29,11 @@ cp -f "$assimp"/invalid/empty.ply fuzz/seeds/ply/*.ply build-fuzz/seeds/ply/
 # Images: assimp's small PNG and JPEG textures.
 mkdir -p build-fuzz/seeds/image
 find "$assimp" \( -iname '*.png' -o -iname '*.jpg' \) -size -128k -exec cp -f {} build-fuzz/seeds/image/ \;
+# glTF: assimp's glTF 2.0 files under 128 KiB (those with external buffers parse and then miss
+# them, which is a path worth fuzzing too), and illum's own.
+find "$assimp"/glTF2 \( -name '*.gltf' -o -name '*.glb' \) -size -128k |
+    while read -r f; do cp -f "$f" "build-fuzz/seeds/gltf/$(echo "${f#"$assimp"/glTF2/}" | tr / _)"; done
+cp -f fuzz/seeds/gltf/* build-fuzz/seeds/gltf/
 seeds_for() {
     case $1 in
     scene | render)
@@ -37,6 +42,7 @@ seeds_for() {
     mtl) echo build-fuzz/seeds/mtl tests/fuzz_regressions/mtl ;;
     ply) echo build-fuzz/seeds/ply tests/fuzz_regressions/ply ;;
     image) echo build-fuzz/seeds/image fuzz/seeds/image tests/fuzz_regressions/image ;;
+    gltf) echo build-fuzz/seeds/gltf tests/fuzz_regressions/gltf ;;
     esac
 }
 

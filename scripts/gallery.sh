@@ -13,7 +13,9 @@ for scene in scenes/[0-9]*.json scenes/showcase.json; do
     size=()
     [[ $name == 16-* ]] && size=(--width 1024 --height 1024)
     for hsr in zbuffer painter painter-naive scanline raycast; do
+        # Scenes 32 and up draw Debian's assimp-testmodels, outside the scenes' folder.
         if ! "$illum" render "$scene" -o "$out/$name.$hsr.png" --hsr "$hsr" "${size[@]}" \
+            --allow-path /usr/share/assimp/models \
             2> "$out/$name.$hsr.err"; then
             echo "render failed: $name $hsr: $(cat "$out/$name.$hsr.err")"
         fi

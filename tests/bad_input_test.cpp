@@ -88,6 +88,15 @@ std::string quoted(char c) {
     return std::string(kQuotedToken, c) + "...";
 }
 
+// A glTF of one triangle whose one buffer is `buffer` (its JSON keys).
+std::string gltfTriangle(const std::string& buffer) {
+    return R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+               "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+               "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": 3}],
+               "bufferViews": [{"buffer": 0, "byteLength": 36}], "buffers": [{)" +
+           buffer + "}]}";
+}
+
 // The header of a PLY file of `vertices` vertices (x, y, z floats) and one face.
 std::string plyTriangleHeader(const std::string& format, const std::string& vertices) {
     return "ply\nformat " + format + " 1.0\nelement vertex " + vertices +
@@ -310,6 +319,28 @@ std::vector<BadInput> badInputs() {
              data.replace(36, 13, "\x03\x00\x00\x00\x00\x01\x00\x00\x00\x02\x00\x00\x00", 13);
              writeFile(tmp / "mesh.ply", plyTriangleHeader("binary_little_endian", "3") + data);
              meshScene(tmp, "mesh.ply");
+         }},
+
+        // glTF files: what tinygltf does not check, at the scene's mesh value.
+        {"GltfViewBeyondItsBuffer", "{tmp}/scene.json",
+         "{tmp}/scene.json:2:23: mesh {tmp}/mesh.gltf: meshes[0].primitives[0].POSITION "
+         "(accessor 0): buffer view 0 (bytes 0 + 36) reaches beyond its buffer of 4 bytes "
+         "(objects[0].mesh)",
+         [](const fs::path& tmp) {
+             writeFile(tmp / "mesh.gltf", gltfTriangle(R"("byteLength": 4, "uri": )"
+                                                       R"("data:application/octet-stream;)"
+                                                       R"(base64,AAAAAA==")"));
+             meshScene(tmp, "mesh.gltf");
+         }},
+        {"GltfBufferOutsideTheModelsFolder", "{tmp}/scene.json",
+         "{tmp}/scene.json:2:23: mesh {tmp}/model/mesh.gltf: file {tmp}/model/../secret.bin "
+         "is outside the model's folder (objects[0].mesh)",
+         [](const fs::path& tmp) {
+             fs::create_directory(tmp / "model");
+             writeFile(tmp / "secret.bin", std::string(36, '\0'));
+             writeFile(tmp / "model" / "mesh.gltf",
+                       gltfTriangle(R"("byteLength": 36, "uri": "../secret.bin")"));
+             meshScene(tmp, "model/mesh.gltf");
          }},
 
         // MTL values: each number illum uses is checked, at its line and column in the MTL.

@@ -12,6 +12,7 @@ add_library(illum
     image/eye.cpp
     scene/camera.cpp
     scene/input_file.cpp
+    scene/gltf_loader.cpp
     scene/json_reader.cpp
     scene/load_budget.cpp
     scene/mesh.cpp
@@ -58,3 +59,12 @@ target_link_libraries(illum
     PUBLIC glm::glm nlohmann_json::nlohmann_json
     PRIVATE PNG::PNG JPEG::JPEG Freetype::Freetype Threads::Threads illum_warnings illum_sanitizers)
 target_link_libraries(illum INTERFACE illum_sanitizers)
+# Debian's tinygltf is a shared library the sanitizers and fuzzers cannot see into: their builds
+# compile its header's implementation into gltf_loader.cpp instead (docs/robustness.md).
+if(ILLUM_SANITIZE OR ILLUM_FUZZ)
+    set_source_files_properties(scene/gltf_loader.cpp PROPERTIES
+        COMPILE_DEFINITIONS ILLUM_TINYGLTF_IMPLEMENTATION)
+    target_include_directories(illum PRIVATE $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>)
+else()
+    target_link_libraries(illum PRIVATE TinyGLTF::TinyGLTF)
+endif()

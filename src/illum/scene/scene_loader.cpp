@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 
+#include "scene/gltf_loader.h"
 #include "scene/input_file.h"
 #include "scene/json_reader.h"
 #include "scene/load_budget.h"
@@ -36,7 +37,7 @@ bool withinLargestCoordinate(const std::vector<Vector3>& values) {
     return true;
 }
 
-// A mesh file by its extension, in any case: .ply is PLY, anything else OBJ.
+// A mesh file by its extension, in any case: .ply is PLY, .gltf and .glb glTF, anything else OBJ.
 ObjModel loadModel(const std::filesystem::path& path, const Limits& limits,
                    std::uint64_t trianglesBefore, std::uint64_t bytesBefore) {
     std::string extension = path.extension().string();
@@ -44,6 +45,8 @@ ObjModel loadModel(const std::filesystem::path& path, const Limits& limits,
                    [](unsigned char c) { return char(std::tolower(c)); });
     if (extension == ".ply")
         return loadPly(path.string(), limits, trianglesBefore, bytesBefore);
+    if (extension == ".gltf" || extension == ".glb")
+        return loadGltf(path.string(), limits, trianglesBefore, bytesBefore);
     return loadObj(path.string(), limits, trianglesBefore, bytesBefore);
 }
 

@@ -1,0 +1,645 @@
+#include "scene/gltf_loader.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "scene/input_file.h"
+#include "scene/load_budget.h"
+
+// Debian's tinygltf is a shared library, which sanitizers and fuzzers do not see into: their
+// builds compile it here (ILLUM_TINYGLTF_IMPLEMENTATION), without stb_image, which illum never
+// lets it call.
+#ifdef ILLUM_TINYGLTF_IMPLEMENTATION
+#define TINYGLTF_IMPLEMENTATION
+#define TINYGLTF_NO_STB_IMAGE
+#define TINYGLTF_NO_STB_IMAGE_WRITE
+#endif
+#include <tiny_gltf.h>
+
+namespace illum {
+
+namespace fs = std::filesystem;
+
+Material lectureMaterial(const PbrMaterial& pbr) {
+    Material m;
+    const float metallic = std::clamp(pbr.metallic, 0.0f, 1.0f);
+    const float roughness = std::clamp(pbr.roughness, 0.0f, 1.0f);
+    m.colour = pbr.baseColour;
+    m.kd = Colour(1 - metallic); // a metal has no diffuse term
+    // The reflectance at normal incidence: 4% for a dielectric, the base colour for a metal.
+    m.ks = glm::mix(Colour(0.04f), pbr.baseColour, metallic);
+    // Blinn-Phong's exponent of the same lobe width as a microfacet distribution of roughness
+    // alpha = roughness^2 (Walter et al. 2007): n = 2 / alpha^2 - 2.
+    const double alpha = double(roughness) * roughness;
+    m.shininess = float(std::clamp(alpha > 0 ? 2 / (alpha * alpha) - 2 : 1e4, 1.0, 1e4));
+    m.specular = SpecularModel::Blinn;
+    // A smooth metal mirrors its surroundings in its own colour; a rough one not visibly.
+    m.reflectivity = pbr.baseColour * (metallic * (1 - roughness) * (1 - roughness));
+    m.ke = pbr.emissive;
+    return m;
+}
+
+namespace {
+
+// The files a glTF names, read only inside its folder, each within the file limit, all of them
+// together within what the memory limit leaves.
+struct FileAccess {
+    fs::path folder;
+    const Limits* limits;
+    std::uint64_t budget; // bytes the files it reads may still take
+    std::string refused;  // why the last file was refused, for the error
+};
+
+bool fileExists(const std::string& path, void* user) {
+    auto& access = *static_cast<FileAccess*>(user);
+    std::error_code error;
+    const bool exists = fs::is_regular_file(path, error);
+    if (isInside(path, access.folder))
+        return exists;
+    // tinygltf also tries the name as it is (against the working folder) when it is not beside
+    // the model: refused, but only a file that is there is worth a word of its own.
+    if (exists)
+        access.refused = "file " + excerpt(path, kQuotedPath) + " is outside the model's folder";
+    return false;
+}
+
+std::string expandFilePath(const std::string& path, void*) {
+    return path; // no shell expansion, no home folder: the path as the file gives it
+}
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                   void* user) {
+    auto& access = *static_cast<FileAccess*>(user);
+    try {
+        if (!isInside(path, access.folder))
+            throw InputError({path, 0, 0, ""}, "is outside the model's folder");
+        std::string bytes = readInputFile(path, access.limits->maxFileBytes);
+        if (bytes.size() > access.budget)
+            throw InputError({path, 0, 0, ""}, "would take the loading beyond the limit of " +
+                                                   formatBytes(access.limits->maxMemoryBytes) +
+                                                   "; raise it with --max-memory");
+        access.budget -= bytes.size();
+        out->assign(bytes.begin(), bytes.end());
+        return true;
+    } catch (const InputError& e) {
+        access.refused = "file " + excerpt(path, kQuotedPath) + " " + e.message();
+        if (err)
+            *err += access.refused + "\n";
+        return false;
+    }
+}
+
+bool writeWholeFile(std::string*, const std::string&, const std::vector<unsigned char>&, void*) {
+    return false;
+}
+
+// Images are not decoded here: tinygltf hands stb_image whatever a file holds (a 6 KB GLB can
+// ask for a 289 MB image). Their bytes stay in the file for a reader that checks them.
+bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+               const unsigned char*, int, void*) {
+    return true;
+}
+
+// A JSON text's nesting, which tinygltf copies recursively (its extras), held to the limit.
+void checkNesting(const std::string& path, std::string_view json, int maxDepth) {
+    int depth = 0;
+    bool inString = false;
+    for (std::size_t i = 0; i < json.size(); ++i) {
+        const char c = json[i];
+        if (inString) {
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > maxDepth)
+                throw InputError({path, 0, 0, ""},
+                                 "nesting deeper than " + std::to_string(maxDepth) +
+                                     " levels; raise the limit with --max-json-depth");
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+}
+
+std::uint32_t le32(const std::string& bytes, std::size_t at) {
+    std::uint32_t v = 0;
+    for (int i = 3; i >= 0; --i)
+        v = (v << 8) | std::uint8_t(bytes[at + std::size_t(i)]);
+    return v;
+}
+
+// A GLB's JSON chunk, after its header is checked against the file.
+std::string_view glbJson(const std::string& path, const std::string& bytes) {
+    auto fail = [&](const std::string& message) -> std::string_view {
+        throw InputError({path, 0, 0, ""}, "GLB: " + message);
+    };
+    if (bytes.size() < 20)
+        return fail("the file is too short for a GLB header");
+    if (le32(bytes, 4) != 2)
+        return fail("version " + std::to_string(le32(bytes, 4)) + " is not supported (only 2)");
+    if (le32(bytes, 8) > bytes.size())
+        return fail("the header says " + std::to_string(le32(bytes, 8)) + " bytes, the file has " +
+                    std::to_string(bytes.size()));
+    const std::uint32_t jsonLength = le32(bytes, 12);
+    if (le32(bytes, 16) != 0x4E4F534A) // "JSON"
+        return fail("the first chunk is not JSON");
+    if (jsonLength > bytes.size() - 20)
+        return fail("the JSON chunk of " + std::to_string(jsonLength) +
+                    " bytes is longer than the file");
+    return std::string_view(bytes).substr(20, jsonLength);
+}
+
+// A checked accessor: `count` elements of `components` components each, `stride` bytes apart.
+struct View {
+    const unsigned char* data = nullptr;
+    std::size_t count = 0, stride = 0;
+    int componentType = 0, components = 0;
+    bool normalized = false;
+
+    // Element i's component c as a double (normalized integers mapped to [0, 1] or [-1, 1]).
+    double get(std::size_t i, int c) const {
+        const unsigned char* p = data + i * stride;
+        auto read = [&]<class T>(T) {
+            T v;
+            std::memcpy(&v, p + std::size_t(c) * sizeof(T), sizeof v);
+            return v;
+        };
+        switch (componentType) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: return read(float());
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+            const double v = read(std::uint8_t());
+            return normalized ? v / 255 : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+            const double v = read(std::int8_t());
+            return normalized ? std::max(v / 127, -1.0) : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            const double v = read(std::uint16_t());
+            return normalized ? v / 65535 : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+            const double v = read(std::int16_t());
+            return normalized ? std::max(v / 32767, -1.0) : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return read(std::uint32_t());
+        }
+        return 0;
+    }
+};
+
+// One primitive drawn under one node's matrix.
+struct Instance {
+    const tinygltf::Primitive* primitive;
+    std::string name; // "meshes[2].primitives[0]", for messages
+    glm::dmat4 modelFromNode;
+};
+
+class GltfReader {
+public:
+    GltfReader(const std::string& file, const std::string& bytes, const Limits& limits,
+               std::uint64_t trianglesBefore, std::uint64_t bytesBefore)
+        : m_file(file), m_bytes(bytes), m_limits(limits), m_trianglesBefore(trianglesBefore),
+          m_bytesBefore(bytesBefore) {}
+
+    ObjModel read() {
+        parse();
+        m_model.files.push_back(m_file);
+        materials();
+        instances();
+        // Count first: the triangles against the limit, then what the meshes will take.
+        std::uint64_t triangles = 0, bytes = m_bytes.size() + m_buffersBytes;
+        for (const Instance& instance : m_instances) {
+            const auto [vertices, count] = size(instance);
+            triangles += count;
+            bytes += vertices * (12 + 12 + 24 + 12) + count * 12;
+        }
+        if (m_trianglesBefore + triangles > m_limits.maxTriangles)
+            fail(triangleLimitMessage(m_limits));
+        checkLoadMemory(m_file, bytes, m_bytesBefore, m_limits, "about ");
+        for (const Instance& instance : m_instances)
+            build(instance);
+        if (m_model.meshes.empty())
+            m_model.warnings.push_back(excerpt(m_file, kQuotedPath) +
+                                       ": the scene has no triangles; nothing to draw");
+        return std::move(m_model);
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& message) const {
+        throw InputError({m_file, 0, 0, ""}, message);
+    }
+
+    void warn(const std::string& message) {
+        const std::string line = excerpt(m_file, kQuotedPath) + ": " + printable(message);
+        if (std::find(m_model.warnings.begin(), m_model.warnings.end(), line) ==
+            m_model.warnings.end())
+            m_model.warnings.push_back(line);
+    }
+
+    void parse() {
+        // The text, nlohmann's tree of it, tinygltf's, and the buffers it decodes (about as
+        // large as the file, or three quarters of an embedded one's base64).
+        checkLoadMemory(m_file, 4 * std::uint64_t(m_bytes.size()), m_bytesBefore, m_limits,
+                        "about ");
+        if (m_bytes.size() > UINT32_MAX)
+            fail("a glTF file may have at most " + std::to_string(UINT32_MAX) + " bytes");
+        const bool binary = m_bytes.size() >= 4 && m_bytes.compare(0, 4, "glTF") == 0;
+        const std::string_view json = binary ? glbJson(m_file, m_bytes) : std::string_view(m_bytes);
+        checkNesting(m_file, json, m_limits.maxJsonDepth);
+        // The version first: tinygltf reads a glTF 1.0 file (objects where 2.0 has arrays) as
+        // an empty model, without a word.
+        const nlohmann::json document = nlohmann::json::parse(json, nullptr, false);
+        if (document.is_discarded())
+            fail("not valid JSON");
+        const nlohmann::json* version = nullptr;
+        if (document.is_object() && document.contains("asset") && document["asset"].is_object() &&
+            document["asset"].contains("version"))
+            version = &document["asset"]["version"];
+        if (!version || !(version->is_string() || version->is_number()))
+            fail("not a glTF file: it has no asset.version");
+        // glTF 1.0 wrote the version as a string or a number ("1.0", 1).
+        const std::string named =
+            version->is_string() ? version->get<std::string>() : version->dump();
+        if (named.rfind("2.", 0) != 0)
+            fail("glTF " + excerpt(named) + " is not supported (only 2.0)");
+        // An extension the file requires and illum does not read: without a geometry one
+        // (compressed meshes) there is nothing to draw; without another, the look is not the
+        // author's.
+        if (document.contains("extensionsRequired") && document["extensionsRequired"].is_array())
+            for (const nlohmann::json& extension : document["extensionsRequired"]) {
+                const std::string name = extension.is_string() ? extension.get<std::string>() : "";
+                if (name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression")
+                    fail("its meshes are compressed (" + name + "), which illum does not read");
+                warn("it requires the extension " + excerpt(name) +
+                     ", which illum does not read; drawn without it");
+            }
+
+        FileAccess access{resolvedPath(fs::path(m_file).parent_path().empty()
+                                           ? fs::path(".")
+                                           : fs::path(m_file).parent_path()),
+                          &m_limits,
+                          m_limits.maxMemoryBytes -
+                              std::min(m_limits.maxMemoryBytes, m_bytesBefore + m_bytes.size()),
+                          ""};
+        tinygltf::TinyGLTF loader;
+        loader.SetFsCallbacks(
+            {&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &access});
+        loader.SetImageLoader(&skipImage, nullptr);
+        std::string error, warning;
+        const std::string base = access.folder.string();
+        bool loaded = false;
+        try {
+            loaded = binary ? loader.LoadBinaryFromMemory(
+                                  &m_gltf, &error, &warning,
+                                  reinterpret_cast<const unsigned char*>(m_bytes.data()),
+                                  unsigned(m_bytes.size()), base)
+                            : loader.LoadASCIIFromString(&m_gltf, &error, &warning, m_bytes.data(),
+                                                         unsigned(m_bytes.size()), base);
+        } catch (const std::exception& e) {
+            fail(std::string("tinygltf: ") + e.what());
+        }
+        if (!loaded) {
+            if (!access.refused.empty())
+                fail(access.refused);
+            fail("tinygltf: " + excerpt(firstLine(error), 200));
+        }
+        if (!warning.empty())
+            warn("tinygltf: " + excerpt(firstLine(warning), 200));
+        for (const tinygltf::Buffer& buffer : m_gltf.buffers)
+            m_buffersBytes += buffer.data.size();
+    }
+
+    static std::string firstLine(const std::string& text) {
+        return text.substr(0, text.find('\n'));
+    }
+
+    void materials() {
+        for (const tinygltf::Material& material : m_gltf.materials) {
+            const tinygltf::PbrMetallicRoughness& pbr = material.pbrMetallicRoughness;
+            PbrMaterial in;
+            auto finite = [](const std::vector<double>& v, std::size_t n) {
+                return v.size() >= n &&
+                       std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+            };
+            if (finite(pbr.baseColorFactor, 3))
+                in.baseColour = glm::clamp(glm::vec3(float(pbr.baseColorFactor[0]),
+                                                     float(pbr.baseColorFactor[1]),
+                                                     float(pbr.baseColorFactor[2])),
+                                           0.0f, 1.0f);
+            if (std::isfinite(pbr.metallicFactor))
+                in.metallic = float(pbr.metallicFactor);
+            if (std::isfinite(pbr.roughnessFactor))
+                in.roughness = float(pbr.roughnessFactor);
+            if (finite(material.emissiveFactor, 3))
+                in.emissive = glm::clamp(glm::vec3(float(material.emissiveFactor[0]),
+                                                   float(material.emissiveFactor[1]),
+                                                   float(material.emissiveFactor[2])),
+                                         0.0f, 1.0f);
+            Material m = lectureMaterial(in);
+            m.name = material.name.empty()
+                         ? "materials[" + std::to_string(m_model.materials.size()) + "]"
+                         : material.name;
+            if (pbr.baseColorTexture.index >= 0)
+                warn("base colour textures are not drawn yet; material " + excerpt(m.name) +
+                     " takes its base colour factor");
+            m_model.materials.push_back(m);
+        }
+    }
+
+    // A node's matrix: its `matrix`, or T * R * S from its translation, rotation and scale.
+    static glm::dmat4 localMatrix(const tinygltf::Node& node) {
+        if (node.matrix.size() == 16) {
+            glm::dmat4 m(1.0);
+            for (int column = 0; column < 4; ++column)
+                for (int row = 0; row < 4; ++row)
+                    m[column][row] = node.matrix[std::size_t(column * 4 + row)];
+            return m;
+        }
+        glm::dmat4 t(1.0), r(1.0), s(1.0);
+        if (node.translation.size() == 3)
+            t = glm::translate(glm::dmat4(1.0), glm::dvec3(node.translation[0], node.translation[1],
+                                                           node.translation[2]));
+        if (node.rotation.size() == 4) // x, y, z, w
+            r = glm::mat4_cast(glm::normalize(glm::dquat(node.rotation[3], node.rotation[0],
+                                                         node.rotation[1], node.rotation[2])));
+        if (node.scale.size() == 3)
+            s = glm::scale(glm::dmat4(1.0),
+                           glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
+        return t * r * s;
+    }
+
+    // Every primitive of every mesh the scene's node tree reaches, under its node's matrix.
+    void instances() {
+        std::vector<int> roots;
+        const int sceneIndex = m_gltf.defaultScene >= 0 ? m_gltf.defaultScene : 0;
+        if (!m_gltf.scenes.empty()) {
+            if (std::size_t(sceneIndex) >= m_gltf.scenes.size())
+                fail("scene " + std::to_string(sceneIndex) + " does not exist (" +
+                     std::to_string(m_gltf.scenes.size()) + " scenes)");
+            roots = m_gltf.scenes[std::size_t(sceneIndex)].nodes;
+        } else {
+            // No scene: every node that is no node's child.
+            std::vector<bool> child(m_gltf.nodes.size(), false);
+            for (const tinygltf::Node& node : m_gltf.nodes)
+                for (int c : node.children)
+                    if (c >= 0 && std::size_t(c) < child.size())
+                        child[std::size_t(c)] = true;
+            for (std::size_t n = 0; n < child.size(); ++n)
+                if (!child[n])
+                    roots.push_back(int(n));
+            if (!roots.empty())
+                warn("the file has no scene; every root node is drawn");
+        }
+        // A node has one parent at most, so each is met once; a second meeting is a cycle (or
+        // a shared child), which would otherwise never end.
+        std::vector<bool> met(m_gltf.nodes.size(), false);
+        struct Step {
+            int node;
+            glm::dmat4 parent;
+        };
+        std::vector<Step> stack;
+        for (auto it = roots.rbegin(); it != roots.rend(); ++it)
+            stack.push_back({*it, glm::dmat4(1.0)});
+        while (!stack.empty()) {
+            const Step step = stack.back();
+            stack.pop_back();
+            if (step.node < 0 || std::size_t(step.node) >= m_gltf.nodes.size())
+                fail("node " + std::to_string(step.node) + " does not exist (" +
+                     std::to_string(m_gltf.nodes.size()) + " nodes)");
+            if (met[std::size_t(step.node)])
+                fail("node " + std::to_string(step.node) +
+                     " is reached twice in the scene's hierarchy (a cycle, or two parents)");
+            met[std::size_t(step.node)] = true;
+            const tinygltf::Node& node = m_gltf.nodes[std::size_t(step.node)];
+            const glm::dmat4 matrix = step.parent * localMatrix(node);
+            if (node.mesh >= 0) {
+                if (std::size_t(node.mesh) >= m_gltf.meshes.size())
+                    fail("nodes[" + std::to_string(step.node) + "].mesh " +
+                         std::to_string(node.mesh) + " does not exist");
+                const tinygltf::Mesh& mesh = m_gltf.meshes[std::size_t(node.mesh)];
+                for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
+                    m_instances.push_back({&mesh.primitives[p],
+                                           "meshes[" + std::to_string(node.mesh) + "].primitives[" +
+                                               std::to_string(p) + "]",
+                                           matrix});
+            }
+            for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
+                stack.push_back({*it, matrix});
+        }
+    }
+
+    // The accessor `index` for `what`, every byte it names checked to lie in its buffer view
+    // and the view in its buffer; `types` are the component types it may have.
+    View view(int index, const std::string& what, int type,
+              std::initializer_list<int> componentTypes) const {
+        auto failHere = [&](const std::string& message) {
+            fail(what + " (accessor " + std::to_string(index) + "): " + message);
+        };
+        if (index < 0 || std::size_t(index) >= m_gltf.accessors.size())
+            fail(what + ": accessor " + std::to_string(index) + " does not exist (" +
+                 std::to_string(m_gltf.accessors.size()) + " accessors)");
+        const tinygltf::Accessor& a = m_gltf.accessors[std::size_t(index)];
+        if (a.sparse.isSparse)
+            failHere("sparse accessors are not supported");
+        if (a.type != type)
+            failHere("has the wrong type for it");
+        if (std::find(componentTypes.begin(), componentTypes.end(), a.componentType) ==
+            componentTypes.end())
+            failHere("has a component type it cannot have (" + std::to_string(a.componentType) +
+                     ")");
+        if (a.bufferView < 0 || std::size_t(a.bufferView) >= m_gltf.bufferViews.size())
+            failHere("its buffer view " + std::to_string(a.bufferView) + " does not exist");
+        const tinygltf::BufferView& bv = m_gltf.bufferViews[std::size_t(a.bufferView)];
+        if (bv.buffer < 0 || std::size_t(bv.buffer) >= m_gltf.buffers.size())
+            failHere("its buffer " + std::to_string(bv.buffer) + " does not exist");
+        const std::vector<unsigned char>& buffer = m_gltf.buffers[std::size_t(bv.buffer)].data;
+        if (bv.byteOffset > buffer.size() || bv.byteLength > buffer.size() - bv.byteOffset)
+            failHere("buffer view " + std::to_string(a.bufferView) + " (bytes " +
+                     std::to_string(bv.byteOffset) + " + " + std::to_string(bv.byteLength) +
+                     ") reaches beyond its buffer of " + std::to_string(buffer.size()) + " bytes");
+        View v;
+        v.components = tinygltf::GetNumComponentsInType(std::uint32_t(a.type));
+        const int componentBytes =
+            tinygltf::GetComponentSizeInBytes(std::uint32_t(a.componentType));
+        const std::size_t element = std::size_t(v.components) * std::size_t(componentBytes);
+        v.stride = bv.byteStride ? bv.byteStride : element;
+        if (v.stride < element)
+            failHere("its buffer view's stride of " + std::to_string(v.stride) +
+                     " bytes is less than an element's " + std::to_string(element));
+        v.count = a.count;
+        if (v.count > 0 &&
+            (a.byteOffset > bv.byteLength || element > bv.byteLength - a.byteOffset ||
+             (v.count - 1) > (bv.byteLength - a.byteOffset - element) / v.stride))
+            failHere(std::to_string(a.count) + " elements from byte " +
+                     std::to_string(a.byteOffset) + " reach beyond its buffer view of " +
+                     std::to_string(bv.byteLength) + " bytes");
+        v.data = buffer.data() + bv.byteOffset + a.byteOffset;
+        v.componentType = a.componentType;
+        v.normalized = a.normalized;
+        return v;
+    }
+
+    int positionAccessor(const Instance& instance) const {
+        const auto found = instance.primitive->attributes.find("POSITION");
+        if (found == instance.primitive->attributes.end())
+            fail(instance.name + " has no POSITION");
+        return found->second;
+    }
+
+    // Vertices and triangles an instance makes; its accessors checked on the way.
+    std::pair<std::uint64_t, std::uint64_t> size(const Instance& instance) {
+        const tinygltf::Primitive& p = *instance.primitive;
+        const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
+        if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+            mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+            warn("points and lines are not drawn (" + instance.name + ")");
+            return {0, 0};
+        }
+        const View positions = view(positionAccessor(instance), instance.name + ".POSITION",
+                                    TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT});
+        const std::uint64_t corners =
+            p.indices >= 0 ? view(p.indices, instance.name + ".indices", TINYGLTF_TYPE_SCALAR,
+                                  {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT})
+                                 .count
+                           : positions.count;
+        const std::uint64_t triangles = mode == TINYGLTF_MODE_TRIANGLES ? corners / 3
+                                        : corners >= 3                  ? corners - 2
+                                                                        : 0;
+        return {positions.count, triangles};
+    }
+
+    void build(const Instance& instance) {
+        const tinygltf::Primitive& p = *instance.primitive;
+        const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
+        if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+            mode != TINYGLTF_MODE_TRIANGLE_FAN)
+            return;
+        if (p.material >= int(m_model.materials.size()))
+            fail(instance.name + ".material " + std::to_string(p.material) + " does not exist");
+        const View positions = view(positionAccessor(instance), instance.name + ".POSITION",
+                                    TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT});
+        if (positions.count > UINT32_MAX)
+            fail(instance.name + " has more than " + std::to_string(UINT32_MAX) + " vertices");
+        Mesh mesh;
+        mesh.material = p.material < 0 ? -1 : p.material;
+        mesh.positions.reserve(positions.count);
+        const glm::dmat4& m = instance.modelFromNode;
+        for (std::size_t i = 0; i < positions.count; ++i) {
+            const glm::dvec3 v(positions.get(i, 0), positions.get(i, 1), positions.get(i, 2));
+            if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+                fail(instance.name + ".POSITION: vertex " + std::to_string(i) +
+                     " is not a finite point");
+            const glm::dvec3 world = glm::dvec3(m * glm::dvec4(v, 1.0));
+            if (!(std::abs(world.x) <= FLT_MAX && std::abs(world.y) <= FLT_MAX &&
+                  std::abs(world.z) <= FLT_MAX))
+                fail(instance.name + ": vertex " + std::to_string(i) +
+                     " is beyond a float's range after its node's transform");
+            mesh.positions.emplace_back(world);
+        }
+
+        // Corners: the indices (each naming a vertex that exists) or the vertices in order.
+        std::vector<std::uint32_t> corners;
+        if (p.indices >= 0) {
+            const View indices =
+                view(p.indices, instance.name + ".indices", TINYGLTF_TYPE_SCALAR,
+                     {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
+            corners.reserve(indices.count);
+            for (std::size_t i = 0; i < indices.count; ++i) {
+                const double index = indices.get(i, 0);
+                if (index >= double(positions.count))
+                    fail(instance.name + ".indices: index " + std::to_string(std::uint64_t(index)) +
+                         " (element " + std::to_string(i) + ") is out of range (" +
+                         std::to_string(positions.count) + " vertices)");
+                corners.push_back(std::uint32_t(index));
+            }
+        } else {
+            for (std::size_t i = 0; i < positions.count; ++i)
+                corners.push_back(std::uint32_t(i));
+        }
+        // A mirroring transform turns the winding: turn it back, so fronts stay fronts.
+        const bool mirrored = glm::determinant(glm::dmat3(m)) < 0;
+        auto triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+            mesh.triangles.push_back(mirrored ? std::array{a, c, b} : std::array{a, b, c});
+        };
+        if (mode == TINYGLTF_MODE_TRIANGLES) {
+            if (corners.size() % 3 != 0)
+                warn(instance.name + ": " + std::to_string(corners.size()) +
+                     " corners are not whole triangles; the last are left out");
+            for (std::size_t i = 0; i + 2 < corners.size(); i += 3)
+                triangle(corners[i], corners[i + 1], corners[i + 2]);
+        } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+            for (std::size_t i = 0; i + 2 < corners.size(); ++i)
+                if (i % 2 == 0)
+                    triangle(corners[i], corners[i + 1], corners[i + 2]);
+                else
+                    triangle(corners[i + 1], corners[i], corners[i + 2]);
+        } else {
+            for (std::size_t i = 1; i + 1 < corners.size(); ++i)
+                triangle(corners[0], corners[i], corners[i + 1]);
+        }
+        if (mesh.triangles.empty())
+            return;
+
+        // Normals: the file's, by the inverse transpose, where they have a direction; the
+        // rest computed from the faces around each vertex.
+        mesh.normals = vertexNormals(mesh.positions, mesh.triangles);
+        const auto normal = p.attributes.find("NORMAL");
+        if (normal != p.attributes.end()) {
+            const View normals = view(normal->second, instance.name + ".NORMAL", TINYGLTF_TYPE_VEC3,
+                                      {TINYGLTF_COMPONENT_TYPE_FLOAT});
+            if (normals.count != positions.count)
+                fail(instance.name + ".NORMAL has " + std::to_string(normals.count) +
+                     " elements, POSITION " + std::to_string(positions.count));
+            const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(m)));
+            for (std::size_t i = 0; i < normals.count; ++i) {
+                const glm::dvec3 n(normals.get(i, 0), normals.get(i, 1), normals.get(i, 2));
+                mesh.normals[i] = unitNormal(normalMatrix * n).value_or(mesh.normals[i]);
+            }
+        }
+        // TEXCOORD_0 waits for the Mesh's texture coordinates.
+        m_model.meshes.push_back(std::move(mesh));
+    }
+
+    const std::string& m_file;
+    const std::string& m_bytes;
+    const Limits& m_limits;
+    std::uint64_t m_trianglesBefore, m_bytesBefore;
+    tinygltf::Model m_gltf;
+    std::uint64_t m_buffersBytes = 0;
+    std::vector<Instance> m_instances;
+    ObjModel m_model;
+};
+
+} // namespace
+
+ObjModel loadGltf(const std::string& path, const Limits& limits, std::uint64_t trianglesBefore,
+                  std::uint64_t bytesBefore) {
+    std::error_code error;
+    if (const std::uintmax_t size = fs::file_size(path, error); !error)
+        checkLoadMemory(path, std::uint64_t(size), bytesBefore, limits, "at least ");
+    return parseGltf(readInputFile(path, limits.maxFileBytes), path, limits, trianglesBefore,
+                     bytesBefore);
+}
+
+ObjModel parseGltf(const std::string& bytes, const std::string& path, const Limits& limits,
+                   std::uint64_t trianglesBefore, std::uint64_t bytesBefore) {
+    return GltfReader(path, bytes, limits, trianglesBefore, bytesBefore).read();
+}
+
+} // namespace illum

@@ -1,0 +1,291 @@
+// glTF loading: node transforms (TRS, matrices, the hierarchy), strips and fans, the material
+// rule, what tinygltf does not check (accessors and buffer views against their buffers, indices,
+// finite positions, cycles, files outside the model's folder, nesting), and BoxTextured, the
+// Khronos sample, giving one image from each of its three encodings.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scene/gltf_loader.h"
+#include "scene/scene_loader.h"
+#include "test_util.h"
+
+namespace illum {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string base64(const std::string& bytes) {
+    static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        std::uint32_t v = std::uint32_t(std::uint8_t(bytes[i])) << 16;
+        if (i + 1 < bytes.size())
+            v |= std::uint32_t(std::uint8_t(bytes[i + 1])) << 8;
+        if (i + 2 < bytes.size())
+            v |= std::uint8_t(bytes[i + 2]);
+        out += kDigits[(v >> 18) & 63];
+        out += kDigits[(v >> 12) & 63];
+        out += i + 1 < bytes.size() ? kDigits[(v >> 6) & 63] : '=';
+        out += i + 2 < bytes.size() ? kDigits[v & 63] : '=';
+    }
+    return out;
+}
+
+template <class T> std::string bytesOf(const std::vector<T>& values) {
+    std::string out(values.size() * sizeof(T), '\0');
+    std::memcpy(out.data(), values.data(), out.size());
+    return out;
+}
+
+// A glTF of one mesh: `positions` (x y z floats) and `indices` (uint16) in one embedded buffer,
+// drawn in `mode` by the nodes `nodes` (JSON) of the one scene, whose roots are `roots`.
+struct Gltf {
+    std::vector<float> positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    std::vector<std::uint16_t> indices = {0, 1, 2};
+    int mode = 4;
+    std::string nodes = R"([{"mesh": 0}])";
+    std::string roots = "[0]";
+    std::string materials = R"([{"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 1],
+                                 "metallicFactor": 0, "roughnessFactor": 0.5}}])";
+    std::string positionAccessor; // replaces the POSITION accessor's JSON where set
+    std::string extra;            // more top-level keys, each followed by a comma
+
+    std::string json() const {
+        std::string data = bytesOf(positions), index = bytesOf(indices);
+        const std::size_t vertices = positions.size() / 3;
+        const std::string accessor =
+            positionAccessor.empty()
+                ? R"({"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": )" +
+                      std::to_string(vertices) + "}"
+                : positionAccessor;
+        return "{" + extra + R"("asset": {"version": "2.0"}, "scene": 0,
+            "scenes": [{"nodes": )" +
+               roots + R"(}], "nodes": )" + nodes + R"(, "materials": )" + materials + R"(,
+            "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1,
+                                        "material": 0, "mode": )" +
+               std::to_string(mode) + R"(}]}],
+            "accessors": [)" +
+               accessor + R"(,
+                {"bufferView": 1, "componentType": 5123, "type": "SCALAR", "count": )" +
+               std::to_string(indices.size()) + R"(}],
+            "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": )" +
+               std::to_string(data.size()) + R"(},
+                            {"buffer": 0, "byteOffset": )" +
+               std::to_string(data.size()) + R"(, "byteLength": )" + std::to_string(index.size()) +
+               R"(}],
+            "buffers": [{"byteLength": )" +
+               std::to_string(data.size() + index.size()) +
+               R"(, "uri": "data:application/octet-stream;base64,)" + base64(data + index) +
+               R"("}]})";
+    }
+};
+
+ObjModel load(const Gltf& gltf) {
+    return parseGltf(gltf.json(), "m.gltf");
+}
+
+std::string gltfError(const std::string& bytes, const std::string& path = "m.gltf",
+                      const Limits& limits = {}) {
+    try {
+        parseGltf(bytes, path, limits);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(loaded without an error)";
+}
+
+TEST(GltfLoader, NodeTransformsComposeDownTheHierarchy) {
+    Gltf gltf;
+    // The root: translate (1, 2, 3) * rotate 90 degrees about z * scale 2; its child: a matrix
+    // that translates by (0, 0, 5), column-major as glTF writes it.
+    const float h = std::sqrt(0.5f);
+    gltf.nodes = R"([{"translation": [1, 2, 3], "rotation": [0, 0, )" + std::to_string(h) + ", " +
+                 std::to_string(h) + R"(], "scale": [2, 2, 2], "children": [1]},
+                     {"matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 5, 1], "mesh": 0}])";
+    const ObjModel model = load(gltf);
+    ASSERT_EQ(model.meshes.size(), 1u);
+    const Mesh& mesh = model.meshes[0];
+    // p -> (0, 0, 5) + p, scaled by 2, (x, y) -> (-y, x), then + (1, 2, 3).
+    test::expectNear(mesh.positions[0], Point3(1, 2, 13), 1e-5f);
+    test::expectNear(mesh.positions[1], Point3(1, 4, 13), 1e-5f);
+    test::expectNear(mesh.positions[2], Point3(-1, 2, 13), 1e-5f);
+    // Counter-clockwise about +z before, and a rotation keeps it so: the normal is +z.
+    test::expectNear(mesh.normals[0], Normal3(0, 0, 1), 1e-6f);
+    EXPECT_EQ(mesh.triangles[0], (std::array<std::uint32_t, 3>{0, 1, 2}));
+    EXPECT_EQ(mesh.material, 0);
+}
+
+TEST(GltfLoader, AMirroringNodeKeepsFrontsFront) {
+    Gltf gltf;
+    gltf.nodes = R"([{"scale": [-1, 1, 1], "mesh": 0}])";
+    const Mesh mesh = load(gltf).meshes.at(0);
+    EXPECT_EQ(mesh.triangles[0], (std::array<std::uint32_t, 3>{0, 2, 1}));
+    test::expectNear(mesh.normals[0], Normal3(0, 0, 1), 1e-6f);
+}
+
+TEST(GltfLoader, StripsAndFansMakeTrianglesWoundAsTheFirst) {
+    Gltf strip;
+    strip.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
+    strip.indices = {0, 1, 2, 3};
+    strip.mode = 5;
+    using T = std::array<std::uint32_t, 3>;
+    const Mesh s = load(strip).meshes.at(0);
+    ASSERT_EQ(s.triangles.size(), 2u);
+    EXPECT_EQ(s.triangles[0], (T{0, 1, 2}));
+    EXPECT_EQ(s.triangles[1], (T{2, 1, 3})); // every second one turned back
+    Gltf fan = strip;
+    fan.indices = {0, 1, 3, 2};
+    fan.mode = 6;
+    const Mesh f = load(fan).meshes.at(0);
+    ASSERT_EQ(f.triangles.size(), 2u);
+    EXPECT_EQ(f.triangles[0], (T{0, 1, 3}));
+    EXPECT_EQ(f.triangles[1], (T{0, 3, 2}));
+    for (const Normal3& n : f.normals)
+        test::expectNear(n, Normal3(0, 0, 1), 1e-6f);
+}
+
+TEST(GltfLoader, MetallicRoughnessMapsOntoTheLecturesCoefficients) {
+    const Material plastic = lectureMaterial({{1, 0.5f, 0.25f}, 0, 1, {0, 0, 0}});
+    EXPECT_EQ(plastic.colour, Colour(1, 0.5f, 0.25f));
+    EXPECT_EQ(plastic.kd, Colour(1));
+    EXPECT_EQ(plastic.ks, Colour(0.04f));
+    EXPECT_EQ(plastic.shininess, 1); // 2 / 1 - 2 = 0, held at 1
+    EXPECT_EQ(plastic.reflectivity, Colour(0));
+    EXPECT_EQ(plastic.specular, SpecularModel::Blinn);
+    const Material satin = lectureMaterial({{1, 1, 1}, 0, 0.5f, {0.5f, 0, 0}});
+    EXPECT_FLOAT_EQ(satin.shininess, 30); // alpha = 1/4: 2 * 16 - 2
+    EXPECT_EQ(satin.ke, Colour(0.5f, 0, 0));
+    const Material gold = lectureMaterial({{1, 0.8f, 0.3f}, 1, 0, {0, 0, 0}});
+    EXPECT_EQ(gold.kd, Colour(0));
+    EXPECT_EQ(gold.ks, Colour(1, 0.8f, 0.3f));
+    EXPECT_EQ(gold.reflectivity, Colour(1, 0.8f, 0.3f));
+    EXPECT_EQ(gold.shininess, 1e4f);
+    // And from a file: its one material, as the rule makes it.
+    const ObjModel model = load(Gltf{});
+    ASSERT_EQ(model.materials.size(), 1u);
+    EXPECT_EQ(model.materials[0].colour, Colour(1, 0.5f, 0.25f));
+    EXPECT_FLOAT_EQ(model.materials[0].shininess, 30);
+}
+
+TEST(GltfLoader, WhatTinygltfDoesNotCheckIsCheckedHere) {
+    struct Row {
+        Gltf gltf;
+        std::string expected;
+    };
+    std::vector<Row> rows;
+    {
+        Gltf g;
+        g.positionAccessor = R"({"bufferView": 0, "componentType": 5126, "type": "VEC3",
+                                 "count": 4})";
+        rows.push_back({g, "m.gltf: meshes[0].primitives[0].POSITION (accessor 0): 4 elements "
+                           "from byte 0 reach beyond its buffer view of 36 bytes"});
+    }
+    {
+        Gltf g;
+        g.positionAccessor = R"({"bufferView": 0, "componentType": 5126, "type": "VEC3",
+                                 "count": 3, "byteOffset": 4})";
+        rows.push_back({g, "m.gltf: meshes[0].primitives[0].POSITION (accessor 0): 3 elements "
+                           "from byte 4 reach beyond its buffer view of 36 bytes"});
+    }
+    {
+        Gltf g;
+        g.positionAccessor = R"({"bufferView": 0, "componentType": 5123, "type": "VEC3",
+                                 "count": 3})";
+        rows.push_back({g, "m.gltf: meshes[0].primitives[0].POSITION (accessor 0): has a "
+                           "component type it cannot have (5123)"});
+    }
+    {
+        Gltf g;
+        g.indices = {0, 1, 3};
+        rows.push_back({g, "m.gltf: meshes[0].primitives[0].indices: index 3 (element 2) is out "
+                           "of range (3 vertices)"});
+    }
+    {
+        Gltf g;
+        g.positions[4] = std::nanf("");
+        rows.push_back({g, "m.gltf: meshes[0].primitives[0].POSITION: vertex 1 is not a finite "
+                           "point"});
+    }
+    {
+        Gltf g;
+        g.nodes = R"([{"children": [1]}, {"children": [0], "mesh": 0}])";
+        rows.push_back({g, "m.gltf: node 0 is reached twice in the scene's hierarchy (a cycle, "
+                           "or two parents)"});
+    }
+    {
+        Gltf g;
+        g.roots = "[7]";
+        rows.push_back({g, "m.gltf: node 7 does not exist (1 nodes)"});
+    }
+    {
+        Gltf g;
+        g.extra = R"("extensionsRequired": ["KHR_draco_mesh_compression"],)";
+        rows.push_back({g, "m.gltf: its meshes are compressed (KHR_draco_mesh_compression), "
+                           "which illum does not read"});
+    }
+    for (const Row& row : rows)
+        EXPECT_EQ(gltfError(row.gltf.json()), row.expected);
+
+    EXPECT_EQ(gltfError(R"({"asset": {"version": "1.0"}, "accessors": {}})"),
+              "m.gltf: glTF 1.0 is not supported (only 2.0)");
+    EXPECT_EQ(gltfError(R"({"asset": {"version": 1}})"),
+              "m.gltf: glTF 1 is not supported (only 2.0)");
+    EXPECT_EQ(gltfError("{\"asset\": " + std::string(100, '[') + std::string(100, ']') + "}"),
+              "m.gltf: nesting deeper than 64 levels; raise the limit with --max-json-depth");
+    EXPECT_EQ(gltfError(std::string("glTF\x01\0\0\0\x20\0\0\0", 12) + std::string(20, '\0')),
+              "m.gltf: GLB: version 1 is not supported (only 2)");
+    EXPECT_EQ(gltfError(std::string("glTF\x02\0\0\0\xff\0\0\0", 12) + std::string(20, '\0')),
+              "m.gltf: GLB: the header says 255 bytes, the file has 32");
+}
+
+TEST(GltfLoader, FilesItNamesAreReadOnlyFromItsFolder) {
+    test::TempDir dir;
+    fs::create_directory(dir / "model");
+    dir.write("outside.bin", std::string(48, '\0'));
+    std::string json = Gltf{}.json();
+    const std::size_t uri = json.find("data:application");
+    json.replace(uri, json.find('"', uri) - uri, "../outside.bin");
+    const std::string path = dir.write("model/m.gltf", json);
+    const std::string error = gltfError(json, path);
+    EXPECT_NE(error.find("outside.bin is outside the model's folder"), std::string::npos) << error;
+    // An absolute name is looked for beside the model (tinygltf joins it to the folder), and
+    // not found there.
+    json.replace(json.find("../outside.bin"), 14, "/etc/passwd");
+    EXPECT_EQ(gltfError(json, path), path + ": tinygltf: File not found : /etc/passwd");
+}
+
+const fs::path kSamples = "/usr/share/assimp/models/glTF2";
+
+TEST(GltfLoader, BoxTexturedGivesOneImageFromEachEncoding) {
+    if (!fs::exists(kSamples / "BoxTextured-glTF"))
+        GTEST_SKIP() << "needs Debian's assimp-testmodels (scripts/deps.sh installs it)";
+    std::vector<Image> images;
+    for (const char* file :
+         {"BoxTextured-glTF/BoxTextured.gltf", "BoxTextured-glTF-Embedded/BoxTextured.gltf",
+          "BoxTextured-glTF-Binary/BoxTextured.glb"}) {
+        SCOPED_TRACE(file);
+        const SceneFile scene = parseScene(
+            R"({"image": {"width": 64, "height": 48},
+                "camera": {"eye": [1.5, 1.2, 2.2], "target": [0, 0, 0]},
+                "lights": [{"type": "ambient", "color": [0.2, 0.2, 0.2]},
+                           {"type": "directional", "direction": [-1, -2, -1.5]}],
+                "objects": [{"mesh": ")" +
+                std::string(file) + R"("}]})",
+            "box.json", kSamples.string());
+        EXPECT_EQ(scene.scene.triangleCount(), 12u);
+        images.push_back(test::renderScene(scene));
+    }
+    EXPECT_TRUE(images[0].pixels == images[1].pixels) << "embedded differs from .gltf + .bin";
+    EXPECT_TRUE(images[0].pixels == images[2].pixels) << ".glb differs from .gltf + .bin";
+    int box = 0;
+    for (const Colour& c : images[0].pixels)
+        box += c != Colour(0);
+    EXPECT_GT(box, 64 * 48 / 5) << "the box fills a good part of the image";
+}
+
+} // namespace
+} // namespace illum
