@@ -230,10 +230,11 @@ TEST(GltfLoader, WhatTinygltfDoesNotCheckIsCheckedHere) {
     for (const Row& row : rows)
         EXPECT_EQ(gltfError(row.gltf.json()), row.expected);
 
-    EXPECT_EQ(gltfError(R"({"asset": {"version": "1.0"}, "accessors": {}})"),
-              "m.gltf: glTF 1.0 is not supported (only 2.0)");
-    EXPECT_EQ(gltfError(R"({"asset": {"version": 1}})"),
-              "m.gltf: glTF 1 is not supported (only 2.0)");
+    EXPECT_EQ(gltfError(R"({"asset": {"version": "3.0"}})"),
+              "m.gltf: glTF 3.0 is not supported (only 1.0 and 2.0)");
+    EXPECT_EQ(gltfError(R"({"asset": {"version": 1}, "meshes": {"m": {"primitives": [
+                           {"attributes": {"POSITION": "nowhere"}}]}}})"),
+              "m.gltf: glTF 1.0: accessors \"nowhere\" is not defined");
     EXPECT_EQ(gltfError("{\"asset\": " + std::string(100, '[') + std::string(100, ']') + "}"),
               "m.gltf: nesting deeper than 64 levels; raise the limit with --max-json-depth");
     EXPECT_EQ(gltfError(std::string("glTF\x01\0\0\0\x20\0\0\0", 12) + std::string(20, '\0')),
@@ -256,6 +257,47 @@ TEST(GltfLoader, FilesItNamesAreReadOnlyFromItsFolder) {
     // not found there.
     json.replace(json.find("../outside.bin"), 14, "/etc/passwd");
     EXPECT_EQ(gltfError(json, path), path + ": tinygltf: File not found : /etc/passwd");
+}
+
+TEST(GltfLoader, AGltf1FileIsReadAsTheModelItDescribes) {
+    // Interleaved: each position followed by 12 bytes of something else (a stride of 24 on the
+    // accessor, as 1.0 has it); one node holding two meshes; a technique's diffuse and
+    // shininess.
+    std::vector<float> interleaved = {0, 0, 0, 9, 9, 9, 1, 0, 0, 9, 9, 9, 0, 1, 0, 9, 9, 9};
+    const std::string data = bytesOf(interleaved) + bytesOf(std::vector<std::uint16_t>{0, 1, 2});
+    const std::string json = R"({"asset": {"version": "1.0"}, "scene": "s",
+        "scenes": {"s": {"nodes": ["root"]}},
+        "nodes": {"root": {"translation": [0, 0, 2], "rotation": [0, 0, 0, 1], "scale": [1, 1, 1],
+                           "meshes": ["a", "b"]}},
+        "meshes": {"a": {"primitives": [{"attributes": {"POSITION": "p"}, "indices": "i",
+                                         "material": "m", "mode": 4}]},
+                   "b": {"primitives": [{"attributes": {"POSITION": "p"}, "mode": 4}]}},
+        "materials": {"m": {"technique": "t", "values": {"diffuse": [0.5, 0.25, 1, 1],
+                                                         "shininess": 256}}},
+        "accessors": {"p": {"bufferView": "v", "byteOffset": 0, "byteStride": 24,
+                            "componentType": 5126, "count": 3, "type": "VEC3"},
+                      "i": {"bufferView": "v", "byteOffset": 72, "componentType": 5123,
+                            "count": 3, "type": "SCALAR"}},
+        "bufferViews": {"v": {"buffer": "b", "byteOffset": 0, "byteLength": 78}},
+        "buffers": {"b": {"type": "arraybuffer", "byteLength": 78,
+                          "uri": "data:application/octet-stream;base64,)" +
+                             base64(data) + R"("}},
+        "techniques": {"t": {}}, "programs": {}, "shaders": {}})";
+    const ObjModel model = parseGltf(json, "v1.gltf");
+    ASSERT_EQ(model.meshes.size(), 2u); // each mesh of the node, under the node's transform
+    for (const Mesh& mesh : model.meshes) {
+        ASSERT_EQ(mesh.positions.size(), 3u);
+        EXPECT_EQ(mesh.positions[1], Point3(1, 0, 2));
+        EXPECT_EQ(mesh.positions[2], Point3(0, 1, 2));
+    }
+    EXPECT_EQ(model.meshes[0].material, 0);
+    EXPECT_EQ(model.meshes[1].material, -1);
+    ASSERT_EQ(model.materials.size(), 1u);
+    EXPECT_EQ(model.materials[0].colour, Colour(0.5f, 0.25f, 1));
+    // shininess 256 -> roughness (2 / 258)^(1/4) -> back to 256 by the 2.0 rule.
+    EXPECT_NEAR(model.materials[0].shininess, 256, 0.01);
+    EXPECT_EQ(model.warnings.front(), "v1.gltf: glTF 1.0, read as the glTF 2.0 model it describes "
+                                      "(its techniques and shaders are not used)");
 }
 
 const fs::path kSamples = "/usr/share/assimp/models/glTF2";

@@ -65,7 +65,7 @@ std::vector<fs::path> assimpModels() {
 }
 
 // The files that must be refused, each with a clear error (docs/real-models.md says which):
-// broken on purpose, glTF 1.0, or written wrong.
+// broken on purpose, binary glTF 1.0, or written wrong.
 const std::vector<std::string> kRefused = {
     "OBJ/box_UTF16BE.obj",
     "OBJ/empty_mat.obj",
@@ -74,12 +74,6 @@ const std::vector<std::string> kRefused = {
     "PLY/issue623.ply",
     "PLY/pond.0.ply",
     "glTF/BoxTextured-glTF-Binary/BoxTextured.glb",
-    "glTF/BoxTextured-glTF-Embedded/BoxTextured.gltf",
-    "glTF/BoxTextured-glTF-MaterialsCommon/BoxTextured.gltf",
-    "glTF/BoxTextured-glTF/BoxTextured.gltf",
-    "glTF/CesiumMilkTruck/CesiumMilkTruck.gltf",
-    "glTF/IncorrectVertexArrays/Cube_v1.gltf",
-    "glTF/TwoBoxes/TwoBoxes.gltf",
     "glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb",
     "glTF2/IndexOutOfRange/AllIndicesOutOfRange.gltf",
     "glTF2/IndexOutOfRange/IndexOutOfRange.gltf",
@@ -122,7 +116,7 @@ TEST(RealModels, EveryAssimpTestModelRendersOrSaysWhy) {
     std::sort(refused.begin(), refused.end());
     EXPECT_EQ(refused, expected);
     EXPECT_EQ(rendered + refused.size(), models.size());
-    EXPECT_GE(rendered, 64);
+    EXPECT_GE(rendered, 70);
 }
 
 TEST(RealModels, TheNamedModelsLoadWhole) {
@@ -187,7 +181,8 @@ TEST_P(RealModelGallery, RendersAlikeUnderEveryAlgorithm) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, RealModelGallery,
                          ::testing::Values("32-real-models-ply-and-obj.json",
-                                           "33-real-models-gltf-engine.json"));
+                                           "33-real-models-gltf-engine.json",
+                                           "34-real-models-gltf-truck-and-box.json"));
 
 } // namespace
 } // namespace illum

@@ -12,6 +12,7 @@ add_library(illum
     image/eye.cpp
     scene/camera.cpp
     scene/input_file.cpp
+    scene/gltf1_upgrade.cpp
     scene/gltf_loader.cpp
     scene/json_reader.cpp
     scene/load_budget.cpp

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "scene/gltf1_upgrade.h"
 #include "scene/input_file.h"
 #include "scene/load_budget.h"
 
@@ -273,8 +274,21 @@ private:
         // glTF 1.0 wrote the version as a string or a number ("1.0", 1).
         const std::string named =
             version->is_string() ? version->get<std::string>() : version->dump();
-        if (named.rfind("2.", 0) != 0)
-            fail("glTF " + excerpt(named) + " is not supported (only 2.0)");
+        std::string upgraded; // the 2.0 JSON of a 1.0 file
+        if (named == "1" || named.rfind("1.", 0) == 0) {
+            if (binary)
+                fail("binary glTF 1.0 (KHR_binary_glTF) is not supported");
+            try {
+                upgraded = upgradeGltf1(document, m_file).dump();
+            } catch (const nlohmann::json::exception& e) {
+                fail("glTF 1.0: " + excerpt(e.what(), 200));
+            }
+            warn("glTF " + excerpt(named) +
+                 ", read as the glTF 2.0 model it describes (its techniques and shaders are "
+                 "not used)");
+        } else if (named.rfind("2.", 0) != 0) {
+            fail("glTF " + excerpt(named) + " is not supported (only 1.0 and 2.0)");
+        }
         // An extension the file requires and illum does not read: without a geometry one
         // (compressed meshes) there is nothing to draw; without another, the look is not the
         // author's.
@@ -302,12 +316,15 @@ private:
         const std::string base = access.folder.string();
         bool loaded = false;
         try {
-            loaded = binary ? loader.LoadBinaryFromMemory(
-                                  &m_gltf, &error, &warning,
-                                  reinterpret_cast<const unsigned char*>(m_bytes.data()),
-                                  unsigned(m_bytes.size()), base)
-                            : loader.LoadASCIIFromString(&m_gltf, &error, &warning, m_bytes.data(),
-                                                         unsigned(m_bytes.size()), base);
+            loaded = binary
+                         ? loader.LoadBinaryFromMemory(
+                               &m_gltf, &error, &warning,
+                               reinterpret_cast<const unsigned char*>(m_bytes.data()),
+                               unsigned(m_bytes.size()), base)
+                         : loader.LoadASCIIFromString(
+                               &m_gltf, &error, &warning,
+                               upgraded.empty() ? m_bytes.data() : upgraded.data(),
+                               unsigned(upgraded.empty() ? m_bytes.size() : upgraded.size()), base);
         } catch (const std::exception& e) {
             fail(std::string("tinygltf: ") + e.what());
         }
