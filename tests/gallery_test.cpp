@@ -26,7 +26,14 @@ std::vector<std::string> galleryScenes() {
 class Gallery : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Gallery, EverySceneRendersUnderEveryAlgorithm) {
-    SceneFile file = loadScene(std::string(ILLUM_SOURCE_DIR) + "/scenes/" + GetParam());
+    // Scenes 32 to 34 draw Debian's assimp-testmodels, outside the scenes' folder.
+    const std::string assimp = "/usr/share/assimp/models";
+    const std::string path = std::string(ILLUM_SOURCE_DIR) + "/scenes/" + GetParam();
+    if (test::readFile(path).find(assimp) != std::string::npos && !std::filesystem::exists(assimp))
+        GTEST_SKIP() << "needs Debian's assimp-testmodels (scripts/deps.sh installs it)";
+    Limits limits;
+    limits.allowedFolders = {assimp};
+    SceneFile file = loadScene(path, limits);
     // Small, keeping the aspect, and at most 4 samples: what is checked does not need more.
     const int width = 96;
     file.options.height = std::max(1, file.options.height * width / file.options.width);

@@ -1,6 +1,7 @@
 // Real models: every OBJ, PLY and glTF file of Debian's assimp-testmodels renders or gives a
 // clear error (in this process, so the sanitizer build sees it all), the named ones load whole,
-// one mesh in two formats renders alike, and the real-model gallery scenes under every algorithm.
+// and one mesh in two formats renders alike (gallery_test renders scenes 32 to 34, of these
+// models, under every algorithm).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -154,35 +155,6 @@ TEST(RealModels, WusonIsTheSameBullAsPlyAndAsObj) {
         bull += c != Colour(0);
     EXPECT_GT(bull, 96 * 72 / 20);
 }
-
-class RealModelGallery : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(RealModelGallery, RendersAlikeUnderEveryAlgorithm) {
-    if (!fs::exists(kModels))
-        GTEST_SKIP() << "needs Debian's assimp-testmodels (scripts/deps.sh installs it)";
-    const std::string path = std::string(ILLUM_SOURCE_DIR) + "/scenes/" + GetParam();
-    SceneFile file = loadScene(path, assimpAllowed());
-    file.options.width = 80;
-    file.options.height = 50;
-    file.options.samples = 1;
-    const Image reference = test::renderScene(file);
-    for (Hsr hsr : {Hsr::Painter, Hsr::PainterNaive, Hsr::Scanline, Hsr::Raycast}) {
-        SCOPED_TRACE(int(hsr));
-        RenderOptions options = file.options;
-        options.hsr = hsr;
-        const Image other = test::renderScene(file.scene, options);
-        const ImageDifference d = compareImages(reference, other, 0.05f);
-        // Thin parts (fins, legs, bolts) at 80 x 50 leave a few pixels to either side; the
-        // naive painter's order goes wrong where parts interleave (scene 14 shows how).
-        EXPECT_LT(d.differingPixels, hsr == Hsr::PainterNaive ? 80 * 50 / 4 : 80 * 50 / 50)
-            << d.differingPixels << " pixels differ";
-    }
-}
-
-INSTANTIATE_TEST_SUITE_P(Scenes, RealModelGallery,
-                         ::testing::Values("32-real-models-ply-and-obj.json",
-                                           "33-real-models-gltf-engine.json",
-                                           "34-real-models-gltf-truck-and-box.json"));
 
 } // namespace
 } // namespace illum
