@@ -182,6 +182,18 @@ std::vector<BadInput> badInputs() {
          "scenes/sphere.json --vision tritanomaly:0.3 --vision-model brettel",
          "--vision-model: the brettel model simulates the dichromacies only (protanopia, "
          "deuteranopia, tritanopia); use machado for the others"},
+        {"AreaLightWithParallelEdges", "scenes/area-light-parallel-edges.json",
+         "scenes/area-light-parallel-edges.json:2:58: the rectangle has no area: u x v is zero "
+         "(u and v are parallel or zero) (lights[0].u)"},
+        {"AreaLightOfRadiusZero", "scenes/area-light-radius-zero.json",
+         "scenes/area-light-radius-zero.json:2:63: value 0 is out of range [1e-12, 1e+12] "
+         "(lights[0].radius)"},
+        {"AreaLightWithNoSamples", "scenes/area-light-no-samples.json",
+         "scenes/area-light-no-samples.json:2:96: value 0 is out of range [1, 4096] "
+         "(lights[0].samples)"},
+        {"AreaLightWithAMillionSamples", "scenes/area-light-million-samples.json",
+         "scenes/area-light-million-samples.json:2:96: value 1000000 is out of range [1, 4096] "
+         "(lights[0].samples)"},
         {"NegativeSize", "scenes/negative-size.json",
          "scenes/negative-size.json:2:32: value -2 is out of range [1e-12, 1e+12] "
          "(objects[0].cube.size)"},

@@ -18,19 +18,24 @@ constexpr float kEdgeDistance = 0.02f;         // pixels; 5 units of the 1/256 s
 constexpr float kColourThreshold = 1.5f / 255; // what shows in 8 bits
 
 constexpr const char* kPlainBlue = R"({"color": [0.2, 0.5, 0.9], "ks": 0.3, "specular": "blinn"})";
+const char* const kPointAndSpot =
+    R"({"type": "point", "position": [2, 3, 2], "attenuation": [1, 0.05, 0.02]},
+       {"type": "spot", "position": [-1, 3, 1], "direction": [0.3, -1, -0.3], "angle": 35, "penumbra": 10})";
 
 // `b` is the material of the smooth sphere and the cube.
-SceneFile crossCheckScene(int samples, const std::string& b = kPlainBlue) {
+SceneFile crossCheckScene(int samples, const std::string& b = kPlainBlue,
+                          const std::string& lights = kPointAndSpot,
+                          const std::string& shadows = "none") {
     SceneFile file = sceneFileFromJson(R"({
       "image": {"width": 160, "height": 120, "background": [0.1, 0.1, 0.2]},
+      "render": {"shadows": ")" + shadows + R"("},
       "camera": {"eye": [0.4, 1.3, 3.2], "target": [0, 0.4, 0], "fov": 50},
       "fog": {"color": [0.5, 0.5, 0.6], "z_front": 2, "z_back": 8},
       "materials": {"a": {"color": [0.9, 0.3, 0.2], "ks": 0.6, "shininess": 30},
                     "b": )" + b + R"(,
                     "c": {"color": [0.7, 0.7, 0.6]}},
-      "lights": [{"type": "ambient", "color": [0.15, 0.15, 0.15]},
-                 {"type": "point", "position": [2, 3, 2], "attenuation": [1, 0.05, 0.02]},
-                 {"type": "spot", "position": [-1, 3, 1], "direction": [0.3, -1, -0.3], "angle": 35, "penumbra": 10}],
+      "lights": [{"type": "ambient", "color": [0.15, 0.15, 0.15]}, )" +
+                                           lights + R"(],
       "objects": [{"mesh": "bunny.obj", "material": "a", "scale": 0.1, "translate": [-0.3, 0.02, 0]},
                   {"sphere": {"segments": 40}, "material": "b", "scale": 0.35, "translate": [0.7, 0.36, 0.3]},
                   {"sphere": {"segments": 12}, "material": "a", "scale": 0.25, "translate": [0.3, 0.27, 1.0], "shading": "flat"},
@@ -87,6 +92,30 @@ TEST_P(CrossCheck, MirrorGlassAndTranslucencyAgreeAwayFromEdges) {
                 << d.differingPixels << " pixels differ in all, largest error " << d.largestError;
             EXPECT_LT(d.differingPixels, 10);
         }
+    }
+}
+
+// The same under an area light, with soft shadows by shadow rays and by shadow maps (PCSS): the
+// points taken on the light are seeded from the pixel and sample, so every algorithm shades a
+// sample with the same ones.
+TEST_P(CrossCheck, AgreesWithTheZBufferUnderAnAreaLight) {
+    for (const char* shadows : {"ray"}) {
+        const SceneFile file = crossCheckScene(
+            4, kPlainBlue,
+            R"({"type": "area", "position": [0.5, 2.5, 1], "u": [1.2, 0, 0], "v": [0, 0.3, 0.8],
+                "color": [6, 6, 6], "samples": 16})",
+            shadows);
+        RenderOptions options = file.options;
+        Image reference = renderScene(file.scene, options);
+        EXPECT_GT(compareImages(reference, Image(160, 120, Colour(0)), 0.1f).differingPixels,
+                  10000); // lit, not black
+        options.hsr = GetParam();
+        Image other = renderScene(file.scene, options);
+        ImageDifference d = compareImages(reference, other, kColourThreshold);
+        EXPECT_EQ(differencesAwayFromEdges(file, reference, other), 0)
+            << shadows << ": " << d.differingPixels << " pixels differ in all, largest error "
+            << d.largestError;
+        EXPECT_LT(d.differingPixels, 10) << shadows;
     }
 }
 

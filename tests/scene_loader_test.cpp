@@ -237,6 +237,32 @@ TEST(SceneLoader, ReadsEveryKey) {
     EXPECT_EQ(scene.triangleCount(), sphere.triangles.size() + 8 + 12);
 }
 
+TEST(SceneLoader, ReadsAreaLights) {
+    const Scene scene = test::sceneFromJson(R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+      "lights": [{"type": "area", "position": [0, 3, 0], "u": [2, 0, 0], "v": [0, 0, 0.5],
+                  "color": [5, 4, 3], "samples": 64, "shadow": {"filter": 5}},
+                 {"type": "area", "position": [1, 2, 3], "radius": 0.5, "direction": [0, 0, -2]}],
+      "objects": []})");
+    ASSERT_EQ(scene.lights.size(), 2u);
+    const Light& rectangle = scene.lights[0];
+    EXPECT_EQ(rectangle.type, LightType::Area);
+    EXPECT_EQ(rectangle.shape, AreaShape::Rectangle);
+    expectNear(rectangle.position, Point3(0, 3, 0));
+    expectNear(rectangle.u, Vector3(2, 0, 0));
+    expectNear(rectangle.v, Vector3(0, 0, 0.5f));
+    expectNear(rectangle.direction, Vector3(0, -1, 0)); // u x v, normalised: it faces down
+    expectNear(rectangle.colour, Colour(5, 4, 3));
+    EXPECT_EQ(rectangle.samples, 64);
+    EXPECT_EQ(rectangle.shadow.filter, 5);
+    EXPECT_FLOAT_EQ(rectangle.area(), 1);
+    const Light& disc = scene.lights[1];
+    EXPECT_EQ(disc.shape, AreaShape::Disc);
+    expectNear(disc.direction, Vector3(0, 0, -1));
+    EXPECT_FLOAT_EQ(disc.radius, 0.5f);
+    EXPECT_EQ(disc.samples, 16); // the default
+    EXPECT_NEAR(disc.area(), 0.25 * 3.14159265, 1e-6);
+}
+
 TEST(SceneLoader, AllowsLineAndBlockComments) {
     Scene scene = test::sceneFromJson(R"(// a scene with comments
         {
@@ -527,9 +553,9 @@ std::vector<BadScene> badScenes() {
          R"(test.json:2:24: unknown value "smooth"; expected one of flat, gouraud, phong )"
          R"((render.shading))"},
         {"UnknownLightType",
-         {kCamera, R"( "objects": [], "lights": [{"type": "area"}]})"},
-         "test.json:2:37: unknown value \"area\"; expected one of ambient, directional, point, "
-         "spot (lights[0].type)"},
+         {kCamera, R"( "objects": [], "lights": [{"type": "laser"}]})"},
+         "test.json:2:37: unknown value \"laser\"; expected one of ambient, directional, point, "
+         "spot, area (lights[0].type)"},
         {"MissingEye",
          {R"({"camera": {"target": [0, 0, 0]}, "objects": []})"},
          R"(test.json:1:12: missing required key "eye" (camera))"},
@@ -588,6 +614,23 @@ std::vector<BadScene> badScenes() {
         {"BracketsInAStringAreNotNesting",
          {R"({"a": ")" + std::string(100, '[') + R"("})"},
          R"(test.json:1:1: missing required key "camera" (top level))"},
+        {"AreaLightBothRectangleAndDisc",
+         {kCamera, R"( "objects": [], "lights": [{"type": "area", "position": [0, 5, 0],)",
+          R"( "u": [1, 0, 0], "v": [0, 0, 1], "radius": 1, "direction": [0, -1, 0]}]})"},
+         "test.json:3:7: an area light is a rectangle (u, v) or a disc (radius, direction), not "
+         "both (lights[0].u)"},
+        {"AreaLightWithoutAShape",
+         {kCamera, R"( "objects": [], "lights": [{"type": "area", "position": [0, 5, 0]}]})"},
+         R"(test.json:2:28: missing required key "u" (lights[0]))"},
+        {"AreaLightHasNoAttenuation",
+         {kCamera, R"( "objects": [], "lights": [{"type": "area", "position": [0, 5, 0],)",
+          R"( "radius": 1, "direction": [0, -1, 0], "attenuation": "inverse-square"}]})"},
+         R"(test.json:3:40: unknown key "attenuation" (lights[0].attenuation))"},
+        {"AreaLightTinyEdges", // u x v underflows a float: no area
+         {kCamera, R"( "objects": [], "lights": [{"type": "area", "position": [0, 5, 0],)",
+          R"( "u": [1e-12, 0, 0], "v": [0, 0, 1e-30]}]})"},
+         "test.json:3:7: the rectangle has no area: u x v is zero (u and v are parallel or zero) "
+         "(lights[0].u)"},
         {"SpotAngleMissing",
          {kCamera, R"( "objects": [], "lights": [{"type": "spot", "position": [0, 5, 0],)",
           R"(   "direction": [0, -1, 0]}]})"},

@@ -1,4 +1,4 @@
-// Lights: ambient, directional, point and spot, with their attenuation.
+// Lights: ambient, directional, point, spot and area, with their attenuation.
 // In: the scene's "lights". Out: what shade/ sums over.
 #pragma once
 
@@ -6,7 +6,14 @@
 
 namespace illum {
 
-enum class LightType { Ambient, Directional, Point, Spot };
+enum class LightType { Ambient, Directional, Point, Spot, Area };
+
+/// The most points an area light may take per shaded point (each a shadow ray with
+/// --shadows ray): 4096 costs as much as 4096 point lights.
+inline constexpr int kMaxAreaLightSamples = 4096;
+
+/// The two shapes of an area light: a parallelogram (normally a rectangle) or a disc.
+enum class AreaShape { Rectangle, Disc };
 
 /// f_att = min(1, 1 / (c1 + c2 d + c3 d^2)); inverse-square is (0, 0, 1); none is 1.
 struct Attenuation {
@@ -25,14 +32,25 @@ struct ShadowSettings {
 
 struct Light {
     LightType type = LightType::Point;
-    Colour colour{1.0f};         // Ip (Ia for ambient)
-    Point3 position{0.0f};       // point and spot
-    Vector3 direction{0, -1, 0}; // unit; the way the light travels (directional and spot)
+    Colour colour{1.0f};         // Ip (Ia for ambient); an area light's radiance L
+    Point3 position{0.0f};       // point and spot; an area light's centre
+    Vector3 direction{0, -1, 0}; // unit; the way the light travels (directional, spot); an area
+                                 // light's front normal (u x v for a rectangle)
     float angle = 0;             // spot cut-off half-angle, degrees
     float penumbra = 0;          // spot smooth edge width, degrees, inside the cut-off
     float exponent = 0;          // spot falloff cos(alpha)^exponent (Warn)
-    Attenuation attenuation;
+    Attenuation attenuation;     // point and spot
+    AreaShape shape = AreaShape::Rectangle;
+    Vector3 u{0.0f}, v{0.0f}; // a rectangle's edge vectors, centred on `position`
+    float radius = 0;         // a disc's radius
+    int samples = 16;         // an area light's points per shaded point
     ShadowSettings shadow;
+
+    /// An area light's area: |u x v|, or pi r^2.
+    float area() const {
+        return shape == AreaShape::Disc ? 3.14159265f * radius * radius
+                                        : glm::length(glm::cross(u, v));
+    }
 };
 
 } // namespace illum

@@ -383,7 +383,8 @@ private:
         l.type = pick<LightType>(light["type"], {{"ambient", LightType::Ambient},
                                                  {"directional", LightType::Directional},
                                                  {"point", LightType::Point},
-                                                 {"spot", LightType::Spot}});
+                                                 {"spot", LightType::Spot},
+                                                 {"area", LightType::Area}});
         if (light.has("color"))
             l.colour = light["color"].vec3(0, kBrightest);
         if (l.type == LightType::Directional || l.type == LightType::Spot)
@@ -403,10 +404,36 @@ private:
             if (light.has("exponent"))
                 l.exponent = light["exponent"].number(0, 1e4);
         }
+        if (l.type == LightType::Area)
+            readAreaLight(light, l);
         if (l.type != LightType::Ambient && light.has("shadow"))
             l.shadow = readShadow(light["shadow"]);
         light.rejectUnknownKeys();
         m_scene.lights.push_back(l);
+    }
+
+    // An area light: a rectangle (u, v, its front u x v) or a disc (radius, direction), centred
+    // on its position, with a number of points per shaded point.
+    static void readAreaLight(JsonValue& light, Light& l) {
+        l.position = light["position"].vec3();
+        if (light.has("radius")) {
+            if (light.has("u"))
+                light["u"].fail("an area light is a rectangle (u, v) or a disc (radius, "
+                                "direction), not both");
+            l.shape = AreaShape::Disc;
+            l.radius = light["radius"].number(kSmallestLength, kLargestCoordinate);
+            l.direction = direction(light["direction"]);
+        } else {
+            JsonValue u = light["u"];
+            l.u = u.vec3();
+            l.v = light["v"].vec3();
+            const glm::dvec3 normal = glm::cross(glm::dvec3(l.u), glm::dvec3(l.v));
+            if (!(glm::length(normal) > 0) || !(l.area() > 0))
+                u.fail("the rectangle has no area: u x v is zero (u and v are parallel or zero)");
+            l.direction = Vector3(glm::normalize(normal));
+        }
+        if (light.has("samples"))
+            l.samples = int(light["samples"].integer(1, kMaxAreaLightSamples));
     }
 
     static ShadowSettings readShadow(JsonValue shadow) {

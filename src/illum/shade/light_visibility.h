@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "core/types.h"
 
@@ -14,13 +15,19 @@ struct SurfacePoint {
     Point3 position;
     Normal3 normal;
     bool frontFacing = true; // the viewer is on the side the winding calls outside
+    // Seeds the points taken on an area light: a hash of (pixel, sample), a vertex's or a
+    // triangle's index, never the thread, so the same bytes come out on any thread count.
+    std::uint32_t seed = 0;
 };
 
-/// How one light (not ambient) arrives at a point; see incidence() in shade/lighting.h.
+/// How one light (not ambient), or one point on an area light, arrives at a point; see
+/// incidence() in shade/lighting.h.
 struct Incidence {
-    Vector3 toLight; // unit, from the point toward the light
-    float distance;  // to the light; infinite for a directional light
-    float falloff;   // f_att times the spot factor (1 for a directional light)
+    Vector3 toLight;     // unit, from the point toward the light
+    float distance;      // to the light; infinite for a directional light
+    float falloff;       // f_att times the spot factor (1 for a directional light); for a
+                         // point on an area light A cos(theta') / (n d^2)
+    Point3 source{0.0f}; // where the light leaves from (not for a directional light)
 };
 
 /// Shadow maps and shadow rays answer this, so shading does not know which is in use; shadow/
@@ -30,6 +37,10 @@ public:
     virtual ~LightVisibility() = default;
     virtual float visible(std::size_t light, const SurfacePoint& point,
                           const Incidence& incidence) const = 0;
+    /// Whether visible() answers for the whole of area light i, asked once with the incidence
+    /// from its centre (shadow maps: percentage-closer soft shadows), rather than once for each
+    /// point taken on it (shadow rays: one ray to each).
+    virtual bool wholeLight(std::size_t /*light*/) const { return false; }
 };
 
 } // namespace illum

@@ -2,6 +2,8 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "core/hash.h"
+
 namespace illum {
 
 float spotFactor(const Light& spot, Vector3 fromLight) {
@@ -43,22 +45,118 @@ std::optional<Vector3> refract(Vector3 d, Normal3 n, float eta) {
     return eta * d + (eta * cosIn - std::sqrt(k)) * n;
 }
 
+namespace {
+
+// An area light's point y seen from `point`, standing for `share` of the light's area: the
+// incidence A_share cos(theta') / d^2, one-sided (0 where `point` is behind the light).
+std::optional<Incidence> fromAreaPoint(const Light& light, Point3 point, Point3 y, float share) {
+    const Vector3 offset = y - point;
+    const float distance = glm::length(offset);
+    if (!(distance > 0))
+        return std::nullopt;
+    const Vector3 toLight = offset / distance;
+    const float cosAtLight = std::max(0.0f, -glm::dot(light.direction, toLight));
+    const float falloff = share * cosAtLight / (distance * distance);
+    if (!std::isfinite(falloff)) // a point within a hair of the light
+        return std::nullopt;
+    return Incidence{toLight, distance, falloff, y};
+}
+
+// Point `sample` of `count` in the unit square: the rank-1 lattice ((s + 1/2) / n, s phi) mod 1
+// (phi the golden ratio's fraction), shifted by `shift` mod 1 (Cranley & Patterson 1976): each
+// point is uniform over the square, and together they cover it evenly.
+glm::vec2 latticePoint(int sample, int count, glm::vec2 shift) {
+    const double x = (double(sample) + 0.5) / double(count) + double(shift.x);
+    const double y = double(sample) * 0.6180339887498949 + double(shift.y);
+    return {float(x - std::floor(x)), float(y - std::floor(y))};
+}
+
+// Shirley & Chiu 1997: the unit square onto the unit disc, keeping its strata compact.
+glm::vec2 concentricDisc(glm::vec2 s) {
+    const float a = 2 * s.x - 1, b = 2 * s.y - 1;
+    if (a == 0 && b == 0)
+        return {0, 0};
+    const float quarter = glm::pi<float>() / 4;
+    const bool wide = std::abs(a) > std::abs(b);
+    const float r = wide ? a : b;
+    const float phi = wide ? quarter * (b / a) : 2 * quarter - quarter * (a / b);
+    return {r * std::cos(phi), r * std::sin(phi)};
+}
+
+} // namespace
+
 std::optional<Incidence> incidence(const Light& light, Point3 point) {
     switch (light.type) {
     case LightType::Ambient: return std::nullopt;
     case LightType::Directional:
         return Incidence{-light.direction, std::numeric_limits<float>::infinity(), 1};
+    case LightType::Area: return fromAreaPoint(light, point, light.position, light.area());
     default: break;
     }
     const Vector3 offset = light.position - point;
     const float distance = glm::length(offset);
     if (distance == 0)
         return std::nullopt;
-    Incidence in{offset / distance, distance, attenuation(light.attenuation, distance)};
+    Incidence in{offset / distance, distance, attenuation(light.attenuation, distance),
+                 light.position};
     if (light.type == LightType::Spot)
         in.falloff *= spotFactor(light, -in.toLight);
     return in;
 }
+
+std::optional<Incidence> incidence(const Light& light, Point3 point, int sample,
+                                   std::uint32_t seed) {
+    if (light.type != LightType::Area)
+        return incidence(light, point);
+    const std::uint32_t a = hashMix(seed), b = hashMix(a ^ 0x27d4eb2fu);
+    const glm::vec2 s = latticePoint(sample, light.samples, {unitFloat(a), unitFloat(b)});
+    Point3 y;
+    if (light.shape == AreaShape::Rectangle) {
+        y = light.position + (s.x - 0.5f) * light.u + (s.y - 0.5f) * light.v;
+    } else {
+        const Vector3 n = light.direction;
+        const Vector3 helper = std::abs(n.x) > 0.9f ? Vector3(0, 1, 0) : Vector3(1, 0, 0);
+        const Vector3 t = glm::normalize(glm::cross(helper, n)), bitangent = glm::cross(n, t);
+        const glm::vec2 d = light.radius * concentricDisc(s);
+        y = light.position + d.x * t + d.y * bitangent;
+    }
+    return fromAreaPoint(light, point, y, light.area() / float(light.samples));
+}
+
+namespace {
+
+// One light point's share of the equation: f S (kd Ip max(0, N.L) Od + ks Ip spec) on the front,
+// or, for a translucent material lit from behind, f S k_tl Ip max(0, -N.L). `shadow(behind,
+// side, in)` gives S for the point or for its mirror `side` behind the surface, asked only
+// where the answer matters.
+template <class Shadow>
+Colour lightShare(const SurfacePoint& point, const Material& material, SpecularModel model,
+                  Colour ip, const Incidence& in, Vector3 toViewer, Shadow shadow) {
+    float factor = in.falloff;
+    const float diffuse = lambert(point.normal, in.toLight);
+    if (factor == 0)
+        return Colour(0);
+    if (diffuse == 0) {
+        if (material.translucency == Colour(0))
+            return Colour(0);
+        // A light behind a thin surface: what passes through, diffusely. Shadows are asked
+        // from the side the light is on.
+        const float through = lambert(-point.normal, in.toLight);
+        if (through > 0)
+            factor *=
+                shadow(true, SurfacePoint{point.position, -point.normal, true, point.seed}, in);
+        return factor * through * ip * material.translucency;
+    }
+    if ((factor *= shadow(false, point, in)) == 0)
+        return Colour(0);
+    Colour term = material.kd * diffuse * material.colour;
+    if (material.ks != Colour(0))
+        term += material.ks *
+                specularFactor(model, point.normal, in.toLight, toViewer, material.shininess);
+    return factor * ip * term;
+}
+
+} // namespace
 
 Colour illuminate(const SurfacePoint& point, const Material& material, SpecularModel model,
                   const std::vector<Light>& lights, Point3 viewer, const LightVisibility* shadows) {
@@ -67,30 +165,45 @@ Colour illuminate(const SurfacePoint& point, const Material& material, SpecularM
         return intensity;
     const Vector3 toViewer = glm::normalize(viewer - point.position);
     for (std::size_t i = 0; i < lights.size(); ++i) {
-        const std::optional<Incidence> in = incidence(lights[i], point.position);
-        if (!in)
+        const Light& light = lights[i];
+        if (light.type == LightType::Ambient)
             continue;
-        float factor = in->falloff;
-        float diffuse = lambert(point.normal, in->toLight);
-        if (diffuse == 0 && material.translucency != Colour(0) && factor != 0) {
-            // A light behind a thin surface: what passes through, diffusely. Shadows are asked
-            // from the side the light is on.
-            const float through = lambert(-point.normal, in->toLight);
-            const SurfacePoint behind{point.position, -point.normal, true};
-            if (through > 0 && shadows)
-                factor *= shadows->visible(i, behind, *in);
-            intensity += factor * through * lights[i].colour * material.translucency;
+        if (light.type != LightType::Area) {
+            const std::optional<Incidence> in = incidence(light, point.position);
+            if (!in)
+                continue;
+            intensity += lightShare(point, material, model, light.colour, *in, toViewer,
+                                    [&](bool, const SurfacePoint& side, const Incidence& at) {
+                                        return shadows ? shadows->visible(i, side, at) : 1.0f;
+                                    });
             continue;
         }
-        if (factor == 0 || diffuse == 0)
-            continue;
-        if (shadows && (factor *= shadows->visible(i, point, *in)) == 0) // only where it matters
-            continue;
-        Colour term = material.kd * diffuse * material.colour;
-        if (material.ks != Colour(0))
-            term += material.ks *
-                    specularFactor(model, point.normal, in->toLight, toViewer, material.shininess);
-        intensity += factor * lights[i].colour * term;
+        // An area light: the sum over its points, each seeded apart from the other lights'.
+        const std::uint32_t seed = hashMix(point.seed ^ hashMix(std::uint32_t(i) + 0x632be5abu));
+        const bool whole = shadows && shadows->wholeLight(i);
+        Colour front(0), behind(0); // with `whole`: unshadowed, then shadowed once per side
+        for (int sample = 0; sample < light.samples; ++sample) {
+            const std::optional<Incidence> in = incidence(light, point.position, sample, seed);
+            if (!in)
+                continue;
+            bool fromBehind = false;
+            const Colour share =
+                lightShare(point, material, model, light.colour, *in, toViewer,
+                           [&](bool back, const SurfacePoint& side, const Incidence& at) {
+                               fromBehind = back;
+                               return shadows && !whole ? shadows->visible(i, side, at) : 1.0f;
+                           });
+            (fromBehind ? behind : front) += share;
+        }
+        if (whole) {
+            const std::optional<Incidence> centre = incidence(light, point.position);
+            if (front != Colour(0) && centre)
+                front *= shadows->visible(i, point, *centre);
+            if (behind != Colour(0) && centre)
+                behind *= shadows->visible(
+                    i, SurfacePoint{point.position, -point.normal, true, point.seed}, *centre);
+        }
+        intensity += front + behind;
     }
     return intensity;
 }

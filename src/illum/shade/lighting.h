@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -101,8 +102,25 @@ float spotFactor(const Light& spot, Vector3 fromLight);
 /// Light evaluation, once for lighting, both shadow methods and the memory estimate: the unit
 /// direction L from `point` toward the light, the distance d, and f_att(d) times the spot factor
 /// (a directional light: L = -direction, d infinite, 1). Nothing for an ambient light, or at the
-/// light's own position, where no direction exists.
+/// light's own position, where no direction exists. An area light is taken whole, as one point
+/// at its centre: falloff A cos(theta') / d^2, theta' the angle at the light between its front
+/// normal and -L (0 behind it); the shadow maps look it up from there.
 std::optional<Incidence> incidence(const Light& light, Point3 point);
+
+/// How many points light evaluation takes on a light: an area light's `samples`, else 1.
+inline int lightSamples(const Light& light) {
+    return light.type == LightType::Area ? light.samples : 1;
+}
+
+/// Sample `sample` of lightSamples(light) points on the light, seen from `point`: for an area
+/// light a point y on it, stratified (a rank-1 lattice over the rectangle, or over the disc by
+/// Shirley & Chiu's concentric map) and shifted by a hash of `seed` (Cranley & Patterson), so
+/// that the incidences over all samples estimate the area integral
+///     integral over the light of  L cos(theta') / d^2 dA  (the term's Ip max(0, N.L) Od ...)
+/// with falloff A cos(theta') / (n d^2) each, source y; one-sided, so 0 where the point is
+/// behind the light. Any other light: incidence(light, point).
+std::optional<Incidence> incidence(const Light& light, Point3 point, int sample,
+                                   std::uint32_t seed);
 
 /// Depth cueing: I' = s I + (1 - s) I_fog, s = s_front before z_front, s_back beyond z_back,
 /// linear between, z the eye-space depth along the view axis.
@@ -121,6 +139,9 @@ Colour emissiveAndAmbient(const Material& material, const std::vector<Light>& li
 /// V points toward `viewer` (the eye, or where a reflected ray left); S is the light's visibility
 /// from `shadows` (1 without shadows); ambient and emission are never shadowed. A translucent
 /// material (k_tl) adds f_att spot S k_tl Ip max(0, -N.L) for each light behind the surface.
+/// An area light of radiance L is the same sum over its lightSamples() points, each with
+/// Ip = L and f_att = A cos(theta') / (n d^2), and S asked for each point (shadow rays) or once
+/// for the whole light (shadow maps, LightVisibility::wholeLight).
 Colour illuminate(const SurfacePoint& point, const Material& material, SpecularModel model,
                   const std::vector<Light>& lights, Point3 viewer,
                   const LightVisibility* shadows = nullptr);

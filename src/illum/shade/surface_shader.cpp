@@ -4,6 +4,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "core/hash.h"
 #include "core/parallel.h"
 
 namespace illum {
@@ -37,6 +38,7 @@ public:
         ++m_counts.shadow;
         return m_rays.visible(light, point, incidence);
     }
+    bool wholeLight(std::size_t light) const override { return m_rays.wholeLight(light); }
 
 private:
     const LightVisibility& m_rays;
@@ -170,8 +172,8 @@ Colour SurfaceShader::illuminateCounted(const SurfacePoint& point, const Materia
 Colour SurfaceShader::vertexColour(int mesh, std::uint32_t vertex, Point3 viewer, float side,
                                    const Material& material, RayCounts& rays) const {
     const Mesh& m = m_scene.meshes[mesh];
-    return illuminateCounted({m.positions[vertex], side * m.normals[vertex], true}, material,
-                             m_meshes[mesh].specular, viewer, rays);
+    return illuminateCounted({m.positions[vertex], side * m.normals[vertex], true, vertex},
+                             material, m_meshes[mesh].specular, viewer, rays);
 }
 
 Colour SurfaceShader::faceColour(int mesh, std::uint32_t triangle, Point3 viewer, float side,
@@ -182,7 +184,7 @@ Colour SurfaceShader::faceColour(int mesh, std::uint32_t triangle, Point3 viewer
     Vector3 n = glm::cross(p1 - p0, p2 - p0);
     float length = glm::length(n);
     Point3 centroid = (p0 + p1 + p2) / 3.0f;
-    return length > 0 ? illuminateCounted({centroid, side * n / length, true}, material,
+    return length > 0 ? illuminateCounted({centroid, side * n / length, true, triangle}, material,
                                           m_meshes[mesh].specular, viewer, rays)
                       : emissiveAndAmbient(material, m_scene.lights);
 }
@@ -225,6 +227,7 @@ Colour SurfaceShader::local(const SurfaceHit& hit, RayCounts& rays) const {
         if (!point)
             return s.unlit;
         point->normal *= side;
+        point->seed = hashMix(hit.pixel * 0x9e3779b9u ^ hashMix(hit.sample)); // area lights' points
         return illuminateCounted(*point, material, s.specular, viewer, rays);
     }
     }
@@ -293,22 +296,13 @@ float largest(Colour c) {
     return std::max({c.r, c.g, c.b});
 }
 
-std::uint32_t mix(std::uint32_t x) {
-    x ^= x >> 16;
-    x *= 0x7feb352du;
-    x ^= x >> 15;
-    x *= 0x846ca68bu;
-    x ^= x >> 16;
-    return x;
-}
-
 // Two numbers in [0, 1) from (pixel, sample, depth, which ray): a hash, never the thread.
 glm::vec2 jitter(std::uint32_t pixel, std::uint32_t sample, int depth, std::uint32_t which) {
     const std::uint32_t a =
-        mix(pixel * 0x9e3779b9u ^
-            mix(sample + 0x632be5abu * std::uint32_t(depth) + 0x85ebca6bu * which));
-    const std::uint32_t b = mix(a ^ 0x27d4eb2fu);
-    return {float(a >> 8) / 16777216.0f, float(b >> 8) / 16777216.0f};
+        hashMix(pixel * 0x9e3779b9u ^
+                hashMix(sample + 0x632be5abu * std::uint32_t(depth) + 0x85ebca6bu * which));
+    const std::uint32_t b = hashMix(a ^ 0x27d4eb2fu);
+    return {unitFloat(a), unitFloat(b)};
 }
 
 // A direction in the cone of half-angle `degrees` about unit `axis`, uniform over its cap: sample

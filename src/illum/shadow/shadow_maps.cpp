@@ -142,6 +142,21 @@ std::vector<ShadowView> shadowViews(const Scene& scene, const Light& light, cons
         float fov = std::min(175.0f, 2 * light.angle * (1 + 2.0f * filterMargin / resolution) + 1);
         return {perspectiveView(light.position, light.direction, fov, bounds, resolution)};
     }
+    if (light.type == LightType::Area) {
+        // One map from the light's centre along its front normal, as wide as the scene seen from
+        // there (its box's corners), at most kAreaMapFov.
+        const int resolution = light.shadow.resolution > 0 ? light.shadow.resolution : 2048;
+        float widest = 0;
+        for (int i = 0; i < 8; ++i) {
+            const Vector3 to = corner(bounds, i) - light.position;
+            const float along = glm::dot(to, light.direction);
+            widest = std::max(
+                widest, glm::degrees(std::atan2(glm::length(to - along * light.direction), along)));
+        }
+        const float fov = std::min(
+            kAreaMapFov, 2 * widest * (1 + 2.0f * float(filterMargin) / float(resolution)) + 1);
+        return {perspectiveView(light.position, light.direction, fov, bounds, resolution)};
+    }
     // A cube of six 90-degree views, a little wider so filtering at a face's edge stays inside it.
     const int resolution = light.shadow.resolution > 0 ? light.shadow.resolution : 1024;
     const float fov = 2 * glm::degrees(std::atan(1 + 2.0f * filterMargin / resolution));
@@ -165,6 +180,10 @@ ShadowMaps::ShadowMaps(const Scene& scene, const RenderOptions& options) : m_sce
         for (const ShadowView& view : views)
             maps.push_back(renderDepth(scene, view, threadCount(options)));
     }
+}
+
+bool ShadowMaps::wholeLight(std::size_t light) const {
+    return m_scene.lights[light].type == LightType::Area;
 }
 
 float ShadowMaps::visible(std::size_t index, const SurfacePoint& point, const Incidence& in) const {

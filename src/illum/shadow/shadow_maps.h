@@ -28,9 +28,14 @@ struct ShadowView {
     Matrix4 clipFromWorld() const { return clipFromCamera * cameraFromWorld; }
 };
 
+/// The widest field of view, in degrees, of an area light's one map: what lies farther off the
+/// light's normal is taken as lit (it gets little of the light: cos(theta') < cos 75 = 0.26).
+inline constexpr float kAreaMapFov = 150;
+
 /// The views of a light's maps: none for an ambient light or an empty scene (`bounds`), one for
-/// a directional or spot light, six for a point light. A directional light's map covers what
-/// the camera sees of the scene, at the image's `aspect`.
+/// a directional, spot or area light, six for a point light. A directional light's map covers
+/// what the camera sees of the scene, at the image's `aspect`; an area light's is drawn from its
+/// centre along its normal, as wide as the scene seen from there, up to kAreaMapFov.
 std::vector<ShadowView> shadowViews(const Scene& scene, const Light& light, const Bounds& bounds,
                                     float aspect);
 
@@ -51,8 +56,10 @@ public:
     ShadowMaps(const Scene& scene, const RenderOptions& options);
     float visible(std::size_t light, const SurfacePoint& point,
                   const Incidence& incidence) const override;
+    /// An area light is looked up once, from its centre.
+    bool wholeLight(std::size_t light) const override;
 
-    /// The maps of light i: none for ambient, one for directional and spot, six for point.
+    /// The maps of light i: none for ambient, one for directional, spot and area, six for point.
     const std::vector<DepthMap>& maps(std::size_t light) const { return m_maps[light]; }
 
 private:
