@@ -85,8 +85,8 @@ void decodePng(const std::string& bytes, std::uint64_t maxBytes, Decoded& out) {
     png_read_info(png, info);
     const png_uint_32 width = png_get_image_width(png, info),
                       height = png_get_image_height(png, info);
-    if (std::string problem = sizeProblem(width, height, maxBytes); !problem.empty()) {
-        out.error = problem;
+    out.error = sizeProblem(width, height, maxBytes); // no object may live across the longjmp below
+    if (!out.error.empty()) {
         png_error(png, "too large");
     }
     png_set_expand(png); // palette to RGB, grey below 8 bits to 8, tRNS to an alpha channel
@@ -138,9 +138,9 @@ void decodeJpeg(const std::string& bytes, std::uint64_t maxBytes, Decoded& out) 
     jpeg_mem_src(&info, reinterpret_cast<const unsigned char*>(bytes.data()),
                  static_cast<unsigned long>(bytes.size()));
     jpeg_read_header(&info, TRUE);
-    if (std::string problem = sizeProblem(info.image_width, info.image_height, maxBytes);
-        !problem.empty()) {
-        out.error = problem;
+    out.error = sizeProblem(info.image_width, info.image_height,
+                            maxBytes); // no object may live across the longjmp below
+    if (!out.error.empty()) {
         std::longjmp(error.jump, 1);
     }
     if (info.jpeg_color_space == JCS_CMYK || info.jpeg_color_space == JCS_YCCK) {
