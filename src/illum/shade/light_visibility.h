@@ -1,6 +1,6 @@
 // The one question shadows answer: how much of light i reaches a surface point.
-// In: a light's index, the point, and how the light arrives there. Out: 1 where lit, 0 in
-// shadow, between at a filtered edge.
+// In: a light's index, the point, and how the light arrives there. Out: per channel, 1 where lit,
+// 0 in shadow, between at a filtered edge or behind coloured glass.
 #pragma once
 
 #include <cstddef>
@@ -35,8 +35,10 @@ struct Incidence {
 class LightVisibility {
 public:
     virtual ~LightVisibility() = default;
-    virtual float visible(std::size_t light, const SurfacePoint& point,
-                          const Incidence& incidence) const = 0;
+    /// The light's transmittance to the point, per channel: a shadow map's share of passing
+    /// texels (grey), or the product of the k_t of the transparent surfaces a shadow ray passes.
+    virtual Colour visible(std::size_t light, const SurfacePoint& point,
+                           const Incidence& incidence) const = 0;
     /// Whether visible() answers for the whole of area light i, asked once with the incidence
     /// from its centre (shadow maps: percentage-closer soft shadows), rather than once for each
     /// point taken on it (shadow rays: one ray to each).

@@ -132,9 +132,8 @@ namespace {
 template <class Shadow>
 Colour lightShare(const SurfacePoint& point, const Material& material, SpecularModel model,
                   Colour ip, const Incidence& in, Vector3 toViewer, Shadow shadow) {
-    float factor = in.falloff;
     const float diffuse = lambert(point.normal, in.toLight);
-    if (factor == 0)
+    if (in.falloff == 0)
         return Colour(0);
     if (diffuse == 0) {
         if (material.translucency == Colour(0))
@@ -142,12 +141,16 @@ Colour lightShare(const SurfacePoint& point, const Material& material, SpecularM
         // A light behind a thin surface: what passes through, diffusely. Shadows are asked
         // from the side the light is on.
         const float through = lambert(-point.normal, in.toLight);
-        if (through > 0)
-            factor *=
-                shadow(true, SurfacePoint{point.position, -point.normal, true, point.seed}, in);
+        const Colour factor =
+            through > 0
+                ? in.falloff * shadow(true,
+                                      SurfacePoint{point.position, -point.normal, true, point.seed},
+                                      in)
+                : Colour(in.falloff);
         return factor * through * ip * material.translucency;
     }
-    if ((factor *= shadow(false, point, in)) == 0)
+    const Colour factor = in.falloff * shadow(false, point, in); // S per channel
+    if (factor == Colour(0))
         return Colour(0);
     Colour term = material.kd * diffuse * material.colour;
     if (material.ks != Colour(0))
@@ -174,7 +177,7 @@ Colour illuminate(const SurfacePoint& point, const Material& material, SpecularM
                 continue;
             intensity += lightShare(point, material, model, light.colour, *in, toViewer,
                                     [&](bool, const SurfacePoint& side, const Incidence& at) {
-                                        return shadows ? shadows->visible(i, side, at) : 1.0f;
+                                        return shadows ? shadows->visible(i, side, at) : Colour(1);
                                     });
             continue;
         }
@@ -191,7 +194,7 @@ Colour illuminate(const SurfacePoint& point, const Material& material, SpecularM
                 lightShare(point, material, model, light.colour, *in, toViewer,
                            [&](bool back, const SurfacePoint& side, const Incidence& at) {
                                fromBehind = back;
-                               return shadows && !whole ? shadows->visible(i, side, at) : 1.0f;
+                               return shadows && !whole ? shadows->visible(i, side, at) : Colour(1);
                            });
             (fromBehind ? behind : front) += share;
         }

@@ -137,7 +137,7 @@ Colour emissiveAndAmbient(const Material& material, const std::vector<Light>& li
 /// I = ke + ka Ia Od + sum over lights of f_att spot S (kd Ip max(0, N.L) Od + ks Ip spec),
 /// with no specular where N.L <= 0, and only ke + ka Ia Od on a back face (one-sided lighting).
 /// V points toward `viewer` (the eye, or where a reflected ray left); S is the light's visibility
-/// from `shadows` (1 without shadows); ambient and emission are never shadowed. A translucent
+/// from `shadows`, per channel (1 without shadows; coloured behind coloured glass); ambient and emission are never shadowed. A translucent
 /// material (k_tl) adds f_att spot S k_tl Ip max(0, -N.L) for each light behind the surface.
 /// An area light of radiance L is the same sum over its lightSamples() points, each with
 /// Ip = L and f_att = A cos(theta') / (n d^2), and S asked for each point (shadow rays) or once

@@ -33,8 +33,8 @@ class CountedShadowRays final : public LightVisibility {
 public:
     CountedShadowRays(const LightVisibility& rays, RayCounts& counts)
         : m_rays(rays), m_counts(counts) {}
-    float visible(std::size_t light, const SurfacePoint& point,
-                  const Incidence& incidence) const override {
+    Colour visible(std::size_t light, const SurfacePoint& point,
+                   const Incidence& incidence) const override {
         ++m_counts.shadow;
         return m_rays.visible(light, point, incidence);
     }

@@ -186,11 +186,12 @@ bool ShadowMaps::wholeLight(std::size_t light) const {
     return m_scene.lights[light].type == LightType::Area;
 }
 
-float ShadowMaps::visible(std::size_t index, const SurfacePoint& point, const Incidence& in) const {
+Colour ShadowMaps::visible(std::size_t index, const SurfacePoint& point,
+                           const Incidence& in) const {
     const Light& light = m_scene.lights[index];
     const std::vector<DepthMap>& maps = m_maps[index];
     if (maps.empty())
-        return 1;
+        return Colour(1);
     // Pass 2: look up a point moved toward the light by the bias and along the normal by the
     // normal offset, in texels at the point's distance (larger where texels are coarse) and at
     // least half the filter's width, so the kernel's taps stay in front of the surface.
@@ -221,7 +222,7 @@ float ShadowMaps::visible(std::size_t index, const SurfacePoint& point, const In
     const Point3 p = moved(*map);
     const Point4 clip = map->clipFromWorld * Point4(p, 1);
     if (clip.w <= 0)
-        return 1;
+        return Colour(1);
     const float key = map->perspective ? 1 / clip.w : (1 - clip.z / clip.w) / 2;
     const float u = (clip.x / clip.w * 0.5f + 0.5f) * float(map->resolution);
     const float v = (0.5f - clip.y / clip.w * 0.5f) * float(map->resolution);
@@ -239,7 +240,7 @@ float ShadowMaps::visible(std::size_t index, const SurfacePoint& point, const In
             lit += key >= map->depth[std::size_t(y) * map->resolution + x];
         }
     }
-    return float(lit) / float(total);
+    return Colour(float(lit) / float(total));
 }
 
 } // namespace illum

@@ -54,8 +54,10 @@ struct DepthMap {
 class ShadowMaps : public LightVisibility {
 public:
     ShadowMaps(const Scene& scene, const RenderOptions& options);
-    float visible(std::size_t light, const SurfacePoint& point,
-                  const Incidence& incidence) const override;
+    /// The share of the percentage-closer kernel's texels that pass, the same in every channel:
+    /// a map stores the nearest surface only, so every surface is taken as opaque.
+    Colour visible(std::size_t light, const SurfacePoint& point,
+                   const Incidence& incidence) const override;
     /// An area light is looked up once, from its centre.
     bool wholeLight(std::size_t light) const override;
 
