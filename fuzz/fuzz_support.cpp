@@ -45,6 +45,14 @@ public:
             << "newmtl red\nKd 1 0 0\nKs 0.5 0.5 0.5\nNs 20\nillum 2\n";
         // The gallery's scenes name models/bunny.obj; as seeds they reach further if it exists,
         // and a tetrahedron loads in microseconds where the bunny takes milliseconds.
+        // A 2 x 2 RGB PNG for the MTL seeds' texture maps to name.
+        static const char kTexture[] =
+            "\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x00\x02"
+            "\x00\x00\x00\x02\x08\x02\x00\x00\x00\xfd\xd4\x9a\x73\x00\x00\x00\x12\x49\x44\x41"
+            "\x54\x78\x9c\x63\xf8\xcf\xc0\xc0\x00\xc2\x0c\xff\x81\x00\x00\x1f\xee\x05\xfb\x0b"
+            "\xd9\x68\x8b\x00\x00\x00\x00\x49\x45\x4e\x44\xae\x42\x60\x82";
+        std::ofstream(m_path + "/tex.png", std::ios::binary)
+            .write(kTexture, std::streamsize(sizeof kTexture - 1));
         std::filesystem::create_directory(m_path + "/models");
         std::ofstream(m_path + "/models/bunny.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
                                                        "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";

@@ -16,8 +16,9 @@ namespace illum::fuzz {
 /// a fuzzer then finds the inputs that get past a limit, not the ones that merely reach it.
 Limits smallLimits();
 
-/// A folder of this process's own, made once, removed at exit, holding tri.obj, tri.mtl and
-/// models/bunny.obj (so that a scene's "mesh" or an OBJ's "mtllib" can name something real).
+/// A folder of this process's own, made once, removed at exit, holding tri.obj, tri.mtl,
+/// tex.png (a 2 x 2 RGB image) and models/bunny.obj (so that a scene's "mesh" or an OBJ's "mtllib"
+/// can name something real).
 const std::string& workFolder();
 
 /// The bytes as a string.

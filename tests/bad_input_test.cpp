@@ -366,10 +366,33 @@ std::vector<BadInput> badInputs() {
          "{in}/obj/kd-two-numbers.mtl:2:1: Kd of material shiny needs 1 or 3 numbers, this one "
          "has 2",
          objRow("kd-two-numbers.obj")},
-        {"MtlIorZero", objArgs(),
-         "{in}/obj/ni-zero.mtl:3:4: Ni of material glass must be a number greater than 0, at most "
-         "1e+06",
-         objRow("ni-zero.obj")},
+        {"MtlIorNegative", objArgs(),
+         "{in}/obj/ni-negative.mtl:3:4: Ni of material glass must be a number from 0 to 1e+06",
+         objRow("ni-negative.obj")},
+        // MTL texture maps: the file at the MTL's line and column of its name.
+        {"MtlMapFileMissing", objArgs(),
+         "{in}/obj/map-missing-file.mtl:3:15: map_Kd of material m: texture file "
+         "{in}/obj/missing.png: cannot open: No such file or directory",
+         objRow("map-missing-file.obj")},
+        {"MtlMapNotAnImage", objArgs(),
+         "{in}/obj/map-not-an-image.mtl:2:7: map_d of material m: texture "
+         "{in}/obj/not-an-image.png: not a PNG or JPEG file",
+         objRow("map-not-an-image.obj")},
+        {"MtlMapClampNeitherOnNorOff", objArgs(),
+         "{in}/obj/map-clamp-yes.mtl:2:15: map_Ks of material m: -clamp must be on or off",
+         objRow("map-clamp-yes.obj")},
+        {"MtlMapOutsideTheModelsFolder", "{tmp}/scene.json",
+         "{tmp}/model/mesh.mtl:2:8: map_Kd of material m: texture file {tmp}/secret.png is "
+         "outside the model's folder; allow its folder with --allow-path",
+         [](const fs::path& tmp) {
+             fs::create_directory(tmp / "model");
+             fs::copy_file(kInputs / "obj" / "not-an-image.png", tmp / "secret.png");
+             writeFile(tmp / "model" / "mesh.mtl", "newmtl m\nmap_Kd ../secret.png\n");
+             writeFile(tmp / "model" / "mesh.obj",
+                       "mtllib mesh.mtl\nusemtl m\n" +
+                           readFile(kInputs / "obj" / "four-triangles.obj"));
+             meshScene(tmp, "model/mesh.obj");
+         }},
         {"MtlDissolveAboveOne", objArgs(),
          "{in}/obj/d-above-one.mtl:3:3: d of material glass must be a number from 0 to 1",
          objRow("d-above-one.obj")},

@@ -8,33 +8,13 @@
 
 #include "core/error.h"
 #include "core/limits.h"
+#include "test_util.h"
 #include "texture/image_file.h"
 
 namespace illum {
 namespace {
 
-// A PNG in memory: `samples` row by row, `channels` a texel, of `bits` bits (16: big-endian).
-std::string pngOf(int width, int height, int colourType, int bits,
-                  const std::vector<unsigned char>& samples) {
-    std::string out;
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-    png_infop info = png_create_info_struct(png);
-    png_set_write_fn(
-        png, &out,
-        [](png_structp p, png_bytep data, png_size_t n) {
-            static_cast<std::string*>(png_get_io_ptr(p))->append(reinterpret_cast<char*>(data), n);
-        },
-        nullptr);
-    png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), bits, colourType,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    const std::size_t row = samples.size() / std::size_t(height);
-    for (int y = 0; y < height; ++y)
-        png_write_row(png, samples.data() + std::size_t(y) * row);
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
-    return out;
-}
+using test::pngOf;
 
 // CRC-32 as PNG chunks carry it (ISO 3309), bit by bit.
 std::uint32_t crc32(const std::string& bytes) {

@@ -71,7 +71,6 @@ const std::vector<std::string> kRefused = {
     "OBJ/box_UTF16BE.obj",
     "OBJ/empty_mat.obj",
     "OBJ/number_formats.obj",
-    "OBJ/regr_3429812.obj",
     "PLY/issue623.ply",
     "PLY/pond.0.ply",
     "glTF/BoxTextured-glTF-Binary/BoxTextured.glb",

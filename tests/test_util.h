@@ -43,6 +43,13 @@ std::string gridObj(int n);
 /// through the origin, and cycles run through them all, the depth sort's worst case.
 std::string crossingTrianglesObj(int count);
 
+/// A PNG in memory: `samples` row by row (row 0 the top), of libpng's `colourType` (its
+/// PNG_COLOR_TYPE_* value) and `bits` bits a sample (16: big-endian).
+std::string pngOf(int width, int height, int colourType, int bits,
+                  const std::vector<unsigned char>& samples);
+/// An 8-bit RGB PNG of `rgb` (three samples a texel, row 0 the top).
+std::string rgbPng(int width, int height, const std::vector<unsigned char>& rgb);
+
 /// A file's bytes, or "" if it cannot be read.
 std::string readFile(const std::filesystem::path& path);
 

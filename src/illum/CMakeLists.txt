@@ -17,6 +17,7 @@ add_library(illum
     scene/json_reader.cpp
     scene/load_budget.cpp
     scene/mesh.cpp
+    scene/model_textures.cpp
     scene/mtl_loader.cpp
     scene/obj_loader.cpp
     scene/ply_loader.cpp

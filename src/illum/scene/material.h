@@ -23,12 +23,14 @@ struct TextureMap {
     explicit operator bool() const { return texture != nullptr; }
 };
 
-/// What textures may drive: each multiplies its coefficient per channel (shininess and alpha by
-/// the first channel).
+/// What textures may drive: each multiplies its coefficient per channel (shininess by the first
+/// channel); `alpha` cuts the surface out (MTL map_d).
 struct MaterialMaps {
     TextureMap colour; // Od: MTL map_Kd, since Kd becomes Od
     TextureMap ka, kd, ks, ke, shininess;
+    TextureMap alpha; // cut-out: MTL map_d; what a sample does with it is the renderers'
 
+    /// Whether a map modulates the lighting equation's coefficients (alpha does not).
     bool any() const { return colour || ka || kd || ks || ke || shininess; }
 };
 

@@ -11,6 +11,8 @@
 
 namespace illum {
 
+class ModelTextures;
+
 /// The materials of an OBJ's material files, in the order they are defined.
 struct MtlLibrary {
     std::vector<Material> materials;
@@ -18,9 +20,11 @@ struct MtlLibrary {
 };
 
 /// Reads the materials of one MTL file (`text`, lines ending at LF) into `library`. A name
-/// already defined keeps its first definition; warnings are "FILE:LINE: what".
+/// already defined keeps its first definition; warnings are "FILE:LINE: what" (an unknown
+/// texture map option's "FILE:LINE:COLUMN: what"). The texture maps' files are opened through
+/// `textures`, relative to `file`'s folder; without it their statements are checked only.
 void readMtl(const std::string& text, const std::string& file, MtlLibrary& library,
-             std::vector<std::string>& warnings);
+             std::vector<std::string>& warnings, ModelTextures* textures = nullptr);
 
 /// The statements of one newmtl block illum uses, with the MTL specification's defaults where a
 /// block leaves one out: colours black, Tf white, opaque (d 1), Ni 1, illum 2 (what exporters
@@ -32,6 +36,8 @@ struct MtlStatements {
     float Ni = 1; // index of refraction
     float d = 1;  // dissolve: 1 opaque, 0 clear (Tr = 1 - d)
     int illum = 2;
+    MaterialMaps
+        maps; // map_Kd -> colour, map_Ka, map_Ks, map_Ke, map_Ns -> shininess, map_d -> alpha
 };
 
 /// The largest Ni an MTL file may give (the scene's "ior" has the same bound).
@@ -40,7 +46,8 @@ inline constexpr double kLargestIor = 1e6;
 /// The illum material for an MTL material: Kd -> colour, Ka -> ka, Ks, Ke, Ns, and by the
 /// illumination model (docs/scene-format.md): 0 unlit, 1 no highlights, 2 everything, 3 k_r = Ks,
 /// 4 k_r = Ks and k_t = (1 - d) Tf at ior 1, 5 Fresnel at ior Ni, 6 k_r = Ks and k_t = (1 - d) Tf
-/// at ior Ni, 7 Fresnel and k_t = (1 - d) Tf at ior Ni.
+/// at ior Ni, 7 Fresnel and k_t = (1 - d) Tf at ior Ni. The maps go onto their slots (under
+/// illum 0, map_Kd drives the emission the colour became).
 Material materialFromMtl(const std::string& name, const MtlStatements& mtl);
 
 } // namespace illum

@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <unordered_map>
 
 #include "core/error.h"
 #include "scene/input_file.h"
 #include "scene/load_budget.h"
+#include "scene/model_textures.h"
 #include "scene/mtl_loader.h"
 #include "scene/obj_text.h"
 #include "scene/triangulate.h"
@@ -76,8 +78,9 @@ public:
         m_counts[0] = counts.vertices;
         m_counts[1] = counts.textures;
         m_counts[2] = counts.normals;
-        checkLoadMemory(m_file, objLoadBytes(m_text.size(), counts), m_bytesBefore, m_limits,
-                        "about ");
+        const std::uint64_t loadBytes = objLoadBytes(m_text.size(), counts);
+        checkLoadMemory(m_file, loadBytes, m_bytesBefore, m_limits, "about ");
+        m_images.emplace(m_folder, m_limits, m_bytesBefore + loadBytes);
         m_positions.reserve(counts.vertices);
         m_textures.reserve(counts.textures);
         m_normals.reserve(counts.normals);
@@ -86,6 +89,9 @@ public:
         m_model.files.push_back(m_file);
         forEachStatement(m_text, [&](const ObjStatement& s) { statement(s); });
         buildMeshes();
+        m_model.textureBytes = m_images->bytes();
+        m_model.files.insert(m_model.files.end(), m_images->files().begin(),
+                             m_images->files().end());
         return std::move(m_model);
     }
 
@@ -293,7 +299,7 @@ private:
         std::string text = readInputFile(path.string(), m_limits.maxMtlBytes);
         endLinesWithLf(text);
         m_model.files.push_back(path.string());
-        readMtl(text, path.string(), m_library, m_model.warnings);
+        readMtl(text, path.string(), m_library, m_model.warnings, &*m_images);
     }
 
     // The folder with links and dot-dots resolved, or as given where that fails.
@@ -409,6 +415,7 @@ private:
     int m_material = -1;
     std::set<std::string> m_mtlNames;
     MtlLibrary m_library;
+    std::optional<ModelTextures> m_images; // the MTL maps' textures, once the counts are known
     ObjModel m_model;
 };
 

@@ -19,7 +19,8 @@ struct ObjModel {
     std::vector<Mesh> meshes;          // Mesh::material indexes `materials`, or is -1 for none
     std::vector<Material> materials;   // from the MTL files, mapped as docs/scene-format.md says
     std::vector<std::string> warnings; // "FILE:LINE: what", e.g. a missing MTL file
-    std::vector<std::string> files;    // the OBJ and every MTL file read, as opened
+    std::vector<std::string> files;    // the OBJ and every MTL and texture file read, as opened
+    std::uint64_t textureBytes = 0;    // what the materials' decoded textures hold
 };
 
 /// Loads an OBJ; polygons are triangulated by ear clipping in their own plane (so concave ones

@@ -660,6 +660,7 @@ private:
             throw;
         }
         shared.parsed = true;
+        m_bytes += shared.model.textureBytes; // held by the scene's materials from now on
         for (Mesh& mesh : shared.model.meshes) {
             // What the scene holds is then what is counted (the loader's vectors grow by
             // doubling), within the loading's own peak.
