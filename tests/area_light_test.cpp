@@ -217,6 +217,48 @@ TEST(AreaLight, ShadowRaysPutThePenumbraWhereSimilarTrianglesDo) {
     EXPECT_EQ(share[pixelOf(1.8f)], 0.0f);
 }
 
+// Percentage-closer soft shadows: the penumbra's far edge from one map at the light's centre, at
+// three heights of the sphere, where similar triangles put it (and the shadow rays find it, in
+// the test above): within 2 pixels, as the shadow rays are held to, and wider the higher the
+// sphere. (Measured: within 1 pixel of the prediction and of the shadow rays at each height,
+// penumbrae 12, 16 and 21 pixels wide.)
+TEST(AreaLight, ShadowMapsWidenThePenumbraAsSimilarTrianglesDo) {
+    int narrower = 0;
+    for (float height : {0.5f, 0.7f, 0.9f}) {
+        SCOPED_TRACE(height);
+        const Image open = renderScene(penumbraScene("none", height, 64));
+        const std::vector<float> map =
+            visibleShare(renderScene(penumbraScene("map", height, 64)), open);
+        const std::vector<float> ray =
+            visibleShare(renderScene(penumbraScene("ray", height)), open);
+        const auto [umbra, penumbra] = predictedFarEdge(height);
+        const auto [mapUmbra, mapPenumbra] = measuredFarEdge(map, pixelOf(1.2f));
+        ASSERT_EQ(map[pixelOf(1.2f)], 0.0f) << "the search starts in the umbra";
+        EXPECT_NEAR(mapUmbra, pixelOf(umbra), 2) << "umbra ends at x = " << umbra;
+        EXPECT_NEAR(mapPenumbra, pixelOf(penumbra), 2) << "penumbra ends at x = " << penumbra;
+        EXPECT_NEAR(map[(pixelOf(umbra) + pixelOf(penumbra)) / 2], 0.5f, 0.2f);
+        EXPECT_GT(mapPenumbra - mapUmbra, narrower + 2) << "wider than at the height below";
+        narrower = mapPenumbra - mapUmbra;
+    }
+}
+
+// Against the shadow rays, which are exact in expectation: scenes 22 and 23 under both methods
+// at 160 x 120, the pixels that differ by more than 0.05 (a twentieth of full white), noise in
+// both and the map's single layer of blockers. (Measured: 346 and 341 of 19,200, 1.8%.)
+TEST(AreaLight, SoftShadowMapsAgreeWithShadowRaysButForAFewPixels) {
+    for (const char* name : {"22-area-light-soft-shadows.json", "23-soft-shadow-maps.json"}) {
+        SceneFile file = loadScene(std::string(ILLUM_SOURCE_DIR) + "/scenes/" + name);
+        file.options.width = 160;
+        file.options.height = 120;
+        RenderOptions map = file.options, ray = file.options;
+        map.shadows = Shadows::Map;
+        ray.shadows = Shadows::Ray;
+        const ImageDifference d =
+            compareImages(renderScene(file.scene, map), renderScene(file.scene, ray), 0.05f);
+        EXPECT_LT(d.differingPixels, 160 * 120 / 40) << name; // 2.5%
+    }
+}
+
 TEST(AreaLight, SameBytesOnEveryThreadCount) {
     SceneFile file = penumbraScene("ray", kSphereHeight, 16);
     file.options.samples = 4;
@@ -247,6 +289,10 @@ void expectGallerySceneAgrees(const std::string& name) {
 
 TEST(AreaLight, TheSoftShadowGallerySceneAgreesUnderEveryAlgorithm) {
     expectGallerySceneAgrees("22-area-light-soft-shadows.json");
+}
+
+TEST(AreaLight, TheSoftShadowMapGallerySceneAgreesUnderEveryAlgorithm) {
+    expectGallerySceneAgrees("23-soft-shadow-maps.json");
 }
 
 } // namespace

@@ -49,6 +49,7 @@ add_library(illum
     shadow/shadow_maps.cpp
     shadow/shadow_rays.cpp
     shadow/shadows.cpp
+    shadow/soft_shadow_map.cpp
     render.cpp
     render_memory.cpp
     report/compare.cpp

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <vector>
 
-#include "hsr/render_shading.h"
 #include "hsr/depth_sort.h"
+#include "hsr/render_shading.h"
 #include "raster/assemble.h"
 #include "raster/rasterize.h"
 #include "raster/tile_renderer.h"
@@ -120,6 +120,8 @@ std::uint64_t shadowMapBytes(const Scene& scene, const RenderOptions& options, c
         for (const ShadowView& view : shadowViews(scene, light, bounds, aspect)) {
             const std::uint64_t side = std::uint64_t(view.resolution);
             maps += side * side * sizeof(float);
+            if (light.type == LightType::Area) // percentage-closer soft shadows' pyramid
+                maps += SoftShadowMap::pyramidBytes(view.resolution);
             const Viewport viewport{view.resolution, view.resolution};
             largestPass = std::max(
                 largestPass,

@@ -104,23 +104,24 @@ std::optional<Incidence> incidence(const Light& light, Point3 point) {
     return in;
 }
 
+Point3 areaLightPoint(const Light& light, int sample, std::uint32_t seed) {
+    const std::uint32_t a = hashMix(seed), b = hashMix(a ^ 0x27d4eb2fu);
+    const glm::vec2 s = latticePoint(sample, light.samples, {unitFloat(a), unitFloat(b)});
+    if (light.shape == AreaShape::Rectangle)
+        return light.position + (s.x - 0.5f) * light.u + (s.y - 0.5f) * light.v;
+    const Vector3 n = light.direction;
+    const Vector3 helper = std::abs(n.x) > 0.9f ? Vector3(0, 1, 0) : Vector3(1, 0, 0);
+    const Vector3 t = glm::normalize(glm::cross(helper, n)), bitangent = glm::cross(n, t);
+    const glm::vec2 d = light.radius * concentricDisc(s);
+    return light.position + d.x * t + d.y * bitangent;
+}
+
 std::optional<Incidence> incidence(const Light& light, Point3 point, int sample,
                                    std::uint32_t seed) {
     if (light.type != LightType::Area)
         return incidence(light, point);
-    const std::uint32_t a = hashMix(seed), b = hashMix(a ^ 0x27d4eb2fu);
-    const glm::vec2 s = latticePoint(sample, light.samples, {unitFloat(a), unitFloat(b)});
-    Point3 y;
-    if (light.shape == AreaShape::Rectangle) {
-        y = light.position + (s.x - 0.5f) * light.u + (s.y - 0.5f) * light.v;
-    } else {
-        const Vector3 n = light.direction;
-        const Vector3 helper = std::abs(n.x) > 0.9f ? Vector3(0, 1, 0) : Vector3(1, 0, 0);
-        const Vector3 t = glm::normalize(glm::cross(helper, n)), bitangent = glm::cross(n, t);
-        const glm::vec2 d = light.radius * concentricDisc(s);
-        y = light.position + d.x * t + d.y * bitangent;
-    }
-    return fromAreaPoint(light, point, y, light.area() / float(light.samples));
+    return fromAreaPoint(light, point, areaLightPoint(light, sample, seed),
+                         light.area() / float(light.samples));
 }
 
 namespace {

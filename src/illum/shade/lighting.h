@@ -122,6 +122,11 @@ inline int lightSamples(const Light& light) {
 std::optional<Incidence> incidence(const Light& light, Point3 point, int sample,
                                    std::uint32_t seed);
 
+/// Point `sample` of an area light's `samples` points, as incidence() takes them for `seed`: a
+/// rank-1 lattice over the rectangle (or the disc, by Shirley & Chiu's concentric map), shifted
+/// as a whole by a hash of `seed`.
+Point3 areaLightPoint(const Light& light, int sample, std::uint32_t seed);
+
 /// Depth cueing: I' = s I + (1 - s) I_fog, s = s_front before z_front, s_back beyond z_back,
 /// linear between, z the eye-space depth along the view axis.
 float depthCueFactor(const Fog& fog, float zEye);
@@ -137,11 +142,11 @@ Colour emissiveAndAmbient(const Material& material, const std::vector<Light>& li
 /// I = ke + ka Ia Od + sum over lights of f_att spot S (kd Ip max(0, N.L) Od + ks Ip spec),
 /// with no specular where N.L <= 0, and only ke + ka Ia Od on a back face (one-sided lighting).
 /// V points toward `viewer` (the eye, or where a reflected ray left); S is the light's visibility
-/// from `shadows`, per channel (1 without shadows; coloured behind coloured glass); ambient and emission are never shadowed. A translucent
-/// material (k_tl) adds f_att spot S k_tl Ip max(0, -N.L) for each light behind the surface.
-/// An area light of radiance L is the same sum over its lightSamples() points, each with
-/// Ip = L and f_att = A cos(theta') / (n d^2), and S asked for each point (shadow rays) or once
-/// for the whole light (shadow maps, LightVisibility::wholeLight).
+/// from `shadows`, per channel (1 without shadows; coloured behind coloured glass); ambient and
+/// emission are never shadowed. A translucent material (k_tl) adds f_att spot S k_tl Ip max(0,
+/// -N.L) for each light behind the surface. An area light of radiance L is the same sum over its
+/// lightSamples() points, each with Ip = L and f_att = A cos(theta') / (n d^2), and S asked for
+/// each point (shadow rays) or once for the whole light (shadow maps, LightVisibility::wholeLight).
 Colour illuminate(const SurfacePoint& point, const Material& material, SpecularModel model,
                   const std::vector<Light>& lights, Point3 viewer,
                   const LightVisibility* shadows = nullptr);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/hash.h"
 #include "core/parallel.h"
 #include "raster/rasterize.h"
 #include "raster/tile_renderer.h"
@@ -33,7 +34,8 @@ Point3 corner(const Bounds& b, int i) {
 // z-buffer uses (an orthographic view tests NDC z; a perspective one 1/w).
 DepthMap renderDepth(const Scene& scene, const ShadowView& view, int threads) {
     const int resolution = view.resolution;
-    DepthMap map{view.clipFromWorld(),
+    DepthMap map{view.cameraFromWorld,
+                 view.clipFromWorld(),
                  view.depth.onW,
                  resolution,
                  view.texelAtUnitDistance,
@@ -180,6 +182,10 @@ ShadowMaps::ShadowMaps(const Scene& scene, const RenderOptions& options) : m_sce
         for (const ShadowView& view : views)
             maps.push_back(renderDepth(scene, view, threadCount(options)));
     }
+    for (std::size_t i = 0; i < scene.lights.size(); ++i)
+        m_soft.push_back(scene.lights[i].type == LightType::Area && !m_maps[i].empty()
+                             ? std::make_unique<SoftShadowMap>(m_maps[i][0], scene.lights[i])
+                             : nullptr);
 }
 
 bool ShadowMaps::wholeLight(std::size_t light) const {
@@ -220,6 +226,10 @@ Colour ShadowMaps::visible(std::size_t index, const SurfacePoint& point,
         map = &maps[axis * 2 + (d[axis] < 0)];
     }
     const Point3 p = moved(*map);
+    if (m_soft[index]) // an area light: seeded apart from the other lights
+        return Colour(m_soft[index]->visible(
+            *map, p, point.normal,
+            hashMix(point.seed ^ hashMix(std::uint32_t(index) + 0x3c6ef372u))));
     const Point4 clip = map->clipFromWorld * Point4(p, 1);
     if (clip.w <= 0)
         return Colour(1);

@@ -8,12 +8,14 @@
 // In: the scene and its lights. Out: visibility per light and point, 0 to 1.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "raster/clip.h"
 #include "render_options.h"
 #include "scene/scene.h"
 #include "shade/light_visibility.h"
+#include "shadow/soft_shadow_map.h"
 
 namespace illum {
 
@@ -41,6 +43,7 @@ std::vector<ShadowView> shadowViews(const Scene& scene, const Light& light, cons
 
 /// One depth map: a view of the scene from a light.
 struct DepthMap {
+    Matrix4 cameraFromWorld; // the light's view: the light at the origin, looking down -z
     Matrix4 clipFromWorld;
     bool perspective;
     int resolution;
@@ -58,7 +61,8 @@ public:
     /// a map stores the nearest surface only, so every surface is taken as opaque.
     Colour visible(std::size_t light, const SurfacePoint& point,
                    const Incidence& incidence) const override;
-    /// An area light is looked up once, from its centre.
+    /// An area light is looked up once, from its map at its centre, by percentage-closer soft
+    /// shadows (SoftShadowMap).
     bool wholeLight(std::size_t light) const override;
 
     /// The maps of light i: none for ambient, one for directional, spot and area, six for point.
@@ -67,6 +71,7 @@ public:
 private:
     const Scene& m_scene;
     std::vector<std::vector<DepthMap>> m_maps;
+    std::vector<std::unique_ptr<SoftShadowMap>> m_soft; // per light: an area light's, else null
 };
 
 } // namespace illum
