@@ -553,6 +553,23 @@ TEST_F(Cli, CompareVisionShowsOneRenderAsEachVisionSeesIt) {
         << r.err;
 }
 
+// A warning a render gives (here: Gouraud shading misses a spot's cone) reaches the user of
+// compare too, once, though every algorithm renders in a child process of its own.
+TEST_F(Cli, CompareSaysWhatTheRendersWarnedOfOnce) {
+    const std::string scene = m_dir.write("spot.json", R"({"image": {"width": 8, "height": 6},
+ "render": {"shading": "gouraud"},
+ "camera": {"eye": [0, 6, 8], "target": [0, 0, 0]},
+ "lights": [{"type": "spot", "position": [0.3, 4, 0.2], "direction": [0, -1, 0], "angle": 10}],
+ "objects": [{"plane": {"size": 10, "segments": 1}}]})");
+    const std::string warning = "illum: warning: spot light lights[0] falls on objects[0]";
+    for (const char* extra : {"", " --vision all"}) {
+        const CliResult r = run("compare " + quote(scene) + " -o " + quote(m_output) + extra);
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_TRUE(startsWith(r.err, warning)) << extra << ": " << r.err;
+        EXPECT_EQ(r.err.find(warning, 1), std::string::npos) << extra << ": " << r.err;
+    }
+}
+
 TEST_F(Cli, RenderTakesOneVision) {
     CliResult r = render(m_scene, "--vision all");
     EXPECT_EQ(r.status, 2);

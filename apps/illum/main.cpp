@@ -183,6 +183,11 @@ void checkEye(const Eye& eye) {
                          ": " + problem.message);
 }
 
+void printWarnings(const std::vector<std::string>& warnings) {
+    for (const std::string& warning : warnings)
+        std::fprintf(stderr, "illum: warning: %s\n", warning.c_str());
+}
+
 Limits limitsOf(const SceneFlags& flags) {
     Limits limits = flags.limits;
     if (flags.maxMemoryMiB)
@@ -213,8 +218,7 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision = true) {
         if (std::filesystem::equivalent(input, flags.output, error))
             throw UsageError("the output " + excerpt(flags.output, kQuotedPath) +
                              " is one of the scene's inputs (" + excerpt(input, kQuotedPath) + ")");
-    for (const std::string& warning : file.scene.warnings)
-        std::fprintf(stderr, "illum: warning: %s\n", warning.c_str());
+    printWarnings(file.scene.warnings);
     RenderOptions& options = file.options;
     if (flags.width) {
         options.width = *flags.width;
@@ -265,8 +269,7 @@ std::string renderNow(const SceneFlags& flags) {
     renderToFile(scene, options, flags.output, stats, limitsOf(flags));
     if (progress)
         progress->finish();
-    for (const std::string& warning : stats.warnings)
-        std::fprintf(stderr, "illum: warning: %s\n", warning.c_str());
+    printWarnings(stats.warnings);
     return flags.stats ? stats.report() : "";
 }
 
@@ -319,6 +322,7 @@ int compareVisions(const SceneFlags& flags, double timeout) {
         throw UsageError(run.error);
     if (!run.ok)
         throw std::runtime_error(run.error);
+    printWarnings(run.warnings);
     std::printf("%-14s %10.1f ms, seen by %zu visions\n", nameOf(kHsrNames, run.hsr).c_str(),
                 run.ms, eyes.size());
     writePng(visionSheet(run.image, eyes), flags.output, options.display);
@@ -342,7 +346,8 @@ int compareCommand(const SceneFlags& flags, double timeout) {
             std::printf("%-14s failed: %s\n", nameOf(kHsrNames, run.hsr).c_str(),
                         run.error.c_str());
     }
-    writePng(compareSheet(runs), flags.output);
+    printWarnings(warningsOf(runs));
+    writePng(compareSheet(runs), flags.output, options.display);
     return 0;
 }
 

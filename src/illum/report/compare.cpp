@@ -1,5 +1,6 @@
 #include "report/compare.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 
@@ -11,22 +12,27 @@ namespace illum {
 
 namespace {
 
-std::string serialize(const Image& image) {
+// What a child sends back: the image's size and pixels, then each warning on a line of its own.
+std::string serialize(const Image& image, const std::vector<std::string>& warnings) {
     std::string bytes(2 * sizeof(int) + image.pixels.size() * sizeof(Colour), '\0');
     std::memcpy(bytes.data(), &image.width, sizeof(int));
     std::memcpy(bytes.data() + sizeof(int), &image.height, sizeof(int));
     std::memcpy(bytes.data() + 2 * sizeof(int), image.pixels.data(),
                 image.pixels.size() * sizeof(Colour));
+    for (const std::string& warning : warnings)
+        bytes += warning + '\n';
     return bytes;
 }
 
-Image deserialize(const std::string& bytes) {
+void deserialize(const std::string& bytes, AlgorithmRun& run) {
     int size[2];
     std::memcpy(size, bytes.data(), sizeof size);
-    Image image(size[0], size[1]);
-    std::memcpy(image.pixels.data(), bytes.data() + sizeof size,
-                image.pixels.size() * sizeof(Colour));
-    return image;
+    run.image = Image(size[0], size[1]);
+    const std::size_t pixelBytes = run.image.pixels.size() * sizeof(Colour);
+    std::memcpy(run.image.pixels.data(), bytes.data() + sizeof size, pixelBytes);
+    std::size_t at = sizeof size + pixelBytes;
+    for (std::size_t end; (end = bytes.find('\n', at)) != std::string::npos; at = end + 1)
+        run.warnings.push_back(bytes.substr(at, end - at));
 }
 
 std::string format(const char* pattern, double a, double b = 0) {
@@ -47,12 +53,14 @@ std::vector<AlgorithmRun> runAlgorithms(const Scene& scene, const RenderOptions&
         Measured m = measureInChild(
             [&] {
                 Stats stats;
-                return serialize(render(scene, o, stats, limits));
+                const Image image = render(scene, o, stats, limits);
+                return serialize(image, stats.warnings);
             },
             timeoutSeconds);
-        AlgorithmRun run{hsr, m.ok, m.ok ? "" : m.result, m.inputError, m.ms, m.peakBytes, {}, {}};
+        AlgorithmRun run{hsr, m.ok, m.ok ? "" : m.result, m.inputError, m.ms, m.peakBytes, {},
+                         {},  {}};
         if (m.ok)
-            run.image = deserialize(m.result);
+            deserialize(m.result, run);
         runs.push_back(std::move(run));
     }
     const AlgorithmRun* reference = nullptr;
@@ -63,6 +71,15 @@ std::vector<AlgorithmRun> runAlgorithms(const Scene& scene, const RenderOptions&
         if (run.ok && reference)
             run.fromZBuffer = compareImages(run.image, reference->image, 1.5f / 255);
     return runs;
+}
+
+std::vector<std::string> warningsOf(const std::vector<AlgorithmRun>& runs) {
+    std::vector<std::string> all;
+    for (const AlgorithmRun& run : runs)
+        for (const std::string& warning : run.warnings)
+            if (std::find(all.begin(), all.end(), warning) == all.end())
+                all.push_back(warning);
+    return all;
 }
 
 Image compareSheet(const std::vector<AlgorithmRun>& runs) {

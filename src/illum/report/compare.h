@@ -23,7 +23,11 @@ struct AlgorithmRun {
     double peakBytes = 0;      // peak memory of the render above the loaded scene
     Image image;               // toned
     ImageDifference fromZBuffer;
+    std::vector<std::string> warnings; // what the render warned of (Stats::warnings)
 };
+
+/// Each warning of `runs`, once, in the order they first appear.
+std::vector<std::string> warningsOf(const std::vector<AlgorithmRun>& runs);
 
 /// Renders with each algorithm in `algorithms`, each in a child process to measure its memory;
 /// one that `limits` refuse is a failed run that says why.
