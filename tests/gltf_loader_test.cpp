@@ -1,7 +1,8 @@
 // glTF loading: node transforms (TRS, matrices, the hierarchy), strips and fans, the material
 // rule, what tinygltf does not check (accessors and buffer views against their buffers, indices,
-// finite positions, cycles, files outside the model's folder, nesting), and BoxTextured, the
-// Khronos sample, giving one image from each of its three encodings.
+// finite positions, cycles, files outside the model's folder, nesting), texture coordinates and
+// textures (a square whose texels are checked by hand), and BoxTextured, the Khronos sample,
+// giving one image from each of its three encodings.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -300,8 +301,101 @@ TEST(GltfLoader, AGltf1FileIsReadAsTheModelItDescribes) {
                                       "(its techniques and shaders are not used)");
 }
 
+// A square of side 2 facing +z whose base colour and emission are the image `imageUri` names,
+// sampled nearest with its edges clamped; TEXCOORD_0 puts the image's top-left corner (glTF's
+// (0, 0)) at the square's top-left corner.
+std::string texturedSquare(const std::string& imageUri) {
+    const std::string data = bytesOf(std::vector<float>{-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}) +
+                             bytesOf(std::vector<float>{0, 1, 1, 1, 1, 0, 0, 0}) +
+                             bytesOf(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3});
+    return R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
+                                    "indices": 2, "material": 0}]}],
+        "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}},
+                       "emissiveFactor": [1, 1, 1], "emissiveTexture": {"index": 0}}],
+        "textures": [{"source": 0, "sampler": 0}],
+        "samplers": [{"wrapS": 33071, "wrapT": 33071, "minFilter": 9728, "magFilter": 9728}],
+        "images": [{"uri": ")" +
+           imageUri + R"("}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": 4},
+                      {"bufferView": 1, "componentType": 5126, "type": "VEC2", "count": 4},
+                      {"bufferView": 2, "componentType": 5123, "type": "SCALAR", "count": 6}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
+                        {"buffer": 0, "byteOffset": 48, "byteLength": 32},
+                        {"buffer": 0, "byteOffset": 80, "byteLength": 12}],
+        "buffers": [{"byteLength": 92, "uri": "data:application/octet-stream;base64,)" +
+           base64(data) + R"("}]})";
+}
+
+// A 2 x 2 image: red, green on the top row; blue, white below.
+const std::string kFourTexels = test::fourTexelPng();
+
+TEST(GltfLoader, TexCoordsTurnToABottomLeftOriginAndTexturesToMaps) {
+    test::TempDir dir;
+    dir.write("four.png", kFourTexels);
+    const ObjModel model = parseGltf(texturedSquare("four.png"), (dir / "square.gltf").string());
+    ASSERT_EQ(model.meshes.size(), 1u);
+    const Mesh& mesh = model.meshes[0];
+    // glTF's v runs down the image, illum's up: v becomes 1 - v.
+    ASSERT_EQ(mesh.uvs.size(), 4u);
+    EXPECT_EQ(mesh.uvs[0], TexCoord(0, 0)); // (-1, -1), the bottom-left corner
+    EXPECT_EQ(mesh.uvs[2], TexCoord(1, 1)); // (1, 1), the top-right
+    ASSERT_EQ(model.materials.size(), 1u);
+    const MaterialMaps& maps = model.materials[0].maps;
+    ASSERT_TRUE(maps.colour);
+    ASSERT_TRUE(maps.ke);
+    EXPECT_EQ(maps.colour.texture, maps.ke.texture); // both colour: one decoding
+    EXPECT_EQ(maps.colour.texture->width(), 2);
+    EXPECT_EQ(maps.colour.sampling.wrap, TextureWrap::Clamp);
+    EXPECT_EQ(maps.colour.sampling.filter, TextureFilter::Nearest);
+    EXPECT_EQ(model.textureBytes, Texture::bytes(2, 2));
+    EXPECT_EQ(model.files.back(), (dir / "square.gltf").string()); // images come by tinygltf
+}
+
+// Unlit but for its emission, the square fills a 66 x 66 image (at the distance
+// 1 / tan(fov / 2) = 1), and each quarter shows its texel, the image's top row at the top: in
+// an external file, a data URI, and a .glb's buffer view alike.
+TEST(GltfLoader, ASquareShowsEachTexelInItsQuarter) {
+    test::TempDir dir;
+    dir.write("four.png", kFourTexels);
+    dir.write("file.gltf", texturedSquare("four.png"));
+    dir.write("data.gltf", texturedSquare("data:image/png;base64," + base64(kFourTexels)));
+    for (const char* file : {"file.gltf", "data.gltf"}) {
+        SCOPED_TRACE(file);
+        const SceneFile scene = test::sceneFileFromJson(
+            R"({"image": {"width": 66, "height": 66}, "render": {"shading": "phong"},
+                "camera": {"eye": [0, 0, 1], "target": [0, 0, 0], "fov": 90},
+                "lights": [], "objects": [{"mesh": ")" +
+                std::string(file) + R"("}]})",
+            dir.path().string());
+        const Image image = test::renderScene(scene);
+        test::expectFourTexelQuarters(image);
+    }
+}
+
+TEST(GltfLoader, AnImageThatCannotBeDrawnIsAnError) {
+    test::TempDir dir;
+    const std::string path = (dir / "square.gltf").string();
+    EXPECT_EQ(gltfError(texturedSquare("missing.png"), path),
+              path + ": images[0]: the image file missing.png cannot be read");
+    EXPECT_EQ(gltfError(texturedSquare("data:image/png;base64," + base64("not a PNG")), path),
+              path + ": materials[0].pbrMetallicRoughness.baseColorTexture: texture images[0]: "
+                     "not a PNG or JPEG file");
+    dir.write("four.png", kFourTexels);
+    std::string json = texturedSquare("four.png");
+    json.replace(json.find(R"("source": 0)"), 11, R"("source": 3)");
+    EXPECT_EQ(gltfError(json, path),
+              path + ": materials[0].pbrMetallicRoughness.baseColorTexture: textures[0] has no "
+                     "image it can use (source 3; an extension's image, such as KTX2 or WebP, is "
+                     "not read)");
+}
+
 const fs::path kSamples = "/usr/share/assimp/models/glTF2";
 
+// The three encodings hold one model, and give one image: but the .gltf + .bin's sampler (as
+// assimp's copy has it) mirrors its texture where the others repeat it, and the box's u runs from
+// 0 to 6 (a period a face), so that every other face shows the logo mirrored. With its wrap
+// made theirs, its image is theirs too, pixel for pixel.
 TEST(GltfLoader, BoxTexturedGivesOneImageFromEachEncoding) {
     if (!fs::exists(kSamples / "BoxTextured-glTF"))
         GTEST_SKIP() << "needs Debian's assimp-testmodels (scripts/deps.sh installs it)";
@@ -310,7 +404,7 @@ TEST(GltfLoader, BoxTexturedGivesOneImageFromEachEncoding) {
          {"BoxTextured-glTF/BoxTextured.gltf", "BoxTextured-glTF-Embedded/BoxTextured.gltf",
           "BoxTextured-glTF-Binary/BoxTextured.glb"}) {
         SCOPED_TRACE(file);
-        const SceneFile scene = parseScene(
+        SceneFile scene = parseScene(
             R"({"image": {"width": 64, "height": 48},
                 "camera": {"eye": [1.5, 1.2, 2.2], "target": [0, 0, 0]},
                 "lights": [{"type": "ambient", "color": [0.2, 0.2, 0.2]},
@@ -319,14 +413,25 @@ TEST(GltfLoader, BoxTexturedGivesOneImageFromEachEncoding) {
                 std::string(file) + R"("}]})",
             "box.json", kSamples.string());
         EXPECT_EQ(scene.scene.triangleCount(), 12u);
+        // The Cesium logo, 211 texels a side: an image file, a data URI, a buffer view.
+        TextureMap& map = scene.scene.materials.back().maps.colour;
+        ASSERT_TRUE(map);
+        EXPECT_EQ(map.texture->width(), 211);
+        EXPECT_EQ(map.sampling.wrap, images.empty() ? TextureWrap::Mirror : TextureWrap::Repeat);
+        map.sampling.wrap = TextureWrap::Repeat;
         images.push_back(test::renderScene(scene));
     }
     EXPECT_TRUE(images[0].pixels == images[1].pixels) << "embedded differs from .gltf + .bin";
     EXPECT_TRUE(images[0].pixels == images[2].pixels) << ".glb differs from .gltf + .bin";
-    int box = 0;
-    for (const Colour& c : images[0].pixels)
+    int box = 0, sky = 0, hills = 0;
+    for (const Colour& c : images[0].pixels) {
         box += c != Colour(0);
+        sky += c.b > 2 * c.r && c.b > c.g; // the logo's sky and hills, far from grey
+        hills += c.g > 2 * c.r && c.g > c.b;
+    }
     EXPECT_GT(box, 64 * 48 / 5) << "the box fills a good part of the image";
+    EXPECT_GT(sky, box / 10);
+    EXPECT_GT(hills, box / 40);
 }
 
 } // namespace

@@ -17,8 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // A 2 x 2 image: red, green on the top row; blue, white below.
-const std::string kFourTexels =
-    test::rgbPng(2, 2, {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255});
+const std::string kFourTexels = test::fourTexelPng();
 
 // An OBJ in `dir` with one triangle using material "m" of `mtl`, and its path.
 std::string objWithMtl(const test::TempDir& dir, const std::string& mtl) {
@@ -181,10 +180,7 @@ TEST(MtlLoader, AnObjQuadShowsEachTexelInItsQuarter) {
         dir.path().string());
     const Image image = test::renderScene(file);
     // Each quarter's centre is its texel's centre: the texel itself, whatever the filter.
-    test::expectNear(image.at(16, 16), Colour(1, 0, 0));
-    test::expectNear(image.at(49, 16), Colour(0, 1, 0));
-    test::expectNear(image.at(16, 49), Colour(0, 0, 1));
-    test::expectNear(image.at(49, 49), Colour(1, 1, 1));
+    test::expectFourTexelQuarters(image);
 }
 
 } // namespace

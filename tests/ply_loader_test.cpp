@@ -203,6 +203,32 @@ std::string binaryTriangle(const std::string& format) {
                             {"face", {{"int", "vertex_indices", "uchar"}}, {{3, 0, 1, 2}}}});
 }
 
+// Texture coordinates by each of their names, in every encoding, as the file gives them (v = 0
+// at the image's bottom, as OBJ's); a file with none gives a mesh with none.
+TEST(PlyLoader, TextureCoordinatesByEachOfTheirNames) {
+    test::TempDir dir;
+    for (auto [u, v] : {std::pair{"u", "v"}, std::pair{"s", "t"},
+                        std::pair{"texture_u", "texture_v"}, std::pair{"texture_s", "texture_t"}})
+        for (const char* format : {"ascii", "binary_big_endian"}) {
+            SCOPED_TRACE(std::string(u) + " " + format);
+            const std::string path = dir.write(
+                "uv.ply",
+                plyFile(format, {{"vertex",
+                                  {{"float", "x", ""},
+                                   {"float", "y", ""},
+                                   {"float", "z", ""},
+                                   {"float", u, ""},
+                                   {"double", v, ""}},
+                                  {{0, 0, 0, 0.25, 0.5}, {1, 0, 0, 1, 0}, {0, 1, 0, 0, -2}}},
+                                 {"face", {{"int", "vertex_indices", "uchar"}}, {{3, 0, 1, 2}}}}));
+            const ObjModel model = loadPly(path);
+            ASSERT_EQ(model.meshes.size(), 1u);
+            EXPECT_EQ(model.meshes[0].uvs, (std::vector<TexCoord>{{0.25f, 0.5f}, {1, 0}, {0, -2}}));
+        }
+    const ObjModel none = loadPly(dir.write("none.ply", binaryTriangle("ascii")));
+    EXPECT_TRUE(none.meshes.at(0).uvs.empty());
+}
+
 TEST(PlyLoader, BadFilesSayWhatAndWhere) {
     EXPECT_EQ(plyError(kTriangleHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
               "(loaded without an error)");

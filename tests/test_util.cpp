@@ -36,6 +36,19 @@ std::string pngOf(int width, int height, int colourType, int bits,
     return out;
 }
 
+std::string fourTexelPng() {
+    return rgbPng(2, 2, {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255});
+}
+
+void expectFourTexelQuarters(const Image& image) {
+    ASSERT_EQ(image.width, 66);
+    ASSERT_EQ(image.height, 66);
+    expectNear(image.at(16, 16), Colour(1, 0, 0));
+    expectNear(image.at(49, 16), Colour(0, 1, 0));
+    expectNear(image.at(16, 49), Colour(0, 0, 1));
+    expectNear(image.at(49, 49), Colour(1, 1, 1));
+}
+
 std::string rgbPng(int width, int height, const std::vector<unsigned char>& rgb) {
     return pngOf(width, height, PNG_COLOR_TYPE_RGB, 8, rgb);
 }

@@ -50,6 +50,13 @@ std::string pngOf(int width, int height, int colourType, int bits,
 /// An 8-bit RGB PNG of `rgb` (three samples a texel, row 0 the top).
 std::string rgbPng(int width, int height, const std::vector<unsigned char>& rgb);
 
+/// A 2 x 2 RGB PNG: red, green on the top row; blue, white below.
+std::string fourTexelPng();
+/// Expects a 66 x 66 image of a square filling it, textured with fourTexelPng() the right way
+/// up, to show each texel at its quarter's centre (pixels 16 and 49: 16.5 / 66 = 1/4, 49.5 / 66
+/// = 3/4, texel centres, where every filter returns the texel itself).
+void expectFourTexelQuarters(const Image& image);
+
 /// A file's bytes, or "" if it cannot be read.
 std::string readFile(const std::filesystem::path& path);
 

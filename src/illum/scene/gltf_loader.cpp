@@ -15,6 +15,7 @@
 #include "scene/gltf1_upgrade.h"
 #include "scene/input_file.h"
 #include "scene/load_budget.h"
+#include "scene/model_textures.h"
 
 // Debian's tinygltf is a shared library, which sanitizers and fuzzers do not see into: their
 // builds compile it here (ILLUM_TINYGLTF_IMPLEMENTATION), without stb_image, which illum never
@@ -103,11 +104,35 @@ bool writeWholeFile(std::string*, const std::string&, const std::vector<unsigned
     return false;
 }
 
-// Images are not decoded here: tinygltf hands stb_image whatever a file holds (a 6 KB GLB can
-// ask for a 289 MB image). Their bytes stay in the file for a reader that checks them.
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-               const unsigned char*, int, void*) {
+// Images are not decoded by tinygltf: it hands stb_image whatever a file holds (a 6 KB GLB can
+// ask for a 289 MB image). The bytes of an image file or data URI are kept, by image index, for
+// illum's own reader (texture/image_file), which sizes an image before decoding it; a buffer
+// view's are not read here, where tinygltf has not checked the view against its buffer.
+bool keepImageBytes(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
+                    const unsigned char* bytes, int size, void* user) {
+    auto& kept = *static_cast<std::vector<std::string>*>(user);
+    if (image->bufferView >= 0 || index < 0 || size < 0)
+        return true;
+    if (kept.size() <= std::size_t(index))
+        kept.resize(std::size_t(index) + 1);
+    kept[std::size_t(index)].assign(reinterpret_cast<const char*>(bytes), std::size_t(size));
     return true;
+}
+
+// glTF's sampler onto illum's: wrapS gives the wrap (illum has one for both directions), the
+// minification filter the filter (a mipmapped one, or none given, trilinear; NEAREST nearest;
+// LINEAR bilinear).
+TextureSampling sampling(const tinygltf::Sampler& sampler) {
+    TextureSampling s;
+    if (sampler.wrapS == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE)
+        s.wrap = TextureWrap::Clamp;
+    else if (sampler.wrapS == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT)
+        s.wrap = TextureWrap::Mirror;
+    if (sampler.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST)
+        s.filter = TextureFilter::Nearest;
+    else if (sampler.minFilter == TINYGLTF_TEXTURE_FILTER_LINEAR)
+        s.filter = TextureFilter::Bilinear;
+    return s;
 }
 
 // A JSON text's nesting, which tinygltf copies recursively (its extras), held to the limit.
@@ -218,14 +243,17 @@ public:
     ObjModel read() {
         parse();
         m_model.files.push_back(m_file);
-        materials();
+        ModelTextures textures(m_access.folder, m_limits,
+                               m_bytesBefore + m_bytes.size() + m_buffersBytes);
+        materials(textures);
+        m_model.textureBytes = textures.bytes();
         instances();
         // Count first: the triangles against the limit, then what the meshes will take.
-        std::uint64_t triangles = 0, bytes = m_bytes.size() + m_buffersBytes;
+        std::uint64_t triangles = 0, bytes = m_bytes.size() + m_buffersBytes + textures.bytes();
         for (const Instance& instance : m_instances) {
             const auto [vertices, count] = size(instance);
             triangles += count;
-            bytes += vertices * (12 + 12 + 24 + 12) + count * 12;
+            bytes += vertices * (12 + 12 + 8 + 24 + 12) + count * 12;
         }
         if (m_trianglesBefore + triangles > m_limits.maxTriangles)
             fail(triangleLimitMessage(m_limits));
@@ -301,17 +329,18 @@ private:
                      ", which illum does not read; drawn without it");
             }
 
-        FileAccess access{resolvedPath(fs::path(m_file).parent_path().empty()
-                                           ? fs::path(".")
-                                           : fs::path(m_file).parent_path()),
-                          &m_limits,
-                          m_limits.maxMemoryBytes -
-                              std::min(m_limits.maxMemoryBytes, m_bytesBefore + m_bytes.size()),
-                          ""};
+        m_access = {resolvedPath(fs::path(m_file).parent_path().empty()
+                                     ? fs::path(".")
+                                     : fs::path(m_file).parent_path()),
+                    &m_limits,
+                    m_limits.maxMemoryBytes -
+                        std::min(m_limits.maxMemoryBytes, m_bytesBefore + m_bytes.size()),
+                    ""};
+        FileAccess& access = m_access;
         tinygltf::TinyGLTF loader;
         loader.SetFsCallbacks(
             {&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &access});
-        loader.SetImageLoader(&skipImage, nullptr);
+        loader.SetImageLoader(&keepImageBytes, &m_imageBytes);
         std::string error, warning;
         const std::string base = access.folder.string();
         bool loaded = false;
@@ -343,7 +372,65 @@ private:
         return text.substr(0, text.find('\n'));
     }
 
-    void materials() {
+    // The image a texture reference names, decoded (as colour or data) once, with its sampler;
+    // `what` names the reference in errors ("materials[0].emissiveTexture").
+    TextureMap textureMap(const tinygltf::TextureInfo& info, const std::string& what,
+                          ModelTextures& textures, TextureValues values) {
+        if (info.index < 0 || std::size_t(info.index) >= m_gltf.textures.size())
+            fail(what + ": texture " + std::to_string(info.index) + " does not exist (" +
+                 std::to_string(m_gltf.textures.size()) + " textures)");
+        const tinygltf::Texture& texture = m_gltf.textures[std::size_t(info.index)];
+        if (texture.source < 0 || std::size_t(texture.source) >= m_gltf.images.size())
+            fail(what + ": textures[" + std::to_string(info.index) + "] has no image it can use " +
+                 "(source " + std::to_string(texture.source) +
+                 "; an extension's image, such as "
+                 "KTX2 or WebP, is not read)");
+        if (info.texCoord != 0)
+            warn(what + " uses TEXCOORD_" + std::to_string(info.texCoord) +
+                 "; illum reads only TEXCOORD_0, which it is drawn with");
+        TextureMap map;
+        if (texture.sampler >= 0) {
+            if (std::size_t(texture.sampler) >= m_gltf.samplers.size())
+                fail(what + ": sampler " + std::to_string(texture.sampler) + " does not exist");
+            const tinygltf::Sampler& sampler = m_gltf.samplers[std::size_t(texture.sampler)];
+            map.sampling = sampling(sampler);
+            if (sampler.wrapT != sampler.wrapS)
+                warn("samplers[" + std::to_string(texture.sampler) +
+                     "] wraps s and t differently; illum wraps both as it wraps s");
+        }
+        const std::string image = "images[" + std::to_string(texture.source) + "]";
+        map.texture = textures.held(image, imageBytes(texture.source, image), {m_file, 0, 0, ""},
+                                    what, values);
+        return map;
+    }
+
+    // An image's bytes: an image file's or data URI's as tinygltf read them, or a buffer view's,
+    // the view checked against its buffer.
+    std::string imageBytes(int index, const std::string& image) {
+        const tinygltf::Image& img = m_gltf.images[std::size_t(index)];
+        if (img.bufferView < 0) {
+            if (std::size_t(index) < m_imageBytes.size() &&
+                !m_imageBytes[std::size_t(index)].empty())
+                return m_imageBytes[std::size_t(index)];
+            fail(image + ": " +
+                 (m_access.refused.empty()
+                      ? "the image file " + excerpt(img.uri, kQuotedPath) + " cannot be read"
+                      : m_access.refused));
+        }
+        if (std::size_t(img.bufferView) >= m_gltf.bufferViews.size())
+            fail(image + ": buffer view " + std::to_string(img.bufferView) + " does not exist");
+        const tinygltf::BufferView& bv = m_gltf.bufferViews[std::size_t(img.bufferView)];
+        if (bv.buffer < 0 || std::size_t(bv.buffer) >= m_gltf.buffers.size())
+            fail(image + ": buffer " + std::to_string(bv.buffer) + " does not exist");
+        const std::vector<unsigned char>& buffer = m_gltf.buffers[std::size_t(bv.buffer)].data;
+        if (bv.byteOffset > buffer.size() || bv.byteLength > buffer.size() - bv.byteOffset)
+            fail(image + ": buffer view " + std::to_string(img.bufferView) +
+                 " reaches beyond its buffer of " + std::to_string(buffer.size()) + " bytes");
+        return std::string(reinterpret_cast<const char*>(buffer.data()) + bv.byteOffset,
+                           bv.byteLength);
+    }
+
+    void materials(ModelTextures& textures) {
         for (const tinygltf::Material& material : m_gltf.materials) {
             const tinygltf::PbrMetallicRoughness& pbr = material.pbrMetallicRoughness;
             PbrMaterial in;
@@ -369,9 +456,16 @@ private:
             m.name = material.name.empty()
                          ? "materials[" + std::to_string(m_model.materials.size()) + "]"
                          : material.name;
+            // The textures multiply their factors (glTF 2.0, 3.9.2 and 3.9.4): base colour onto
+            // Od, emission onto ke; both are sRGB-encoded.
+            const std::string at = "materials[" + std::to_string(m_model.materials.size()) + "]";
             if (pbr.baseColorTexture.index >= 0)
-                warn("base colour textures are not drawn yet; material " + excerpt(m.name) +
-                     " takes its base colour factor");
+                m.maps.colour =
+                    textureMap(pbr.baseColorTexture, at + ".pbrMetallicRoughness.baseColorTexture",
+                               textures, TextureValues::Srgb);
+            if (material.emissiveTexture.index >= 0)
+                m.maps.ke = textureMap(material.emissiveTexture, at + ".emissiveTexture", textures,
+                                       TextureValues::Srgb);
             m_model.materials.push_back(m);
         }
     }
@@ -629,7 +723,26 @@ private:
                 mesh.normals[i] = unitNormal(normalMatrix * n).value_or(mesh.normals[i]);
             }
         }
-        // TEXCOORD_0 waits for the Mesh's texture coordinates.
+        // Texture coordinates: glTF's origin is the image's top-left corner, v growing down
+        // (glTF 2.0, 3.7.2.1), illum's (OBJ's) the bottom-left, v growing up: v becomes 1 - v.
+        const auto texcoord = p.attributes.find("TEXCOORD_0");
+        if (texcoord != p.attributes.end()) {
+            const View uvs =
+                view(texcoord->second, instance.name + ".TEXCOORD_0", TINYGLTF_TYPE_VEC2,
+                     {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
+            if (uvs.count != positions.count)
+                fail(instance.name + ".TEXCOORD_0 has " + std::to_string(uvs.count) +
+                     " elements, POSITION " + std::to_string(positions.count));
+            mesh.uvs.reserve(uvs.count);
+            for (std::size_t i = 0; i < uvs.count; ++i) {
+                const double u = uvs.get(i, 0), v = uvs.get(i, 1);
+                if (!std::isfinite(u) || !std::isfinite(v))
+                    fail(instance.name + ".TEXCOORD_0: element " + std::to_string(i) +
+                         " is not a finite pair");
+                mesh.uvs.emplace_back(float(u), float(1 - v));
+            }
+        }
         m_model.meshes.push_back(std::move(mesh));
     }
 
@@ -638,6 +751,8 @@ private:
     const Limits& m_limits;
     std::uint64_t m_trianglesBefore, m_bytesBefore;
     tinygltf::Model m_gltf;
+    FileAccess m_access;
+    std::vector<std::string> m_imageBytes; // by image index: the image files' and data URIs'
     std::uint64_t m_buffersBytes = 0;
     std::vector<Instance> m_instances;
     ObjModel m_model;

@@ -1,8 +1,10 @@
 // glTF 2.0 models (.gltf with external or embedded buffers, .glb), parsed by Debian's tinygltf
 // and checked by illum where tinygltf does not check: nesting depth, buffer views and accessors
 // against their buffers, indices against their vertices, finite positions, the node hierarchy.
-// Files it names are read only from the model's folder and below, size-capped; images are not
-// decoded by tinygltf (stb_image) at all.
+// Files it names are read only from the model's folder and below, size-capped; images are
+// decoded by illum's image reader (PNG, JPEG; sized before decoding), never by tinygltf's
+// stb_image. TEXCOORD_0 is read with v turned to illum's bottom-left origin; base colour and
+// emissive textures become the colour and ke maps, with their samplers' wrap and filter.
 // In: a glTF path (or its bytes) and the limits. Out: one Mesh per primitive and node, in the
 // model's space (node transforms applied), and a Material per glTF material, mapped onto the
 // lecture's coefficients as docs/scene-format.md says; or an InputError naming what is wrong.

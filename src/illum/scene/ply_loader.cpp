@@ -118,16 +118,19 @@ public:
         checkDataSize();
         readData(false);
         // Everything the second pass and the mesh hold, at their peak together: the file, per
-        // vertex its position, normal and the computed normal's sum, the faces' corners and
-        // offsets, the triangles, and ear clipping's scratch for the largest face.
+        // vertex its position, normal, texture coordinate and the computed normal's sum, the
+        // faces' corners and offsets, the triangles, and ear clipping's scratch for the largest
+        // face.
         const std::uint64_t vertices = m_vertex ? m_vertex->count : 0;
         checkLoadMemory(m_file,
-                        m_bytes.size() + vertices * (12 + 12 + 24 + 12) + m_corners * 4 +
+                        m_bytes.size() + vertices * (12 + 12 + 8 + 24 + 12) + m_corners * 4 +
                             m_faces * (4 + 8) + m_triangles * 12 + m_largestFace * (12 + 64),
                         m_bytesBefore, m_limits, "about ");
         m_mesh.positions.reserve(vertices);
         if (m_hasNormals)
             m_mesh.normals.reserve(vertices);
+        if (m_hasUvs)
+            m_mesh.uvs.reserve(vertices);
         m_faceCorners.reserve(m_corners);
         m_faceSizes.reserve(m_faces);
         m_faceOffsets.reserve(m_faces);
@@ -570,7 +573,10 @@ private:
         if (m_hasNormals)
             m_mesh.normals.emplace_back(float(v[int(Role::NX)]), float(v[int(Role::NY)]),
                                         float(v[int(Role::NZ)]));
-        // Texture coordinates and colours are checked; the Mesh has no place for them yet.
+        // PLY has no convention of its own: its writers (Blender, assimp) give v = 0 at the
+        // image's bottom, as OBJ does. Colours are checked; the Mesh has no place for them.
+        if (m_hasUvs)
+            m_mesh.uvs.emplace_back(float(v[int(Role::U)]), float(v[int(Role::V)]));
     }
 
     // A face: its corners, each naming a vertex that exists; counted in the first pass, kept in

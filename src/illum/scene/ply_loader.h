@@ -2,8 +2,8 @@
 // binary in either byte order, every property type; the header checked against the file's size
 // before anything is allocated, every index and used number checked where it stands.
 // In: a PLY path (or its bytes) and the limits. Out: one Mesh in object space (positions,
-// normals, faces split by ear clipping), no materials; or an InputError at the header's or the
-// ASCII data's line and column, or at a binary value's byte offset.
+// normals, texture coordinates, faces split by ear clipping), no materials; or an InputError at the
+// header's or the ASCII data's line and column, or at a binary value's byte offset.
 #pragma once
 
 #include <cstdint>
@@ -14,10 +14,11 @@
 
 namespace illum {
 
-/// Loads a PLY file; its element "vertex" gives x, y, z (and nx, ny, nz where it has all three),
-/// its element "face" the list vertex_indices (or vertex_index), of any size from 3. Other
-/// elements and properties are read past. The model's meshes have material -1 (none).
-/// `trianglesBefore` and `bytesBefore` are what the scene holds so far, as for loadObj.
+/// Loads a PLY file; its element "vertex" gives x, y, z (and nx, ny, nz where it has all three;
+/// u, v or s, t or texture_u, texture_v or texture_s, texture_t where it has a pair), its element
+/// "face" the list vertex_indices (or vertex_index), of any size from 3. Other elements and
+/// properties are read past. The model's meshes have material -1 (none). `trianglesBefore` and
+/// `bytesBefore` are what the scene holds so far, as for loadObj.
 ObjModel loadPly(const std::string& path, const Limits& limits = {},
                  std::uint64_t trianglesBefore = 0, std::uint64_t bytesBefore = 0);
 
