@@ -1,6 +1,8 @@
 // Frame times at 1920x1080: the showcase and a 1-million-triangle sphere field under the
 // z-buffer, at 1 and 2 threads; and Whitted's mirror and glass balls (scene 21), with and
-// without shadow rays, under the z-buffer and the ray caster, with its rays per second by kind.
+// without shadow rays, under the z-buffer and the ray caster, with its rays per second by kind;
+// the texture-filtering floor (scene 27) with its textures and without, under the z-buffer and
+// the ray caster, so that what texturing costs, and that an untextured render pays nothing, shows.
 // Run: ./build/bench/illum_bench
 #include <benchmark/benchmark.h>
 
@@ -53,6 +55,26 @@ void BM_Whitted(benchmark::State& state) {
     state.counters["deepest"] = rays.deepest;
 }
 
+// Scene 27 (four strips of checker floor, one per filter) at 1920x1080, Phong, 1 sample.
+// Arguments: threads, textured (0: every material's maps removed, the same scene untextured),
+// algorithm (0 z-buffer, 1 ray casting).
+void BM_Textures(benchmark::State& state) {
+    auto [scene, options] =
+        illum::loadScene(std::string(ILLUM_SOURCE_DIR) + "/scenes/27-texture-filtering.json");
+    options.width = 1920;
+    options.height = 1080;
+    options.threads = int(state.range(0));
+    if (!state.range(1))
+        for (illum::Material& material : scene.materials)
+            material.maps = {};
+    options.hsr = state.range(2) ? illum::Hsr::Raycast : illum::Hsr::ZBuffer;
+    for (auto _ : state) {
+        illum::Stats stats;
+        illum::Image image = illum::render(scene, options, stats);
+        benchmark::DoNotOptimize(image.pixels.data());
+    }
+}
+
 void BM_Showcase(benchmark::State& state) {
     renderFrame(state, "scenes/showcase.json");
 }
@@ -69,6 +91,15 @@ BENCHMARK(BM_Whitted)
     ->Args({1, 1, 0})
     ->Args({2, 1, 0})
     ->Args({2, 1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+BENCHMARK(BM_Textures)
+    ->ArgNames({"threads", "textured", "raycast"})
+    ->Args({1, 0, 0})
+    ->Args({1, 1, 0})
+    ->Args({1, 0, 1})
+    ->Args({1, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

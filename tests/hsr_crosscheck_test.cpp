@@ -22,18 +22,22 @@ const char* const kPointAndSpot =
     R"({"type": "point", "position": [2, 3, 2], "attenuation": [1, 0.05, 0.02]},
        {"type": "spot", "position": [-1, 3, 1], "direction": [0.3, -1, -0.3], "angle": 35, "penumbra": 10})";
 
-// `b` is the material of the smooth sphere and the cube.
+// `b` is the material of the smooth sphere and the cube, `c` the floor's; `textures` what their
+// maps name.
 SceneFile crossCheckScene(int samples, const std::string& b = kPlainBlue,
                           const std::string& lights = kPointAndSpot,
-                          const std::string& shadows = "none") {
+                          const std::string& shadows = "none",
+                          const std::string& c = R"({"color": [0.7, 0.7, 0.6]})",
+                          const std::string& textures = "{}") {
     SceneFile file = sceneFileFromJson(R"({
       "image": {"width": 160, "height": 120, "background": [0.1, 0.1, 0.2]},
       "render": {"shadows": ")" + shadows + R"("},
       "camera": {"eye": [0.4, 1.3, 3.2], "target": [0, 0.4, 0], "fov": 50},
       "fog": {"color": [0.5, 0.5, 0.6], "z_front": 2, "z_back": 8},
+      "textures": )" + textures + R"(,
       "materials": {"a": {"color": [0.9, 0.3, 0.2], "ks": 0.6, "shininess": 30},
                     "b": )" + b + R"(,
-                    "c": {"color": [0.7, 0.7, 0.6]}},
+                    "c": )" + c + R"(},
       "lights": [{"type": "ambient", "color": [0.15, 0.15, 0.15]}, )" +
                                            lights + R"(],
       "objects": [{"mesh": "bunny.obj", "material": "a", "scale": 0.1, "translate": [-0.3, 0.02, 0]},
@@ -52,21 +56,25 @@ int differencesAwayFromEdges(const SceneFile& file, const Image& a, const Image&
                                           kColourThreshold, kEdgeDistance);
 }
 
+// The file rendered by `hsr` against the z-buffer: nothing differs away from the edges, and
+// near them a few pixels may go either way (1 or 2 of 19200 when measured), no more.
+void expectAgreesWithTheZBuffer(const SceneFile& file, Hsr hsr) {
+    RenderOptions options = file.options;
+    const Image reference = renderScene(file.scene, options);
+    options.hsr = hsr;
+    const Image other = renderScene(file.scene, options);
+    const ImageDifference d = compareImages(reference, other, kColourThreshold);
+    EXPECT_EQ(differencesAwayFromEdges(file, reference, other), 0)
+        << d.differingPixels << " pixels differ in all, largest error " << d.largestError;
+    EXPECT_LT(d.differingPixels, 10);
+}
+
 class CrossCheck : public ::testing::TestWithParam<Hsr> {};
 
 TEST_P(CrossCheck, AgreesWithTheZBufferAwayFromEdges) {
     for (int samples : {1, 4}) {
-        const SceneFile file = crossCheckScene(samples);
-        RenderOptions options = file.options;
-        Image reference = renderScene(file.scene, options);
-        options.hsr = GetParam();
-        Image other = renderScene(file.scene, options);
-        ImageDifference d = compareImages(reference, other, kColourThreshold);
-        EXPECT_EQ(differencesAwayFromEdges(file, reference, other), 0)
-            << samples << " samples; " << d.differingPixels
-            << " pixels differ in all, largest error " << d.largestError;
-        // Near edges a few pixels may go either way (1 or 2 of 19200 when measured), no more.
-        EXPECT_LT(d.differingPixels, 10) << samples << " samples";
+        SCOPED_TRACE(std::to_string(samples) + " samples");
+        expectAgreesWithTheZBuffer(crossCheckScene(samples), GetParam());
     }
 }
 
@@ -82,15 +90,7 @@ TEST_P(CrossCheck, MirrorGlassAndTranslucencyAgreeAwayFromEdges) {
           R"({"color": [0.9, 0.8, 0.5], "ka": 0.1, "kd": 0.4, "translucency": 0.5})"}) {
         for (int samples : {1, 8}) { // 8: the scan-line visits samples out of pattern order
             SCOPED_TRACE(std::string(material) + ", " + std::to_string(samples) + " samples");
-            const SceneFile file = crossCheckScene(samples, material);
-            RenderOptions options = file.options;
-            const Image reference = renderScene(file.scene, options);
-            options.hsr = GetParam();
-            const Image other = renderScene(file.scene, options);
-            const ImageDifference d = compareImages(reference, other, kColourThreshold);
-            EXPECT_EQ(differencesAwayFromEdges(file, reference, other), 0)
-                << d.differingPixels << " pixels differ in all, largest error " << d.largestError;
-            EXPECT_LT(d.differingPixels, 10);
+            expectAgreesWithTheZBuffer(crossCheckScene(samples, material), GetParam());
         }
     }
 }
@@ -116,6 +116,24 @@ TEST_P(CrossCheck, AgreesWithTheZBufferUnderAnAreaLight) {
             << shadows << ": " << d.differingPixels << " pixels differ in all, largest error "
             << d.largestError;
         EXPECT_LT(d.differingPixels, 10) << shadows;
+    }
+}
+
+// The same with the floor under a trilinear checker and the sphere and cube under an anisotropic
+// one: every algorithm hands the shader the same pixel footprint (the rasterisers' barycentric
+// derivatives, the ray caster's ray differentials), so each picks the same levels and probes.
+TEST_P(CrossCheck, TexturedAgreesWithTheZBufferAwayFromEdges) {
+    const std::string textures = R"({
+        "floor": {"checker": {"colors": [[0.9, 0.9, 0.8], [0.1, 0.1, 0.2]], "squares": 16},
+                  "scale": 4, "filter": "trilinear"},
+        "balls": {"checker": {"colors": [[1, 1, 1], [0.2, 0.3, 0.9]], "squares": 8},
+                  "scale": [4, 2], "filter": "anisotropic"}})";
+    for (int samples : {1, 4}) {
+        SCOPED_TRACE(std::to_string(samples) + " samples");
+        expectAgreesWithTheZBuffer(
+            crossCheckScene(samples, R"({"color_map": "balls", "ks": 0.3, "specular": "blinn"})",
+                            kPointAndSpot, "none", R"({"color_map": "floor"})", textures),
+            GetParam());
     }
 }
 

@@ -46,6 +46,7 @@ add_library(illum
     hsr/zbuffer.cpp
     ray/bvh.cpp
     ray/camera_rays.cpp
+    ray/pixel_footprint.cpp
     shadow/shadow_maps.cpp
     shadow/shadow_rays.cpp
     shadow/shadows.cpp

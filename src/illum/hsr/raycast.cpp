@@ -22,6 +22,7 @@ Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& sta
     timer = StageTimer();
     const std::vector<SampleOffset> pattern = samplePattern(options.samples);
     const CameraRays camera(scene.camera, options.width, options.height);
+    const RayDifferential differential = camera.differential();
     const int threads = threadCount(options);
     const float weight = 1.0f / float(pattern.size());
     Image image(options.width, options.height);
@@ -50,9 +51,14 @@ Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& sta
                     const auto& p = scene.meshes[hit->mesh].positions;
                     Vector3 geometricNormal = glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
                     bool frontFacing = glm::dot(geometricNormal, primary.ray.direction) < 0;
+                    const PixelFootprint footprint =
+                        shader.needsFootprint(hit->mesh)
+                            ? footprintOnTriangle(primary.ray, differential, p[t[0]], p[t[1]],
+                                                  p[t[2]])
+                            : PixelFootprint{};
                     sum += shader.shadeSample({hit->mesh, hit->triangle, hit->bary, frontFacing,
                                                primary.ray, std::uint32_t(y * options.width + x),
-                                               index},
+                                               index, footprint},
                                               hit->t, rays[band]);
                 }
                 image.at(x, y) = sum * weight;

@@ -276,11 +276,19 @@ private:
             }
             const ScanTriangle& t = m_triangles[s.triangle];
             double w = 1 / s.invW;
+            const glm::dvec3 bary = s.baryOverW * w;
+            // The pixel footprint, by the quotient rule on bary = (bary / w) / (1 / w), both
+            // linear on screen: d(bary) = (d(bary / w) - bary d(1 / w)) w.
+            const PixelFootprint footprint =
+                m_shading.shader().needsFootprint(t.mesh)
+                    ? PixelFootprint{glm::vec3((t.ddx.baryOverW - bary * t.ddx.invW) * w),
+                                     glm::vec3((t.ddy.baryOverW - bary * t.ddy.invW) * w)}
+                    : PixelFootprint{};
             const Ray ray = m_camera.at(float(double(x) + m_rows.offsetX(row)), y).ray;
             colour[x] += m_shading.shader().shadeSample(
-                {t.mesh, t.triangle, glm::vec3(s.baryOverW * w), t.frontFacing, ray,
+                {t.mesh, t.triangle, glm::vec3(bary), t.frontFacing, ray,
                  std::uint32_t(row / m_rows.perPixel() * m_options.width + std::int64_t(x)),
-                 std::uint32_t(m_rows.sample(row))},
+                 std::uint32_t(m_rows.sample(row)), footprint},
                 float(w), m_stats.rays);
         }
     }

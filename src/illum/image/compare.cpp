@@ -1,6 +1,8 @@
 #include "image/compare.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "core/error.h"
 
@@ -16,6 +18,18 @@ ImageDifference compareImages(const Image& a, const Image& b, float threshold) {
         d.differingPixels += largest > threshold;
     }
     return d;
+}
+
+double psnr(const Image& a, const Image& b) {
+    ILLUM_CHECK(a.width == b.width && a.height == b.height);
+    double squares = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        const glm::dvec3 e = glm::dvec3(glm::clamp(a.pixels[i], Colour(0), Colour(1))) -
+                             glm::dvec3(glm::clamp(b.pixels[i], Colour(0), Colour(1)));
+        squares += glm::dot(e, e);
+    }
+    const double mse = squares / (3.0 * double(std::max<std::size_t>(1, a.pixels.size())));
+    return mse > 0 ? 10 * std::log10(1 / mse) : std::numeric_limits<double>::infinity();
 }
 
 Image differenceImage(const Image& a, const Image& b, float gain) {

@@ -14,6 +14,10 @@ struct ImageDifference {
 /// Counts pixels whose channels differ by more than `threshold`.
 ImageDifference compareImages(const Image& a, const Image& b, float threshold);
 
+/// The peak signal-to-noise ratio 10 log10(1 / MSE) in dB, the mean squared error taken over
+/// every channel of the linear values clamped to [0, 1] (peak 1); infinite where they are equal.
+double psnr(const Image& a, const Image& b);
+
 /// |a - b| per channel, scaled by `gain` so that small differences show.
 Image differenceImage(const Image& a, const Image& b, float gain);
 

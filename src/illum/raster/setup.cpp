@@ -71,4 +71,25 @@ Interpolated interpolate(const ScreenTriangle& t, std::int64_t e0, std::int64_t 
     return {glm::vec3(bary), float(w)};
 }
 
+PixelFootprint pixelFootprint(const ScreenTriangle& t, const Interpolated& at) {
+    // The quotient rule on bary = sum q_i bary_i / sum q_i (sum q_i = 1/w), each q_i linear on
+    // screen, its step per pixel dq_i = (de_i / area2) invW_i with de_i the edge function's step
+    // times kSubpixel: d(bary) = (sum dq_i bary_i - bary sum dq_i) w.
+    const double inverseArea = 1.0 / double(t.area2);
+    const glm::dvec3 bary(at.bary);
+    auto derivative = [&](const std::int64_t step[3]) {
+        glm::dvec3 weighted(0);
+        double sum = 0;
+        for (int i = 0; i < 3; ++i) {
+            const double dq = double(step[i] * kSubpixel) * inverseArea * t.invW[i];
+            weighted += dq * glm::dvec3(t.bary[i]);
+            sum += dq;
+        }
+        return glm::vec3((weighted - sum * bary) * double(at.w));
+    };
+    const std::int64_t stepX[3] = {t.stepX(0), t.stepX(1), t.stepX(2)};
+    const std::int64_t stepY[3] = {t.stepY(0), t.stepY(1), t.stepY(2)};
+    return {derivative(stepX), derivative(stepY)};
+}
+
 } // namespace illum

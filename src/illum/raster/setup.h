@@ -8,6 +8,7 @@
 
 #include "raster/clip.h"
 #include "raster/sample_pattern.h"
+#include "ray/pixel_footprint.h"
 
 namespace illum {
 
@@ -57,5 +58,9 @@ struct Interpolated {
 };
 Interpolated interpolate(const ScreenTriangle& t, std::int64_t e0, std::int64_t e1,
                          std::int64_t e2);
+
+/// The pixel footprint of a sample of `t` where interpolate() gave `at`: its barycentrics'
+/// derivatives along the screen.
+PixelFootprint pixelFootprint(const ScreenTriangle& t, const Interpolated& at);
 
 } // namespace illum

@@ -21,12 +21,14 @@ inline constexpr int kTileSize = 64;
 
 /// What the tile loop needs of a shader: the colour of a camera sample, from its surface hit and
 /// its eye-space depth, counting the rays it takes (shade/surface_shader.h is the one there is),
-/// and the rays it took before any sample.
+/// the rays it took before any sample, and whether a mesh's samples need their pixel footprint
+/// (only textured ones do, so an untextured render computes none).
 template <class S>
-concept SampleShader = requires(const S& shader, const SurfaceHit& hit, float zEye,
-                                RayCounts& rays) {
+concept SampleShader = requires(const S& shader, const SurfaceHit& hit, float zEye, RayCounts& rays,
+                                int mesh) {
     { shader.shadeSample(hit, zEye, rays) } -> std::convertible_to<Colour>;
     { shader.setupRays() } -> std::convertible_to<RayCounts>;
+    { shader.needsFootprint(mesh) } -> std::convertible_to<bool>;
 };
 
 /// Rasterises every tile of `grid` in parallel and calls `resolve` on each finished tile's
@@ -67,7 +69,8 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Cam
                                         .ray;
                     const auto pixel = std::uint32_t(y * options.width + x);
                     sum += shader.shadeSample(
-                        {t.mesh, t.triangle, at.bary, t.frontFacing, ray, pixel, std::uint32_t(s)},
+                        {t.mesh, t.triangle, at.bary, t.frontFacing, ray, pixel, std::uint32_t(s),
+                         shader.needsFootprint(t.mesh) ? pixelFootprint(t, at) : PixelFootprint{}},
                         at.w, rays[index]);
                 }
                 image.at(x, y) = sum * weight;

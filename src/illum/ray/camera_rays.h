@@ -27,6 +27,12 @@ public:
             m_forward + ndcX * m_halfWidth * m_right + ndcY * m_halfHeight * m_up;
         return {{m_eye, direction}, m_near, m_far};
     }
+    /// How at()'s ray changes per pixel (Igehy 1999): from one eye, so only its direction moves,
+    /// by dD/dx = (2 / width) halfWidth right and dD/dy = -(2 / height) halfHeight up.
+    RayDifferential differential() const {
+        return {Vector3(0), Vector3(0), (2 * m_halfWidth / m_width) * m_right,
+                (-2 * m_halfHeight / m_height) * m_up};
+    }
 
 private:
     Point3 m_eye;

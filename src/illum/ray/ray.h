@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "core/types.h"
+#include "ray/pixel_footprint.h"
 
 namespace illum {
 
@@ -28,6 +29,9 @@ struct SurfaceHit {
     // Which pixel and which of its samples the ray serves: distribution rays are stratified
     // over a pixel's samples and seeded from these, never from the thread.
     std::uint32_t pixel = 0, sample = 0;
+    // A camera sample's footprint on the triangle, for texture filtering; zero for a secondary
+    // ray (its texture lookups take the finest level).
+    PixelFootprint footprint{};
 };
 
 /// A ray prepared for the watertight test: the axis of largest |direction| becomes z, and a

@@ -1,5 +1,6 @@
 #include "shade/surface_shader.h"
 
+#include <cmath>
 #include <limits>
 
 #include <glm/gtc/constants.hpp>
@@ -65,6 +66,17 @@ TexCoord interpolatedUv(const Mesh& mesh, const SurfaceHit& hit) {
     const auto& t = mesh.triangles[hit.triangle];
     return hit.bary[0] * mesh.uvs[t[0]] + hit.bary[1] * mesh.uvs[t[1]] +
            hit.bary[2] * mesh.uvs[t[2]];
+}
+
+UvFootprint uvFootprint(const Mesh& mesh, const SurfaceHit& hit, int samples) {
+    if (mesh.uvs.empty())
+        return {};
+    const auto& t = mesh.triangles[hit.triangle];
+    const TexCoord uv[3] = {mesh.uvs[t[0]], mesh.uvs[t[1]], mesh.uvs[t[2]]};
+    const PixelFootprint& f = hit.footprint;
+    const float share = 1 / std::sqrt(float(std::max(1, samples)));
+    return {share * (f.dBaryDx[0] * uv[0] + f.dBaryDx[1] * uv[1] + f.dBaryDx[2] * uv[2]),
+            share * (f.dBaryDy[0] * uv[0] + f.dBaryDy[1] * uv[1] + f.dBaryDy[2] * uv[2])};
 }
 
 namespace {
@@ -237,7 +249,8 @@ Colour SurfaceShader::local(const SurfaceHit& hit, RayCounts& rays) const {
 Colour SurfaceShader::texturedLocal(const SurfaceHit& hit, RayCounts& rays) const {
     const MeshShading& s = m_meshes[hit.mesh];
     const Mesh& m = m_scene.meshes[hit.mesh];
-    const MapValues map = lookUp(m_scene.materials[m.material].maps, interpolatedUv(m, hit), {});
+    const MapValues map = lookUp(m_scene.materials[m.material].maps, interpolatedUv(m, hit),
+                                 uvFootprint(m, hit, m_samples));
     const PlainMaterial& p = m_plain[std::size_t(m.material)];
     Material surface = p.plain;
     surface.colour *= map.colour;

@@ -44,6 +44,9 @@ public:
         const Colour colour = shade(hit, rays);
         return m_scene.fog ? depthCue(colour, zEye, *m_scene.fog) : colour;
     }
+    /// Whether mesh's hits read textures, so that a camera sample's pixel footprint is worth
+    /// computing (no other hit reads it).
+    bool needsFootprint(int mesh) const { return m_meshes[std::size_t(mesh)].textured; }
     /// The shadow rays the flat and Gouraud colours seen from the eye took, up front.
     const RayCounts& setupRays() const { return m_setupRays; }
 
@@ -102,5 +105,12 @@ std::optional<SurfacePoint> interpolatedPoint(const Mesh& mesh, const SurfaceHit
 /// hit's barycentrics (perspective-correct: every visibility algorithm gives them in the
 /// triangle's own space); (0, 0) where the mesh has none.
 TexCoord interpolatedUv(const Mesh& mesh, const SurfaceHit& hit);
+
+/// The texture coordinate's screen derivatives at a hit on `mesh`: its pixel footprint's
+/// barycentric derivatives carried to the corners' coordinates, duv/dx = sum (db_i/dx) uv_i (the
+/// same for y), shrunk by 1/sqrt(samples) so that a pixel's samples share its footprint and the
+/// pixel's box filter does the rest; zero where the mesh has no coordinates or the hit no
+/// footprint (the finest level).
+UvFootprint uvFootprint(const Mesh& mesh, const SurfaceHit& hit, int samples);
 
 } // namespace illum

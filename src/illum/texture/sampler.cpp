@@ -42,6 +42,18 @@ glm::vec4 trilinear(const Texture& texture, TextureWrap wrap, TexCoord uv, float
     return f > 0 ? glm::mix(a, bilinear(texture.level(fine + 1), wrap, uv), f) : a;
 }
 
+// The mean of `count` trilinear lookups at level lambda, evenly spaced along `axis` (end to end,
+// in texture coordinates) about uv.
+glm::vec4 probeLine(const Texture& texture, TextureWrap wrap, TexCoord uv, glm::vec2 axis,
+                    int count, float lambda) {
+    glm::vec4 sum(0);
+    for (int i = 0; i < count; ++i) {
+        const float offset = (float(i) + 0.5f) / float(count) - 0.5f;
+        sum += trilinear(texture, wrap, uv + offset * axis, lambda);
+    }
+    return sum / float(count);
+}
+
 } // namespace
 
 glm::vec4 nearest(const TextureLevel& level, TextureWrap wrap, TexCoord uv) {
@@ -80,23 +92,39 @@ glm::vec4 sampleTexture(const Texture& texture, TextureSampling sampling, TexCoo
         return trilinear(texture, sampling.wrap, uv, mipLevel(texture, footprint));
     case TextureFilter::Anisotropic: break;
     }
-    // A line of probes along the footprint's longer axis, each a trilinear lookup at the level of
-    // the shorter one (at most kMaxAnisotropy probes; beyond that the level rises to cover it).
-    const glm::vec2 size(float(texture.width()), float(texture.height()));
-    const float lx = glm::length(footprint.dx * size), ly = glm::length(footprint.dy * size);
-    const glm::vec2 major = lx >= ly ? footprint.dx : footprint.dy;
-    const float longer = std::max(lx, ly), shorter = std::min(lx, ly);
-    if (!(longer > 0) || !std::isfinite(longer))
+    // Probes along the footprint's major axis, each a trilinear lookup at the level of the minor
+    // one, r = major / minor of them (at most kMaxAnisotropy; beyond, the level rises to cover
+    // the axis). A fractional r blends the lines of floor(r) and floor(r) + 1 probes, so the
+    // result is continuous in the footprint and algorithms whose footprints differ by float noise
+    // agree.
+    const FootprintEllipse e = footprintEllipse(texture, footprint);
+    if (!(e.major > 0) || !std::isfinite(e.major))
         return trilinear(texture, sampling.wrap, uv, 0);
-    const int probes =
-        std::clamp(int(std::ceil(longer / std::max(shorter, 1e-6f))), 1, kMaxAnisotropy);
-    const float lambda = std::log2(std::max(longer / float(probes), shorter));
-    glm::vec4 sum(0);
-    for (int i = 0; i < probes; ++i) {
-        const float offset = (float(i) + 0.5f) / float(probes) - 0.5f;
-        sum += trilinear(texture, sampling.wrap, uv + offset * major, lambda);
-    }
-    return sum / float(probes);
+    const float ratio = std::clamp(e.major / std::max(e.minor, 1e-6f), 1.0f, float(kMaxAnisotropy));
+    const float lambda = std::log2(e.major / ratio);
+    const int count = int(ratio);
+    const float fraction = ratio - float(count);
+    const glm::vec4 line = probeLine(texture, sampling.wrap, uv, e.majorAxis, count, lambda);
+    return fraction > 0
+               ? glm::mix(line,
+                          probeLine(texture, sampling.wrap, uv, e.majorAxis, count + 1, lambda),
+                          fraction)
+               : line;
+}
+
+FootprintEllipse footprintEllipse(const Texture& texture, UvFootprint footprint) {
+    const glm::vec2 size(float(texture.width()), float(texture.height()));
+    const glm::vec2 dx = footprint.dx * size, dy = footprint.dy * size; // in texels
+    const float a = dx.x * dx.x + dy.x * dy.x, b = dx.x * dx.y + dy.x * dy.y,
+                c = dx.y * dx.y + dy.y * dy.y;
+    const float mean = (a + c) / 2, spread = std::hypot((a - c) / 2, b);
+    const float larger = mean + spread, smaller = std::max(0.0f, mean - spread);
+    // The larger eigenvalue's eigenvector of [[a, b], [b, c]], from whichever row is the steadier.
+    glm::vec2 direction = a >= c ? glm::vec2(larger - c, b) : glm::vec2(b, larger - a);
+    const float length = glm::length(direction);
+    direction = length > 0 ? direction / length : glm::vec2(a >= c ? 1 : 0, a >= c ? 0 : 1);
+    const float major = std::sqrt(larger);
+    return {major * direction / size, major, std::sqrt(smaller)};
 }
 
 } // namespace illum

@@ -36,6 +36,16 @@ glm::vec4 bilinear(const TextureLevel& level, TextureWrap wrap, TexCoord uv);
 /// sides measured in texels of level 0 (rho = 1: one texel a pixel, level 0; rho = 2: level 1).
 float mipLevel(const Texture& texture, UvFootprint footprint);
 
+/// Heckbert 1989: a pixel's footprint in texture space as an ellipse, the image of the pixel
+/// under J = [dx dy]. Its axes are J's singular values, the square roots of the eigenvalues
+/// (a + c) / 2 +- sqrt(((a - c) / 2)^2 + b^2) of J J^T = [[a, b], [b, c]] (in texels of level 0),
+/// so a sheared footprint is as thin as its area says.
+struct FootprintEllipse {
+    glm::vec2 majorAxis; // the major axis, end to end, in texture coordinates
+    float major, minor;  // the axes' lengths in texels of level 0
+};
+FootprintEllipse footprintEllipse(const Texture& texture, UvFootprint footprint);
+
 /// The filtered texel at `uv` for a sample whose footprint is `footprint`.
 glm::vec4 sampleTexture(const Texture& texture, TextureSampling sampling, TexCoord uv,
                         UvFootprint footprint);
