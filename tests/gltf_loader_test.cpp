@@ -426,12 +426,15 @@ TEST(GltfLoader, BoxTexturedGivesOneImageFromEachEncoding) {
     int box = 0, sky = 0, hills = 0;
     for (const Colour& c : images[0].pixels) {
         box += c != Colour(0);
-        sky += c.b > 2 * c.r && c.b > c.g; // the logo's sky and hills, far from grey
-        hills += c.g > 2 * c.r && c.g > c.b;
+        // The logo's sky and hills, far from grey. The hills' texels have g about twice r, so
+        // filtered (mixed with their neighbours at a level of the pyramid) they are asked for
+        // less: 1.5 r.
+        sky += c.b > 2 * c.r && c.b > c.g;
+        hills += c.g > 1.5f * c.r && c.g > c.b;
     }
     EXPECT_GT(box, 64 * 48 / 5) << "the box fills a good part of the image";
     EXPECT_GT(sky, box / 10);
-    EXPECT_GT(hills, box / 40);
+    EXPECT_GT(hills, box / 40) << box << " in the box";
 }
 
 } // namespace
