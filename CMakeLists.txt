@@ -14,6 +14,7 @@ find_package(PNG 1.6 REQUIRED)
 find_package(JPEG REQUIRED) # libjpeg-turbo, for JPEG textures
 find_package(TinyGLTF 2.7 CONFIG REQUIRED) # glTF models; the sanitized builds compile its header
 find_package(Freetype REQUIRED) # labels on contact sheets and plots
+find_package(OpenEXR 3.1 CONFIG REQUIRED) # linear output, -o NAME.exr
 find_package(Threads REQUIRED)
 
 add_library(illum_warnings INTERFACE)

@@ -4,7 +4,7 @@
 # the fuzzers' seeds.
 set -euo pipefail
 packages=(cmake g++ make pkg-config libglm-dev nlohmann-json3-dev libpng-dev
-          libjpeg62-turbo-dev
+          libjpeg62-turbo-dev libopenexr-dev
           libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libfreetype-dev fonts-dejavu-core
           clang-14 libclang-rt-14-dev libtinygltf-dev libstb-dev assimp-testmodels)
 missing=()

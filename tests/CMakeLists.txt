@@ -4,8 +4,10 @@ include(GoogleTest)
 # One test binary; each *_test.cpp mirrors a file or stage of src/illum.
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(illum_tests ${test_sources} test_util.cpp heap_counter.cpp)
-# PNG::PNG: png_writer_test reads back what illum wrote (illum links libpng privately).
-target_link_libraries(illum_tests PRIVATE illum GTest::gtest_main GTest::gmock PNG::PNG illum_warnings)
+# PNG::PNG, OpenEXR::OpenEXR: the writers' tests read back what illum wrote (illum links them
+# privately).
+target_link_libraries(illum_tests PRIVATE illum GTest::gtest_main GTest::gmock PNG::PNG OpenEXR::OpenEXR
+    illum_warnings)
 target_compile_definitions(illum_tests PRIVATE
     ILLUM_CLI="$<TARGET_FILE:illum_cli>"
     ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -570,6 +570,16 @@ TEST_F(Cli, CompareSaysWhatTheRendersWarnedOfOnce) {
     }
 }
 
+// A name ending .exr asks for OpenEXR (its magic number 76 2f 31 01), in render and compare.
+TEST_F(Cli, AnExrNameWritesOpenExr) {
+    const std::string exr = (m_dir / "out.EXR").string();
+    for (const std::string command : {"render ", "compare "}) {
+        const CliResult r = run(command + quote(m_scene) + " -o " + quote(exr));
+        ASSERT_EQ(r.status, 0) << command << r.err;
+        EXPECT_EQ(readFile(exr).substr(0, 4), std::string("\x76\x2f\x31\x01", 4)) << command;
+    }
+}
+
 TEST_F(Cli, RenderTakesOneVision) {
     CliResult r = render(m_scene, "--vision all");
     EXPECT_EQ(r.status, 2);

@@ -58,7 +58,10 @@ void override(const std::optional<std::string>& flag, const Names<Enum>& names, 
 
 void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr) {
     command->add_option("scene", flags.scene, "Scene file (JSON)")->required();
-    command->add_option("-o,--output", flags.output, "Output PNG file")->required();
+    command
+        ->add_option("-o,--output", flags.output,
+                     "Output image: PNG, or OpenEXR (linear, untoned) for a name ending .exr")
+        ->required();
     const Limits defaults;
     command->add_option("--width", flags.width, "Image width in pixels")
         ->check(CLI::Range(1, defaults.maxStreamedImageSide));
@@ -325,7 +328,7 @@ int compareVisions(const SceneFlags& flags, double timeout) {
     printWarnings(run.warnings);
     std::printf("%-14s %10.1f ms, seen by %zu visions\n", nameOf(kHsrNames, run.hsr).c_str(),
                 run.ms, eyes.size());
-    writePng(visionSheet(run.image, eyes), flags.output, options.display);
+    writeImage(visionSheet(run.image, eyes), flags.output, options.display);
     return 0;
 }
 
@@ -347,7 +350,7 @@ int compareCommand(const SceneFlags& flags, double timeout) {
                         run.error.c_str());
     }
     printWarnings(warningsOf(runs));
-    writePng(compareSheet(runs), flags.output, options.display);
+    writeImage(compareSheet(runs), flags.output, options.display);
     return 0;
 }
 
@@ -385,7 +388,7 @@ int benchCommand(const ScalingOptions& options, const std::string& hsrList, cons
             throw std::runtime_error("cannot write " + excerpt(table, kQuotedPath));
     }
     if (!plot.empty())
-        writePng(scalingPlot(study), plot);
+        writeImage(scalingPlot(study), plot);
     return 0;
 }
 

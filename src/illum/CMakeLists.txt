@@ -5,6 +5,9 @@ add_library(illum
     core/progress.cpp
     core/stats.cpp
     image/compare.cpp
+    image/exr_writer.cpp
+    image/image_writer.cpp
+    image/output_file.cpp
     image/png_writer.cpp
     image/text.cpp
     image/contact_sheet.cpp
@@ -61,7 +64,7 @@ add_library(illum
 target_include_directories(illum PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(illum
     PUBLIC glm::glm nlohmann_json::nlohmann_json
-    PRIVATE PNG::PNG JPEG::JPEG Freetype::Freetype Threads::Threads illum_warnings illum_sanitizers)
+    PRIVATE PNG::PNG JPEG::JPEG OpenEXR::OpenEXR Freetype::Freetype Threads::Threads illum_warnings illum_sanitizers)
 target_link_libraries(illum INTERFACE illum_sanitizers)
 # Debian's tinygltf is a shared library the sanitizers and fuzzers cannot see into: their builds
 # compile its header's implementation into gltf_loader.cpp instead (docs/robustness.md).

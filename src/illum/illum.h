@@ -1,11 +1,14 @@
 // illum's public entry point: load a scene, render it, write the image.
-// In: a scene file and options. Out: a PNG. The CLI, the tests and the benches use only this.
+// In: a scene file and options. Out: a PNG or an OpenEXR file. The CLI, the tests and the benches
+// use only this.
 #pragma once
 
 #include "core/error.h"
 #include "core/limits.h"
 #include "core/stats.h"
 #include "image/image.h"
+#include "image/image_writer.h"
+#include "image/output_file.h"
 #include "image/png_writer.h"
 #include "image/tone.h"
 #include "render_options.h"
@@ -24,7 +27,13 @@ inline constexpr const char* kVersion = "0.1.0";
 Image render(const Scene& scene, const RenderOptions& options, Stats& stats,
              const Limits& limits = {});
 
-/// Renders and writes the PNG; `path` is opened before rendering (UsageError if it cannot be
+/// As render, but without the tone: the light arriving at the eye, through its filter and its
+/// vision, linear and unclamped (what an EXR output holds).
+Image renderLight(const Scene& scene, const RenderOptions& options, Stats& stats,
+                  const Limits& limits = {});
+
+/// Renders and writes the image: an OpenEXR file of renderLight's values where `path` ends in
+/// ".exr", else a PNG of render's. `path` is opened before rendering (UsageError if it cannot be
 /// written) and is replaced only by a complete image, so a failed or killed render leaves it alone.
 void renderToFile(const Scene& scene, const RenderOptions& options, const std::string& path,
                   Stats& stats, const Limits& limits = {});

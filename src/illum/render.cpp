@@ -1,5 +1,6 @@
 // The one switch: RenderOptions::hsr picks the visibility algorithm; the eye and tone come
-// after, for all: the eye's filter on the linear image, tone, then the eye's vision.
+// after, for all: the eye's filter on the linear image, tone (not for an EXR, which keeps the
+// light as it arrives), then the eye's vision.
 #include "illum.h"
 
 #include <vector>
@@ -8,6 +9,8 @@
 #include "hsr/raycast.h"
 #include "hsr/scanline.h"
 #include "hsr/zbuffer.h"
+#include "image/exr_writer.h"
+#include "image/image_writer.h"
 #include "render_memory.h"
 #include "shade/spot_sampling.h"
 
@@ -64,13 +67,15 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
                          "; raise it with --max-memory");
 }
 
-// The scan-line algorithm streams rows into the PNG; normalize needs the image's largest value
-// before the first row is written, so it renders twice, the first time only to find it.
-void streamScanline(const Scene& scene, const RenderOptions& options, PngWriter& writer,
+// The scan-line algorithm streams rows into the file. Into a PNG, toned: normalize needs the
+// image's largest value before the first row is written, so it renders twice, the first time
+// only to find it. Into an EXR, as the light arrives, untoned.
+template <class Writer>
+void streamScanline(const Scene& scene, const RenderOptions& options, Writer& writer, bool toned,
                     Stats& stats) {
     const Colour filter = options.eye.filter;
     float scale = 1;
-    if (options.tone == Tone::Normalize) {
+    if (toned && options.tone == Tone::Normalize) {
         float largest = 0;
         Stats firstPass;
         renderScanline(scene, options, firstPass, [&](int, const Colour* row) {
@@ -84,13 +89,14 @@ void streamScanline(const Scene& scene, const RenderOptions& options, PngWriter&
                        firstPass.stageMs.empty() ? 0 : firstPass.stageMs.back().second);
     }
     const VisionSimulation vision(options.eye);
-    std::vector<Colour> toned(options.width);
+    std::vector<Colour> out(options.width);
     renderScanline(scene, options, stats, [&](int, const Colour* row) {
-        std::copy(row, row + options.width, toned.begin());
-        applyEyeFilter(toned.data(), toned.size(), filter);
-        scaleAndClamp(toned.data(), toned.size(), scale);
-        applyVision(toned.data(), toned.size(), vision);
-        writer.writeRow(toned.data());
+        std::copy(row, row + options.width, out.begin());
+        applyEyeFilter(out.data(), out.size(), filter);
+        if (toned)
+            scaleAndClamp(out.data(), out.size(), scale);
+        applyVision(out.data(), out.size(), vision);
+        writer.writeRow(out.data());
     });
     writer.commit();
 }
@@ -100,9 +106,10 @@ void warnOfMissedSpots(const Scene& scene, const RenderOptions& options, Stats& 
         stats.warnings.push_back(std::move(warning));
 }
 
-} // namespace
-
-Image render(const Scene& scene, const RenderOptions& options, Stats& stats, const Limits& limits) {
+// The image `options.hsr` renders, through the eye: its filter, then (where `tone`) the tone,
+// then its vision.
+Image renderThroughEye(const Scene& scene, const RenderOptions& options, Stats& stats,
+                       const Limits& limits, bool tone) {
     checkOptions(scene, options, limits, false);
     warnOfMissedSpots(scene, options, stats);
     Image image;
@@ -115,30 +122,52 @@ Image render(const Scene& scene, const RenderOptions& options, Stats& stats, con
     }
     StageTimer timer;
     applyEyeFilter(image.pixels.data(), image.pixels.size(), options.eye.filter);
-    applyTone(image, options.tone);
+    if (tone)
+        applyTone(image, options.tone);
     applyVision(image.pixels.data(), image.pixels.size(), VisionSimulation(options.eye));
-    stats.addStage("tone", timer.ms());
+    stats.addStage(tone ? "tone" : "eye", timer.ms());
     return image;
 }
 
-void renderToFile(const Scene& scene, const RenderOptions& options, const std::string& path,
-                  Stats& stats, const Limits& limits) {
-    const bool streamed = options.hsr == Hsr::Scanline;
-    checkOptions(scene, options, limits, streamed);
-    // The file is opened before the render, so that an output that cannot be written is
-    // reported at once, not after minutes of work.
-    PngWriter writer(path, options.width, options.height, options.display);
-    if (streamed) {
+template <class Writer>
+void renderInto(Writer& writer, const Scene& scene, const RenderOptions& options, bool toned,
+                Stats& stats, const Limits& limits) {
+    if (options.hsr == Hsr::Scanline) {
         warnOfMissedSpots(scene, options, stats);
-        streamScanline(scene, options, writer, stats);
+        streamScanline(scene, options, writer, toned, stats);
         return;
     }
-    Image image = render(scene, options, stats, limits);
+    const Image image = renderThroughEye(scene, options, stats, limits, toned);
     StageTimer timer;
     for (int y = 0; y < image.height; ++y)
         writer.writeRow(&image.at(0, y));
     writer.commit();
-    stats.addStage("png", timer.ms());
+    stats.addStage(toned ? "png" : "exr", timer.ms());
+}
+
+} // namespace
+
+Image render(const Scene& scene, const RenderOptions& options, Stats& stats, const Limits& limits) {
+    return renderThroughEye(scene, options, stats, limits, true);
+}
+
+Image renderLight(const Scene& scene, const RenderOptions& options, Stats& stats,
+                  const Limits& limits) {
+    return renderThroughEye(scene, options, stats, limits, false);
+}
+
+void renderToFile(const Scene& scene, const RenderOptions& options, const std::string& path,
+                  Stats& stats, const Limits& limits) {
+    checkOptions(scene, options, limits, options.hsr == Hsr::Scanline);
+    // The file is opened before the render, so that an output that cannot be written is
+    // reported at once, not after minutes of work.
+    if (formatOf(path) == ImageFormat::Exr) {
+        ExrWriter writer(path, options.width, options.height);
+        renderInto(writer, scene, options, false, stats, limits);
+    } else {
+        PngWriter writer(path, options.width, options.height, options.display);
+        renderInto(writer, scene, options, true, stats, limits);
+    }
 }
 
 } // namespace illum
