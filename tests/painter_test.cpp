@@ -158,7 +158,7 @@ Image paintMeshesInOrder(const SceneFile& file, const std::vector<int>& order) {
     for (BinnedTriangles::Chunk& chunk : binned.chunks)
         chunk.test = DepthTest::Always;
     return renderTiles(binned, grid, CameraRays(file.scene.camera, options.width, options.height),
-                       shader, options, stats);
+                       shader, nullptr, options, stats);
 }
 
 TEST(Painter, NoOrderOfTheCyclicPlanksIsRightButTheDepthSortIs) {

@@ -353,6 +353,31 @@ TEST(SceneLoader, LoadSceneReportsTheFileItRead) {
     }
 }
 
+// A textured material on a mesh without texture coordinates is read at (0, 0) everywhere: the
+// loader says so, naming the object and the material; with coordinates it says nothing.
+TEST(SceneLoader, WarnsOfTextureMapsOnAMeshWithoutTextureCoordinates) {
+    test::TempDir dir;
+    dir.write("bare.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    dir.write("uvs.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n");
+    const std::string path = dir.write("scene.json", R"({
+  "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+  "textures": {"t": {"checker": {}}},
+  "materials": {"m": {"color_map": "t"}, "holes": {"alpha_map": "t"}},
+  "objects": [{"mesh": "uvs.obj", "material": "m"},
+              {"mesh": "bare.obj", "material": "m"},
+              {"mesh": "bare.obj", "material": "holes"},
+              {"mesh": "bare.obj"}]
+})");
+    const SceneFile file = loadScene(path);
+    ASSERT_EQ(file.scene.warnings.size(), 2u);
+    EXPECT_EQ(file.scene.warnings[0],
+              path + ":6:15: material \"m\" has texture maps but the object's mesh has no "
+                     "texture coordinates; every map is read at (0, 0) (objects[1])");
+    EXPECT_EQ(file.scene.warnings[1],
+              path + ":7:15: material \"holes\" has texture maps but the object's mesh has no "
+                     "texture coordinates; every map is read at (0, 0) (objects[2])");
+}
+
 TEST(SceneLoader, MissingSceneFileIsAnInputError) {
     test::TempDir dir;
     std::string path = (dir / "absent.json").string();

@@ -24,6 +24,7 @@ add_library(illum
     scene/mtl_loader.cpp
     scene/obj_loader.cpp
     scene/ply_loader.cpp
+    scene/cut_out.cpp
     scene/primitives.cpp
     scene/scene_loader.cpp
     scene/transform.cpp

@@ -40,8 +40,9 @@ Image drawInOrder(const DepthSorted& sorted, const Scene& scene, const DepthPlan
     stats.trianglesCulled += assembly.trianglesCulled;
     stats.trianglesRasterized += assembly.trianglesRasterized;
     stats.addStage("setup, bin", timer.ms());
+    const CutOuts cutOuts(scene);
     return renderTiles(binned, grid, CameraRays(scene.camera, options.width, options.height),
-                       shader, options, stats);
+                       shader, &cutOuts, options, stats);
 }
 
 } // namespace

@@ -34,6 +34,7 @@ struct ScanTriangle {
     Linear ddx, ddy;
     bool longEdgeLeft; // the edge top-bottom is on the left of the middle corner
     bool frontFacing;
+    bool cutOut = false; // its mesh has an alpha map: a sample must ask whether it is a hole
     std::int32_t mesh;
     std::uint32_t triangle;
     std::int64_t firstRow; // the first sample row it covers
@@ -145,7 +146,7 @@ constexpr std::uint32_t kNone = 0xFFFFFFFF;
 class ScanlineRenderer {
 public:
     ScanlineRenderer(const Scene& scene, const RenderOptions& options, Stats& stats)
-        : m_options(options), m_stats(stats), m_shading(scene, options),
+        : m_options(options), m_stats(stats), m_shading(scene, options), m_cutOuts(scene),
           m_camera(scene.camera, options.width, options.height),
           m_rows(samplePattern(options.samples), options.height) {
         StageTimer timer;
@@ -160,8 +161,10 @@ public:
             m_stats.trianglesClipped += pieces.size() - before > 1;
         }
         for (const ClipTriangle& t : pieces)
-            if (auto s = makeScanTriangle(t, viewport, m_rows))
+            if (auto s = makeScanTriangle(t, viewport, m_rows)) {
+                s->cutOut = m_cutOuts.cutsOut(t.mesh);
                 m_triangles.push_back(*s);
+            }
         // The edge table: triangles in the order of their first scan line (scene order within).
         std::stable_sort(
             m_triangles.begin(), m_triangles.end(),
@@ -258,7 +261,9 @@ private:
         Linear value = a.atLeft + t.ddx * (double(x0) + offsetX - left.x);
         for (int x = x0; x < x1; ++x, value = value + t.ddx) {
             ++m_stats.fragments;
-            if (value.invW > depth[x].invW) {
+            if (value.invW > depth[x].invW &&
+                !(t.cutOut &&
+                  m_cutOuts.hole(t.mesh, t.triangle, glm::vec3(value.baryOverW / value.invW)))) {
                 depth[x] = {value.invW, value.baryOverW, a.index};
                 ++m_stats.depthTestPasses;
             }
@@ -296,6 +301,7 @@ private:
     const RenderOptions& m_options;
     Stats& m_stats;
     RenderShading m_shading;
+    CutOuts m_cutOuts;
     CameraRays m_camera;
     SampleRows m_rows;
     std::vector<ScanTriangle> m_triangles;

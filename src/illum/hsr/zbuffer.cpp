@@ -19,8 +19,9 @@ Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& sta
                                                      grid, threadCount(options), stats);
     stats.addStage("clip, setup, bin", timer.ms());
 
+    const CutOuts cutOuts(scene);
     return renderTiles(binned, grid, CameraRays(scene.camera, options.width, options.height),
-                       shading.shader(), options, stats);
+                       shading.shader(), &cutOuts, options, stats);
 }
 
 } // namespace illum

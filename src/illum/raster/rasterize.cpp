@@ -6,10 +6,12 @@ namespace illum {
 
 namespace {
 
-template <DepthTest test>
+// `cutOut`: the triangle's mesh has an alpha map, so a sample that passes the depth test is
+// asked whether it is a hole before it is taken.
+template <DepthTest test, bool cutOut>
 void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id,
                        const std::vector<SampleOffset>& pattern, std::vector<std::int64_t>& offsets,
-                       TileBuffer& tile, RasterCounters& counters) {
+                       TileBuffer& tile, RasterCounters& counters, const CutOuts* cutOuts) {
     const int n = int(pattern.size());
     const int x0 = std::max(t.minX, tile.x0), x1 = std::min(t.maxX, tile.x1 - 1);
     const int y0 = std::max(t.minY, tile.y0), y1 = std::min(t.maxY, tile.y1 - 1);
@@ -44,6 +46,11 @@ void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id,
                               float(e1 + t.bias[1]) * depthWeight[1] +
                               float(e2 + t.bias[2]) * depthWeight[2];
                 if (test == DepthTest::Always || depth > out[s].depth) {
+                    if (cutOut &&
+                        cutOuts->hole(
+                            t.mesh, t.triangle,
+                            interpolate(t, e0 + t.bias[0], e1 + t.bias[1], e2 + t.bias[2]).bary))
+                        continue;
                     out[s] = {depth, id};
                     ++counters.depthTestPasses;
                 }
@@ -72,15 +79,20 @@ TileBuffer TileBuffer::of(const TileGrid& grid, int index, Viewport viewport, in
 
 void rasterizeTile(const BinnedTriangles& binned, int tileIndex,
                    const std::vector<SampleOffset>& pattern, TileBuffer& tile,
-                   RasterCounters& counters) {
+                   RasterCounters& counters, const CutOuts* cutOuts) {
     std::vector<std::int64_t> offsets(pattern.size() * 3);
     for (std::size_t c = 0; c < binned.chunks.size(); ++c) {
         const BinnedTriangles::Chunk& chunk = binned.chunks[c];
-        auto draw = chunk.test == DepthTest::Nearer ? rasterizeTriangle<DepthTest::Nearer>
-                                                    : rasterizeTriangle<DepthTest::Always>;
-        for (std::uint16_t index : chunk.tiles[tileIndex])
-            draw(chunk.triangles[index], BinnedTriangles::id(c, index), pattern, offsets, tile,
-                 counters);
+        const bool nearer = chunk.test == DepthTest::Nearer;
+        auto solid = nearer ? rasterizeTriangle<DepthTest::Nearer, false>
+                            : rasterizeTriangle<DepthTest::Always, false>;
+        auto cut = nearer ? rasterizeTriangle<DepthTest::Nearer, true>
+                          : rasterizeTriangle<DepthTest::Always, true>;
+        for (std::uint16_t index : chunk.tiles[tileIndex]) {
+            const ScreenTriangle& t = chunk.triangles[index];
+            (cutOuts && cutOuts->any() && cutOuts->cutsOut(t.mesh) ? cut : solid)(
+                t, BinnedTriangles::id(c, index), pattern, offsets, tile, counters, cutOuts);
+        }
     }
 }
 

@@ -10,6 +10,7 @@
 
 #include "raster/assemble.h"
 #include "raster/sample_pattern.h"
+#include "scene/cut_out.h"
 
 namespace illum {
 
@@ -42,10 +43,11 @@ struct RasterCounters {
 };
 
 /// Rasterises the triangles binned to tile `tileIndex`, in submission order, into `tile`, each
-/// chunk's under its own depth test.
+/// chunk's under its own depth test. A sample on a hole of `cutOuts` (null: none; tested where it
+/// would pass the depth test, at its perspective-correct barycentrics) is left as it was.
 void rasterizeTile(const BinnedTriangles& binned, int tileIndex,
                    const std::vector<SampleOffset>& pattern, TileBuffer& tile,
-                   RasterCounters& counters);
+                   RasterCounters& counters, const CutOuts* cutOuts = nullptr);
 
 /// Edge function values of triangle t at sample s of pixel (x, y).
 inline void edgesAt(const ScreenTriangle& t, int x, int y, SampleOffset s, std::int64_t e[3]) {

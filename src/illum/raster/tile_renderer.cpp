@@ -24,15 +24,16 @@ std::vector<std::vector<Point4>> cameraVertices(const Scene& scene, const Render
 }
 
 void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid,
-                    const std::vector<SampleOffset>& pattern, const RenderOptions& options,
-                    Stats& stats, const std::function<void(const TileBuffer&, int)>& resolve) {
+                    const std::vector<SampleOffset>& pattern, const CutOuts* cutOuts,
+                    const RenderOptions& options, Stats& stats,
+                    const std::function<void(const TileBuffer&, int)>& resolve) {
     std::vector<RasterCounters> counters(grid.count());
     if (options.progress)
         options.progress->expect(grid.count());
     parallelFor(grid.count(), threadCount(options), [&](int index) {
         TileBuffer tile =
             TileBuffer::of(grid, index, {options.width, options.height}, int(pattern.size()));
-        rasterizeTile(binned, index, pattern, tile, counters[index]);
+        rasterizeTile(binned, index, pattern, tile, counters[index], cutOuts);
         resolve(tile, index);
         if (options.progress)
             options.progress->done();

@@ -31,52 +31,59 @@ concept SampleShader = requires(const S& shader, const SurfaceHit& hit, float zE
     { shader.needsFootprint(mesh) } -> std::convertible_to<bool>;
 };
 
-/// Rasterises every tile of `grid` in parallel and calls `resolve` on each finished tile's
-/// visibility buffer with the tile's index, on the thread that drew it; counts fragments into
-/// `stats`.
+/// Rasterises every tile of `grid` in parallel, the holes of `cutOuts` (null: none) left open,
+/// and calls
+/// `resolve` on each finished tile's visibility buffer with the tile's index, on the thread that
+/// drew it; counts fragments into `stats`.
 void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid,
-                    const std::vector<SampleOffset>& pattern, const RenderOptions& options,
-                    Stats& stats, const std::function<void(const TileBuffer&, int)>& resolve);
+                    const std::vector<SampleOffset>& pattern, const CutOuts* cutOuts,
+                    const RenderOptions& options, Stats& stats,
+                    const std::function<void(const TileBuffer&, int)>& resolve);
 
 /// The image: each visible sample shaded (a shader template, so no call per sample is
-/// indirect), each pixel the box filter of its samples.
+/// indirect), each pixel the box filter of its samples; the holes of `cutOuts` (null: none) show
+/// what is behind them.
 template <SampleShader Shader>
 Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const CameraRays& camera,
-                  const Shader& shader, const RenderOptions& options, Stats& stats) {
+                  const Shader& shader, const CutOuts* cutOuts, const RenderOptions& options,
+                  Stats& stats) {
     StageTimer timer;
     const std::vector<SampleOffset> pattern = samplePattern(options.samples);
     const int n = int(pattern.size());
     const float weight = 1.0f / float(n);
     Image image(options.width, options.height, options.background);
     std::vector<RayCounts> rays(grid.count()); // each tile its own
-    rasterizeTiles(binned, grid, pattern, options, stats, [&](const TileBuffer& tile, int index) {
-        for (int y = tile.y0; y < tile.y1; ++y) {
-            for (int x = tile.x0; x < tile.x1; ++x) {
-                Colour sum(0);
-                for (int s = 0; s < n; ++s) {
-                    const VisibilitySample& sample = tile.samples[tile.index(x, y, s)];
-                    if (sample.triangle == kNoTriangle) {
-                        sum += options.background;
-                        continue;
+    rasterizeTiles(
+        binned, grid, pattern, cutOuts, options, stats, [&](const TileBuffer& tile, int index) {
+            for (int y = tile.y0; y < tile.y1; ++y) {
+                for (int x = tile.x0; x < tile.x1; ++x) {
+                    Colour sum(0);
+                    for (int s = 0; s < n; ++s) {
+                        const VisibilitySample& sample = tile.samples[tile.index(x, y, s)];
+                        if (sample.triangle == kNoTriangle) {
+                            sum += options.background;
+                            continue;
+                        }
+                        const ScreenTriangle& t = binned[sample.triangle];
+                        std::int64_t e[3];
+                        edgesAt(t, x, y, pattern[s], e);
+                        const Interpolated at = interpolate(t, e[0], e[1], e[2]);
+                        const Ray ray = camera
+                                            .at(float(x) + float(pattern[s].x) / kSubpixel,
+                                                float(y) + float(pattern[s].y) / kSubpixel)
+                                            .ray;
+                        const auto pixel = std::uint32_t(y * options.width + x);
+                        sum += shader.shadeSample({t.mesh, t.triangle, at.bary, t.frontFacing, ray,
+                                                   pixel, std::uint32_t(s),
+                                                   shader.needsFootprint(t.mesh)
+                                                       ? pixelFootprint(t, at)
+                                                       : PixelFootprint{}},
+                                                  at.w, rays[index]);
                     }
-                    const ScreenTriangle& t = binned[sample.triangle];
-                    std::int64_t e[3];
-                    edgesAt(t, x, y, pattern[s], e);
-                    const Interpolated at = interpolate(t, e[0], e[1], e[2]);
-                    const Ray ray = camera
-                                        .at(float(x) + float(pattern[s].x) / kSubpixel,
-                                            float(y) + float(pattern[s].y) / kSubpixel)
-                                        .ray;
-                    const auto pixel = std::uint32_t(y * options.width + x);
-                    sum += shader.shadeSample(
-                        {t.mesh, t.triangle, at.bary, t.frontFacing, ray, pixel, std::uint32_t(s),
-                         shader.needsFootprint(t.mesh) ? pixelFootprint(t, at) : PixelFootprint{}},
-                        at.w, rays[index]);
+                    image.at(x, y) = sum * weight;
                 }
-                image.at(x, y) = sum * weight;
             }
-        }
-    });
+        });
     stats.rays += shader.setupRays();
     stats.rays.primary += std::int64_t(options.width) * options.height * n;
     for (const RayCounts& r : rays)

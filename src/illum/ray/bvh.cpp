@@ -21,13 +21,14 @@ float enter(const Bounds& b, Point3 origin, Vector3 inverseDirection, float tMin
 
 } // namespace
 
-Bvh::Bvh(const Scene& scene) {
+Bvh::Bvh(const Scene& scene) : m_cutOuts(scene) {
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
+        const bool cutOut = m_cutOuts.cutsOut(std::int32_t(m));
         for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
             const auto& t = mesh.triangles[f];
             m_triangles.push_back({mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]],
-                                   std::int32_t(m), std::uint32_t(f)});
+                                   std::int32_t(m), std::uint32_t(f), cutOut});
         }
     }
     std::vector<Point3> centroids;
@@ -142,6 +143,8 @@ std::optional<Hit> Bvh::traverse(const Ray& ray, float tMin, float tMax) const {
             for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
                 const Triangle& t = m_triangles[i];
                 if (auto hit = intersectTriangle(sheared, t.a, t.b, t.c, tMin, tMax)) {
+                    if (t.cutOut && m_cutOuts.hole(t.mesh, t.index, hit->bary))
+                        continue;
                     best = Hit{hit->t, hit->bary, t.mesh, t.index};
                     if (anyHit)
                         return best;

@@ -8,6 +8,7 @@
 
 #include "core/bounds.h"
 #include "ray/ray.h"
+#include "scene/cut_out.h"
 #include "scene/scene.h"
 
 namespace illum {
@@ -22,12 +23,14 @@ struct Hit {
 
 class Bvh {
 public:
-    /// Builds over every triangle of every mesh (Wald 2007 binned SAH, 16 bins, leaves of <= 4).
+    /// Builds over every triangle of every mesh (Wald 2007 binned SAH, 16 bins, leaves of <= 4);
+    /// `scene` must outlive it (its alpha maps are read at each query).
     explicit Bvh(const Scene& scene);
 
-    /// The nearest hit with t in (tMin, tMax).
+    /// The nearest hit with t in (tMin, tMax); a cut-out's holes (scene/cut_out.h) are not hit.
     std::optional<Hit> intersect(const Ray& ray, float tMin, float tMax) const;
     /// Whether anything is hit with t in (tMin, tMax); stops at the first hit (for shadow rays).
+    /// Holes let the ray through.
     bool occluded(const Ray& ray, float tMin, float tMax) const;
 
     std::size_t nodeCount() const { return m_nodes.size(); }
@@ -43,6 +46,7 @@ private:
         Point3 a, b, c;
         std::int32_t mesh;
         std::uint32_t index;
+        bool cutOut; // its mesh has an alpha map: a hit must ask whether it is a hole
     };
     template <bool anyHit>
     std::optional<Hit> traverse(const Ray& ray, float tMin, float tMax) const;
@@ -50,6 +54,7 @@ private:
 
     std::vector<Node> m_nodes;
     std::vector<Triangle> m_triangles;
+    CutOuts m_cutOuts;
 };
 
 } // namespace illum

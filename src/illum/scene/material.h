@@ -28,7 +28,7 @@ struct TextureMap {
 struct MaterialMaps {
     TextureMap colour; // Od: MTL map_Kd, since Kd becomes Od
     TextureMap ka, kd, ks, ke, shininess;
-    TextureMap alpha; // cut-out: MTL map_d; what a sample does with it is the renderers'
+    TextureMap alpha; // cut-out: MTL map_d, the scene's alpha_map; holes by scene/cut_out.h
 
     /// Whether a map modulates the lighting equation's coefficients (alpha does not).
     bool any() const { return colour || ka || kd || ks || ke || shininess; }

@@ -25,6 +25,15 @@ struct Mesh {
     int object = -1;                // which of the scene's "objects" it came from, for messages
 };
 
+/// The texture coordinate at the point of `triangle` with barycentrics `bary`, interpolated from
+/// its corners: uv = b0 uv0 + b1 uv1 + b2 uv2; (0, 0) where the mesh has none.
+inline TexCoord uvAt(const Mesh& mesh, std::uint32_t triangle, glm::vec3 bary) {
+    if (mesh.uvs.empty())
+        return TexCoord(0);
+    const auto& t = mesh.triangles[triangle];
+    return bary[0] * mesh.uvs[t[0]] + bary[1] * mesh.uvs[t[1]] + bary[2] * mesh.uvs[t[2]];
+}
+
 /// How many vertices and triangles a mesh has, or will have: what its memory is sized by.
 struct MeshSize {
     std::uint64_t vertices = 0, triangles = 0;

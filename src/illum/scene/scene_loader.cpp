@@ -361,10 +361,12 @@ private:
                                      {"kd_map", &maps.kd},
                                      {"ks_map", &maps.ks},
                                      {"ke_map", &maps.ke},
-                                     {"shininess_map", &maps.shininess}})
+                                     {"shininess_map", &maps.shininess},
+                                     {"alpha_map", &maps.alpha}})
                 if (m.has(key))
-                    *slot = textureMap(m[key], slot == &maps.shininess ? TextureValues::AsStored
-                                                                       : TextureValues::Srgb);
+                    *slot = textureMap(m[key], slot == &maps.shininess || slot == &maps.alpha
+                                                   ? TextureValues::AsStored
+                                                   : TextureValues::Srgb);
             m.rejectUnknownKeys();
             m_materialIndex[name] = int(m_scene.materials.size());
             m_scene.materials.push_back(material);
@@ -500,6 +502,7 @@ private:
         }
         object.rejectUnknownKeys();
 
+        warnOfMapsWithoutUvs(object, meshes, material);
         Matrix4 m = worldFromObject(translate, rotate, scale);
         for (Mesh& mesh : meshes) {
             if (material)
@@ -646,6 +649,27 @@ private:
         for (Mesh& mesh : meshes)
             mesh.material = mesh.material < 0 || material ? 0 : first + mesh.material;
         return meshes;
+    }
+
+    // A textured material on a mesh without texture coordinates reads every map at (0, 0): a
+    // warning naming the object and the material, once an object.
+    // `objectMaterial`: the object's own "material", which replaces its meshes'.
+    void warnOfMapsWithoutUvs(const JsonValue& object, const std::vector<Mesh>& meshes,
+                              std::optional<int> objectMaterial) {
+        for (const Mesh& mesh : meshes) {
+            const Material& material =
+                m_scene.materials[std::size_t(objectMaterial.value_or(mesh.material))];
+            if (!mesh.uvs.empty() || !(material.maps.any() || material.maps.alpha))
+                continue;
+            const SourceLocation at = object.where();
+            m_scene.warnings.push_back(
+                at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                ": material \"" + excerpt(material.name) +
+                "\" has texture maps but the object's mesh has no texture coordinates; every "
+                "map is read at (0, 0) (" +
+                at.path + ")");
+            return;
+        }
     }
 
     void parseMesh(JsonValue& value, const std::filesystem::path& path, SharedModel& shared) {

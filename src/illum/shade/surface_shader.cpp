@@ -61,11 +61,7 @@ std::optional<SurfacePoint> interpolatedPoint(const Mesh& mesh, const SurfaceHit
 }
 
 TexCoord interpolatedUv(const Mesh& mesh, const SurfaceHit& hit) {
-    if (mesh.uvs.empty())
-        return TexCoord(0);
-    const auto& t = mesh.triangles[hit.triangle];
-    return hit.bary[0] * mesh.uvs[t[0]] + hit.bary[1] * mesh.uvs[t[1]] +
-           hit.bary[2] * mesh.uvs[t[2]];
+    return uvAt(mesh, hit.triangle, hit.bary);
 }
 
 UvFootprint uvFootprint(const Mesh& mesh, const SurfaceHit& hit, int samples) {

@@ -49,10 +49,11 @@ DepthMap renderDepth(const Scene& scene, const ShadowView& view, int threads) {
     const BinnedTriangles binned =
         assembleTriangles(scene, clip, viewport, view.depth, grid, threads, ignored);
     const auto centre = samplePattern(1);
+    const CutOuts cutOuts(scene); // a hole casts no shadow
     parallelFor(grid.count(), threads, [&](int index) {
         TileBuffer tile = TileBuffer::of(grid, index, viewport, 1);
         RasterCounters counters;
-        rasterizeTile(binned, index, centre, tile, counters);
+        rasterizeTile(binned, index, centre, tile, counters, &cutOuts);
         for (int y = tile.y0; y < tile.y1; ++y)
             for (int x = tile.x0; x < tile.x1; ++x)
                 map.depth[std::size_t(y) * resolution + x] =
