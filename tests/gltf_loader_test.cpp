@@ -7,6 +7,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -173,63 +174,42 @@ TEST(GltfLoader, MetallicRoughnessMapsOntoTheLecturesCoefficients) {
 }
 
 TEST(GltfLoader, WhatTinygltfDoesNotCheckIsCheckedHere) {
+    // Each row changes one thing of the good triangle.
     struct Row {
-        Gltf gltf;
+        std::function<void(Gltf&)> change;
         std::string expected;
     };
-    std::vector<Row> rows;
-    {
+    const std::string position = "m.gltf: meshes[0].primitives[0].POSITION";
+    auto accessor = [](const char* json) { return [json](Gltf& g) { g.positionAccessor = json; }; };
+    const std::vector<Row> rows = {
+        {accessor(R"({"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": 4})"),
+         position + " (accessor 0): 4 elements from byte 0 reach beyond its buffer view of 36 "
+                    "bytes"},
+        {accessor(R"({"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": 3,
+                      "byteOffset": 4})"),
+         position + " (accessor 0): 3 elements from byte 4 reach beyond its buffer view of 36 "
+                    "bytes"},
+        {accessor(R"({"bufferView": 0, "componentType": 5123, "type": "VEC3", "count": 3})"),
+         position + " (accessor 0): has a component type it cannot have (5123)"},
+        {[](Gltf& g) {
+             g.indices = {0, 1, 3};
+         },
+         "m.gltf: meshes[0].primitives[0].indices: index 3 (element 2) is out of range (3 "
+         "vertices)"},
+        {[](Gltf& g) { g.positions[4] = std::nanf(""); },
+         position + ": vertex 1 is not a finite point"},
+        {[](Gltf& g) { g.nodes = R"([{"children": [1]}, {"children": [0], "mesh": 0}])"; },
+         "m.gltf: node 0 is reached twice in the scene's hierarchy (a cycle, or two parents)"},
+        {[](Gltf& g) { g.roots = "[7]"; }, "m.gltf: node 7 does not exist (1 nodes)"},
+        {[](Gltf& g) { g.extra = R"("extensionsRequired": ["KHR_draco_mesh_compression"],)"; },
+         "m.gltf: its meshes are compressed (KHR_draco_mesh_compression), which illum does not "
+         "read"},
+    };
+    for (const Row& row : rows) {
         Gltf g;
-        g.positionAccessor = R"({"bufferView": 0, "componentType": 5126, "type": "VEC3",
-                                 "count": 4})";
-        rows.push_back({g, "m.gltf: meshes[0].primitives[0].POSITION (accessor 0): 4 elements "
-                           "from byte 0 reach beyond its buffer view of 36 bytes"});
+        row.change(g);
+        EXPECT_EQ(gltfError(g.json()), row.expected);
     }
-    {
-        Gltf g;
-        g.positionAccessor = R"({"bufferView": 0, "componentType": 5126, "type": "VEC3",
-                                 "count": 3, "byteOffset": 4})";
-        rows.push_back({g, "m.gltf: meshes[0].primitives[0].POSITION (accessor 0): 3 elements "
-                           "from byte 4 reach beyond its buffer view of 36 bytes"});
-    }
-    {
-        Gltf g;
-        g.positionAccessor = R"({"bufferView": 0, "componentType": 5123, "type": "VEC3",
-                                 "count": 3})";
-        rows.push_back({g, "m.gltf: meshes[0].primitives[0].POSITION (accessor 0): has a "
-                           "component type it cannot have (5123)"});
-    }
-    {
-        Gltf g;
-        g.indices = {0, 1, 3};
-        rows.push_back({g, "m.gltf: meshes[0].primitives[0].indices: index 3 (element 2) is out "
-                           "of range (3 vertices)"});
-    }
-    {
-        Gltf g;
-        g.positions[4] = std::nanf("");
-        rows.push_back({g, "m.gltf: meshes[0].primitives[0].POSITION: vertex 1 is not a finite "
-                           "point"});
-    }
-    {
-        Gltf g;
-        g.nodes = R"([{"children": [1]}, {"children": [0], "mesh": 0}])";
-        rows.push_back({g, "m.gltf: node 0 is reached twice in the scene's hierarchy (a cycle, "
-                           "or two parents)"});
-    }
-    {
-        Gltf g;
-        g.roots = "[7]";
-        rows.push_back({g, "m.gltf: node 7 does not exist (1 nodes)"});
-    }
-    {
-        Gltf g;
-        g.extra = R"("extensionsRequired": ["KHR_draco_mesh_compression"],)";
-        rows.push_back({g, "m.gltf: its meshes are compressed (KHR_draco_mesh_compression), "
-                           "which illum does not read"});
-    }
-    for (const Row& row : rows)
-        EXPECT_EQ(gltfError(row.gltf.json()), row.expected);
 
     EXPECT_EQ(gltfError(R"({"asset": {"version": "3.0"}})"),
               "m.gltf: glTF 3.0 is not supported (only 1.0 and 2.0)");

@@ -709,7 +709,6 @@ private:
 
         // Normals: the file's, by the inverse transpose, where they have a direction; the
         // rest computed from the faces around each vertex.
-        mesh.normals = vertexNormals(mesh.positions, mesh.triangles);
         const auto normal = p.attributes.find("NORMAL");
         if (normal != p.attributes.end()) {
             const View normals = view(normal->second, instance.name + ".NORMAL", TINYGLTF_TYPE_VEC3,
@@ -718,11 +717,13 @@ private:
                 fail(instance.name + ".NORMAL has " + std::to_string(normals.count) +
                      " elements, POSITION " + std::to_string(positions.count));
             const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(m)));
+            mesh.normals.reserve(normals.count);
             for (std::size_t i = 0; i < normals.count; ++i) {
                 const glm::dvec3 n(normals.get(i, 0), normals.get(i, 1), normals.get(i, 2));
-                mesh.normals[i] = unitNormal(normalMatrix * n).value_or(mesh.normals[i]);
+                mesh.normals.push_back(unitNormal(normalMatrix * n).value_or(Normal3(0)));
             }
         }
+        mesh.normals = givenOrComputedNormals(mesh.positions, mesh.triangles, mesh.normals);
         // Texture coordinates: glTF's origin is the image's top-left corner, v growing down
         // (glTF 2.0, 3.7.2.1), illum's (OBJ's) the bottom-left, v growing up: v becomes 1 - v.
         const auto texcoord = p.attributes.find("TEXCOORD_0");
@@ -762,10 +763,7 @@ private:
 
 ObjModel loadGltf(const std::string& path, const Limits& limits, std::uint64_t trianglesBefore,
                   std::uint64_t bytesBefore) {
-    std::error_code error;
-    if (const std::uintmax_t size = fs::file_size(path, error); !error)
-        checkLoadMemory(path, std::uint64_t(size), bytesBefore, limits, "at least ");
-    return parseGltf(readInputFile(path, limits.maxFileBytes), path, limits, trianglesBefore,
+    return parseGltf(readModelFile(path, limits, bytesBefore, 1), path, limits, trianglesBefore,
                      bytesBefore);
 }
 

@@ -1,6 +1,9 @@
 #include "scene/load_budget.h"
 
+#include <filesystem>
+
 #include "core/error.h"
+#include "scene/input_file.h"
 
 namespace illum {
 
@@ -17,6 +20,14 @@ void checkLoadMemory(const std::string& path, std::uint64_t bytes, std::uint64_t
                               : std::string()) +
                          ", more than the limit of " + formatBytes(limits.maxMemoryBytes) +
                          "; raise it with --max-memory");
+}
+
+std::string readModelFile(const std::string& path, const Limits& limits, std::uint64_t bytesBefore,
+                          std::uint64_t copies) {
+    std::error_code error;
+    if (const std::uintmax_t size = std::filesystem::file_size(path, error); !error)
+        checkLoadMemory(path, copies * std::uint64_t(size), bytesBefore, limits, "at least ");
+    return readInputFile(path, limits.maxFileBytes);
 }
 
 std::string triangleLimitMessage(const Limits& limits) {

@@ -17,6 +17,11 @@ namespace illum {
 void checkLoadMemory(const std::string& path, std::uint64_t bytes, std::uint64_t bytesBefore,
                      const Limits& limits, const char* estimate);
 
+/// A model file's bytes, read whole once what reading it holds (`copies` times its size, its
+/// text growing) is checked against the limit with the scene's `bytesBefore`.
+std::string readModelFile(const std::string& path, const Limits& limits, std::uint64_t bytesBefore,
+                          std::uint64_t copies);
+
 /// "the scene has more than N triangles; raise the limit with --max-triangles".
 std::string triangleLimitMessage(const Limits& limits);
 

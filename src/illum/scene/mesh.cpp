@@ -33,6 +33,16 @@ std::vector<Normal3> vertexNormals(const std::vector<Point3>& positions,
     return normals;
 }
 
+std::vector<Normal3>
+givenOrComputedNormals(const std::vector<Point3>& positions,
+                       const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                       const std::vector<Normal3>& given) {
+    std::vector<Normal3> normals = vertexNormals(positions, triangles);
+    for (std::size_t i = 0; i < given.size() && i < normals.size(); ++i)
+        normals[i] = unitNormal(glm::dvec3(given[i])).value_or(normals[i]);
+    return normals;
+}
+
 Bounds Scene::bounds() const {
     Bounds b;
     for (const Mesh& mesh : meshes)

@@ -61,4 +61,12 @@ std::optional<Normal3> unitNormal(glm::dvec3 n);
 std::vector<Normal3> vertexNormals(const std::vector<Point3>& positions,
                                    const std::vector<std::array<std::uint32_t, 3>>& triangles);
 
+/// The normals a loaded mesh ends with (OBJ, PLY, glTF alike): each of the file's, `given` (one
+/// per vertex, or none at all), at unit length where it has a direction; vertexNormals' for the
+/// rest.
+std::vector<Normal3>
+givenOrComputedNormals(const std::vector<Point3>& positions,
+                       const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                       const std::vector<Normal3>& given);
+
 } // namespace illum

@@ -382,11 +382,9 @@ private:
             part.vertexOf = {};
             if (!part.textured)
                 part.mesh.uvs = {};
-            // Keep normals the file gave; compute the rest from the faces around each vertex.
-            std::vector<Normal3> computed = vertexNormals(part.mesh.positions, part.mesh.triangles);
-            for (std::size_t i = 0; i < part.mesh.normals.size(); ++i)
-                part.mesh.normals[i] =
-                    unitNormal(glm::dvec3(part.mesh.normals[i])).value_or(computed[i]);
+            // A corner without a normal has a zero one here, which has no direction.
+            part.mesh.normals =
+                givenOrComputedNormals(part.mesh.positions, part.mesh.triangles, part.mesh.normals);
             part.mesh.material = material;
             if (!part.mesh.triangles.empty())
                 m_model.meshes.push_back(std::move(part.mesh));
@@ -423,11 +421,8 @@ private:
 
 ObjModel loadObj(const std::string& path, const Limits& limits, std::uint64_t trianglesBefore,
                  std::uint64_t bytesBefore) {
-    // Before the file is read: reading may hold its text twice while the string grows.
-    std::error_code error;
-    if (const std::uintmax_t size = fs::file_size(path, error); !error)
-        checkLoadMemory(path, 2 * std::uint64_t(size), bytesBefore, limits, "at least ");
-    return parseObj(readInputFile(path, limits.maxFileBytes), path, limits, trianglesBefore,
+    // Reading may hold its text twice while the string grows.
+    return parseObj(readModelFile(path, limits, bytesBefore, 2), path, limits, trianglesBefore,
                     bytesBefore);
 }
 

@@ -641,11 +641,7 @@ private:
             warn(m_dataStart, false, "the file has no faces (a point cloud?); nothing to draw");
             return;
         }
-        std::vector<Normal3> computed = vertexNormals(m_mesh.positions, m_mesh.triangles);
-        if (m_hasNormals)
-            for (std::size_t i = 0; i < computed.size(); ++i)
-                computed[i] = unitNormal(glm::dvec3(m_mesh.normals[i])).value_or(computed[i]);
-        m_mesh.normals = std::move(computed);
+        m_mesh.normals = givenOrComputedNormals(m_mesh.positions, m_mesh.triangles, m_mesh.normals);
         m_mesh.material = -1;
         m_model.meshes.push_back(std::move(m_mesh));
     }
@@ -683,10 +679,7 @@ private:
 
 ObjModel loadPly(const std::string& path, const Limits& limits, std::uint64_t trianglesBefore,
                  std::uint64_t bytesBefore) {
-    std::error_code error;
-    if (const std::uintmax_t size = std::filesystem::file_size(path, error); !error)
-        checkLoadMemory(path, std::uint64_t(size), bytesBefore, limits, "at least ");
-    return parsePly(readInputFile(path, limits.maxFileBytes), path, limits, trianglesBefore,
+    return parsePly(readModelFile(path, limits, bytesBefore, 1), path, limits, trianglesBefore,
                     bytesBefore);
 }
 
