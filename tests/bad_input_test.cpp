@@ -137,6 +137,13 @@ std::vector<BadInput> badInputs() {
          "(materials.mirror.gloss)"},
         {"UnknownTexture", "scenes/unknown-texture.json",
          "scenes/unknown-texture.json:2:35: unknown texture \"wood\" (materials.m.color_map)"},
+        {"BumpScaleTooLarge", "scenes/bump-scale-too-large.json",
+         "scenes/bump-scale-too-large.json:2:36: value 10000000.0 is out of range [-1000000, "
+         "1000000] "
+         "(materials.m.bump_scale)"},
+        {"UnknownNormalMap", "scenes/unknown-normal-map.json",
+         "scenes/unknown-normal-map.json:2:36: unknown texture \"bricks\" "
+         "(materials.m.normal_map)"},
         {"TextureFileMissing", "scenes/texture-file-missing.json",
          "scenes/texture-file-missing.json:2:32: texture scenes/no-such-wood.png: cannot open: "
          "No such file or directory (textures.wood.file)"},
@@ -381,6 +388,10 @@ std::vector<BadInput> badInputs() {
         {"MtlMapClampNeitherOnNorOff", objArgs(),
          "{in}/obj/map-clamp-yes.mtl:2:15: map_Ks of material m: -clamp must be on or off",
          objRow("map-clamp-yes.obj")},
+        {"MtlBumpMultiplierNotANumber", objArgs(),
+         "{in}/obj/bump-bm-not-a-number.mtl:2:10: bump of material m: -bm must be a number from "
+         "-1e+06 to 1e+06",
+         objRow("bump-bm-not-a-number.obj")},
         {"MtlMapOutsideTheModelsFolder", "{tmp}/scene.json",
          "{tmp}/model/mesh.mtl:2:8: map_Kd of material m: texture file {tmp}/secret.png is "
          "outside the model's folder; allow its folder with --allow-path",

@@ -20,28 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string base64(const std::string& bytes) {
-    static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        std::uint32_t v = std::uint32_t(std::uint8_t(bytes[i])) << 16;
-        if (i + 1 < bytes.size())
-            v |= std::uint32_t(std::uint8_t(bytes[i + 1])) << 8;
-        if (i + 2 < bytes.size())
-            v |= std::uint8_t(bytes[i + 2]);
-        out += kDigits[(v >> 18) & 63];
-        out += kDigits[(v >> 12) & 63];
-        out += i + 1 < bytes.size() ? kDigits[(v >> 6) & 63] : '=';
-        out += i + 2 < bytes.size() ? kDigits[v & 63] : '=';
-    }
-    return out;
-}
-
-template <class T> std::string bytesOf(const std::vector<T>& values) {
-    std::string out(values.size() * sizeof(T), '\0');
-    std::memcpy(out.data(), values.data(), out.size());
-    return out;
-}
+using test::base64;
+using test::bytesOf;
 
 // A glTF of one mesh: `positions` (x y z floats) and `indices` (uint16) in one embedded buffer,
 // drawn in `mode` by the nodes `nodes` (JSON) of the one scene, whose roots are `roots`.
@@ -285,26 +265,11 @@ TEST(GltfLoader, AGltf1FileIsReadAsTheModelItDescribes) {
 // sampled nearest with its edges clamped; TEXCOORD_0 puts the image's top-left corner (glTF's
 // (0, 0)) at the square's top-left corner.
 std::string texturedSquare(const std::string& imageUri) {
-    const std::string data = bytesOf(std::vector<float>{-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}) +
-                             bytesOf(std::vector<float>{0, 1, 1, 1, 1, 0, 0, 0}) +
-                             bytesOf(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3});
-    return R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
-                                    "indices": 2, "material": 0}]}],
-        "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}},
-                       "emissiveFactor": [1, 1, 1], "emissiveTexture": {"index": 0}}],
-        "textures": [{"source": 0, "sampler": 0}],
-        "samplers": [{"wrapS": 33071, "wrapT": 33071, "minFilter": 9728, "magFilter": 9728}],
-        "images": [{"uri": ")" +
-           imageUri + R"("}],
-        "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": 4},
-                      {"bufferView": 1, "componentType": 5126, "type": "VEC2", "count": 4},
-                      {"bufferView": 2, "componentType": 5123, "type": "SCALAR", "count": 6}],
-        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
-                        {"buffer": 0, "byteOffset": 48, "byteLength": 32},
-                        {"buffer": 0, "byteOffset": 80, "byteLength": 12}],
-        "buffers": [{"byteLength": 92, "uri": "data:application/octet-stream;base64,)" +
-           base64(data) + R"("}]})";
+    return test::gltfSquare(R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}},
+                               "emissiveFactor": [1, 1, 1], "emissiveTexture": {"index": 0}})",
+                            imageUri,
+                            R"({"wrapS": 33071, "wrapT": 33071, "minFilter": 9728,
+                                "magFilter": 9728})");
 }
 
 // A 2 x 2 image: red, green on the top row; blue, white below.

@@ -199,4 +199,45 @@ void expectNear(const glm::vec3& actual, const glm::vec3& expected, float eps) {
     EXPECT_NEAR(actual.z, expected.z, eps);
 }
 
+std::string base64(const std::string& bytes) {
+    static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        std::uint32_t v = std::uint32_t(std::uint8_t(bytes[i])) << 16;
+        if (i + 1 < bytes.size())
+            v |= std::uint32_t(std::uint8_t(bytes[i + 1])) << 8;
+        if (i + 2 < bytes.size())
+            v |= std::uint8_t(bytes[i + 2]);
+        out += kDigits[(v >> 18) & 63];
+        out += kDigits[(v >> 12) & 63];
+        out += i + 1 < bytes.size() ? kDigits[(v >> 6) & 63] : '=';
+        out += i + 2 < bytes.size() ? kDigits[v & 63] : '=';
+    }
+    return out;
+}
+
+std::string gltfSquare(const std::string& material, const std::string& imageUri,
+                       const std::string& sampler) {
+    const std::string data = bytesOf(std::vector<float>{-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}) +
+                             bytesOf(std::vector<float>{0, 1, 1, 1, 1, 0, 0, 0}) +
+                             bytesOf(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3});
+    const std::string texture =
+        sampler.empty() ? R"({"source": 0})" : R"({"source": 0, "sampler": 0})";
+    return R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
+                                    "indices": 2, "material": 0}]}],
+        "materials": [)" +
+           material + R"(], "textures": [)" + texture + "]," +
+           (sampler.empty() ? std::string() : R"("samplers": [)" + sampler + "],") +
+           R"("images": [{"uri": ")" + imageUri + R"("}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": 4},
+                      {"bufferView": 1, "componentType": 5126, "type": "VEC2", "count": 4},
+                      {"bufferView": 2, "componentType": 5123, "type": "SCALAR", "count": 6}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
+                        {"buffer": 0, "byteOffset": 48, "byteLength": 32},
+                        {"buffer": 0, "byteOffset": 80, "byteLength": 12}],
+        "buffers": [{"byteLength": 92, "uri": "data:application/octet-stream;base64,)" +
+           base64(data) + R"("}]})";
+}
+
 } // namespace illum::test

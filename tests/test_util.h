@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -52,6 +53,24 @@ std::string rgbPng(int width, int height, const std::vector<unsigned char>& rgb)
 
 /// A 2 x 2 RGB PNG: red, green on the top row; blue, white below.
 std::string fourTexelPng();
+
+/// `bytes` in base64 (RFC 4648), for data URIs.
+std::string base64(const std::string& bytes);
+
+/// The bytes of `values`, as a buffer holds them.
+template <class T> std::string bytesOf(const std::vector<T>& values) {
+    std::string out(values.size() * sizeof(T), '\0');
+    if (!out.empty())
+        std::memcpy(out.data(), values.data(), out.size());
+    return out;
+}
+
+/// A glTF 2.0 square of side 2 facing +z with the one material `material` (JSON), whose one
+/// texture (index 0) is the image `imageUri` names, sampled by `sampler` (JSON; none if empty);
+/// TEXCOORD_0 puts the image's top-left corner (glTF's (0, 0)) at the square's top-left corner.
+/// Its buffer is embedded as a data URI.
+std::string gltfSquare(const std::string& material, const std::string& imageUri,
+                       const std::string& sampler = "");
 /// Expects a 66 x 66 image of a square filling it, textured with fourTexelPng() the right way
 /// up, to show each texel at its quarter's centre (pixels 16 and 49: 16.5 / 66 = 1/4, 49.5 / 66
 /// = 3/4, texel centres, where every filter returns the texel itself).

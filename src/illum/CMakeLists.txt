@@ -33,6 +33,7 @@ add_library(illum
     texture/sampler.cpp
     texture/texture.cpp
     shade/lighting.cpp
+    shade/bump.cpp
     shade/surface_shader.cpp
     shade/spot_sampling.cpp
     raster/assemble.cpp

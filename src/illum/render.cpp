@@ -12,6 +12,7 @@
 #include "image/exr_writer.h"
 #include "image/image_writer.h"
 #include "render_memory.h"
+#include "shade/bump.h"
 #include "shade/spot_sampling.h"
 
 namespace illum {
@@ -103,6 +104,8 @@ void streamScanline(const Scene& scene, const RenderOptions& options, Writer& wr
 
 void warnOfMissedSpots(const Scene& scene, const RenderOptions& options, Stats& stats) {
     for (std::string& warning : missedSpotWarnings(scene, options))
+        stats.warnings.push_back(std::move(warning));
+    for (std::string& warning : bumpWarnings(scene, options))
         stats.warnings.push_back(std::move(warning));
 }
 

@@ -9,6 +9,7 @@
 #include "raster/assemble.h"
 #include "raster/rasterize.h"
 #include "raster/tile_renderer.h"
+#include "shade/bump.h"
 #include "shadow/shadow_maps.h"
 
 namespace illum {
@@ -144,6 +145,9 @@ std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& optio
 
     // shade/surface_shader: a colour per vertex (Gouraud) or per triangle (flat), at most both.
     std::uint64_t bytes = kBaseBytes + (c.vertices + c.triangles) * sizeof(Colour);
+    for (const Mesh& mesh : scene.meshes) // a bumpy material's frames (shade/bump.h)
+        if (scene.materials[std::size_t(mesh.material)].maps.bumpy())
+            bytes += mesh.positions.size() * sizeof(SurfaceDerivatives);
     if (options.shadows == Shadows::Map)
         bytes += shadowMapBytes(scene, options, c, threads);
     if (tracesSecondaryRays(scene, options) && options.hsr != Hsr::Raycast) // it shares its own

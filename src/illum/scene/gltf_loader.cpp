@@ -52,6 +52,9 @@ Material lectureMaterial(const PbrMaterial& pbr) {
 
 namespace {
 
+// The largest normal scale a glTF material may give (the scene's normal_scale has the same).
+constexpr double kMaxNormalScale = 1e6;
+
 // The files a glTF names, read only inside its folder, each within the file limit, all of them
 // together within what the memory limit leaves.
 struct FileAccess {
@@ -466,6 +469,19 @@ private:
             if (material.emissiveTexture.index >= 0)
                 m.maps.ke = textureMap(material.emissiveTexture, at + ".emissiveTexture", textures,
                                        TextureValues::Srgb);
+            // The normal texture (3.9.3): a tangent-space normal map, data, its x and y times
+            // `scale`; the frame is illum's own from the texture coordinates (shade/bump.h), a
+            // TANGENT attribute is not read.
+            if (material.normalTexture.index >= 0) {
+                tinygltf::TextureInfo normal;
+                normal.index = material.normalTexture.index;
+                normal.texCoord = material.normalTexture.texCoord;
+                m.maps.normal =
+                    textureMap(normal, at + ".normalTexture", textures, TextureValues::AsStored);
+                if (std::isfinite(material.normalTexture.scale))
+                    m.maps.normalScale = float(std::clamp(material.normalTexture.scale,
+                                                          -kMaxNormalScale, kMaxNormalScale));
+            }
             m_model.materials.push_back(m);
         }
     }

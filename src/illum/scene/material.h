@@ -24,14 +24,21 @@ struct TextureMap {
 };
 
 /// What textures may drive: each multiplies its coefficient per channel (shininess by the first
-/// channel); `alpha` cuts the surface out (MTL map_d).
+/// channel); `alpha` cuts the surface out (MTL map_d); `bump` (a height, its first channel, times
+/// bumpScale) and `normal` (a tangent-space normal, its x and y times normalScale) tilt the
+/// shading normal (shade/bump.h).
 struct MaterialMaps {
     TextureMap colour; // Od: MTL map_Kd, since Kd becomes Od
     TextureMap ka, kd, ks, ke, shininess;
-    TextureMap alpha; // cut-out: MTL map_d, the scene's alpha_map; holes by scene/cut_out.h
+    TextureMap alpha;        // cut-out: MTL map_d, the scene's alpha_map; holes by scene/cut_out.h
+    TextureMap bump, normal; // MTL bump (map_bump) and norm; glTF normalTexture
+    float bumpScale = 1, normalScale = 1;
 
-    /// Whether a map modulates the lighting equation's coefficients (alpha does not).
-    bool any() const { return colour || ka || kd || ks || ke || shininess; }
+    /// Whether the surface's normal is tilted by a map.
+    bool bumpy() const { return bump || normal; }
+    /// Whether a map modulates the lighting equation's coefficients or its normal (alpha does
+    /// neither).
+    bool any() const { return colour || ka || kd || ks || ke || shininess || bumpy(); }
 };
 
 /// ka, kd, ks are per channel; colour (Od) tints ambient and diffuse, never specular.

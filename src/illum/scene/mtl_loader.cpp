@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
@@ -28,10 +29,13 @@ constexpr MapKind kMapKinds[] = {
     {"map_Ke", &MaterialMaps::ke, TextureValues::Srgb},
     {"map_Ns", &MaterialMaps::shininess, TextureValues::AsStored},
     {"map_d", &MaterialMaps::alpha, TextureValues::AsStored},
+    {"bump", &MaterialMaps::bump, TextureValues::AsStored},
+    {"map_bump", &MaterialMaps::bump, TextureValues::AsStored},
+    {"norm", &MaterialMaps::normal, TextureValues::AsStored},
 };
 
 // The options of the specification a map statement may have, with how many arguments each
-// takes (-o, -s and -t one to three numbers); illum reads -o, -s and -clamp.
+// takes (-o, -s and -t one to three numbers); illum reads -o, -s, -clamp and a bump map's -bm.
 struct MapOption {
     const char* name;
     int fewest, most;
@@ -97,7 +101,7 @@ public:
             else if (const MapKind* kind = mapKind(s.keyword))
                 textureMap(s, *kind);
             else
-                used = false; // bump, refl, ...: not used by illum, so not checked
+                used = false; // refl, disp, decal...: not used by illum, so not checked
             if (used && !m_open)
                 warn(s.line, std::string(s.keyword) + " comes before any newmtl; ignored");
         });
@@ -207,6 +211,7 @@ private:
     // given), opened relative to the MTL file's folder.
     void textureMap(const ObjStatement& s, const MapKind& kind) {
         TextureMap map;
+        std::optional<float> bumpScale; // -bm, a bump map's height multiplier
         std::size_t at = s.rest;
         auto token = [&](std::size_t& start) {
             while (at < s.end && isObjSpace(m_text[at]))
@@ -277,6 +282,13 @@ private:
                     if (i < 2) // w, the third, places a 3D texture, which illum has not
                         target[int(i)] = float(number.value);
                 }
+            } else if (optionName == "-bm" && kind.slot == &MaterialMaps::bump) {
+                const auto [argumentStart, value] = arguments[0];
+                const NumberToken number = readNumberToken(value);
+                if (number.problem != NumberToken::Problem::None ||
+                    !(std::abs(number.value) <= kLargestMapPlacement))
+                    fail(argumentStart, of(s) + ": -bm must be a number from -1e+06 to 1e+06");
+                bumpScale = float(number.value);
             } else {
                 warnAt(start, of(s) + ": option " + optionName + " is not supported; ignored");
             }
@@ -291,6 +303,8 @@ private:
             m_textures->file(std::string(file), std::filesystem::path(m_file).parent_path(),
                              locate(m_file, m_text, fileAt), of(s), kind.values);
         m_block.statements.maps.*kind.slot = map;
+        if (kind.slot == &MaterialMaps::bump)
+            m_block.statements.maps.bumpScale = bumpScale.value_or(1.0f);
     }
 
     int illumModel(const ObjStatement& s) const {

@@ -367,6 +367,15 @@ private:
                     *slot = textureMap(m[key], slot == &maps.shininess || slot == &maps.alpha
                                                    ? TextureValues::AsStored
                                                    : TextureValues::Srgb);
+            // Bumpiness (shade/bump.h): a height and a tangent-space normal, both data.
+            if (m.has("bump_map"))
+                maps.bump = textureMap(m["bump_map"], TextureValues::AsStored);
+            if (m.has("bump_scale"))
+                maps.bumpScale = float(m["bump_scale"].number(-1e6, 1e6));
+            if (m.has("normal_map"))
+                maps.normal = textureMap(m["normal_map"], TextureValues::AsStored);
+            if (m.has("normal_scale"))
+                maps.normalScale = float(m["normal_scale"].number(-1e6, 1e6));
             m.rejectUnknownKeys();
             m_materialIndex[name] = int(m_scene.materials.size());
             m_scene.materials.push_back(material);

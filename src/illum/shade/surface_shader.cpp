@@ -48,12 +48,18 @@ private:
 
 } // namespace
 
+Normal3 interpolatedNormal(const Mesh& mesh, const SurfaceHit& hit) {
+    const auto& t = mesh.triangles[hit.triangle];
+    const glm::vec3 b = hit.bary;
+    return b[0] * mesh.normals[t[0]] + b[1] * mesh.normals[t[1]] + b[2] * mesh.normals[t[2]];
+}
+
 std::optional<SurfacePoint> interpolatedPoint(const Mesh& mesh, const SurfaceHit& hit) {
     const auto& t = mesh.triangles[hit.triangle];
     const glm::vec3 b = hit.bary;
     Point3 p =
         b[0] * mesh.positions[t[0]] + b[1] * mesh.positions[t[1]] + b[2] * mesh.positions[t[2]];
-    Normal3 n = b[0] * mesh.normals[t[0]] + b[1] * mesh.normals[t[1]] + b[2] * mesh.normals[t[2]];
+    Normal3 n = interpolatedNormal(mesh, hit);
     float length = glm::length(n);
     if (length == 0)
         return std::nullopt;
@@ -136,6 +142,8 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
         s.unlit = emissiveAndAmbient(material, scene.lights);
         s.twoSided = material.tracesRays();
         s.textured = material.maps.any();
+        if (material.maps.bumpy() && s.shading == Shading::Phong)
+            s.derivatives = vertexDerivatives(mesh);
         const PlainMaterial& p = m_plain[std::size_t(mesh.material)];
         // A textured flat or Gouraud mesh keeps its lit colours without specular, and the
         // specular apart, so that a sample can modulate the one and add the other.
@@ -245,8 +253,10 @@ Colour SurfaceShader::local(const SurfaceHit& hit, RayCounts& rays) const {
 Colour SurfaceShader::texturedLocal(const SurfaceHit& hit, RayCounts& rays) const {
     const MeshShading& s = m_meshes[hit.mesh];
     const Mesh& m = m_scene.meshes[hit.mesh];
-    const MapValues map = lookUp(m_scene.materials[m.material].maps, interpolatedUv(m, hit),
-                                 uvFootprint(m, hit, m_samples));
+    const MaterialMaps& maps = m_scene.materials[m.material].maps;
+    const TexCoord uv = interpolatedUv(m, hit);
+    const UvFootprint footprint = uvFootprint(m, hit, m_samples);
+    const MapValues map = lookUp(maps, uv, footprint);
     const PlainMaterial& p = m_plain[std::size_t(m.material)];
     Material surface = p.plain;
     surface.colour *= map.colour;
@@ -293,7 +303,22 @@ Colour SurfaceShader::texturedLocal(const SurfaceHit& hit, RayCounts& rays) cons
     std::optional<SurfacePoint> point = interpolatedPoint(m, hit);
     if (!point)
         return emissiveAndAmbient(surface, m_scene.lights);
+    if (!s.derivatives.empty()) {
+        // Tilted before it is made unit length, as interpolatedPoint() does: a map that tilts
+        // nothing leaves the normal bit for bit.
+        const auto& t = m.triangles[hit.triangle];
+        const SurfaceDerivatives &d0 = s.derivatives[t[0]], &d1 = s.derivatives[t[1]],
+                                 &d2 = s.derivatives[t[2]];
+        const glm::vec3 b = hit.bary;
+        const SurfaceDerivatives d{b[0] * d0.dpdu + b[1] * d1.dpdu + b[2] * d2.dpdu,
+                                   b[0] * d0.dpdv + b[1] * d1.dpdv + b[2] * d2.dpdv};
+        const Normal3 bumped = bumpedNormal(maps, interpolatedNormal(m, hit), d, uv, footprint);
+        const float length = glm::length(bumped);
+        if (length > 0)
+            point->normal = bumped / length;
+    }
     point->normal *= side;
+    point->seed = hashMix(hit.pixel * 0x9e3779b9u ^ hashMix(hit.sample)); // area lights' points
     return illuminateCounted(*point, surface, s.specular, viewer, rays);
 }
 

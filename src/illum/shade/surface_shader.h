@@ -11,6 +11,7 @@
 #include "ray/ray.h"
 #include "render_options.h"
 #include "scene/scene.h"
+#include "shade/bump.h"
 #include "shade/lighting.h"
 
 namespace illum {
@@ -61,6 +62,8 @@ private:
         // Textured flat and Gouraud: the specular, apart (seen from the eye).
         bool textured = false;
         std::vector<Colour> vertexSpeculars, faceSpeculars;
+        // Phong shading of a bumpy material: each vertex's dP/du and dP/dv (shade/bump.h).
+        std::vector<SurfaceDerivatives> derivatives;
     };
     // A textured material's coefficients without its name and maps, which a sample copies at no
     // cost and textures; and the same with ks = 0, which flat and Gouraud light apart from the
@@ -100,6 +103,9 @@ private:
 /// The shading point of a hit on `mesh`: the position and the unit normal interpolated from the
 /// triangle's corners; nothing where the corners' normals cancel.
 std::optional<SurfacePoint> interpolatedPoint(const Mesh& mesh, const SurfaceHit& hit);
+
+/// The normal interpolated from the triangle's corners, before it is made unit length.
+Normal3 interpolatedNormal(const Mesh& mesh, const SurfaceHit& hit);
 
 /// The texture coordinate of a hit on `mesh`, interpolated from the triangle's corners by the
 /// hit's barycentrics (perspective-correct: every visibility algorithm gives them in the

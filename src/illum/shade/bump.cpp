@@ -1,0 +1,117 @@
+#include "shade/bump.h"
+
+#include <cmath>
+#include <set>
+
+namespace illum {
+
+std::vector<SurfaceDerivatives> vertexDerivatives(const Mesh& mesh) {
+    std::vector<SurfaceDerivatives> sums(mesh.positions.size());
+    if (mesh.uvs.empty())
+        return sums;
+    std::vector<float> weights(mesh.positions.size(), 0.0f);
+    for (const auto& t : mesh.triangles) {
+        const Vector3 e1 = mesh.positions[t[1]] - mesh.positions[t[0]];
+        const Vector3 e2 = mesh.positions[t[2]] - mesh.positions[t[0]];
+        const TexCoord s1 = mesh.uvs[t[1]] - mesh.uvs[t[0]], s2 = mesh.uvs[t[2]] - mesh.uvs[t[0]];
+        // e1 = s1.x dP/du + s1.y dP/dv, e2 likewise: solved for dP/du and dP/dv.
+        const float det = s1.x * s2.y - s2.x * s1.y;
+        if (det == 0 || !std::isfinite(det))
+            continue;
+        const Vector3 dpdu = (e1 * s2.y - e2 * s1.y) / det, dpdv = (e2 * s1.x - e1 * s2.x) / det;
+        const float area = glm::length(glm::cross(e1, e2));
+        if (!std::isfinite(glm::dot(dpdu, dpdu) + glm::dot(dpdv, dpdv)) || !(area > 0))
+            continue;
+        for (std::uint32_t v : t) {
+            sums[v].dpdu += area * dpdu;
+            sums[v].dpdv += area * dpdv;
+            weights[v] += area;
+        }
+    }
+    for (std::size_t v = 0; v < sums.size(); ++v)
+        if (weights[v] > 0) {
+            sums[v].dpdu /= weights[v];
+            sums[v].dpdv /= weights[v];
+        }
+    return sums;
+}
+
+namespace {
+
+// A map's value at uv, placed by its offset and scale.
+glm::vec4 at(const TextureMap& map, TexCoord uv, UvFootprint footprint) {
+    const UvFootprint scaled{footprint.dx * map.scale, footprint.dy * map.scale};
+    return sampleTexture(*map.texture, map.sampling, uv * map.scale + map.offset, scaled);
+}
+
+} // namespace
+
+Normal3 bumpedNormal(const MaterialMaps& maps, Normal3 normal, const SurfaceDerivatives& d,
+                     TexCoord uv, UvFootprint footprint) {
+    const float length = glm::length(normal);
+    if (!(length > 0))
+        return normal;
+    Normal3 n = normal / length;
+    // The frame's handedness and its area: (dP/du x dP/dv) . N.
+    const float spanned = glm::dot(glm::cross(d.dpdu, d.dpdv), n);
+    if (spanned == 0 || !std::isfinite(spanned))
+        return normal;
+    const float sigma = spanned > 0 ? 1.0f : -1.0f;
+    Normal3 bumped = normal;
+    if (maps.normal) {
+        const Vector3 tangent = d.dpdu - glm::dot(d.dpdu, n) * n;
+        const float tangentLength = glm::length(tangent);
+        if (tangentLength > 0) {
+            const Vector3 t = tangent / tangentLength, b = sigma * glm::cross(n, t);
+            const Vector3 texel(at(maps.normal, uv, footprint));
+            const Vector3 m =
+                (2.0f * texel - 1.0f) * Vector3(maps.normalScale, maps.normalScale, 1);
+            bumped = m.z * bumped + length * (m.x * t + m.y * b);
+            const float bumpedLength = glm::length(bumped);
+            if (!(bumpedLength > 0))
+                return normal;
+            n = bumped / bumpedLength;
+        }
+    }
+    if (maps.bump) {
+        // F_u and F_v by central differences one texel of the finest level apart, in the map's
+        // own coordinates (uv * scale + offset), then by the chain rule in the mesh's.
+        const TextureMap& map = maps.bump;
+        const UvFootprint scaled{footprint.dx * map.scale, footprint.dy * map.scale};
+        const TexCoord q = uv * map.scale + map.offset;
+        auto height = [&](float x, float y) {
+            return sampleTexture(*map.texture, map.sampling, q + TexCoord(x, y), scaled).r;
+        };
+        const float du = 1.0f / float(map.texture->width()),
+                    dv = 1.0f / float(map.texture->height());
+        const float fu = maps.bumpScale * map.scale.x * (height(du, 0) - height(-du, 0)) / (2 * du);
+        const float fv = maps.bumpScale * map.scale.y * (height(0, dv) - height(0, -dv)) / (2 * dv);
+        const float area = std::abs(glm::dot(glm::cross(d.dpdu, d.dpdv), n));
+        if (area > 0 && std::isfinite(fu) && std::isfinite(fv))
+            bumped += glm::length(bumped) * sigma *
+                      (fu * glm::cross(n, d.dpdv) + fv * glm::cross(d.dpdu, n)) / area;
+    }
+    return bumped;
+}
+
+std::vector<std::string> bumpWarnings(const Scene& scene, const RenderOptions& options) {
+    std::set<std::pair<int, Shading>> told;
+    std::vector<std::string> warnings;
+    for (const Mesh& mesh : scene.meshes) {
+        const Shading shading = mesh.shading.value_or(options.shading);
+        if (shading == Shading::Phong ||
+            !scene.materials[std::size_t(mesh.material)].maps.bumpy() ||
+            !told.insert({mesh.object, shading}).second)
+            continue;
+        warnings.push_back(
+            (mesh.object >= 0 ? "objects[" + std::to_string(mesh.object) + "]"
+                              : std::string("a mesh")) +
+            " has a bump or normal map, but " +
+            (shading == Shading::Gouraud ? "gouraud shading lights it at its vertices"
+                                         : "flat shading lights it at its triangles' centroids") +
+            " with the mesh's own normals and cannot show a bump (phong shading does)");
+    }
+    return warnings;
+}
+
+} // namespace illum
