@@ -125,11 +125,20 @@ constexpr float kSphereHeight = 0.9f, kSphereRadius = 0.4f;
 constexpr int kSide = 200;
 const float kHalfView = 8 * std::tan(glm::radians(22.5f)); // half the floor the camera sees
 
-SceneFile penumbraScene(const std::string& shadows, float sphereHeight, int samples = 256) {
-    // Looking straight down from 8 above the origin, 45 degrees, screen up along -z.
+// Looking straight down from 8 above the origin, 45 degrees across, screen up along -z. Only the
+// image's middle row is measured, so only a band of `rows` rows about it is rendered: the
+// vertical field of view shrinks with them, so each pixel is the ray it is in the whole
+// 200 x 200 view, and row rows/2 is that view's row 100.
+SceneFile penumbraScene(const std::string& shadows, float sphereHeight, int samples = 256,
+                        int rows = 2) {
+    const float fov = 2 * glm::degrees(std::atan(std::tan(glm::radians(22.5f)) * rows / kSide));
     return sceneFileFromJson(R"({"render": {"shadows": ")" + shadows + R"("},
-      "image": {"width": 200, "height": 200}, "materials": {"white": {"ka": 0, "kd": 1}},
-      "camera": {"fov": 45, "eye": [0, 8, 0], "target": [0, 0, 0], "up": [0, 0, -1]},
+      "image": {"width": 200, "height": )" +
+                             std::to_string(rows) + R"(},
+      "materials": {"white": {"ka": 0, "kd": 1}},
+      "camera": {"fov": )" + std::to_string(fov) +
+                             R"(, "eye": [0, 8, 0], "target": [0, 0, 0],
+                 "up": [0, 0, -1]},
       "lights": [{"type": "area", "position": [-3, 3, 0], "radius": 0.5, "direction": [0, -1, 0],
                   "color": [10, 10, 10], "samples": )" +
                              std::to_string(samples) + R"(}],
@@ -179,10 +188,9 @@ std::pair<float, float> predictedFarEdge(float sphereHeight) {
 // shadowed render over the unshadowed one (the same points on the light, so the same weights).
 std::vector<float> visibleShare(const Image& shadowed, const Image& open) {
     std::vector<float> share(kSide);
+    const int row = open.height / 2;
     for (int x = 0; x < kSide; ++x)
-        share[x] = open.at(x, kSide / 2).g > 0
-                       ? shadowed.at(x, kSide / 2).g / open.at(x, kSide / 2).g
-                       : 1.0f;
+        share[x] = open.at(x, row).g > 0 ? shadowed.at(x, row).g / open.at(x, row).g : 1.0f;
     return share;
 }
 
@@ -243,13 +251,15 @@ TEST(AreaLight, ShadowMapsWidenThePenumbraAsSimilarTrianglesDo) {
 }
 
 // Against the shadow rays, which are exact in expectation: scenes 22 and 23 under both methods
-// at 160 x 120, the pixels that differ by more than 0.05 (a twentieth of full white), noise in
-// both and the map's single layer of blockers. (Measured: 346 and 341 of 19,200, 1.8%.)
+// at 160 x 120 and one sample a pixel (the light's 32 points), the pixels that differ by more
+// than 0.05 (a twentieth of full white), noise in both and the map's single layer of blockers.
+// (Measured: 338 and 368 of 19,200, 1.9%; at 4 samples a pixel 346 and 354.)
 TEST(AreaLight, SoftShadowMapsAgreeWithShadowRaysButForAFewPixels) {
     for (const char* name : {"22-area-light-soft-shadows.json", "23-soft-shadow-maps.json"}) {
         SceneFile file = loadScene(std::string(ILLUM_SOURCE_DIR) + "/scenes/" + name);
         file.options.width = 160;
         file.options.height = 120;
+        file.options.samples = 1;
         RenderOptions map = file.options, ray = file.options;
         map.shadows = Shadows::Map;
         ray.shadows = Shadows::Ray;
@@ -260,14 +270,14 @@ TEST(AreaLight, SoftShadowMapsAgreeWithShadowRaysButForAFewPixels) {
 }
 
 TEST(AreaLight, SameBytesOnEveryThreadCount) {
-    SceneFile file = penumbraScene("ray", kSphereHeight, 16);
+    SceneFile file = penumbraScene("ray", kSphereHeight, 16, 48);
     file.options.samples = 4;
     RenderOptions one = file.options, two = file.options;
     one.threads = 1;
     two.threads = 2;
     const Image a = renderScene(file.scene, one);
     EXPECT_TRUE(a.pixels == renderScene(file.scene, two).pixels);
-    EXPECT_GT(compareImages(a, Image(kSide, kSide, Colour(0)), 0.1f).differingPixels, 20000);
+    EXPECT_GT(compareImages(a, Image(kSide, 48, Colour(0)), 0.1f).differingPixels, kSide * 48 / 2);
 }
 
 // The gallery's area-light scenes under every algorithm: the same picture, edges aside.
@@ -275,6 +285,7 @@ void expectGallerySceneAgrees(const std::string& name) {
     SceneFile file = loadScene(std::string(ILLUM_SOURCE_DIR) + "/scenes/" + name);
     file.options.width = 160;
     file.options.height = 120;
+    file.options.samples = 1; // every algorithm draws the same points on the light per pixel
     const Image reference = renderScene(file);
     EXPECT_GT(compareImages(reference, Image(160, 120, Colour(0)), 0.1f).differingPixels, 8000)
         << name << ": lit, not black";

@@ -330,8 +330,9 @@ TEST_F(Cli, KilledMidRenderLeavesThePreviousOutputAndNoPartialFile) {
     struct Case {
         const char* hsr;
         long long bytesWritten; // kill once the open output has this many bytes
+        const char* samples;    // enough work that the render is far from done by then
     };
-    for (Case c : {Case{"scanline", 64 * 1024}, Case{"zbuffer", 0}}) {
+    for (Case c : {Case{"scanline", 64 * 1024, "1"}, Case{"zbuffer", 0, "16"}}) {
         SCOPED_TRACE(c.hsr);
         const std::string previous = "the previous render, which must survive";
         m_dir.write("out.png", previous);
@@ -342,8 +343,8 @@ TEST_F(Cli, KilledMidRenderLeavesThePreviousOutputAndNoPartialFile) {
             ::dup2(null, 1);
             ::dup2(null, 2);
             ::execl(ILLUM_CLI, ILLUM_CLI, "render", slow.c_str(), "-o", m_output.c_str(), "--hsr",
-                    c.hsr, "--width", "8192", "--height", "4096", "--samples", "16", "--threads",
-                    "1", static_cast<char*>(nullptr));
+                    c.hsr, "--width", "8192", "--height", "4096", "--samples", c.samples,
+                    "--threads", "1", static_cast<char*>(nullptr));
             ::_exit(127);
         }
         ASSERT_GT(child, 0);

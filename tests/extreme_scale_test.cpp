@@ -16,7 +16,7 @@ namespace illum {
 namespace {
 
 // A sphere on a plane, two lights and an ambient term, every length (the shadow maps' bias too)
-// multiplied by k.
+// multiplied by k; maps of 512 texels a side, plenty for 64 x 48 pixels.
 SceneFile sceneAtScale(double k) {
     std::ostringstream json;
     auto point = [&](double x, double y, double z) -> std::ostream& {
@@ -28,9 +28,9 @@ SceneFile sceneAtScale(double k) {
       "materials": {"m": {"color": [0.8, 0.5, 0.3], "ks": 0.5, "shininess": 20}},
       "lights": [{"type": "ambient", "color": [0.1, 0.1, 0.1]},
                  {"type": "point", "position": )";
-    point(2, 4, 3) << R"(, "shadow": {"bias": )" << 0.01 * k << R"(}},
+    point(2, 4, 3) << R"(, "shadow": {"resolution": 512, "bias": )" << 0.01 * k << R"(}},
                  {"type": "directional", "direction": [-1, -2, -0.5], "color": [0.5, 0.5, 0.5],
-                  "shadow": {"bias": )"
+                  "shadow": {"resolution": 512, "bias": )"
                    << 0.01 * k << R"(}}],
       "objects": [{"sphere": {"segments": 24}, "material": "m", "scale": )"
                    << k << R"(},
