@@ -104,6 +104,15 @@ std::string plyTriangleHeader(const std::string& format, const std::string& vert
            "property list uchar int vertex_indices\nend_header\n";
 }
 
+// The header of an ASCII PLY file of 3 vertices (x, y, z floats and red, green, blue of `type`)
+// and one face.
+std::string plyColourHeader(const std::string& type) {
+    return "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+           "property float z\nproperty " +
+           type + " red\nproperty " + type + " green\nproperty " + type +
+           " blue\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+}
+
 const std::string kNotUtf8Name = "sc\xE8ne-\xFF.json"; // Latin-1 and a byte no UTF-8 has
 
 std::vector<BadInput> badInputs() {
@@ -137,6 +146,9 @@ std::vector<BadInput> badInputs() {
          "(materials.mirror.gloss)"},
         {"UnknownTexture", "scenes/unknown-texture.json",
          "scenes/unknown-texture.json:2:35: unknown texture \"wood\" (materials.m.color_map)"},
+        {"WrapOfThree", "scenes/wrap-of-three.json",
+         "scenes/wrap-of-three.json:2:44: expected a wrap or [along u, along v] "
+         "(textures.t.wrap)"},
         {"BumpScaleTooLarge", "scenes/bump-scale-too-large.json",
          "scenes/bump-scale-too-large.json:2:36: value 10000000.0 is out of range [-1000000, "
          "1000000] "
@@ -340,6 +352,22 @@ std::vector<BadInput> badInputs() {
              meshScene(tmp, "mesh.ply");
          }},
 
+        {"PlyColourOfAnIntegerType", "{tmp}/scene.json",
+         "{tmp}/mesh.ply:7:14: vertex property \"red\" is a colour: uchar, ushort, float or "
+         "double, not int",
+         [](const fs::path& tmp) {
+             writeFile(tmp / "mesh.ply",
+                       plyColourHeader("int") + "0 0 0 1 1 1\n1 0 0 1 1 1\n0 1 0 1 1 1\n3 0 1 2\n");
+             meshScene(tmp, "mesh.ply");
+         }},
+        {"PlyFloatColourBeyondOne", "{tmp}/scene.json",
+         "{tmp}/mesh.ply:14:7: red of vertex 1 is outside [0, 1] (a float colour's range)",
+         [](const fs::path& tmp) {
+             writeFile(tmp / "mesh.ply", plyColourHeader("float") +
+                                             "0 0 0 1 1 1\n1 0 0 1.5 1 1\n0 1 0 1 1 1\n3 0 1 2\n");
+             meshScene(tmp, "mesh.ply");
+         }},
+
         // glTF files: what tinygltf does not check, at the scene's mesh value.
         {"GltfViewBeyondItsBuffer", "{tmp}/scene.json",
          "{tmp}/scene.json:2:23: mesh {tmp}/mesh.gltf: meshes[0].primitives[0].POSITION "
@@ -349,6 +377,37 @@ std::vector<BadInput> badInputs() {
              writeFile(tmp / "mesh.gltf", gltfTriangle(R"("byteLength": 4, "uri": )"
                                                        R"("data:application/octet-stream;)"
                                                        R"(base64,AAAAAA==")"));
+             meshScene(tmp, "mesh.gltf");
+         }},
+        {"GltfColourBeyondOne", "{tmp}/scene.json",
+         "{tmp}/scene.json:2:23: mesh {tmp}/mesh.gltf: meshes[0].primitives[0].COLOR_0: element "
+         "1 is not a colour in [0, 1] (objects[0].mesh)",
+         [](const fs::path& tmp) {
+             std::string json = gltfTriangle(
+                 R"("byteLength": 84, "uri": "data:application/octet-stream;base64,)"
+                 R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAACAPwAAgD8AAIA/AACAPwAAgD8)"
+                 R"(AAABAAACAPwAAgD8AAIA/AACAPwAAgD8AAIA/")");
+             json.replace(json.find(R"("POSITION": 0)"), 13, R"("POSITION": 0, "COLOR_0": 1)");
+             json.replace(json.find(R"("count": 3})"), 11,
+                          R"("count": 3}, {"bufferView": 1, "componentType": 5126, )"
+                          R"("type": "VEC4", "count": 3})");
+             json.replace(json.find(R"("byteLength": 36})"), 17,
+                          R"("byteLength": 36}, {"buffer": 0, "byteOffset": 36, )"
+                          R"("byteLength": 48})");
+             writeFile(tmp / "mesh.gltf", json);
+             meshScene(tmp, "mesh.gltf");
+         }},
+        {"GltfAlphaModeUnknown", "{tmp}/scene.json",
+         "{tmp}/scene.json:2:23: mesh {tmp}/mesh.gltf: materials[0].alphaMode \"CUTOUT\" is none "
+         "of OPAQUE, MASK, BLEND (objects[0].mesh)",
+         [](const fs::path& tmp) {
+             std::string json =
+                 gltfTriangle(R"("byteLength": 36, "uri": "data:application/octet-stream;base64,)"
+                              R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA")");
+             json.replace(json.find(R"({"POSITION": 0})"), 15, R"({"POSITION": 0}, "material": 0)");
+             json.replace(json.find(R"("accessors")"), 11,
+                          R"("materials": [{"alphaMode": "CUTOUT"}], "accessors")");
+             writeFile(tmp / "mesh.gltf", json);
              meshScene(tmp, "mesh.gltf");
          }},
         {"GltfBufferOutsideTheModelsFolder", "{tmp}/scene.json",

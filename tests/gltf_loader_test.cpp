@@ -338,9 +338,9 @@ TEST(GltfLoader, AnImageThatCannotBeDrawnIsAnError) {
 const fs::path kSamples = "/usr/share/assimp/models/glTF2";
 
 // The three encodings hold one model, and give one image: but the .gltf + .bin's sampler (as
-// assimp's copy has it) mirrors its texture where the others repeat it, and the box's u runs from
-// 0 to 6 (a period a face), so that every other face shows the logo mirrored. With its wrap
-// made theirs, its image is theirs too, pixel for pixel.
+// assimp's copy has it) mirrors its texture along s and clamps it along t where the others
+// repeat it, and the box's u runs from 0 to 6 (a period a face), so that every other face shows
+// the logo mirrored. With its wrap made theirs, its image is theirs too, pixel for pixel.
 TEST(GltfLoader, BoxTexturedGivesOneImageFromEachEncoding) {
     if (!fs::exists(kSamples / "BoxTextured-glTF"))
         GTEST_SKIP() << "needs Debian's assimp-testmodels (scripts/deps.sh installs it)";
@@ -362,7 +362,9 @@ TEST(GltfLoader, BoxTexturedGivesOneImageFromEachEncoding) {
         TextureMap& map = scene.scene.materials.back().maps.colour;
         ASSERT_TRUE(map);
         EXPECT_EQ(map.texture->width(), 211);
-        EXPECT_EQ(map.sampling.wrap, images.empty() ? TextureWrap::Mirror : TextureWrap::Repeat);
+        EXPECT_EQ(map.sampling.wrap, images.empty()
+                                         ? TextureWraps(TextureWrap::Mirror, TextureWrap::Clamp)
+                                         : TextureWraps(TextureWrap::Repeat));
         map.sampling.wrap = TextureWrap::Repeat;
         images.push_back(test::renderScene(scene));
     }

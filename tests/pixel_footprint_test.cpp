@@ -12,6 +12,7 @@
 #include "ray/bvh.h"
 #include "ray/camera_rays.h"
 #include "ray/pixel_footprint.h"
+#include "shade/lighting.h"
 #include "shade/surface_shader.h"
 #include "test_util.h"
 
@@ -196,6 +197,141 @@ TEST(PixelFootprint, AGrazingCheckerFilteredByItsFootprintIsCloseToASupersampled
     EXPECT_LT(nearest, 20);
     EXPECT_GE(trilinear, nearest + 5);
     EXPECT_LT(trilinear, anisotropic);
+}
+
+// Igehy 1999's transfer of a ray differential to the plane through `a` with normal `n`: the
+// point's derivative, dP = dO + t dD + (dt) D, dt = -n.(dO + t dD) / n.D.
+Vector3 transferred(const Ray& ray, Vector3 dOrigin, Vector3 dDirection, Point3 a, Vector3 n) {
+    const float t = glm::dot(n, a - ray.origin) / glm::dot(n, ray.direction);
+    const Vector3 moved = dOrigin + t * dDirection;
+    return moved - (glm::dot(n, moved) / glm::dot(n, ray.direction)) * ray.direction;
+}
+
+Point3 onPlane(const Ray& ray, Point3 a, Vector3 n) {
+    return ray.origin + (glm::dot(n, a - ray.origin) / glm::dot(n, ray.direction)) * ray.direction;
+}
+
+// A flat mirror y = 0: the differential a camera ray carries to a triangle of the ceiling y = 1
+// after the mirror gives the footprint that the same camera ray gives, seen straight on, on the
+// ceiling's mirror image y = -1 (corners y -> -y): the texture level it is seen at directly at
+// the equivalent distance.
+TEST(PixelFootprint, AFlatMirrorCarriesTheFootprintOfTheMirroredViewSeenDirectly) {
+    const Point3 eye(0.3f, 0.5f, 6);
+    const Vector3 d = glm::normalize(Vector3(0.1f, -0.3f, -1));
+    const Vector3 dDx(0.0021f, 0.0003f, 0.0001f), dDy(-0.0002f, 0.0019f, 0.0006f);
+    const Ray camera{eye, d};
+    const Normal3 up(0, 1, 0);
+    const Point3 p = onPlane(camera, Point3(0), up);
+    HitDifferential hit;
+    hit.dPdx = transferred(camera, Vector3(0), dDx, Point3(0), up);
+    hit.dPdy = transferred(camera, Vector3(0), dDy, Point3(0), up);
+    hit.dDdx = dDx;
+    hit.dDdy = dDy;
+    const RayDifferential reflected = reflectedDifferential(hit, d, up);
+    const Ray bounce{p, mirror(d, up)};
+    const Point3 a(-20, 1, -30), b(20, 1, -30), c(0, 1, 10);
+    const PixelFootprint viaMirror = footprintOnTriangle(bounce, reflected, a, b, c);
+
+    // Seen directly: the camera's own ray and differential on the ceiling's mirror image.
+    auto flip = [](glm::vec3 v) { return glm::vec3(v.x, -v.y, v.z); };
+    const PixelFootprint direct =
+        footprintOnTriangle(camera, {Vector3(0), Vector3(0), dDx, dDy}, flip(a), flip(b), flip(c));
+    ASSERT_GT(glm::length(direct.dBaryDx), 1e-5f);
+    test::expectNear(viaMirror.dBaryDx, direct.dBaryDx, 1e-4f * glm::length(direct.dBaryDx));
+    test::expectNear(viaMirror.dBaryDy, direct.dBaryDy, 1e-4f * glm::length(direct.dBaryDy));
+}
+
+// Through a flat interface into glass (n = 1.5) and a curved mirror (a normal that turns along
+// x), the carried differential is the derivative of where neighbouring rays land, by central
+// differences.
+TEST(PixelFootprint, RefractionAndACurvedMirrorCarryTheDerivativeOfNeighbouringRays) {
+    const Point3 eye(0.2f, 0.1f, 3);
+    const Vector3 d0(0.3f, -0.2f, -1), step(0.004f, 0.001f, 0.0005f);
+    const Normal3 flat(0, 0, 1);
+    const Point3 far(0, 0, -2);
+    // The unit normal at x on the curved mirror: tilted by 0.2 rad per unit x about y.
+    auto curvedNormal = [](float x) { return Normal3(std::sin(0.2f * x), 0, std::cos(0.2f * x)); };
+    for (bool refraction : {true, false}) {
+        SCOPED_TRACE(refraction ? "refraction" : "curved mirror");
+        // Where the ray of pixel offset s lands on the plane z = -2 after the surface z = 0.
+        auto landing = [&](float s) {
+            const Vector3 ds = glm::normalize(d0 + s * step);
+            const Point3 p = onPlane({eye, ds}, Point3(0), flat);
+            const Normal3 n = refraction ? flat : curvedNormal(p.x);
+            const Vector3 out = refraction ? *refract(ds, n, 1 / 1.5f) : mirror(ds, n);
+            return onPlane({p, out}, far, flat);
+        };
+        const float h = 1e-2f;
+        const Vector3 expected = (landing(h) - landing(-h)) / (2 * h);
+
+        const Vector3 d = glm::normalize(d0);
+        const Vector3 dD = (step - glm::dot(d, step) * d) / glm::length(d0);
+        const Ray camera{eye, d};
+        const Point3 p = onPlane(camera, Point3(0), flat);
+        HitDifferential hit;
+        hit.dPdx = transferred(camera, Vector3(0), dD, Point3(0), flat);
+        hit.dDdx = dD;
+        Normal3 n = flat;
+        if (!refraction) {
+            n = curvedNormal(p.x);
+            hit.dNdx = 0.2f * hit.dPdx.x * Normal3(std::cos(0.2f * p.x), 0, -std::sin(0.2f * p.x));
+        }
+        const RayDifferential carried = refraction ? refractedDifferential(hit, d, n, 1 / 1.5f)
+                                                   : reflectedDifferential(hit, d, n);
+        const Ray out{p, refraction ? *refract(d, n, 1 / 1.5f) : mirror(d, n)};
+        const Vector3 dLanding =
+            transferred(out, carried.dOriginDx, carried.dDirectionDx, far, flat);
+        test::expectNear(dLanding, expected, 2e-3f * glm::length(expected));
+    }
+}
+
+// A checker ceiling at y = 1 (facing down) over a mirror floor at y = 0, seen from y = 0.5 toward
+// the horizon; or, with no mirror, the ceiling's mirror image at y = -1 (facing up) in its
+// place, seen directly. `filter` is the ceiling's. Ambient light alone: a pixel is its texel.
+Image ceilingOverMirror(bool mirror, const std::string& filter) {
+    const std::string below =
+        mirror ? R"({"plane": {"size": 8}, "material": "mirror"})"
+               : R"({"plane": {"size": 8}, "translate": [0, -1, 0], "material": "ceiling"})";
+    const SceneFile file = test::sceneFileFromJson(R"({
+      "image": {"width": 128, "height": 64},
+      "camera": {"eye": [0, 0.5, 3.9], "target": [0, 0.3, 0], "fov": 40},
+      "render": {"hsr": "raycast"},
+      "textures": {"t": {"checker": {"colors": [[0.9, 0.9, 0.9], [0.1, 0.1, 0.1]], "squares": 64},
+                         "filter": ")" + filter + R"("}},
+      "materials": {"ceiling": {"color_map": "t", "ka": 1, "kd": 0},
+                    "mirror": {"ka": 0, "kd": 0, "reflectivity": 1}},
+      "lights": [{"type": "ambient"}],
+      "objects": [{"plane": {"size": 8}, "scale": [1, -1, 1], "translate": [0, 1, 0],
+                   "material": "ceiling"}, )" + below +
+                                                   R"(]
+    })");
+    return test::renderScene(file);
+}
+
+// The rows below the horizon (y = 0.5 seen from the eye's height: the image's lower half).
+Image lowerHalf(const Image& image) {
+    Image half(image.width, image.height / 2);
+    for (int y = 0; y < half.height; ++y)
+        for (int x = 0; x < half.width; ++x)
+            half.at(x, y) = image.at(x, y + image.height - half.height);
+    return half;
+}
+
+// A ceiling seen in a flat mirror is filtered as its mirror image seen directly is: the carried
+// differentials pick its levels (and anisotropic probes) as the direct view's do, so the two
+// pictures agree but for float noise. Read at level 0, as reflected rays did before they carried
+// differentials (bilinear), the reflection aliases, far from the direct view.
+TEST(PixelFootprint, ACheckerSeenInAFlatMirrorIsFilteredAsSeenDirectly) {
+    for (const char* filter : {"trilinear", "anisotropic"}) {
+        SCOPED_TRACE(filter);
+        const Image direct = lowerHalf(ceilingOverMirror(false, filter));
+        const double carried = psnr(lowerHalf(ceilingOverMirror(true, filter)), direct);
+        const double levelZero = psnr(lowerHalf(ceilingOverMirror(true, "bilinear")), direct);
+        std::printf("%s: in the mirror %.1f dB from the direct view; at level 0 %.1f dB\n", filter,
+                    carried, levelZero);
+        EXPECT_GE(carried, 40);
+        EXPECT_LT(levelZero, 25);
+    }
 }
 
 } // namespace

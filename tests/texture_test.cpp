@@ -68,6 +68,24 @@ TEST(Texture, WrapsRepeatClampAndMirror) {
     expectTexel(nearest(l, TextureWrap::Repeat, {10000.125f, 0.75f}), l.at(0, 0));
 }
 
+// Each direction its own wrap (glTF's wrapS and wrapT): clamped along u and repeated along v,
+// a point past both edges takes the last column and the row one period on.
+TEST(Texture, WrapsEachDirectionByItsOwnRule) {
+    const Texture t = numbered();
+    const TextureLevel& l = t.level(0);
+    const TextureWraps clampU(TextureWrap::Clamp, TextureWrap::Repeat);
+    const TextureWraps clampV(TextureWrap::Repeat, TextureWrap::Clamp);
+    // u past the right edge, v a period below row 1's centre (rows count down from the top).
+    const TexCoord past = centre(5, 3, 4, 2);
+    expectTexel(nearest(l, clampU, past), l.at(3, 1));
+    expectTexel(nearest(l, clampV, past), l.at(1, 1));
+    // Halfway between the last column and the next, halfway between row 1 and the row below.
+    const TexCoord corner = centre(3.5f, 1.5f, 4, 2);
+    expectTexel(bilinear(l, clampU, corner), (l.at(3, 1) + l.at(3, 0)) / 2.0f);
+    expectTexel(bilinear(l, clampV, corner), (l.at(3, 1) + l.at(0, 1)) / 2.0f);
+    expectTexel(bilinear(l, TextureWrap::Clamp, corner), l.at(3, 1));
+}
+
 TEST(Texture, PyramidLevelsAreBoxFilteredHalves) {
     const Texture t = numbered();
     ASSERT_EQ(t.levels(), 3); // 4 x 2, 2 x 1, 1 x 1

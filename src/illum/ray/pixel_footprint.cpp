@@ -27,4 +27,25 @@ PixelFootprint footprintOnTriangle(const Ray& ray, const RayDifferential& differ
     return f;
 }
 
+RayDifferential reflectedDifferential(const HitDifferential& hit, Vector3 d, Normal3 n) {
+    const float dn = glm::dot(d, n);
+    auto along = [&](Vector3 dD, Vector3 dN) {
+        return dD - 2.0f * (dn * dN + (glm::dot(dD, n) + glm::dot(d, dN)) * n);
+    };
+    return {hit.dPdx, hit.dPdy, along(hit.dDdx, hit.dNdx), along(hit.dDdy, hit.dNdy)};
+}
+
+RayDifferential refractedDifferential(const HitDifferential& hit, Vector3 d, Normal3 n, float eta) {
+    const float c = -glm::dot(d, n), k = 1 - eta * eta * (1 - c * c);
+    if (!(k > 0))
+        return {};
+    const float root = std::sqrt(k), mu = eta * c - root;
+    auto along = [&](Vector3 dD, Vector3 dN) {
+        const float dc = -(glm::dot(dD, n) + glm::dot(d, dN));
+        const float dmu = (eta - eta * eta * c / root) * dc;
+        return eta * dD + mu * dN + dmu * n;
+    };
+    return {hit.dPdx, hit.dPdy, along(hit.dDdx, hit.dNdx), along(hit.dDdy, hit.dNdy)};
+}
+
 } // namespace illum

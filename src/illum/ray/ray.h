@@ -29,9 +29,11 @@ struct SurfaceHit {
     // Which pixel and which of its samples the ray serves: distribution rays are stratified
     // over a pixel's samples and seeded from these, never from the thread.
     std::uint32_t pixel = 0, sample = 0;
-    // A camera sample's footprint on the triangle, for texture filtering; zero for a secondary
-    // ray (its texture lookups take the finest level).
+    // The sample's footprint on the triangle, for texture filtering (zero: the finest level).
     PixelFootprint footprint{};
+    // A secondary ray's differential, carried from the camera's through mirror reflection and
+    // refraction (Igehy 1999); zero for a camera ray, whose footprint and eye give it.
+    RayDifferential differential{};
 };
 
 /// A ray prepared for the watertight test: the axis of largest |direction| becomes z, and a

@@ -122,15 +122,16 @@ bool keepImageBytes(tinygltf::Image* image, const int index, std::string*, std::
     return true;
 }
 
-// glTF's sampler onto illum's: wrapS gives the wrap (illum has one for both directions), the
-// minification filter the filter (a mipmapped one, or none given, trilinear; NEAREST nearest;
-// LINEAR bilinear).
+// glTF's sampler onto illum's: wrapS the wrap along u, wrapT along v; the minification filter
+// the filter (a mipmapped one, or none given, trilinear; NEAREST nearest; LINEAR bilinear).
 TextureSampling sampling(const tinygltf::Sampler& sampler) {
+    auto wrap = [](int gl) {
+        return gl == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE     ? TextureWrap::Clamp
+               : gl == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT ? TextureWrap::Mirror
+                                                             : TextureWrap::Repeat;
+    };
     TextureSampling s;
-    if (sampler.wrapS == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE)
-        s.wrap = TextureWrap::Clamp;
-    else if (sampler.wrapS == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT)
-        s.wrap = TextureWrap::Mirror;
+    s.wrap = {wrap(sampler.wrapS), wrap(sampler.wrapT)};
     if (sampler.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST)
         s.filter = TextureFilter::Nearest;
     else if (sampler.minFilter == TINYGLTF_TEXTURE_FILTER_LINEAR)
@@ -256,7 +257,8 @@ public:
         for (const Instance& instance : m_instances) {
             const auto [vertices, count] = size(instance);
             triangles += count;
-            bytes += vertices * (12 + 12 + 8 + 24 + 12) + count * 12;
+            const bool colours = instance.primitive->attributes.count("COLOR_0") > 0;
+            bytes += vertices * (12 + 12 + 8 + 24 + 12 + (colours ? 16 : 0)) + count * 12;
         }
         if (m_trianglesBefore + triangles > m_limits.maxTriangles)
             fail(triangleLimitMessage(m_limits));
@@ -395,11 +397,7 @@ private:
         if (texture.sampler >= 0) {
             if (std::size_t(texture.sampler) >= m_gltf.samplers.size())
                 fail(what + ": sampler " + std::to_string(texture.sampler) + " does not exist");
-            const tinygltf::Sampler& sampler = m_gltf.samplers[std::size_t(texture.sampler)];
-            map.sampling = sampling(sampler);
-            if (sampler.wrapT != sampler.wrapS)
-                warn("samplers[" + std::to_string(texture.sampler) +
-                     "] wraps s and t differently; illum wraps both as it wraps s");
+            map.sampling = sampling(m_gltf.samplers[std::size_t(texture.sampler)]);
         }
         const std::string image = "images[" + std::to_string(texture.source) + "]";
         map.texture = textures.held(image, imageBytes(texture.source, image), {m_file, 0, 0, ""},
@@ -482,8 +480,35 @@ private:
                     m.maps.normalScale = float(std::clamp(material.normalTexture.scale,
                                                           -kMaxNormalScale, kMaxNormalScale));
             }
+            cutOut(material, m, at);
             m_model.materials.push_back(m);
         }
+    }
+
+    // alphaMode (glTF 2.0, 3.9.5): OPAQUE ignores alpha; MASK makes a hole where the base colour's
+    // alpha (baseColorFactor's times the texture's alpha channel times COLOR_0's) is below
+    // alphaCutoff; BLEND, which illum cannot draw (it has no alpha blending), is drawn as MASK at
+    // 0.5, with a warning, so that a cut-out card (leaves, hair) keeps its outline.
+    void cutOut(const tinygltf::Material& material, Material& m, const std::string& at) {
+        const std::string& mode = material.alphaMode;
+        if (mode == "OPAQUE")
+            return;
+        if (mode != "MASK" && mode != "BLEND")
+            fail(at + ".alphaMode \"" + excerpt(mode, 40) + "\" is none of OPAQUE, MASK, BLEND");
+        const std::vector<double>& factor = material.pbrMetallicRoughness.baseColorFactor;
+        m.cutOut.mask = true;
+        if (factor.size() == 4 && std::isfinite(factor[3]))
+            m.cutOut.factor = float(std::clamp(factor[3], 0.0, 1.0));
+        if (mode == "MASK") {
+            if (!(material.alphaCutoff >= 0) || !std::isfinite(material.alphaCutoff))
+                fail(at + ".alphaCutoff must be a number at least 0");
+            m.cutOut.cutoff = float(std::min(material.alphaCutoff, 2.0));
+        } else {
+            warn(at + " (" + m.name +
+                 "): alphaMode BLEND is drawn as MASK with alphaCutoff 0.5 (illum does not blend)");
+        }
+        if (m.maps.colour && m.maps.colour.texture->hasAlpha())
+            m.maps.alpha = m.maps.colour;
     }
 
     // A node's matrix: its `matrix`, or T * R * S from its translation, rotation and scale.
@@ -758,6 +783,39 @@ private:
                     fail(instance.name + ".TEXCOORD_0: element " + std::to_string(i) +
                          " is not a finite pair");
                 mesh.uvs.emplace_back(float(u), float(1 - v));
+            }
+        }
+        // Vertex colours (3.7.2.1): linear RGB or RGBA, floats or normalized integers, each in
+        // [0, 1]; they multiply the base colour.
+        const auto colour = p.attributes.find("COLOR_0");
+        if (colour != p.attributes.end()) {
+            const std::string what = instance.name + ".COLOR_0";
+            const int accessor = colour->second;
+            const int type =
+                accessor >= 0 && std::size_t(accessor) < m_gltf.accessors.size() &&
+                        m_gltf.accessors[std::size_t(accessor)].type == TINYGLTF_TYPE_VEC3
+                    ? TINYGLTF_TYPE_VEC3
+                    : TINYGLTF_TYPE_VEC4;
+            const View colours =
+                view(accessor, what, type,
+                     {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
+            if (colours.count != positions.count)
+                fail(what + " has " + std::to_string(colours.count) + " elements, POSITION " +
+                     std::to_string(positions.count));
+            if (colours.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !colours.normalized)
+                fail(what + ": integer colours must be normalized");
+            mesh.colours.reserve(colours.count);
+            for (std::size_t i = 0; i < colours.count; ++i) {
+                glm::vec4 c(1);
+                for (int k = 0; k < colours.components; ++k) {
+                    const double value = colours.get(i, k);
+                    if (!(value >= 0 && value <= 1))
+                        fail(what + ": element " + std::to_string(i) +
+                             " is not a colour in [0, 1]");
+                    c[k] = float(value);
+                }
+                mesh.colours.push_back(c);
             }
         }
         m_model.meshes.push_back(std::move(mesh));

@@ -41,6 +41,19 @@ struct MaterialMaps {
     bool any() const { return colour || ka || kd || ks || ke || shininess || bumpy(); }
 };
 
+/// A point whose alpha is below this is a hole, unless its material says otherwise.
+inline constexpr float kCutOutAlpha = 0.5f;
+
+/// How a material is cut out (scene/cut_out.h): a point is a hole where its alpha is below
+/// `cutoff`. Its alpha is its alpha map's (maps.alpha), 1 where there is none; where `mask`
+/// (glTF's alphaMode MASK, and BLEND drawn as MASK) times `factor` (baseColorFactor's alpha) and
+/// the mesh's vertex colours' alpha (glTF COLOR_0), so a mask holes a surface without a map too.
+struct CutOutRule {
+    float cutoff = kCutOutAlpha;
+    bool mask = false;
+    float factor = 1;
+};
+
 /// ka, kd, ks are per channel; colour (Od) tints ambient and diffuse, never specular.
 struct Material {
     std::string name;
@@ -58,6 +71,7 @@ struct Material {
     bool fresnel = false;                  // reflection vs transmission by Schlick; k_r from ior
     Colour translucency{0.0f};             // k_tl: diffuse transmission of a thin surface
     MaterialMaps maps;                     // textures over the coefficients above
+    CutOutRule cutOut;                     // where maps.alpha (or a glTF mask) makes holes
 
     /// Whether shading this material traces rays of its own (reflected or transmitted).
     bool tracesRays() const {

@@ -17,8 +17,9 @@ enum class Shading { Flat, Gouraud, Phong };
 /// positions[i].
 struct Mesh {
     std::vector<Point3> positions;
-    std::vector<Normal3> normals; // unit, per vertex
-    std::vector<TexCoord> uvs;    // per vertex, or empty: the mesh has no texture coordinates
+    std::vector<Normal3> normals;   // unit, per vertex
+    std::vector<TexCoord> uvs;      // per vertex, or empty: the mesh has no texture coordinates
+    std::vector<glm::vec4> colours; // per vertex, linear RGBA, or empty: the mesh has none
     std::vector<std::array<std::uint32_t, 3>> triangles;
     int material = 0;               // index into Scene::materials
     std::optional<Shading> shading; // overrides render.shading where set
@@ -34,22 +35,35 @@ inline TexCoord uvAt(const Mesh& mesh, std::uint32_t triangle, glm::vec3 bary) {
     return bary[0] * mesh.uvs[t[0]] + bary[1] * mesh.uvs[t[1]] + bary[2] * mesh.uvs[t[2]];
 }
 
+/// The vertex colour at the point of `triangle` with barycentrics `bary`, interpolated from its
+/// corners as uvAt() does; white and opaque where the mesh has none.
+inline glm::vec4 vertexColourAt(const Mesh& mesh, std::uint32_t triangle, glm::vec3 bary) {
+    if (mesh.colours.empty())
+        return glm::vec4(1);
+    const auto& t = mesh.triangles[triangle];
+    return bary[0] * mesh.colours[t[0]] + bary[1] * mesh.colours[t[1]] +
+           bary[2] * mesh.colours[t[2]];
+}
+
 /// How many vertices and triangles a mesh has, or will have: what its memory is sized by.
 struct MeshSize {
     std::uint64_t vertices = 0, triangles = 0;
-    bool uvs = true; // whether each vertex has a texture coordinate
+    bool uvs = true;      // whether each vertex has a texture coordinate
+    bool colours = false; // whether each vertex has a colour
 
     /// The heap bytes of a Mesh of this size whose vectors hold no spare room: a position, a
-    /// normal and perhaps a texture coordinate per vertex, three indices per triangle.
+    /// normal and perhaps a texture coordinate and a colour per vertex, three indices per
+    /// triangle.
     std::uint64_t bytes() const {
-        return vertices * (sizeof(Point3) + sizeof(Normal3) + (uvs ? sizeof(TexCoord) : 0)) +
+        return vertices * (sizeof(Point3) + sizeof(Normal3) + (uvs ? sizeof(TexCoord) : 0) +
+                           (colours ? sizeof(glm::vec4) : 0)) +
                triangles * sizeof(std::array<std::uint32_t, 3>);
     }
 };
 
 /// The size of `mesh`.
 inline MeshSize sizeOf(const Mesh& mesh) {
-    return {mesh.positions.size(), mesh.triangles.size(), !mesh.uvs.empty()};
+    return {mesh.positions.size(), mesh.triangles.size(), !mesh.uvs.empty(), !mesh.colours.empty()};
 }
 
 /// `n` at unit length, or nothing where it has no direction (zero, or not finite). Scaled by its

@@ -16,6 +16,7 @@
 #include "scene/load_budget.h"
 #include "scene/obj_text.h"
 #include "scene/triangulate.h"
+#include "texture/image_file.h"
 
 namespace illum {
 
@@ -49,7 +50,22 @@ const TypeInfo& typeInfo(Type type) {
 }
 
 // What illum does with a property: most are read past.
-enum class Role : std::uint8_t { Skip, X, Y, Z, NX, NY, NZ, U, V, Red, Green, Blue, Indices };
+enum class Role : std::uint8_t {
+    Skip,
+    X,
+    Y,
+    Z,
+    NX,
+    NY,
+    NZ,
+    U,
+    V,
+    Red,
+    Green,
+    Blue,
+    Alpha,
+    Indices
+};
 constexpr int kRoles = int(Role::Indices) + 1;
 
 struct Property {
@@ -120,17 +136,20 @@ public:
         // Everything the second pass and the mesh hold, at their peak together: the file, per
         // vertex its position, normal, texture coordinate and the computed normal's sum, the
         // faces' corners and offsets, the triangles, and ear clipping's scratch for the largest
-        // face.
+        // face; and a colour per vertex where it has one.
         const std::uint64_t vertices = m_vertex ? m_vertex->count : 0;
-        checkLoadMemory(m_file,
-                        m_bytes.size() + vertices * (12 + 12 + 8 + 24 + 12) + m_corners * 4 +
-                            m_faces * (4 + 8) + m_triangles * 12 + m_largestFace * (12 + 64),
-                        m_bytesBefore, m_limits, "about ");
+        checkLoadMemory(
+            m_file,
+            m_bytes.size() + vertices * (12 + 12 + 8 + 24 + 12 + (m_hasColours ? 16 : 0)) +
+                m_corners * 4 + m_faces * (4 + 8) + m_triangles * 12 + m_largestFace * (12 + 64),
+            m_bytesBefore, m_limits, "about ");
         m_mesh.positions.reserve(vertices);
         if (m_hasNormals)
             m_mesh.normals.reserve(vertices);
         if (m_hasUvs)
             m_mesh.uvs.reserve(vertices);
+        if (m_hasColours)
+            m_mesh.colours.reserve(vertices);
         m_faceCorners.reserve(m_corners);
         m_faceSizes.reserve(m_faces);
         m_faceOffsets.reserve(m_faces);
@@ -351,7 +370,28 @@ private:
                 m_hasUvs = claim(e, {u, v}, {Role::U, Role::V});
                 break;
             }
-        claim(e, {"red", "green", "blue"}, {Role::Red, Role::Green, Role::Blue});
+        // Colours: red, green, blue (or diffuse_red, ... as some scanners write), and alpha.
+        for (const char* prefix : {"", "diffuse_"}) {
+            const std::string p = prefix;
+            if (!e.find(p + "red") && !e.find(p + "green") && !e.find(p + "blue"))
+                continue;
+            const std::string r = p + "red", g = p + "green", b = p + "blue", a = p + "alpha";
+            m_hasColours =
+                claim(e, {r.c_str(), g.c_str(), b.c_str()}, {Role::Red, Role::Green, Role::Blue});
+            if (m_hasColours && e.find(a))
+                m_hasAlpha = claim(e, {a.c_str()}, {Role::Alpha});
+            if (m_hasColours)
+                for (Role role : {Role::Red, Role::Green, Role::Blue, Role::Alpha})
+                    for (const Property& property : e.properties)
+                        if (property.role == role && property.type != Type::UInt8 &&
+                            property.type != Type::UInt16 && property.type != Type::Float32 &&
+                            property.type != Type::Float64)
+                            failAtText(property.at, "vertex property \"" + property.name +
+                                                        "\" is a colour: uchar, ushort, float "
+                                                        "or double, not " +
+                                                        typeInfo(property.type).name);
+            break;
+        }
     }
 
     void faceRoles(Element& e) {
@@ -561,8 +601,15 @@ private:
             fail(at, what() + " is not a finite number");
         if (std::abs(value) > double(FLT_MAX))
             fail(at, what() + " is out of range");
-        if ((role == Role::Red || role == Role::Green || role == Role::Blue) && value < 0)
-            fail(at, what() + " is negative");
+        if (role == Role::Red || role == Role::Green || role == Role::Blue || role == Role::Alpha) {
+            // An integer colour is a fraction of its type's largest value; a float one is that
+            // fraction itself.
+            const TypeInfo& type = typeInfo(m_property->type);
+            if (type.integer)
+                value /= type.highest;
+            else if (!(value >= 0 && value <= 1))
+                fail(at, what() + " is outside [0, 1] (a float colour's range)");
+        }
         m_values[int(role)] = value;
     }
 
@@ -574,9 +621,16 @@ private:
             m_mesh.normals.emplace_back(float(v[int(Role::NX)]), float(v[int(Role::NY)]),
                                         float(v[int(Role::NZ)]));
         // PLY has no convention of its own: its writers (Blender, assimp) give v = 0 at the
-        // image's bottom, as OBJ does. Colours are checked; the Mesh has no place for them.
+        // image's bottom, as OBJ does.
         if (m_hasUvs)
             m_mesh.uvs.emplace_back(float(v[int(Role::U)]), float(v[int(Role::V)]));
+        // Colours are a display's (MeshLab, Blender and scanners write sRGB), decoded to linear
+        // as a colour texture's texels are; alpha is coverage, as stored.
+        if (m_hasColours)
+            m_mesh.colours.emplace_back(srgbToLinear(float(v[int(Role::Red)])),
+                                        srgbToLinear(float(v[int(Role::Green)])),
+                                        srgbToLinear(float(v[int(Role::Blue)])),
+                                        m_hasAlpha ? float(v[int(Role::Alpha)]) : 1.0f);
     }
 
     // A face: its corners, each naming a vertex that exists; counted in the first pass, kept in
@@ -656,7 +710,7 @@ private:
     std::size_t m_dataStart = 0;
     const Element* m_vertex = nullptr;
     const Element* m_face = nullptr;
-    bool m_hasNormals = false, m_hasUvs = false;
+    bool m_hasNormals = false, m_hasUvs = false, m_hasColours = false, m_hasAlpha = false;
 
     // Where the reading is.
     std::size_t m_at = 0;

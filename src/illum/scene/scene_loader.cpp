@@ -280,10 +280,23 @@ private:
                                                   {"bilinear", TextureFilter::Bilinear},
                                                   {"trilinear", TextureFilter::Trilinear},
                                                   {"anisotropic", TextureFilter::Anisotropic}});
-        if (t.has("wrap"))
-            map.sampling.wrap = pick<TextureWrap>(t["wrap"], {{"repeat", TextureWrap::Repeat},
-                                                              {"clamp", TextureWrap::Clamp},
-                                                              {"mirror", TextureWrap::Mirror}});
+        if (t.has("wrap")) {
+            // One wrap for both directions, or [along u, along v].
+            auto wrap = [](const JsonValue& value) {
+                return pick<TextureWrap>(value, {{"repeat", TextureWrap::Repeat},
+                                                 {"clamp", TextureWrap::Clamp},
+                                                 {"mirror", TextureWrap::Mirror}});
+            };
+            JsonValue value = t["wrap"];
+            if (value.isArray()) {
+                std::vector<JsonValue> items = value.items();
+                if (items.size() != 2)
+                    value.fail("expected a wrap or [along u, along v]");
+                map.sampling.wrap = TextureWraps(wrap(items[0]), wrap(items[1]));
+            } else {
+                map.sampling.wrap = wrap(value);
+            }
+        }
         if (t.has("scale"))
             map.scale = uvPair(t["scale"], -1e6, 1e6);
         if (t.has("offset"))
@@ -700,6 +713,7 @@ private:
             mesh.positions.shrink_to_fit();
             mesh.normals.shrink_to_fit();
             mesh.uvs.shrink_to_fit();
+            mesh.colours.shrink_to_fit();
             mesh.triangles.shrink_to_fit();
             shared.triangles += mesh.triangles.size();
             shared.bytes += sizeOf(mesh).bytes();

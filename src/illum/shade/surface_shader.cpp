@@ -124,8 +124,6 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
     const int threads = threadCount(options);
     m_plain.resize(scene.materials.size());
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
-        if (!scene.materials[i].maps.any())
-            continue;
         Material& plain = m_plain[i].plain;
         plain = scene.materials[i];
         plain.name.clear();
@@ -133,6 +131,9 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
         m_plain[i].unshiny = plain;
         m_plain[i].unshiny.ks = Colour(0);
     }
+    bool anyTextured = false;
+    for (const Mesh& mesh : scene.meshes)
+        anyTextured = anyTextured || scene.materials[std::size_t(mesh.material)].maps.any();
     for (std::size_t index = 0; index < scene.meshes.size(); ++index) {
         const Mesh& mesh = scene.meshes[index];
         const Material& material = scene.materials[mesh.material];
@@ -142,34 +143,37 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
         s.unlit = emissiveAndAmbient(material, scene.lights);
         s.twoSided = material.tracesRays();
         s.textured = material.maps.any();
+        s.coloured = !mesh.colours.empty();
+        s.footprint = s.textured || (anyTextured && material.tracesRays());
+        const bool modulated = s.textured || s.coloured;
         if (material.maps.bumpy() && s.shading == Shading::Phong)
             s.derivatives = vertexDerivatives(mesh);
         const PlainMaterial& p = m_plain[std::size_t(mesh.material)];
-        // A textured flat or Gouraud mesh keeps its lit colours without specular, and the
-        // specular apart, so that a sample can modulate the one and add the other.
-        const Material& lit = s.textured ? p.unshiny : material;
+        // A textured or coloured flat or Gouraud mesh keeps its lit colours without specular,
+        // and the specular apart, so that a sample can modulate the one and add the other.
+        const Material& lit = modulated ? p.unshiny : material;
         if (s.shading == Shading::Gouraud) {
             s.vertexColours.resize(mesh.positions.size());
-            if (s.textured)
+            if (modulated)
                 s.vertexSpeculars.resize(mesh.positions.size());
             forEachChunked(
                 mesh.positions.size(), threads, m_setupRays, [&](std::size_t v, RayCounts& rays) {
                     const auto vertex = std::uint32_t(v);
                     s.vertexColours[v] = vertexColour(int(index), vertex, eye, 1, lit, rays);
-                    if (s.textured)
+                    if (modulated)
                         s.vertexSpeculars[v] =
                             vertexColour(int(index), vertex, eye, 1, p.plain, rays) -
                             s.vertexColours[v];
                 });
         } else if (s.shading == Shading::Flat) {
             s.faceColours.resize(mesh.triangles.size());
-            if (s.textured)
+            if (modulated)
                 s.faceSpeculars.resize(mesh.triangles.size());
             forEachChunked(
                 mesh.triangles.size(), threads, m_setupRays, [&](std::size_t f, RayCounts& rays) {
                     const auto face = std::uint32_t(f);
                     s.faceColours[f] = faceColour(int(index), face, eye, 1, lit, rays);
-                    if (s.textured)
+                    if (modulated)
                         s.faceSpeculars[f] =
                             faceColour(int(index), face, eye, 1, p.plain, rays) - s.faceColours[f];
                 });
@@ -215,7 +219,7 @@ Colour SurfaceShader::shade(const SurfaceHit& hit, int depth, float weight, RayC
 
 Colour SurfaceShader::local(const SurfaceHit& hit, RayCounts& rays) const {
     const MeshShading& s = m_meshes[hit.mesh];
-    if (s.textured)
+    if (s.textured || s.coloured)
         return texturedLocal(hit, rays);
     if (!hit.frontFacing && !s.twoSided)
         return s.unlit;
@@ -256,7 +260,13 @@ Colour SurfaceShader::texturedLocal(const SurfaceHit& hit, RayCounts& rays) cons
     const MaterialMaps& maps = m_scene.materials[m.material].maps;
     const TexCoord uv = interpolatedUv(m, hit);
     const UvFootprint footprint = uvFootprint(m, hit, m_samples);
-    const MapValues map = lookUp(maps, uv, footprint);
+    MapValues map = lookUp(maps, uv, footprint);
+    if (s.coloured) {
+        // Vertex colours multiply Od as a colour map does (glTF COLOR_0): interpolated as the
+        // texture coordinates are, a flat face's the mean of its corners'.
+        const glm::vec3 b = s.shading == Shading::Flat ? glm::vec3(1.0f / 3) : hit.bary;
+        map.colour *= Colour(vertexColourAt(m, hit.triangle, b));
+    }
     const PlainMaterial& p = m_plain[std::size_t(m.material)];
     Material surface = p.plain;
     surface.colour *= map.colour;
@@ -355,6 +365,44 @@ Vector3 inCone(Vector3 axis, float degrees, int stratum, int strata, glm::vec2 u
                           cosTheta * axis);
 }
 
+// Igehy 1999: what a ray differential is carried on by at `hit` on `mesh`. P and the normal
+// before it is made unit length, N' = sum b_i n_i, are linear in the barycentrics, so the
+// footprint's derivatives give dP and dN'; dN = (dN' - (N.dN') N) / |N'|. The arriving unit
+// direction's dD is the ray's own differential's, or for a camera ray (whose origin, the eye,
+// does not move from pixel to pixel) found from dP: D = (P - O) / |P - O|, so
+// dD = (dP - (D.dP) D) / |P - O|. All zero where the hit has no footprint.
+HitDifferential hitDifferential(const Mesh& mesh, const SurfaceHit& hit, Point3 p, bool camera) {
+    const PixelFootprint& f = hit.footprint;
+    if (f.dBaryDx == glm::vec3(0) && f.dBaryDy == glm::vec3(0))
+        return {};
+    const auto& t = mesh.triangles[hit.triangle];
+    auto combine = [&](const std::vector<glm::vec3>& corners, glm::vec3 db) {
+        return db[0] * corners[t[0]] + db[1] * corners[t[1]] + db[2] * corners[t[2]];
+    };
+    // The derivative of v / |v| for dv.
+    auto ofUnit = [](Vector3 v, Vector3 dv) {
+        const float length = glm::length(v);
+        if (!(length > 0))
+            return Vector3(0);
+        const Vector3 u = v / length;
+        return (dv - glm::dot(u, dv) * u) / length;
+    };
+    HitDifferential h;
+    h.dPdx = combine(mesh.positions, f.dBaryDx);
+    h.dPdy = combine(mesh.positions, f.dBaryDy);
+    const Normal3 n = interpolatedNormal(mesh, hit);
+    h.dNdx = ofUnit(n, combine(mesh.normals, f.dBaryDx));
+    h.dNdy = ofUnit(n, combine(mesh.normals, f.dBaryDy));
+    if (camera) {
+        h.dDdx = ofUnit(p - hit.ray.origin, h.dPdx);
+        h.dDdy = ofUnit(p - hit.ray.origin, h.dPdy);
+    } else {
+        h.dDdx = hit.differential.dDirectionDx;
+        h.dDdy = hit.differential.dDirectionDy;
+    }
+    return h;
+}
+
 } // namespace
 
 Colour SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight,
@@ -399,6 +447,15 @@ Colour SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight,
         kr += kt;
         kt = Colour(0);
     }
+    // The rays' differentials, so that what they see is filtered by its footprint too (a
+    // glossy ray takes its mirror ray's, a translucent one passes straight through); the
+    // normals' derivatives turn with the normals to the arriving side.
+    HitDifferential dHit;
+    if (m_meshes[hit.mesh].footprint) {
+        dHit = hitDifferential(m, exact, point->position, depth == 0);
+        dHit.dNdx *= side;
+        dHit.dNdy *= side;
+    }
     Colour colour(0);
     const Point3 above = point->position + m_offset * ng, below = point->position - m_offset * ng;
     auto spread = [&](Vector3 axis, std::uint32_t which) {
@@ -411,12 +468,14 @@ Colour SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight,
         if (glm::dot(r, ng) <= 0) // the cone reaches below the surface: keep the mirror ray
             r = mirror(d, n);
         ++rays.reflection;
-        colour += kr * trace({above, r}, hit, depth, weight * largest(kr), rays);
+        colour += kr * trace({above, r}, reflectedDifferential(dHit, d, n), hit, depth,
+                             weight * largest(kr), rays);
     }
     if (refracted && largest(kt) * weight >= kLeastWeight) {
         ++rays.refraction;
-        colour +=
-            kt * trace({below, glm::normalize(*refracted)}, hit, depth, weight * largest(kt), rays);
+        colour += kt * trace({below, glm::normalize(*refracted)},
+                             refractedDifferential(dHit, d, n, n1 / n2), hit, depth,
+                             weight * largest(kt), rays);
     }
     const Colour ktl = material.translucency;
     if (largest(ktl) * weight >= kLeastWeight) {
@@ -424,12 +483,14 @@ Colour SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight,
         if (glm::dot(through, ng) >= 0)
             through = d;
         ++rays.refraction;
-        colour += ktl * trace({below, through}, hit, depth, weight * largest(ktl), rays);
+        colour += ktl * trace({below, through}, {dHit.dPdx, dHit.dPdy, dHit.dDdx, dHit.dDdy}, hit,
+                              depth, weight * largest(ktl), rays);
     }
     return colour;
 }
 
-Colour SurfaceShader::trace(const Ray& ray, const SurfaceHit& from, int depth, float weight,
+Colour SurfaceShader::trace(const Ray& ray, const RayDifferential& differential,
+                            const SurfaceHit& from, int depth, float weight,
                             RayCounts& rays) const {
     rays.deepest = std::max(rays.deepest, depth + 1);
     const std::optional<Hit> hit = m_bvh->intersect(ray, 0, std::numeric_limits<float>::infinity());
@@ -439,8 +500,12 @@ Colour SurfaceShader::trace(const Ray& ray, const SurfaceHit& from, int depth, f
     const auto& t = m.triangles[hit->triangle];
     const Vector3 ng =
         glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]);
+    const PixelFootprint footprint = m_meshes[hit->mesh].footprint
+                                         ? footprintOnTriangle(ray, differential, m.positions[t[0]],
+                                                               m.positions[t[1]], m.positions[t[2]])
+                                         : PixelFootprint{};
     return shade({hit->mesh, hit->triangle, hit->bary, glm::dot(ng, ray.direction) < 0, ray,
-                  from.pixel, from.sample},
+                  from.pixel, from.sample, footprint, differential},
                  depth + 1, weight, rays);
 }
 

@@ -45,9 +45,9 @@ public:
         const Colour colour = shade(hit, rays);
         return m_scene.fog ? depthCue(colour, zEye, *m_scene.fog) : colour;
     }
-    /// Whether mesh's hits read textures, so that a camera sample's pixel footprint is worth
-    /// computing (no other hit reads it).
-    bool needsFootprint(int mesh) const { return m_meshes[std::size_t(mesh)].textured; }
+    /// Whether mesh's hits read textures, or trace rays in a scene with textures (which carry
+    /// the footprint on), so that a camera sample's pixel footprint is worth computing.
+    bool needsFootprint(int mesh) const { return m_meshes[std::size_t(mesh)].footprint; }
     /// The shadow rays the flat and Gouraud colours seen from the eye took, up front.
     const RayCounts& setupRays() const { return m_setupRays; }
 
@@ -59,15 +59,17 @@ private:
         bool twoSided; // reflects or lets light through, so seen and lit from either side
         std::vector<Colour> vertexColours; // Gouraud, seen from the eye (textured: no specular)
         std::vector<Colour> faceColours;   // flat, seen from the eye (textured: no specular)
-        // Textured flat and Gouraud: the specular, apart (seen from the eye).
-        bool textured = false;
+        // Textured flat and Gouraud: the specular, apart (seen from the eye). Vertex colours
+        // (`coloured`) modulate as a colour map does.
+        bool textured = false, coloured = false;
+        bool footprint = false; // see needsFootprint()
         std::vector<Colour> vertexSpeculars, faceSpeculars;
         // Phong shading of a bumpy material: each vertex's dP/du and dP/dv (shade/bump.h).
         std::vector<SurfaceDerivatives> derivatives;
     };
-    // A textured material's coefficients without its name and maps, which a sample copies at no
-    // cost and textures; and the same with ks = 0, which flat and Gouraud light apart from the
-    // specular that is added after.
+    // A material's coefficients without its name and maps, which a textured or coloured sample
+    // copies at no cost and modulates; and the same with ks = 0, which flat and Gouraud light
+    // apart from the specular that is added after.
     struct PlainMaterial {
         Material plain, unshiny;
     };
@@ -82,8 +84,8 @@ private:
     // `depth`: rays traced before this hit; `weight`: what its colour is multiplied by at the eye.
     Colour shade(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const;
     Colour secondary(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const;
-    Colour trace(const Ray& ray, const SurfaceHit& from, int depth, float weight,
-                 RayCounts& rays) const;
+    Colour trace(const Ray& ray, const RayDifferential& differential, const SurfaceHit& from,
+                 int depth, float weight, RayCounts& rays) const;
     // Lights a point with the shadow query counting each of its shadow rays into `rays`.
     Colour illuminateCounted(const SurfacePoint& point, const Material& material,
                              SpecularModel model, Point3 viewer, RayCounts& rays) const;

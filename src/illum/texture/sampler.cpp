@@ -33,7 +33,7 @@ float reduce(float u, TextureWrap wrap) {
     }
 }
 
-glm::vec4 trilinear(const Texture& texture, TextureWrap wrap, TexCoord uv, float lambda) {
+glm::vec4 trilinear(const Texture& texture, TextureWraps wrap, TexCoord uv, float lambda) {
     const float top = float(texture.levels() - 1);
     lambda = std::clamp(lambda, 0.0f, top);
     const int fine = int(lambda);
@@ -44,7 +44,7 @@ glm::vec4 trilinear(const Texture& texture, TextureWrap wrap, TexCoord uv, float
 
 // The mean of `count` trilinear lookups at level lambda, evenly spaced along `axis` (end to end,
 // in texture coordinates) about uv.
-glm::vec4 probeLine(const Texture& texture, TextureWrap wrap, TexCoord uv, glm::vec2 axis,
+glm::vec4 probeLine(const Texture& texture, TextureWraps wrap, TexCoord uv, glm::vec2 axis,
                     int count, float lambda) {
     glm::vec4 sum(0);
     for (int i = 0; i < count; ++i) {
@@ -56,22 +56,22 @@ glm::vec4 probeLine(const Texture& texture, TextureWrap wrap, TexCoord uv, glm::
 
 } // namespace
 
-glm::vec4 nearest(const TextureLevel& level, TextureWrap wrap, TexCoord uv) {
-    const float u = reduce(uv.x, wrap), v = reduce(uv.y, wrap);
+glm::vec4 nearest(const TextureLevel& level, TextureWraps wrap, TexCoord uv) {
+    const float u = reduce(uv.x, wrap.u), v = reduce(uv.y, wrap.v);
     const auto x = (long long)std::floor(u * float(level.width));
     const auto y = (long long)std::floor((1 - v) * float(level.height));
-    return level.at(wrapIndex(x, level.width, wrap), wrapIndex(y, level.height, wrap));
+    return level.at(wrapIndex(x, level.width, wrap.u), wrapIndex(y, level.height, wrap.v));
 }
 
-glm::vec4 bilinear(const TextureLevel& level, TextureWrap wrap, TexCoord uv) {
-    const float s = reduce(uv.x, wrap) * float(level.width) - 0.5f;
-    const float t = (1 - reduce(uv.y, wrap)) * float(level.height) - 0.5f;
+glm::vec4 bilinear(const TextureLevel& level, TextureWraps wrap, TexCoord uv) {
+    const float s = reduce(uv.x, wrap.u) * float(level.width) - 0.5f;
+    const float t = (1 - reduce(uv.y, wrap.v)) * float(level.height) - 0.5f;
     const float x0 = std::floor(s), y0 = std::floor(t);
     const float fx = s - x0, fy = t - y0;
-    const int xa = wrapIndex((long long)x0, level.width, wrap);
-    const int xb = wrapIndex((long long)x0 + 1, level.width, wrap);
-    const int ya = wrapIndex((long long)y0, level.height, wrap);
-    const int yb = wrapIndex((long long)y0 + 1, level.height, wrap);
+    const int xa = wrapIndex((long long)x0, level.width, wrap.u);
+    const int xb = wrapIndex((long long)x0 + 1, level.width, wrap.u);
+    const int ya = wrapIndex((long long)y0, level.height, wrap.v);
+    const int yb = wrapIndex((long long)y0 + 1, level.height, wrap.v);
     const glm::vec4 top = glm::mix(level.at(xa, ya), level.at(xb, ya), fx);
     const glm::vec4 bottom = glm::mix(level.at(xa, yb), level.at(xb, yb), fx);
     return glm::mix(top, bottom, fy);

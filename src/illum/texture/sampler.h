@@ -10,10 +10,20 @@ namespace illum {
 enum class TextureFilter { Nearest, Bilinear, Trilinear, Anisotropic };
 enum class TextureWrap { Repeat, Clamp, Mirror };
 
+/// The wrap along u (glTF's s) and along v (t); one wrap converts to both.
+struct TextureWraps {
+    TextureWrap u = TextureWrap::Repeat, v = TextureWrap::Repeat;
+
+    TextureWraps() = default;
+    TextureWraps(TextureWrap both) : u(both), v(both) {} // NOLINT: one wrap is both
+    TextureWraps(TextureWrap alongU, TextureWrap alongV) : u(alongU), v(alongV) {}
+    bool operator==(const TextureWraps&) const = default;
+};
+
 /// How a texture is looked up.
 struct TextureSampling {
     TextureFilter filter = TextureFilter::Trilinear;
-    TextureWrap wrap = TextureWrap::Repeat;
+    TextureWraps wrap;
 };
 
 /// A sample's footprint in texture space: the texture coordinate's derivatives along the screen's
@@ -26,11 +36,11 @@ struct UvFootprint {
 inline constexpr int kMaxAnisotropy = 16;
 
 /// The texel (x, y) of `level` that texture coordinate `uv` falls in, wrapped.
-glm::vec4 nearest(const TextureLevel& level, TextureWrap wrap, TexCoord uv);
+glm::vec4 nearest(const TextureLevel& level, TextureWraps wrap, TexCoord uv);
 
 /// The bilinear interpolation of the four texels around `uv`: texel (x, y) has its centre at
 /// u = (x + 1/2) / width, v = 1 - (y + 1/2) / height, and at a centre the texel itself is returned.
-glm::vec4 bilinear(const TextureLevel& level, TextureWrap wrap, TexCoord uv);
+glm::vec4 bilinear(const TextureLevel& level, TextureWraps wrap, TexCoord uv);
 
 /// Williams 1983: the level of detail lambda = log2(rho), rho the longer of the footprint's two
 /// sides measured in texels of level 0 (rho = 1: one texel a pixel, level 0; rho = 2: level 1).
