@@ -164,11 +164,14 @@ INSTANTIATE_TEST_SUITE_P(Hsr, MipLevelInTheImage,
 // nearest) but not to 35 dB: it filters a square as large as the footprint's long side, so it
 // blurs across the receding squares what the reference keeps (measured 24 dB; at steeper views
 // its pyramid's kernel, wider than the pixel's box, still keeps it near 30 dB). The issue asked
-// 35 dB of trilinear too; that is not what isotropic mipmapping can give against a box filter.
-Image grazingChecker(const std::string& filter, int samples) {
+// 35 dB of trilinear too; that is not what isotropic mipmapping can give against a box filter
+// (TrilinearIsAnisotropicWhereTheFootprintIsRound shows the gap is the footprint's anisotropy).
+const std::string kGrazing =
+    R"("camera": {"eye": [0, 0.6, 0], "target": [0, 0.25, -6], "fov": 45})";
+Image grazingChecker(const std::string& filter, int samples, const std::string& camera = kGrazing) {
     SceneFile file = test::sceneFileFromJson(R"({
-      "image": {"width": 192, "height": 96},
-      "camera": {"eye": [0, 0.6, 0], "target": [0, 0.25, -6], "fov": 45},
+      "image": {"width": 192, "height": 96}, )" +
+                                             camera + R"(,
       "render": {"samples": )" + std::to_string(samples) +
                                              R"(},
       "textures": {"t": {"checker": {"colors": [[0.9, 0.9, 0.9], [0.1, 0.1, 0.1]], "squares": 16},
@@ -332,6 +335,24 @@ TEST(PixelFootprint, ACheckerSeenInAFlatMirrorIsFilteredAsSeenDirectly) {
         EXPECT_GE(carried, 40);
         EXPECT_LT(levelZero, 25);
     }
+}
+
+// Where the footprint is round (the same floor seen straight down) trilinear and anisotropic
+// filtering are one filter: the ellipse is a circle, one probe at trilinear's level. So the
+// grazing view's gap between them (24.2 against 35.4 dB from the reference) is the footprint's
+// anisotropy alone, which a square filter sized by the footprint's long side must blur: the
+// textbook result of isotropic mipmapping, not a defect of illum's. (Seen straight down both
+// are 31 to 34 dB from the reference: the pyramid's kernel is wider than the pixel's box.)
+TEST(PixelFootprint, TrilinearIsAnisotropicWhereTheFootprintIsRound) {
+    const std::string down =
+        R"("camera": {"eye": [0, 6, -10], "target": [0, 0, -10], "up": [0, 0, -1], "fov": 45})";
+    const double round =
+        psnr(grazingChecker("trilinear", 1, down), grazingChecker("anisotropic", 1, down));
+    const double grazing = psnr(grazingChecker("trilinear", 1), grazingChecker("anisotropic", 1));
+    std::printf("trilinear against anisotropic: seen straight down %.1f dB, grazing %.1f dB\n",
+                round, grazing);
+    EXPECT_GE(round, 60) << "measured 118.8";
+    EXPECT_LT(grazing, 30) << "measured 24.6";
 }
 
 } // namespace
