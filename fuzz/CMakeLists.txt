@@ -1,6 +1,7 @@
 # One program per fuzz target. With ILLUM_FUZZ (clang) each links libFuzzer's main and fuzzes;
 # otherwise each links replay_main.cpp and runs the files it is given once, through the same
-# code, which is how CTest replays the crashers kept in tests/fuzz_regressions/<target>/.
+# code. Either way CTest replays the crashers kept in tests/fuzz_regressions/<target>/ (libFuzzer
+# with -runs=0 runs each input of its folders once and stops).
 set(illum_fuzz_targets scene obj mtl render ply image gltf)
 # The folders each target replays: a scene that breaks the loader reaches the renderer first.
 set(illum_replay_scene scene)
@@ -18,7 +19,7 @@ foreach(name IN LISTS illum_fuzz_targets)
         add_executable(${name}_fuzz ${name}_fuzz.cpp fuzz_support.cpp replay_main.cpp)
     endif()
     target_link_libraries(${name}_fuzz PRIVATE illum illum_warnings)
-    if(ILLUM_TESTS AND NOT ILLUM_FUZZ)
+    if(ILLUM_TESTS)
         set(folders)
         foreach(folder IN LISTS illum_replay_${name})
             # git keeps no empty folder: one whose target has found nothing yet may be absent.
@@ -30,6 +31,10 @@ foreach(name IN LISTS illum_fuzz_targets)
         if(EXISTS ${PROJECT_SOURCE_DIR}/fuzz/seeds/${name})
             list(APPEND folders ${PROJECT_SOURCE_DIR}/fuzz/seeds/${name})
         endif()
-        add_test(NAME FuzzRegressions.${name} COMMAND ${name}_fuzz ${folders})
+        if(ILLUM_FUZZ)
+            add_test(NAME FuzzRegressions.${name} COMMAND ${name}_fuzz -runs=0 ${folders})
+        else()
+            add_test(NAME FuzzRegressions.${name} COMMAND ${name}_fuzz ${folders})
+        endif()
     endif()
 endforeach()

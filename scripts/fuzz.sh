@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang, ASan + UBSan) into build-fuzz/ and runs each for SECONDS
+# Builds the libFuzzer targets (clang, ASan + UBSan) in build-asan/ and runs each for SECONDS
 # (default 15: CI's smoke run), two at a time, from the seed corpora. Fails if any target finds
-# a crash; the crashing input is then in build-fuzz/artifacts/TARGET/ (docs/robustness.md says
+# a crash; the crashing input is then in build-asan/artifacts/TARGET/ (docs/robustness.md says
 # how to keep it as a regression input).
 #   scripts/fuzz.sh [SECONDS] [TARGET...]      TARGET: scene obj mtl render ply image gltf (default: all)
 #   FUZZ_FLAGS="-runs=1000000" scripts/fuzz.sh 1800   more libFuzzer flags (here: stop at 1M)
@@ -12,37 +12,35 @@ shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(scene obj mtl render ply image gltf)
 
-scripts/deps.sh fuzz
-CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DILLUM_FUZZ=ON -DILLUM_TESTS=OFF -DILLUM_BENCH=OFF > /dev/null
-cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/%/_fuzz}"
+scripts/deps.sh
+scripts/build-asan.sh "${targets[@]/%/_fuzz}"
 
 # Seeds by kind: assimp's OBJ folder mixes OBJ, MTL and JPEG files, so each target gets a copy
 # of the ones it reads; its invalid/ folder is broken models of many formats, all fair as OBJ.
 assimp=/usr/share/assimp/models
-mkdir -p build-fuzz/seeds/obj build-fuzz/seeds/mtl build-fuzz/seeds/ply build-fuzz/seeds/gltf
-cp -f "$assimp"/OBJ/*.obj "$assimp"/invalid/* scenes/models/*.obj build-fuzz/seeds/obj/
-cp -f "$assimp"/OBJ/*.mtl fuzz/seeds/mtl/*.mtl build-fuzz/seeds/mtl/
+mkdir -p build-asan/seeds/obj build-asan/seeds/mtl build-asan/seeds/ply build-asan/seeds/gltf
+cp -f "$assimp"/OBJ/*.obj "$assimp"/invalid/* scenes/models/*.obj build-asan/seeds/obj/
+cp -f "$assimp"/OBJ/*.mtl fuzz/seeds/mtl/*.mtl build-asan/seeds/mtl/
 # PLY: assimp's models but the two large ones (0.9 and 2 MB, beyond -max_len), and illum's own.
-find "$assimp"/PLY -name '*.ply' -size -128k -exec cp -f {} build-fuzz/seeds/ply/ \;
-cp -f "$assimp"/invalid/empty.ply fuzz/seeds/ply/*.ply build-fuzz/seeds/ply/
+find "$assimp"/PLY -name '*.ply' -size -128k -exec cp -f {} build-asan/seeds/ply/ \;
+cp -f "$assimp"/invalid/empty.ply fuzz/seeds/ply/*.ply build-asan/seeds/ply/
 # Images: assimp's small PNG and JPEG textures.
-mkdir -p build-fuzz/seeds/image
-find "$assimp" \( -iname '*.png' -o -iname '*.jpg' \) -size -128k -exec cp -f {} build-fuzz/seeds/image/ \;
+mkdir -p build-asan/seeds/image
+find "$assimp" \( -iname '*.png' -o -iname '*.jpg' \) -size -128k -exec cp -f {} build-asan/seeds/image/ \;
 # glTF: assimp's glTF 2.0 files under 128 KiB (those with external buffers parse and then miss
 # them, which is a path worth fuzzing too), and illum's own.
 find "$assimp"/glTF2 \( -name '*.gltf' -o -name '*.glb' \) -size -128k |
-    while read -r f; do cp -f "$f" "build-fuzz/seeds/gltf/$(echo "${f#"$assimp"/glTF2/}" | tr / _)"; done
-cp -f fuzz/seeds/gltf/* build-fuzz/seeds/gltf/
+    while read -r f; do cp -f "$f" "build-asan/seeds/gltf/$(echo "${f#"$assimp"/glTF2/}" | tr / _)"; done
+cp -f fuzz/seeds/gltf/* build-asan/seeds/gltf/
 seeds_for() {
     case $1 in
     scene | render)
         echo scenes bench/scenes tests/fuzz_regressions/scene tests/fuzz_regressions/render ;;
-    obj) echo build-fuzz/seeds/obj tests/fuzz_regressions/obj ;;
-    mtl) echo build-fuzz/seeds/mtl tests/fuzz_regressions/mtl ;;
-    ply) echo build-fuzz/seeds/ply tests/fuzz_regressions/ply ;;
-    image) echo build-fuzz/seeds/image fuzz/seeds/image tests/fuzz_regressions/image ;;
-    gltf) echo build-fuzz/seeds/gltf tests/fuzz_regressions/gltf ;;
+    obj) echo build-asan/seeds/obj tests/fuzz_regressions/obj ;;
+    mtl) echo build-asan/seeds/mtl tests/fuzz_regressions/mtl ;;
+    ply) echo build-asan/seeds/ply tests/fuzz_regressions/ply ;;
+    image) echo build-asan/seeds/image fuzz/seeds/image tests/fuzz_regressions/image ;;
+    gltf) echo build-asan/seeds/gltf tests/fuzz_regressions/gltf ;;
     esac
 }
 
@@ -53,14 +51,14 @@ if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then
 fi
 
 run() {
-    local target=$1 corpus=build-fuzz/corpus/$1 artifacts=build-fuzz/artifacts/$1/
+    local target=$1 corpus=build-asan/corpus/$1 artifacts=build-asan/artifacts/$1/
     mkdir -p "$corpus" "$artifacts"
     local seeds=()
     for d in $(seeds_for "$target"); do [ -d "$d" ] && seeds+=("$d"); done
     # New inputs go to the first folder only, so the seeds in the tree stay as they are.
-    build-fuzz/fuzz/"$target"_fuzz "$corpus" "${seeds[@]}" -max_total_time="$seconds" \
+    build-asan/fuzz/"$target"_fuzz "$corpus" "${seeds[@]}" -max_total_time="$seconds" \
         -timeout=10 -rss_limit_mb=2048 -max_len=131072 -print_final_stats=1 \
-        -artifact_prefix="$artifacts" ${FUZZ_FLAGS:-} > "build-fuzz/$target.log" 2>&1
+        -artifact_prefix="$artifacts" ${FUZZ_FLAGS:-} > "build-asan/$target.log" 2>&1
 }
 
 status=0
@@ -72,20 +70,20 @@ for target in "${targets[@]}"; do
     names+=("$target")
     if [ ${#pids[@]} -eq 2 ]; then
         for i in "${!pids[@]}"; do
-            wait "${pids[$i]}" || { echo "fuzz: ${names[$i]} failed (build-fuzz/${names[$i]}.log)"; status=1; }
+            wait "${pids[$i]}" || { echo "fuzz: ${names[$i]} failed (build-asan/${names[$i]}.log)"; status=1; }
         done
         pids=()
         names=()
     fi
 done
 for i in "${!pids[@]}"; do
-    wait "${pids[$i]}" || { echo "fuzz: ${names[$i]} failed (build-fuzz/${names[$i]}.log)"; status=1; }
+    wait "${pids[$i]}" || { echo "fuzz: ${names[$i]} failed (build-asan/${names[$i]}.log)"; status=1; }
 done
 for target in "${targets[@]}"; do
-    grep -E "^stat::number_of_executed_units|^#[0-9]+.*DONE" "build-fuzz/$target.log" |
+    grep -E "^stat::number_of_executed_units|^#[0-9]+.*DONE" "build-asan/$target.log" |
         sed "s/^/$target: /" || true
 done
 if [ $status -ne 0 ]; then
-    tail -n 40 build-fuzz/*.log
+    tail -n 40 build-asan/*.log
 fi
 exit $status
