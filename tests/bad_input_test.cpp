@@ -201,6 +201,23 @@ std::vector<BadInput> badInputs() {
          "scenes/sphere.json --vision tritanomaly:0.3 --vision-model brettel",
          "--vision-model: the brettel model simulates the dichromacies only (protanopia, "
          "deuteranopia, tritanopia); use machado for the others"},
+        // The per-term images: a pass illum has, of a light the scene has.
+        {"PassesFlagUnknownPass", "scenes/sphere.json --passes diffuse,glow",
+         "--passes: unknown pass \"glow\"; expected all, or a list of emissive, ambient, "
+         "diffuse, specular, reflection, refraction, background, fog_light, shadow, fog, depth, "
+         "normal, albedo, object"},
+        {"PassesFlagLightOutOfRange", "scenes/sphere.json --passes diffuse:0",
+         "--passes: the pass diffuse:0 names light 0, but the scene has no lights"},
+        {"PassesFlagLightOnAPassOfNoLight", "scenes/sphere.json --passes depth:1",
+         "--passes: the pass \"depth\" is of no one light; only diffuse, specular and shadow "
+         "take :LIGHT"},
+        {"PassesUnknownPass", "scenes/passes-unknown.json",
+         "scenes/passes-unknown.json:2:34: unknown pass \"glow\"; expected all, or a list of "
+         "emissive, ambient, diffuse, specular, reflection, refraction, background, fog_light, "
+         "shadow, fog, depth, normal, albedo, object (render.passes[1])"},
+        {"PassesLightOutOfRange", "scenes/passes-light-out-of-range.json",
+         "scenes/passes-light-out-of-range.json:2:24: the pass shadow:1 names light 1, but the "
+         "scene has 1 light (index 0) (render.passes[0])"},
         {"AreaLightWithParallelEdges", "scenes/area-light-parallel-edges.json",
          "scenes/area-light-parallel-edges.json:2:58: the rectangle has no area: u x v is zero "
          "(u and v are parallel or zero) (lights[0].u)"},

@@ -12,7 +12,9 @@
 
 #include "core/measure.h"
 #include "illum.h"
+#include "render_passes.h"
 #include "report/compare.h"
+#include "report/passes_sheet.h"
 #include "report/scaling.h"
 #include "report/vision_sheet.h"
 
@@ -25,7 +27,7 @@ struct SceneFlags {
     std::string scene, output;
     std::optional<int> width, height, samples, threads;
     std::optional<std::string> hsr, shading, specular, shadows, tone;
-    std::optional<std::string> eyeFilter, vision, visionModel;
+    std::optional<std::string> eyeFilter, vision, visionModel, passes;
     bool stats = false, quiet = false;
     std::optional<std::uint64_t> maxMemoryMiB, maxFileMiB;
     Limits limits;
@@ -102,6 +104,22 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr) {
                      "How a dichromacy is simulated: machado (Machado et al. 2009) or brettel "
                      "(Brettel et al. 1997)")
         ->check(CLI::IsMember(keys(kVisionModelNames)));
+    if (withHsr)
+        command
+            ->add_option("--passes", flags.passes,
+                         "Per-term images besides the beauty (OUT.NAME.png, or layers of one "
+                         "EXR): all, or a list of emissive, ambient, diffuse[:LIGHT], "
+                         "specular[:LIGHT], reflection, refraction, background, fog_light, "
+                         "shadow[:LIGHT], fog, depth, normal, albedo, object")
+            ->type_name("all|LIST");
+    else
+        command
+            ->add_option("--passes", flags.passes,
+                         "Instead of the algorithms, the per-term images side by side with the "
+                         "beauty, each labelled with its formula: all (no value), or a list")
+            ->type_name("[all|LIST]")
+            ->expected(0, 1)
+            ->default_str("all");
     command->add_option("--samples", flags.samples, "Samples per pixel")
         ->check(CLI::Range(1, defaults.maxSamples));
     command->add_option("--threads", flags.threads, "Threads (0: one per core)")
@@ -256,6 +274,14 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision = true) {
         eye.severity = vision.severity;
     }
     override(flags.visionModel, kVisionModelNames, eye.model);
+    if (flags.passes) {
+        options.passes =
+            parsePassList(flags.passes->empty() ? "all" : *flags.passes, options.allPasses);
+        for (const Pass& pass : options.passes)
+            if (const std::string problem = passLightProblem(pass, file.scene.lights.size());
+                !problem.empty())
+                throw UsageError("--passes: " + problem);
+    }
     if (visionFlag || (flags.visionModel && oneVision))
         checkEye(eye);
     return file;
@@ -332,9 +358,24 @@ int compareVisions(const SceneFlags& flags, double timeout) {
     return 0;
 }
 
+// compare --passes: one render (the scene's algorithm) beside each of its terms, labelled.
+int comparePasses(const SceneFlags& flags) {
+    const auto [scene, options] = loadFor(flags);
+    Stats stats;
+    const PassRender render = renderPasses(scene, options, stats, limitsOf(flags));
+    printWarnings(stats.warnings);
+    std::printf("%-14s %zu passes\n", nameOf(kHsrNames, options.hsr).c_str(), render.passes.size());
+    writeImage(passesSheet(render, options), flags.output, options.display);
+    return 0;
+}
+
 int compareCommand(const SceneFlags& flags, double timeout) {
+    if (flags.vision && flags.passes)
+        throw UsageError("compare takes --vision or --passes, not both");
     if (flags.vision)
         return compareVisions(flags, timeout);
+    if (flags.passes)
+        return comparePasses(flags);
     const auto [scene, options] = loadFor(flags);
     std::vector<Hsr> all;
     for (const auto& [name, hsr] : kHsrNames)

@@ -35,6 +35,7 @@ add_library(illum
     shade/lighting.cpp
     shade/bump.cpp
     shade/surface_shader.cpp
+    shade/terms.cpp
     shade/spot_sampling.cpp
     raster/assemble.cpp
     raster/clip.cpp
@@ -58,7 +59,9 @@ add_library(illum
     shadow/soft_shadow_map.cpp
     render.cpp
     render_memory.cpp
+    render_passes.cpp
     report/compare.cpp
+    report/passes_sheet.cpp
     report/plot.cpp
     report/scaling.cpp
     report/vision_sheet.cpp

@@ -12,6 +12,7 @@
 #include "image/exr_writer.h"
 #include "image/image_writer.h"
 #include "render_memory.h"
+#include "render_passes.h"
 #include "shade/bump.h"
 #include "shade/spot_sampling.h"
 
@@ -161,6 +162,10 @@ Image renderLight(const Scene& scene, const RenderOptions& options, Stats& stats
 
 void renderToFile(const Scene& scene, const RenderOptions& options, const std::string& path,
                   Stats& stats, const Limits& limits) {
+    if (!options.passes.empty() || options.allPasses) {
+        renderPassesToFile(scene, options, path, stats, limits);
+        return;
+    }
     checkOptions(scene, options, limits, options.hsr == Hsr::Scanline);
     // The file is opened before the render, so that an output that cannot be written is
     // reported at once, not after minutes of work.

@@ -1,5 +1,7 @@
 #include "render_memory.h"
 
+#include "render_passes.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -156,6 +158,13 @@ std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& optio
     if (tracesSecondaryRays(scene, options) && options.hsr != Hsr::Raycast) // it shares its own
         bytes += c.triangles * kBvhBytesPerTriangle;
 
+    if (!options.passes.empty() || options.allPasses) {
+        // render_passes: per pass a sum, an image and its picture, and the beauty's picture;
+        // per pixel a hit count and an object.
+        const std::uint64_t pixels = width * height;
+        bytes += (3 * expandPasses(scene, options).size() + 1) * pixels * sizeof(Colour) +
+                 pixels * 2 * sizeof(int);
+    }
     switch (options.hsr) {
     case Hsr::ZBuffer:
         bytes += image +

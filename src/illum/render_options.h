@@ -17,6 +17,8 @@
 
 namespace illum {
 
+class SampleObserver;
+
 enum class Hsr { ZBuffer, Painter, PainterNaive, Scanline, Raycast };
 enum class Shadows { None, Map, Ray };
 
@@ -46,6 +48,40 @@ inline const Names<Vision> kVisionNames = {{"normal", Vision::Normal},
 inline const Names<VisionModel> kVisionModelNames = {{"machado", VisionModel::Machado},
                                                      {"brettel", VisionModel::Brettel}};
 
+/// The per-term images (--passes, render.passes; render_passes.h). The linear ones sum to the
+/// beauty image (Emissive to FogLight, in this order); the others show one quantity each.
+enum class PassKind {
+    Emissive,
+    Ambient,
+    Diffuse,
+    Specular,
+    Reflection,
+    Refraction,
+    Background,
+    FogLight,
+    Shadow,
+    Fog,
+    Depth,
+    Normal,
+    Albedo,
+    Object
+};
+inline const Names<PassKind> kPassNames = {
+    {"emissive", PassKind::Emissive},     {"ambient", PassKind::Ambient},
+    {"diffuse", PassKind::Diffuse},       {"specular", PassKind::Specular},
+    {"reflection", PassKind::Reflection}, {"refraction", PassKind::Refraction},
+    {"background", PassKind::Background}, {"fog_light", PassKind::FogLight},
+    {"shadow", PassKind::Shadow},         {"fog", PassKind::Fog},
+    {"depth", PassKind::Depth},           {"normal", PassKind::Normal},
+    {"albedo", PassKind::Albedo},         {"object", PassKind::Object}};
+/// One pass: a kind, and for diffuse, specular and shadow the light it is of (an index into the
+/// scene's lights; -1: every light, summed, or for shadow one image per light).
+struct Pass {
+    PassKind kind;
+    int light = -1;
+    bool operator==(const Pass&) const = default;
+};
+
 /// The name of an enum value in its table.
 template <class Enum> const std::string& nameOf(const Names<Enum>& names, Enum value) {
     for (const auto& [name, e] : names)
@@ -68,7 +104,11 @@ struct RenderOptions {
     int samples = 1;  // per pixel
     int maxDepth = 5; // render.max_depth: reflected and refracted rays traced at most this deep
     int threads = 0;  // 0: one per core
+    std::vector<Pass> passes;     // the per-term images asked for, besides the beauty image
+    bool allPasses = false;       // "all": every pass the scene has (render_passes.h)
     Progress* progress = nullptr; // told how far the render has got (the CLI's line), or none
+    // Shown every camera sample as it is shaded (the per-term images, `illum explain`), or none.
+    const SampleObserver* observer = nullptr;
     // Where the scene file set image.width and image.height (line 0: not from the file, or a
     // flag has overridden it), so that a side too large for the algorithm is reported there.
     SourceLocation widthAt, heightAt;

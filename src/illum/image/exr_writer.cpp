@@ -35,10 +35,10 @@ private:
     std::FILE* m_file;
 };
 
-Imf::Header headerFor(int width, int height) {
+Imf::Header headerFor(int width, int height, const std::vector<std::string>& channels) {
     Imf::Header header(width, height, 1.0f, Imath::V2f(0, 0), 1.0f, Imf::INCREASING_Y,
                        Imf::ZIP_COMPRESSION);
-    for (const char* channel : {"R", "G", "B"})
+    for (const std::string& channel : channels)
         header.channels().insert(channel, Imf::Channel(Imf::FLOAT));
     return header;
 }
@@ -48,14 +48,18 @@ Imf::Header headerFor(int width, int height) {
 struct ExrWriter::Exr {
     FileStream stream;
     Imf::OutputFile file;
-    Exr(std::FILE* out, const std::string& name, int width, int height)
-        : stream(out, name), file(stream, headerFor(width, height)) {}
+    Exr(std::FILE* out, const std::string& name, int width, int height,
+        const std::vector<std::string>& channels)
+        : stream(out, name), file(stream, headerFor(width, height, channels)) {}
 };
 
 ExrWriter::ExrWriter(std::string path, int width, int height)
-    : m_file(std::move(path)), m_width(width), m_height(height) {
+    : ExrWriter(std::move(path), width, height, {"R", "G", "B"}) {}
+
+ExrWriter::ExrWriter(std::string path, int width, int height, std::vector<std::string> channels)
+    : m_file(std::move(path)), m_width(width), m_height(height), m_channels(std::move(channels)) {
     try {
-        m_exr = std::make_unique<Exr>(m_file.stream(), m_file.path(), width, height);
+        m_exr = std::make_unique<Exr>(m_file.stream(), m_file.path(), width, height, m_channels);
     } catch (const std::exception& e) {
         fail(e.what());
     }
@@ -71,14 +75,20 @@ void ExrWriter::fail(const char* what) {
 }
 
 void ExrWriter::writeRow(const Colour* row) {
-    // The row's pixels as OpenEXR's frame buffer: row m_rowsWritten of the image, R, G and B
-    // interleaved as a Colour holds them.
+    if (m_channels.size() != 3)
+        throw std::logic_error("ExrWriter::writeRow of colours into a file of other channels");
+    writeRow(&row[0][0]); // R, G and B interleaved, as a Colour holds them
+}
+
+void ExrWriter::writeRow(const float* row) {
+    // The row's pixels as OpenEXR's frame buffer: row m_rowsWritten of the image, the channels
+    // interleaved.
     const Imath::V2i origin(0, m_rowsWritten);
-    const std::size_t stride = sizeof(Colour);
+    const std::size_t stride = m_channels.size() * sizeof(float);
     Imf::FrameBuffer frame;
-    for (int c = 0; c < 3; ++c)
-        frame.insert(std::string(1, "RGB"[c]),
-                     Imf::Slice::Make(Imf::FLOAT, &row[0][c], origin, m_width, 1, stride));
+    for (std::size_t c = 0; c < m_channels.size(); ++c)
+        frame.insert(m_channels[c],
+                     Imf::Slice::Make(Imf::FLOAT, &row[c], origin, m_width, 1, stride));
     try {
         m_exr->file.setFrameBuffer(frame);
         m_exr->file.writePixels(1);

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "image/image.h"
 #include "image/output_file.h"
@@ -19,11 +20,15 @@ public:
     /// Opens the file, so that an output that cannot be written fails before any rendering
     /// (see OutputFile).
     ExrWriter(std::string path, int width, int height);
+    /// The same with the channels `channels` (a multi-layer file: "R", "G", "B", "diffuse.R",
+    /// ...), each a 32-bit float, written from rows of channels.size() floats a pixel.
+    ExrWriter(std::string path, int width, int height, std::vector<std::string> channels);
     ~ExrWriter();
     ExrWriter(const ExrWriter&) = delete;
     ExrWriter& operator=(const ExrWriter&) = delete;
 
-    void writeRow(const Colour* row);
+    void writeRow(const Colour* row); // R, G, B
+    void writeRow(const float* row);  // the channels, interleaved
     void commit();
 
 private:
@@ -31,6 +36,7 @@ private:
     [[noreturn]] void fail(const char* what);
     OutputFile m_file;
     int m_width, m_height, m_rowsWritten = 0;
+    std::vector<std::string> m_channels;
     std::unique_ptr<Exr> m_exr;
 };
 

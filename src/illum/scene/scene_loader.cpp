@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 
+#include "render_passes.h"
 #include "scene/gltf_loader.h"
 #include "scene/input_file.h"
 #include "scene/json_reader.h"
@@ -103,6 +104,11 @@ public:
             for (JsonValue& light : lights)
                 readLight(light);
         }
+        for (std::size_t i = 0; i < m_options.passes.size(); ++i)
+            if (const std::string problem =
+                    passLightProblem(m_options.passes[i], m_scene.lights.size());
+                !problem.empty())
+                throw InputError(m_passesAt[i], problem);
         countMeshUses(root["objects"]);
         for (JsonValue& object : root["objects"].items())
             readObject(object);
@@ -186,7 +192,29 @@ private:
             o.samples = int(render["samples"].integer(1, m_limits.maxSamples));
         if (render.has("max_depth"))
             o.maxDepth = int(render["max_depth"].integer(0, 64));
+        if (render.has("passes"))
+            readPasses(render["passes"]);
         render.rejectUnknownKeys();
+    }
+
+    // "all", or an array of pass names; the lights they name are checked once lights are read.
+    void readPasses(JsonValue passes) {
+        if (passes.isString()) {
+            if (passes.string() != "all")
+                passes.fail("expected \"all\" or an array of pass names");
+            m_options.allPasses = true;
+            return;
+        }
+        if (!passes.isArray())
+            passes.fail("expected \"all\" or an array of pass names");
+        for (const JsonValue& entry : passes.items()) {
+            std::string why;
+            const std::optional<Pass> pass = parsePass(entry.string(), why);
+            if (!pass)
+                entry.fail(why);
+            m_options.passes.push_back(*pass);
+            m_passesAt.push_back(entry.where());
+        }
     }
 
     void readFog(JsonValue fog) {
@@ -731,6 +759,7 @@ private:
     std::string m_directory;
     Scene m_scene;
     RenderOptions m_options;
+    std::vector<SourceLocation> m_passesAt; // where each of render.passes is
     const Limits& m_limits;
     std::map<std::string, int> m_materialIndex;
     // A scene texture: its sampling, and its image decoded as colour and as data where used.

@@ -124,92 +124,11 @@ std::optional<Incidence> incidence(const Light& light, Point3 point, int sample,
                          light.area() / float(light.samples));
 }
 
-namespace {
-
-// One light point's share of the equation: f S (kd Ip max(0, N.L) Od + ks Ip spec) on the front,
-// or, for a translucent material lit from behind, f S k_tl Ip max(0, -N.L). `shadow(behind,
-// side, in)` gives S for the point or for its mirror `side` behind the surface, asked only
-// where the answer matters.
-template <class Shadow>
-Colour lightShare(const SurfacePoint& point, const Material& material, SpecularModel model,
-                  Colour ip, const Incidence& in, Vector3 toViewer, Shadow shadow) {
-    const float diffuse = lambert(point.normal, in.toLight);
-    if (in.falloff == 0)
-        return Colour(0);
-    if (diffuse == 0) {
-        if (material.translucency == Colour(0))
-            return Colour(0);
-        // A light behind a thin surface: what passes through, diffusely. Shadows are asked
-        // from the side the light is on.
-        const float through = lambert(-point.normal, in.toLight);
-        const Colour factor =
-            through > 0
-                ? in.falloff * shadow(true,
-                                      SurfacePoint{point.position, -point.normal, true, point.seed},
-                                      in)
-                : Colour(in.falloff);
-        return factor * through * ip * material.translucency;
-    }
-    const Colour factor = in.falloff * shadow(false, point, in); // S per channel
-    if (factor == Colour(0))
-        return Colour(0);
-    Colour term = material.kd * diffuse * material.colour;
-    if (material.ks != Colour(0))
-        term += material.ks *
-                specularFactor(model, point.normal, in.toLight, toViewer, material.shininess);
-    return factor * ip * term;
-}
-
-} // namespace
-
 Colour illuminate(const SurfacePoint& point, const Material& material, SpecularModel model,
                   const std::vector<Light>& lights, Point3 viewer, const LightVisibility* shadows) {
-    Colour intensity = emissiveAndAmbient(material, lights);
-    if (!point.frontFacing)
-        return intensity;
-    const Vector3 toViewer = glm::normalize(viewer - point.position);
-    for (std::size_t i = 0; i < lights.size(); ++i) {
-        const Light& light = lights[i];
-        if (light.type == LightType::Ambient)
-            continue;
-        if (light.type != LightType::Area) {
-            const std::optional<Incidence> in = incidence(light, point.position);
-            if (!in)
-                continue;
-            intensity += lightShare(point, material, model, light.colour, *in, toViewer,
-                                    [&](bool, const SurfacePoint& side, const Incidence& at) {
-                                        return shadows ? shadows->visible(i, side, at) : Colour(1);
-                                    });
-            continue;
-        }
-        // An area light: the sum over its points, each seeded apart from the other lights'.
-        const std::uint32_t seed = hashMix(point.seed ^ hashMix(std::uint32_t(i) + 0x632be5abu));
-        const bool whole = shadows && shadows->wholeLight(i);
-        Colour front(0), behind(0); // with `whole`: unshadowed, then shadowed once per side
-        for (int sample = 0; sample < light.samples; ++sample) {
-            const std::optional<Incidence> in = incidence(light, point.position, sample, seed);
-            if (!in)
-                continue;
-            bool fromBehind = false;
-            const Colour share =
-                lightShare(point, material, model, light.colour, *in, toViewer,
-                           [&](bool back, const SurfacePoint& side, const Incidence& at) {
-                               fromBehind = back;
-                               return shadows && !whole ? shadows->visible(i, side, at) : Colour(1);
-                           });
-            (fromBehind ? behind : front) += share;
-        }
-        if (whole) {
-            const std::optional<Incidence> centre = incidence(light, point.position);
-            if (front != Colour(0) && centre)
-                front *= shadows->visible(i, point, *centre);
-            if (behind != Colour(0) && centre)
-                behind *= shadows->visible(
-                    i, SurfacePoint{point.position, -point.normal, true, point.seed}, *centre);
-        }
-        intensity += front + behind;
-    }
-    return intensity;
+    BeautySink sink;
+    illuminateInto(sink, point, material, model, lights, viewer, shadows);
+    return sink.intensity;
 }
 
 } // namespace illum

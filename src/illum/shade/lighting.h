@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/hash.h"
 #include "core/types.h"
 #include "scene/light.h"
 #include "scene/material.h"
@@ -147,8 +148,150 @@ Colour emissiveAndAmbient(const Material& material, const std::vector<Light>& li
 /// -N.L) for each light behind the surface. An area light of radiance L is the same sum over its
 /// lightSamples() points, each with Ip = L and f_att = A cos(theta') / (n d^2), and S asked for
 /// each point (shadow rays) or once for the whole light (shadow maps, LightVisibility::wholeLight).
+/// The sum as one colour: illuminateInto() with the BeautySink.
 Colour illuminate(const SurfacePoint& point, const Material& material, SpecularModel model,
                   const std::vector<Light>& lights, Point3 viewer,
                   const LightVisibility* shadows = nullptr);
+
+/// One light point's pieces of the equation, as illuminateInto() hands them to a sink.
+struct LightSample {
+    const Incidence& in;  // L, d, and f_att times the spot factor
+    float cosine = 0;     // N.L, or -N.L for a translucent surface lit from behind
+    float specular = 0;   // the specular model's factor (R.V)^n, (N.H)^n or Schlick's
+    Colour visibility{1}; // S from the shadow query, where `asked`
+    bool asked = false;   // whether the shadow query was asked (only where it matters)
+    bool behind = false;  // lit through the surface from behind (k_tl)
+};
+
+/// The sink that sums: the beauty image's colour, bit for bit what the equation always gave.
+/// A sink's Share is one light's contribution while it is gathered (an area light's points are
+/// added, then shadowed once where the shadow method answers for the whole light).
+struct BeautySink {
+    using Share = Colour;
+    Colour intensity{0};
+    void emission(Colour ke) { intensity = ke; }
+    void ambient(Colour term) { intensity += term; }
+    void light(std::size_t, Colour share) { intensity += share; }
+    static Colour none(const LightSample&) { return Colour(0); }
+    static Colour shadowed(const LightSample&) { return Colour(0); }
+    // weight (f_att spot S Ip) times (the diffuse term + the specular term, where there is one)
+    static Colour lit(const LightSample&, Colour weight, Colour diffuse, const Colour* specular) {
+        Colour term = diffuse;
+        if (specular)
+            term += *specular;
+        return weight * term;
+    }
+    static void add(Colour& into, Colour share) { into += share; }
+    static bool any(Colour share) { return share != Colour(0); }
+    static void shade(Colour& share, Colour visibility) { share *= visibility; }
+    static Colour sum(Colour front, Colour behind) { return front + behind; }
+};
+
+namespace detail {
+
+// One light point's share of the equation: f S (kd Ip max(0, N.L) Od + ks Ip spec) on the front,
+// or, for a translucent material lit from behind, f S k_tl Ip max(0, -N.L). `shadow(behind,
+// side, in)` gives S for the point or for its mirror `side` behind the surface, asked only
+// where the answer matters.
+template <class Sink, class Shadow>
+typename Sink::Share lightShare(const SurfacePoint& point, const Material& material,
+                                SpecularModel model, Colour ip, const Incidence& in,
+                                Vector3 toViewer, Shadow shadow) {
+    const float diffuse = lambert(point.normal, in.toLight);
+    LightSample sample{in, diffuse};
+    if (in.falloff == 0)
+        return Sink::none(sample);
+    if (diffuse == 0) {
+        if (material.translucency == Colour(0))
+            return Sink::none(sample);
+        // A light behind a thin surface: what passes through, diffusely. Shadows are asked
+        // from the side the light is on.
+        const float through = lambert(-point.normal, in.toLight);
+        sample.cosine = through;
+        sample.behind = true;
+        if (through > 0) {
+            sample.visibility =
+                shadow(true, SurfacePoint{point.position, -point.normal, true, point.seed}, in);
+            sample.asked = true;
+        }
+        const Colour factor = through > 0 ? in.falloff * sample.visibility : Colour(in.falloff);
+        return Sink::lit(sample, factor * through * ip, material.translucency, nullptr);
+    }
+    sample.visibility = shadow(false, point, in);
+    sample.asked = true;
+    const Colour factor = in.falloff * sample.visibility; // S per channel
+    if (factor == Colour(0))
+        return Sink::shadowed(sample);
+    const Colour diffuseTerm = material.kd * diffuse * material.colour;
+    if (material.ks == Colour(0))
+        return Sink::lit(sample, factor * ip, diffuseTerm, nullptr);
+    sample.specular = specularFactor(model, point.normal, in.toLight, toViewer, material.shininess);
+    const Colour specularTerm = material.ks * sample.specular;
+    return Sink::lit(sample, factor * ip, diffuseTerm, &specularTerm);
+}
+
+} // namespace detail
+
+/// The equation above, its terms handed to `sink` as they are found: emission(ke), ambient(ka
+/// Ia Od) for each ambient light, then light(i, share) for each other light that reaches the
+/// point (see BeautySink for what a sink provides). The beauty image sums them (BeautySink);
+/// the per-term images and `illum explain` keep them apart, so all three see the same numbers.
+template <class Sink>
+void illuminateInto(Sink& sink, const SurfacePoint& point, const Material& material,
+                    SpecularModel model, const std::vector<Light>& lights, Point3 viewer,
+                    const LightVisibility* shadows) {
+    using Share = typename Sink::Share;
+    sink.emission(material.ke);
+    for (const Light& light : lights)
+        if (light.type == LightType::Ambient)
+            sink.ambient(material.ka * light.colour * material.colour);
+    if (!point.frontFacing)
+        return;
+    const Vector3 toViewer = glm::normalize(viewer - point.position);
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const Light& light = lights[i];
+        if (light.type == LightType::Ambient)
+            continue;
+        if (light.type != LightType::Area) {
+            const std::optional<Incidence> in = incidence(light, point.position);
+            if (!in)
+                continue;
+            sink.light(i, detail::lightShare<Sink>(
+                              point, material, model, light.colour, *in, toViewer,
+                              [&](bool, const SurfacePoint& side, const Incidence& at) {
+                                  return shadows ? shadows->visible(i, side, at) : Colour(1);
+                              }));
+            continue;
+        }
+        // An area light: the sum over its points, each seeded apart from the other lights'.
+        const std::uint32_t seed = hashMix(point.seed ^ hashMix(std::uint32_t(i) + 0x632be5abu));
+        const bool whole = shadows && shadows->wholeLight(i);
+        Share front{}, behind{}; // with `whole`: unshadowed, then shadowed once per side
+        for (int sample = 0; sample < light.samples; ++sample) {
+            const std::optional<Incidence> in = incidence(light, point.position, sample, seed);
+            if (!in)
+                continue;
+            bool fromBehind = false;
+            const Share share = detail::lightShare<Sink>(
+                point, material, model, light.colour, *in, toViewer,
+                [&](bool back, const SurfacePoint& side, const Incidence& at) {
+                    fromBehind = back;
+                    return shadows && !whole ? shadows->visible(i, side, at) : Colour(1);
+                });
+            Sink::add(fromBehind ? behind : front, share);
+        }
+        if (whole) {
+            const std::optional<Incidence> centre = incidence(light, point.position);
+            if (Sink::any(front) && centre)
+                Sink::shade(front, shadows->visible(i, point, *centre));
+            if (Sink::any(behind) && centre)
+                Sink::shade(
+                    behind,
+                    shadows->visible(
+                        i, SurfacePoint{point.position, -point.normal, true, point.seed}, *centre));
+        }
+        sink.light(i, Sink::sum(front, behind));
+    }
+}
 
 } // namespace illum

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include <glm/gtc/constants.hpp>
 
@@ -83,12 +84,6 @@ UvFootprint uvFootprint(const Mesh& mesh, const SurfaceHit& hit, int samples) {
 
 namespace {
 
-// The value of each texture map of `maps` at `uv`: 1 where there is none.
-struct MapValues {
-    Colour colour{1}, ka{1}, kd{1}, ks{1}, ke{1};
-    float shininess = 1;
-};
-
 MapValues lookUp(const MaterialMaps& maps, TexCoord uv, UvFootprint footprint) {
     auto at = [&](const TextureMap& map) {
         const UvFootprint scaled{footprint.dx * map.scale, footprint.dy * map.scale};
@@ -115,8 +110,9 @@ MapValues lookUp(const MaterialMaps& maps, TexCoord uv, UvFootprint footprint) {
 
 SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
                              const LightVisibility* shadows, const Bvh* bvh)
-    : m_scene(scene), m_shadows(shadows), m_shadowRays(shadows && options.shadows == Shadows::Ray),
-      m_bvh(bvh), m_background(options.background), m_maxDepth(options.maxDepth),
+    : m_scene(scene), m_shadows(shadows), m_observer(options.observer),
+      m_shadowRays(shadows && options.shadows == Shadows::Ray), m_bvh(bvh),
+      m_background(options.background), m_maxDepth(options.maxDepth),
       m_samples(std::max(1, options.samples)) {
     const Bounds b = scene.bounds();
     m_offset = b.empty() ? 1e-4f : 1e-4f * glm::length(b.hi - b.lo);
@@ -159,10 +155,11 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
             forEachChunked(
                 mesh.positions.size(), threads, m_setupRays, [&](std::size_t v, RayCounts& rays) {
                     const auto vertex = std::uint32_t(v);
-                    s.vertexColours[v] = vertexColour(int(index), vertex, eye, 1, lit, rays);
+                    s.vertexColours[v] =
+                        vertexColour<Colour>(int(index), vertex, eye, 1, lit, rays);
                     if (modulated)
                         s.vertexSpeculars[v] =
-                            vertexColour(int(index), vertex, eye, 1, p.plain, rays) -
+                            vertexColour<Colour>(int(index), vertex, eye, 1, p.plain, rays) -
                             s.vertexColours[v];
                 });
         } else if (s.shading == Shading::Flat) {
@@ -172,147 +169,137 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
             forEachChunked(
                 mesh.triangles.size(), threads, m_setupRays, [&](std::size_t f, RayCounts& rays) {
                     const auto face = std::uint32_t(f);
-                    s.faceColours[f] = faceColour(int(index), face, eye, 1, lit, rays);
+                    s.faceColours[f] = faceColour<Colour>(int(index), face, eye, 1, lit, rays);
                     if (modulated)
                         s.faceSpeculars[f] =
-                            faceColour(int(index), face, eye, 1, p.plain, rays) - s.faceColours[f];
+                            faceColour<Colour>(int(index), face, eye, 1, p.plain, rays) -
+                            s.faceColours[f];
                 });
         }
     }
 }
 
-Colour SurfaceShader::illuminateCounted(const SurfacePoint& point, const Material& material,
-                                        SpecularModel model, Point3 viewer, RayCounts& rays) const {
+template <class V>
+V SurfaceShader::illuminateCounted(const SurfacePoint& point, const Material& material,
+                                   SpecularModel model, Point3 viewer, RayCounts& rays) const {
+    auto lightWith = [&](const LightVisibility* shadows) {
+        if constexpr (std::is_same_v<V, Colour>) {
+            return illuminate(point, material, model, m_scene.lights, viewer, shadows);
+        } else {
+            Terms terms(m_scene.lights.size());
+            TermSink sink(terms);
+            illuminateInto(sink, point, material, model, m_scene.lights, viewer, shadows);
+            return terms;
+        }
+    };
     if (!m_shadowRays)
-        return illuminate(point, material, model, m_scene.lights, viewer, m_shadows);
+        return lightWith(m_shadows);
     const CountedShadowRays counted(*m_shadows, rays);
-    return illuminate(point, material, model, m_scene.lights, viewer, &counted);
+    return lightWith(&counted);
 }
 
-Colour SurfaceShader::vertexColour(int mesh, std::uint32_t vertex, Point3 viewer, float side,
-                                   const Material& material, RayCounts& rays) const {
+template <class V> V SurfaceShader::unlit(const Material& material) const {
+    if constexpr (std::is_same_v<V, Colour>) {
+        return emissiveAndAmbient(material, m_scene.lights);
+    } else {
+        Terms terms(m_scene.lights.size());
+        TermSink sink(terms);
+        illuminateInto(sink, SurfacePoint{Point3(0), Normal3(0), false}, material,
+                       SpecularModel::Phong, m_scene.lights, m_scene.camera.eye, nullptr);
+        return terms;
+    }
+}
+
+template <class V>
+V SurfaceShader::vertexColour(int mesh, std::uint32_t vertex, Point3 viewer, float side,
+                              const Material& material, RayCounts& rays) const {
     const Mesh& m = m_scene.meshes[mesh];
-    return illuminateCounted({m.positions[vertex], side * m.normals[vertex], true, vertex},
-                             material, m_meshes[mesh].specular, viewer, rays);
+    return illuminateCounted<V>({m.positions[vertex], side * m.normals[vertex], true, vertex},
+                                material, m_meshes[mesh].specular, viewer, rays);
 }
 
-Colour SurfaceShader::faceColour(int mesh, std::uint32_t triangle, Point3 viewer, float side,
-                                 const Material& material, RayCounts& rays) const {
+template <class V>
+V SurfaceShader::faceColour(int mesh, std::uint32_t triangle, Point3 viewer, float side,
+                            const Material& material, RayCounts& rays) const {
     const Mesh& m = m_scene.meshes[mesh];
     const auto& t = m.triangles[triangle];
     Point3 p0 = m.positions[t[0]], p1 = m.positions[t[1]], p2 = m.positions[t[2]];
     Vector3 n = glm::cross(p1 - p0, p2 - p0);
     float length = glm::length(n);
     Point3 centroid = (p0 + p1 + p2) / 3.0f;
-    return length > 0 ? illuminateCounted({centroid, side * n / length, true, triangle}, material,
-                                          m_meshes[mesh].specular, viewer, rays)
-                      : emissiveAndAmbient(material, m_scene.lights);
+    return length > 0 ? illuminateCounted<V>({centroid, side * n / length, true, triangle},
+                                             material, m_meshes[mesh].specular, viewer, rays)
+                      : unlit<V>(material);
 }
 
-Colour SurfaceShader::shade(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const {
-    Colour colour = local(hit, rays);
+template <class V>
+V SurfaceShader::shade(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const {
+    V colour = local<V>(hit, rays);
     if (m_bvh && depth < m_maxDepth &&
         m_scene.materials[m_scene.meshes[hit.mesh].material].tracesRays())
-        colour += secondary(hit, depth, weight, rays);
+        secondary(hit, depth, weight, rays, [&](bool reflected, Colour c) {
+            if constexpr (std::is_same_v<V, Colour>)
+                colour += c;
+            else
+                (reflected ? colour.reflection : colour.refraction) += c;
+        });
     return colour;
 }
 
-Colour SurfaceShader::local(const SurfaceHit& hit, RayCounts& rays) const {
+template <class V> V SurfaceShader::local(const SurfaceHit& hit, RayCounts& rays) const {
     const MeshShading& s = m_meshes[hit.mesh];
     if (s.textured || s.coloured)
-        return texturedLocal(hit, rays);
-    if (!hit.frontFacing && !s.twoSided)
-        return s.unlit;
+        return texturedLocal<V>(hit, rays);
     const Mesh& m = m_scene.meshes[hit.mesh];
     const Material& material = m_scene.materials[m.material];
+    if (!hit.frontFacing && !s.twoSided) {
+        if constexpr (std::is_same_v<V, Colour>)
+            return s.unlit;
+        else
+            return unlit<V>(material);
+    }
     const Point3 viewer = hit.ray.origin;
     // A two-sided back face is lit as a front face whose normals are turned toward the viewer.
     const float side = hit.frontFacing ? 1.0f : -1.0f;
     // The colours computed up front are these same calls, front side, with the viewer at the eye.
-    const bool upFront = hit.frontFacing && viewer == m_scene.camera.eye;
+    const bool upFront =
+        std::is_same_v<V, Colour> && hit.frontFacing && viewer == m_scene.camera.eye;
     switch (s.shading) {
     case Shading::Flat:
-        return upFront ? s.faceColours[hit.triangle]
-                       : faceColour(hit.mesh, hit.triangle, viewer, side, material, rays);
+        if constexpr (std::is_same_v<V, Colour>)
+            if (upFront)
+                return s.faceColours[hit.triangle];
+        return faceColour<V>(hit.mesh, hit.triangle, viewer, side, material, rays);
     case Shading::Gouraud: {
         const auto& t = m.triangles[hit.triangle];
-        Colour c[3];
-        for (int i = 0; i < 3; ++i)
-            c[i] = upFront ? s.vertexColours[t[i]]
-                           : vertexColour(hit.mesh, t[i], viewer, side, material, rays);
+        V c[3];
+        for (int i = 0; i < 3; ++i) {
+            if constexpr (std::is_same_v<V, Colour>)
+                if (upFront) {
+                    c[i] = s.vertexColours[t[i]];
+                    continue;
+                }
+            c[i] = vertexColour<V>(hit.mesh, t[i], viewer, side, material, rays);
+        }
         return hit.bary[0] * c[0] + hit.bary[1] * c[1] + hit.bary[2] * c[2];
     }
     case Shading::Phong: {
-        std::optional<SurfacePoint> point = interpolatedPoint(m, hit);
+        std::optional<SurfacePoint> point = phongPoint(hit, {}, {});
         if (!point)
-            return s.unlit;
-        point->normal *= side;
-        point->seed = hashMix(hit.pixel * 0x9e3779b9u ^ hashMix(hit.sample)); // area lights' points
-        return illuminateCounted(*point, material, s.specular, viewer, rays);
+            return unlit<V>(material);
+        return illuminateCounted<V>(*point, material, s.specular, viewer, rays);
     }
     }
-    return s.unlit;
+    return unlit<V>(material);
 }
 
-Colour SurfaceShader::texturedLocal(const SurfaceHit& hit, RayCounts& rays) const {
+std::optional<SurfacePoint> SurfaceShader::phongPoint(const SurfaceHit& hit, TexCoord uv,
+                                                      UvFootprint footprint) const {
     const MeshShading& s = m_meshes[hit.mesh];
     const Mesh& m = m_scene.meshes[hit.mesh];
-    const MaterialMaps& maps = m_scene.materials[m.material].maps;
-    const TexCoord uv = interpolatedUv(m, hit);
-    const UvFootprint footprint = uvFootprint(m, hit, m_samples);
-    MapValues map = lookUp(maps, uv, footprint);
-    if (s.coloured) {
-        // Vertex colours multiply Od as a colour map does (glTF COLOR_0): interpolated as the
-        // texture coordinates are, a flat face's the mean of its corners'.
-        const glm::vec3 b = s.shading == Shading::Flat ? glm::vec3(1.0f / 3) : hit.bary;
-        map.colour *= Colour(vertexColourAt(m, hit.triangle, b));
-    }
-    const PlainMaterial& p = m_plain[std::size_t(m.material)];
-    Material surface = p.plain;
-    surface.colour *= map.colour;
-    surface.ka *= map.ka;
-    surface.kd *= map.kd;
-    surface.ks *= map.ks;
-    surface.ke *= map.ke;
-    surface.shininess *= map.shininess;
-    if (!hit.frontFacing && !s.twoSided)
-        return emissiveAndAmbient(surface, m_scene.lights);
-    const Point3 viewer = hit.ray.origin;
-    const float side = hit.frontFacing ? 1.0f : -1.0f;
-    const bool upFront = hit.frontFacing && viewer == m_scene.camera.eye;
-    // Flat and Gouraud: OpenGL's modulate with separate specular, C = T (lit without specular)
-    // + T_ks (specular), T the colour and kd maps' product; the other maps need Phong.
-    const Colour modulate = map.colour * map.kd;
-    switch (s.shading) {
-    case Shading::Flat: {
-        if (upFront)
-            return modulate * s.faceColours[hit.triangle] + map.ks * s.faceSpeculars[hit.triangle];
-        const Colour rest = faceColour(hit.mesh, hit.triangle, viewer, side, p.unshiny, rays);
-        return modulate * rest +
-               map.ks * (faceColour(hit.mesh, hit.triangle, viewer, side, p.plain, rays) - rest);
-    }
-    case Shading::Gouraud: {
-        const auto& t = m.triangles[hit.triangle];
-        Colour rest(0), specular(0);
-        for (int i = 0; i < 3; ++i) {
-            Colour r, sp;
-            if (upFront) {
-                r = s.vertexColours[t[i]];
-                sp = s.vertexSpeculars[t[i]];
-            } else {
-                r = vertexColour(hit.mesh, t[i], viewer, side, p.unshiny, rays);
-                sp = vertexColour(hit.mesh, t[i], viewer, side, p.plain, rays) - r;
-            }
-            rest += hit.bary[i] * r;
-            specular += hit.bary[i] * sp;
-        }
-        return modulate * rest + map.ks * specular;
-    }
-    case Shading::Phong: break;
-    }
     std::optional<SurfacePoint> point = interpolatedPoint(m, hit);
     if (!point)
-        return emissiveAndAmbient(surface, m_scene.lights);
+        return point;
     if (!s.derivatives.empty()) {
         // Tilted before it is made unit length, as interpolatedPoint() does: a map that tilts
         // nothing leaves the normal bit for bit.
@@ -322,14 +309,141 @@ Colour SurfaceShader::texturedLocal(const SurfaceHit& hit, RayCounts& rays) cons
         const glm::vec3 b = hit.bary;
         const SurfaceDerivatives d{b[0] * d0.dpdu + b[1] * d1.dpdu + b[2] * d2.dpdu,
                                    b[0] * d0.dpdv + b[1] * d1.dpdv + b[2] * d2.dpdv};
-        const Normal3 bumped = bumpedNormal(maps, interpolatedNormal(m, hit), d, uv, footprint);
+        const Normal3 bumped = bumpedNormal(m_scene.materials[m.material].maps,
+                                            interpolatedNormal(m, hit), d, uv, footprint);
         const float length = glm::length(bumped);
         if (length > 0)
             point->normal = bumped / length;
     }
-    point->normal *= side;
+    point->normal *= hit.frontFacing ? 1.0f : -1.0f;
     point->seed = hashMix(hit.pixel * 0x9e3779b9u ^ hashMix(hit.sample)); // area lights' points
-    return illuminateCounted(*point, surface, s.specular, viewer, rays);
+    return point;
+}
+
+MapValues SurfaceShader::mapsAt(const SurfaceHit& hit, TexCoord uv, UvFootprint footprint) const {
+    const MeshShading& s = m_meshes[hit.mesh];
+    const Mesh& m = m_scene.meshes[hit.mesh];
+    MapValues map = lookUp(m_scene.materials[m.material].maps, uv, footprint);
+    if (s.coloured) {
+        // Vertex colours multiply Od as a colour map does (glTF COLOR_0): interpolated as the
+        // texture coordinates are, a flat face's the mean of its corners'.
+        const glm::vec3 b = s.shading == Shading::Flat ? glm::vec3(1.0f / 3) : hit.bary;
+        map.colour *= Colour(vertexColourAt(m, hit.triangle, b));
+    }
+    return map;
+}
+
+template <class V> V SurfaceShader::texturedLocal(const SurfaceHit& hit, RayCounts& rays) const {
+    const MeshShading& s = m_meshes[hit.mesh];
+    const Mesh& m = m_scene.meshes[hit.mesh];
+    const TexCoord uv = interpolatedUv(m, hit);
+    const UvFootprint footprint = uvFootprint(m, hit, m_samples);
+    const MapValues map = mapsAt(hit, uv, footprint);
+    const PlainMaterial& p = m_plain[std::size_t(m.material)];
+    Material surface = p.plain;
+    surface.colour *= map.colour;
+    surface.ka *= map.ka;
+    surface.kd *= map.kd;
+    surface.ks *= map.ks;
+    surface.ke *= map.ke;
+    surface.shininess *= map.shininess;
+    if (!hit.frontFacing && !s.twoSided)
+        return unlit<V>(surface);
+    const Point3 viewer = hit.ray.origin;
+    const float side = hit.frontFacing ? 1.0f : -1.0f;
+    const bool upFront = hit.frontFacing && viewer == m_scene.camera.eye;
+    // Flat and Gouraud: OpenGL's modulate with separate specular, C = T (lit without specular)
+    // + T_ks (specular), T the colour and kd maps' product; the other maps need Phong.
+    const Colour modulate = map.colour * map.kd;
+    if constexpr (!std::is_same_v<V, Colour>) {
+        // The terms apart: each lit with the specular, then modulated term by term.
+        (void)upFront;
+        Terms terms;
+        if (s.shading == Shading::Flat) {
+            terms = faceColour<V>(hit.mesh, hit.triangle, viewer, side, p.plain, rays);
+        } else if (s.shading == Shading::Gouraud) {
+            const auto& t = m.triangles[hit.triangle];
+            terms = hit.bary[0] * vertexColour<V>(hit.mesh, t[0], viewer, side, p.plain, rays) +
+                    hit.bary[1] * vertexColour<V>(hit.mesh, t[1], viewer, side, p.plain, rays) +
+                    hit.bary[2] * vertexColour<V>(hit.mesh, t[2], viewer, side, p.plain, rays);
+        }
+        if (s.shading != Shading::Phong) {
+            modulateTerms(terms, modulate, map.ks);
+            return terms;
+        }
+    } else {
+        switch (s.shading) {
+        case Shading::Flat: {
+            if (upFront)
+                return modulate * s.faceColours[hit.triangle] +
+                       map.ks * s.faceSpeculars[hit.triangle];
+            const Colour rest =
+                faceColour<V>(hit.mesh, hit.triangle, viewer, side, p.unshiny, rays);
+            return modulate * rest +
+                   map.ks *
+                       (faceColour<V>(hit.mesh, hit.triangle, viewer, side, p.plain, rays) - rest);
+        }
+        case Shading::Gouraud: {
+            const auto& t = m.triangles[hit.triangle];
+            Colour rest(0), specular(0);
+            for (int i = 0; i < 3; ++i) {
+                Colour r, sp;
+                if (upFront) {
+                    r = s.vertexColours[t[i]];
+                    sp = s.vertexSpeculars[t[i]];
+                } else {
+                    r = vertexColour<V>(hit.mesh, t[i], viewer, side, p.unshiny, rays);
+                    sp = vertexColour<V>(hit.mesh, t[i], viewer, side, p.plain, rays) - r;
+                }
+                rest += hit.bary[i] * r;
+                specular += hit.bary[i] * sp;
+            }
+            return modulate * rest + map.ks * specular;
+        }
+        case Shading::Phong: break;
+        }
+    }
+    const std::optional<SurfacePoint> point = phongPoint(hit, uv, footprint);
+    if (!point)
+        return unlit<V>(surface);
+    return illuminateCounted<V>(*point, surface, s.specular, viewer, rays);
+}
+
+SampleTerms SurfaceShader::sampleTerms(const SurfaceHit& hit, float zEye) const {
+    RayCounts uncounted; // the beauty's rays are the ones counted
+    SampleTerms out{shade<Terms>(hit, 0, 1, uncounted)};
+    if (m_scene.fog) {
+        const float s = depthCueFactor(*m_scene.fog, zEye);
+        out.fogFactor = s;
+        out.terms.scaleLight(Colour(s));
+        out.fogLight = (1 - s) * m_scene.fog->colour;
+    }
+    const MeshShading& ms = m_meshes[hit.mesh];
+    const Mesh& m = m_scene.meshes[hit.mesh];
+    const Material& material = m_scene.materials[m.material];
+    out.albedo = material.kd * material.colour;
+    TexCoord uv{0};
+    UvFootprint footprint{};
+    if (ms.textured || ms.coloured) {
+        uv = interpolatedUv(m, hit);
+        footprint = uvFootprint(m, hit, m_samples);
+        const MapValues map = mapsAt(hit, uv, footprint);
+        out.albedo *= map.kd * map.colour;
+    }
+    const float side = hit.frontFacing ? 1.0f : -1.0f;
+    if (ms.shading == Shading::Flat) {
+        const auto& t = m.triangles[hit.triangle];
+        const Vector3 n = glm::cross(m.positions[t[1]] - m.positions[t[0]],
+                                     m.positions[t[2]] - m.positions[t[0]]);
+        if (glm::length(n) > 0)
+            out.normal = side * glm::normalize(n);
+    } else if (ms.shading == Shading::Gouraud) {
+        if (const std::optional<SurfacePoint> p = interpolatedPoint(m, hit))
+            out.normal = side * p->normal;
+    } else if (const std::optional<SurfacePoint> p = phongPoint(hit, uv, footprint)) {
+        out.normal = p->normal;
+    }
+    return out;
 }
 
 namespace {
@@ -405,8 +519,9 @@ HitDifferential hitDifferential(const Mesh& mesh, const SurfaceHit& hit, Point3 
 
 } // namespace
 
-Colour SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight,
-                                RayCounts& rays) const {
+template <class Add>
+void SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight, RayCounts& rays,
+                              Add add) const {
     const Mesh& m = m_scene.meshes[hit.mesh];
     const Material& material = m_scene.materials[m.material];
     const auto& t = m.triangles[hit.triangle];
@@ -425,7 +540,7 @@ Colour SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight,
     Vector3 ng =
         glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]);
     if (!point || glm::length(ng) == 0 || glm::length(hit.ray.direction) == 0)
-        return Colour(0);
+        return;
     // Both normals on the side the ray arrives from; inside a closed mesh (a back face) the ray
     // leaves through it, from ior to 1.
     const float side = hit.frontFacing ? 1.0f : -1.0f;
@@ -456,7 +571,6 @@ Colour SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight,
         dHit.dNdx *= side;
         dHit.dNdy *= side;
     }
-    Colour colour(0);
     const Point3 above = point->position + m_offset * ng, below = point->position - m_offset * ng;
     auto spread = [&](Vector3 axis, std::uint32_t which) {
         return material.gloss > 0 ? inCone(axis, material.gloss, int(hit.sample % m_samples),
@@ -468,14 +582,14 @@ Colour SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight,
         if (glm::dot(r, ng) <= 0) // the cone reaches below the surface: keep the mirror ray
             r = mirror(d, n);
         ++rays.reflection;
-        colour += kr * trace({above, r}, reflectedDifferential(dHit, d, n), hit, depth,
-                             weight * largest(kr), rays);
+        add(true, kr * trace({above, r}, reflectedDifferential(dHit, d, n), hit, depth,
+                             weight * largest(kr), rays));
     }
     if (refracted && largest(kt) * weight >= kLeastWeight) {
         ++rays.refraction;
-        colour += kt * trace({below, glm::normalize(*refracted)},
-                             refractedDifferential(dHit, d, n, n1 / n2), hit, depth,
-                             weight * largest(kt), rays);
+        add(false, kt * trace({below, glm::normalize(*refracted)},
+                              refractedDifferential(dHit, d, n, n1 / n2), hit, depth,
+                              weight * largest(kt), rays));
     }
     const Colour ktl = material.translucency;
     if (largest(ktl) * weight >= kLeastWeight) {
@@ -483,10 +597,9 @@ Colour SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight,
         if (glm::dot(through, ng) >= 0)
             through = d;
         ++rays.refraction;
-        colour += ktl * trace({below, through}, {dHit.dPdx, dHit.dPdy, dHit.dDdx, dHit.dDdy}, hit,
-                              depth, weight * largest(ktl), rays);
+        add(false, ktl * trace({below, through}, {dHit.dPdx, dHit.dPdy, dHit.dDdx, dHit.dDdy}, hit,
+                               depth, weight * largest(ktl), rays));
     }
-    return colour;
 }
 
 Colour SurfaceShader::trace(const Ray& ray, const RayDifferential& differential,
@@ -504,9 +617,12 @@ Colour SurfaceShader::trace(const Ray& ray, const RayDifferential& differential,
                                          ? footprintOnTriangle(ray, differential, m.positions[t[0]],
                                                                m.positions[t[1]], m.positions[t[2]])
                                          : PixelFootprint{};
-    return shade({hit->mesh, hit->triangle, hit->bary, glm::dot(ng, ray.direction) < 0, ray,
-                  from.pixel, from.sample, footprint, differential},
-                 depth + 1, weight, rays);
+    return shade<Colour>({hit->mesh, hit->triangle, hit->bary, glm::dot(ng, ray.direction) < 0, ray,
+                          from.pixel, from.sample, footprint, differential},
+                         depth + 1, weight, rays);
 }
+
+// The beauty's shading, which shade(hit, rays) in the header calls.
+template Colour SurfaceShader::shade<Colour>(const SurfaceHit&, int, float, RayCounts&) const;
 
 } // namespace illum

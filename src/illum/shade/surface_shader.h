@@ -13,8 +13,16 @@
 #include "scene/scene.h"
 #include "shade/bump.h"
 #include "shade/lighting.h"
+#include "shade/sample_observer.h"
+#include "shade/terms.h"
 
 namespace illum {
+
+/// The value of each texture map of a material at a hit: 1 where there is none.
+struct MapValues {
+    Colour colour{1}, ka{1}, kd{1}, ks{1}, ke{1};
+    float shininess = 1;
+};
 
 /// Shades points on the scene's triangles, seen from the origin of the ray that found them, so
 /// one call shades a camera sample or a secondary ray. Flat colours (lit at each triangle's
@@ -35,16 +43,27 @@ public:
                   const Bvh* bvh = nullptr);
 
     /// The colour leaving the hit toward hit.ray.origin; the rays it takes counted into `rays`.
-    Colour shade(const SurfaceHit& hit, RayCounts& rays) const { return shade(hit, 0, 1, rays); }
+    Colour shade(const SurfaceHit& hit, RayCounts& rays) const {
+        return shade<Colour>(hit, 0, 1, rays);
+    }
     Colour shade(const SurfaceHit& hit) const {
         RayCounts ignored;
         return shade(hit, ignored);
     }
-    /// A camera sample's colour: shade(hit), depth-cued at eye-space depth zEye.
+    /// A camera sample's colour: shade(hit), depth-cued at eye-space depth zEye; shown to the
+    /// options' observer, if any.
     Colour shadeSample(const SurfaceHit& hit, float zEye, RayCounts& rays) const {
         const Colour colour = shade(hit, rays);
-        return m_scene.fog ? depthCue(colour, zEye, *m_scene.fog) : colour;
+        const Colour seen = m_scene.fog ? depthCue(colour, zEye, *m_scene.fog) : colour;
+        if (m_observer)
+            m_observer->observe(*this, hit, zEye, seen);
+        return seen;
     }
+    /// A camera sample's terms apart, by the same calls as shadeSample (the flat and Gouraud
+    /// colours lit again rather than looked up, their rays not counted), so that they sum to its
+    /// colour up to rounding: each term depth-cued (times s), the fog's own share (1 - s) I_fog
+    /// apart; and the sample's shading normal and albedo.
+    SampleTerms sampleTerms(const SurfaceHit& hit, float zEye) const;
     /// Whether mesh's hits read textures, or trace rays in a scene with textures (which carry
     /// the footprint on), so that a camera sample's pixel footprint is worth computing.
     bool needsFootprint(int mesh) const { return m_meshes[std::size_t(mesh)].footprint; }
@@ -73,25 +92,41 @@ private:
     struct PlainMaterial {
         Material plain, unshiny;
     };
+    // The member templates below take V = Colour (the beauty: the equation summed) or Terms
+    // (its terms apart), so both go through the same code.
     // `side` 1 lights the front, -1 the back (the normal turned round), with `material` (the
     // mesh's, or its plain coefficients where it is textured).
-    Colour vertexColour(int mesh, std::uint32_t vertex, Point3 viewer, float side,
-                        const Material& material, RayCounts& rays) const;
-    Colour faceColour(int mesh, std::uint32_t triangle, Point3 viewer, float side,
-                      const Material& material, RayCounts& rays) const;
-    Colour local(const SurfaceHit& hit, RayCounts& rays) const;
-    Colour texturedLocal(const SurfaceHit& hit, RayCounts& rays) const;
+    template <class V>
+    V vertexColour(int mesh, std::uint32_t vertex, Point3 viewer, float side,
+                   const Material& material, RayCounts& rays) const;
+    template <class V>
+    V faceColour(int mesh, std::uint32_t triangle, Point3 viewer, float side,
+                 const Material& material, RayCounts& rays) const;
+    template <class V> V unlit(const Material& material) const;
+    template <class V> V local(const SurfaceHit& hit, RayCounts& rays) const;
+    template <class V> V texturedLocal(const SurfaceHit& hit, RayCounts& rays) const;
+    // The material's maps at a hit, vertex colours in the colour map's place.
+    MapValues mapsAt(const SurfaceHit& hit, TexCoord uv, UvFootprint footprint) const;
+    // The Phong shading point of a hit: interpolated, bumped where the mesh has derivatives, its
+    // normal turned toward the viewer on a two-sided back face; nothing where it has no normal.
+    std::optional<SurfacePoint> phongPoint(const SurfaceHit& hit, TexCoord uv,
+                                           UvFootprint footprint) const;
     // `depth`: rays traced before this hit; `weight`: what its colour is multiplied by at the eye.
-    Colour shade(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const;
-    Colour secondary(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const;
+    template <class V>
+    V shade(const SurfaceHit& hit, int depth, float weight, RayCounts& rays) const;
+    // Calls add(reflected, colour) for each secondary ray's weighted colour, in order.
+    template <class Add>
+    void secondary(const SurfaceHit& hit, int depth, float weight, RayCounts& rays, Add add) const;
     Colour trace(const Ray& ray, const RayDifferential& differential, const SurfaceHit& from,
                  int depth, float weight, RayCounts& rays) const;
     // Lights a point with the shadow query counting each of its shadow rays into `rays`.
-    Colour illuminateCounted(const SurfacePoint& point, const Material& material,
-                             SpecularModel model, Point3 viewer, RayCounts& rays) const;
+    template <class V>
+    V illuminateCounted(const SurfacePoint& point, const Material& material, SpecularModel model,
+                        Point3 viewer, RayCounts& rays) const;
 
     const Scene& m_scene;
     const LightVisibility* m_shadows;
+    const SampleObserver* m_observer;
     bool m_shadowRays; // m_shadows traces a ray for each query (else it looks up a map)
     const Bvh* m_bvh;
     std::vector<MeshShading> m_meshes;
