@@ -1,6 +1,7 @@
 // The BVH against brute force, and watertightness of closed meshes to random rays.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "ray/bvh.h"
@@ -107,6 +108,64 @@ TEST(Bvh, RaysAimedAtSharedVerticesAndEdgesHit) {
         }
     }
     EXPECT_EQ(misses, 0);
+}
+
+TEST(Bvh, EquallyNearHitsGoToTheFirstTriangleInTheScene) {
+    // Rays straight down onto a grid's vertices and edge midpoints meet two to six triangles at
+    // the same t; the hit must be the first of them in the scene, as brute force's strict
+    // "nearer" keeps it, whatever the tree's shape or the order it visits them.
+    Scene scene = test::sceneFromJson(R"({
+      "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+      "objects": [{"plane": {"size": 4, "segments": 16}}, {"plane": {"size": 4, "segments": 8}}]
+    })");
+    Bvh bvh(scene);
+    int ties = 0, rays = 0;
+    for (const Mesh& mesh : scene.meshes) {
+        for (const auto& t : mesh.triangles) {
+            const Point3 targets[2] = {mesh.positions[t[0]],
+                                       (mesh.positions[t[0]] + mesh.positions[t[1]]) / 2.0f};
+            for (Point3 target : targets) {
+                const Ray ray{target + Vector3(0, 1, 0), Vector3(0, -1, 0)};
+                const auto expected = bruteForce(scene, ray, 0, 1e30f);
+                const auto got = bvh.intersect(ray, 0, 1e30f);
+                ASSERT_TRUE(expected && got);
+                EXPECT_EQ(got->t, expected->t);
+                EXPECT_EQ(got->mesh, expected->mesh);
+                EXPECT_EQ(got->triangle, expected->triangle);
+                ++rays;
+                // A tie: another triangle is hit at the same t.
+                const ShearedRay sheared(ray);
+                int equal = 0;
+                for (const Mesh& m : scene.meshes)
+                    for (const auto& u : m.triangles)
+                        if (auto h =
+                                intersectTriangle(sheared, m.positions[u[0]], m.positions[u[1]],
+                                                  m.positions[u[2]], 0, 1e30f))
+                            equal += h->t == expected->t;
+                ties += equal > 1;
+            }
+        }
+    }
+    EXPECT_GT(ties, rays / 2); // the test must exercise ties
+}
+
+TEST(Bvh, TheSameTreeForAnyThreadCount) {
+    Scene scene = bunnyAndFriends();
+    const Bvh one(scene, 1), three(scene, 3);
+    EXPECT_EQ(one.nodeCount(), three.nodeCount());
+    std::mt19937 random(9);
+    std::uniform_real_distribution<float> coordinate(-2, 2);
+    for (int i = 0; i < 2000; ++i) {
+        const Ray ray{{coordinate(random), coordinate(random) + 1, coordinate(random)},
+                      randomDirection(random)};
+        const auto a = one.intersect(ray, 0, 1e30f), b = three.intersect(ray, 0, 1e30f);
+        ASSERT_EQ(a.has_value(), b.has_value()) << i;
+        if (a) {
+            EXPECT_EQ(a->t, b->t);
+            EXPECT_EQ(a->bary, b->bary);
+            EXPECT_EQ(a->triangle, b->triangle);
+        }
+    }
 }
 
 } // namespace

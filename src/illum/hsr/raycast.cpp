@@ -9,7 +9,7 @@ namespace illum {
 
 Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& stats) {
     StageTimer timer;
-    const Bvh bvh(scene);
+    const Bvh bvh(scene, threadCount(options));
     stats.bvhNodes = std::int64_t(bvh.nodeCount());
     stats.trianglesIn += std::int64_t(bvh.triangleCount());
     stats.addStage("bvh build", timer.ms());

@@ -16,8 +16,9 @@ bool tracesSecondaryRays(const Scene& scene, const RenderOptions& options) {
 }
 
 RenderShading::RenderShading(const Scene& scene, const RenderOptions& options, const Bvh* bvh)
-    : m_ownBvh(!bvh && tracesSecondaryRays(scene, options) ? std::make_unique<const Bvh>(scene)
-                                                           : nullptr),
+    : m_ownBvh(!bvh && tracesSecondaryRays(scene, options)
+                   ? std::make_unique<const Bvh>(scene, threadCount(options))
+                   : nullptr),
       m_shadows(makeShadows(scene, options, bvh ? bvh : m_ownBvh.get())),
       m_shader(scene, options, m_shadows.get(),
                tracesSecondaryRays(scene, options) ? (bvh ? bvh : m_ownBvh.get()) : nullptr) {}

@@ -2,26 +2,180 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <experimental/simd>
+#include <limits>
+
+#include "core/parallel.h"
 
 namespace illum {
 
 namespace {
 
+namespace stdx = std::experimental;
+using Floats = stdx::fixed_size_simd<float, 4>; // one lane per child of a node
+using Mask = stdx::fixed_size_simd_mask<float, 4>;
+
 constexpr int kBins = 16;
 constexpr std::uint32_t kLeafSize = 4;
+constexpr int kMaxDepth = 60;
+// The build splits the top levels on one thread, then builds the (up to) 2^kParallelDepth
+// subtrees below them in parallel, each on its own range of triangles.
+constexpr int kParallelDepth = 4;
+// A 4-wide node pushes at most 3 entries more than it pops, and the tree is at most kMaxDepth
+// deep: 3 * 60 + 1 entries.
+constexpr int kStackSize = 3 * kMaxDepth + 4;
 
-// The slab test (Kay & Kajiya 1986): the entry distance into the box, or +inf for a miss.
-float enter(const Bounds& b, Point3 origin, Vector3 inverseDirection, float tMin, float tMax) {
-    Vector3 t0 = (b.lo - origin) * inverseDirection, t1 = (b.hi - origin) * inverseDirection;
-    Vector3 near = glm::min(t0, t1), far = glm::max(t0, t1);
-    float tEnter = std::max({tMin, near.x, near.y, near.z});
-    float tExit = std::min({tMax, far.x, far.y, far.z});
-    return tEnter <= tExit ? tEnter : 1e30f;
+// The binary tree the build makes, before it is collapsed.
+struct BinaryNode {
+    Bounds bounds;
+    std::uint32_t first = 0; // leaf: its first reference; inner: its left child
+    std::uint32_t right = 0; // inner: its right child
+    std::uint32_t count = 0; // leaf: its triangles (1 or more); inner: 0
+};
+
+// What the build sorts: a triangle's box, centroid and index, side by side so that the
+// partitions move them together through memory.
+struct Reference {
+    Bounds box;
+    Point3 centroid;
+    std::uint32_t triangle;
+};
+
+// A subtree left for the parallel phase: the placeholder node it replaces and its range.
+struct Subtree {
+    std::uint32_t node, first, count;
+};
+
+// Binned SAH (Wald 2007) over refs[first, first + count): partitions the range at the cheapest
+// of the kBins - 1 planes along its centroids' longest axis and answers where the right half
+// starts, or 0 where the range stays a leaf. `bounds` gets the range's box, padded by a hair so
+// that rays grazing a box face, where 0 * inf is NaN, stay inside it.
+std::uint32_t split(std::vector<Reference>& refs, std::uint32_t first, std::uint32_t count,
+                    int depth, Bounds& bounds) {
+    Bounds box, centroidBounds;
+    for (std::uint32_t i = first; i < first + count; ++i) {
+        box.grow(refs[i].box);
+        centroidBounds.grow(refs[i].centroid);
+    }
+    const Vector3 pad = 1e-6f * (glm::max(glm::abs(box.lo), glm::abs(box.hi)) + Vector3(1e-6f));
+    bounds = {box.lo - pad, box.hi + pad};
+    if (count <= kLeafSize || depth >= kMaxDepth)
+        return 0;
+
+    const Vector3 extent = centroidBounds.hi - centroidBounds.lo;
+    const int axis =
+        extent.x > extent.y ? (extent.x > extent.z ? 0 : 2) : (extent.y > extent.z ? 1 : 2);
+    const std::uint32_t median = first + count / 2;
+    if (!(extent[axis] > 0))
+        return median;
+    // Cost of a split = area(left) n(left) + area(right) n(right).
+    std::array<Bounds, kBins> binBounds;
+    std::array<std::uint32_t, kBins> binCount{};
+    const float lo = centroidBounds.lo[axis], scale = kBins / extent[axis];
+    auto binOf = [&](const Reference& r) {
+        return std::min(kBins - 1, int((r.centroid[axis] - lo) * scale));
+    };
+    for (std::uint32_t i = first; i < first + count; ++i) {
+        const int b = binOf(refs[i]);
+        ++binCount[b];
+        binBounds[b].grow(refs[i].box);
+    }
+    std::array<float, kBins - 1> leftCost{};
+    Bounds left, right;
+    std::uint32_t n = 0;
+    for (int b = 0; b < kBins - 1; ++b) {
+        left.grow(binBounds[b]);
+        n += binCount[b];
+        leftCost[b] = left.area() * float(n);
+    }
+    float bestCost = 1e30f;
+    int bestSplit = -1;
+    n = 0;
+    for (int b = kBins - 1; b > 0; --b) {
+        right.grow(binBounds[b]);
+        n += binCount[b];
+        const float cost = leftCost[b - 1] + right.area() * float(n);
+        if (cost < bestCost) {
+            bestCost = cost;
+            bestSplit = b;
+        }
+    }
+    // Splitting costs one more box test; a leaf costs a triangle test per triangle.
+    if (bestCost >= box.area() * float(count) && count <= 4 * kLeafSize)
+        return 0;
+    const auto middle = std::partition(refs.begin() + first, refs.begin() + first + count,
+                                       [&](const Reference& r) { return binOf(r) < bestSplit; });
+    const auto i = std::uint32_t(middle - refs.begin());
+    return i != first && i != first + count ? i : median;
+}
+
+// Builds refs[first, first + count) into `nodes` as node `index` and its descendants. With
+// `subtrees`, a node at kParallelDepth is left as a placeholder and recorded there instead.
+void buildBinary(std::vector<Reference>& refs, std::vector<BinaryNode>& nodes, std::uint32_t index,
+                 std::uint32_t first, std::uint32_t count, int depth,
+                 std::vector<Subtree>* subtrees) {
+    if (subtrees && depth == kParallelDepth) {
+        subtrees->push_back({index, first, count});
+        return;
+    }
+    Bounds bounds;
+    const std::uint32_t middle = split(refs, first, count, depth, bounds);
+    nodes[index].bounds = bounds;
+    if (middle == 0) {
+        nodes[index].first = first;
+        nodes[index].count = count;
+        return;
+    }
+    const auto left = std::uint32_t(nodes.size());
+    nodes.emplace_back();
+    nodes.emplace_back();
+    nodes[index].first = left;
+    nodes[index].right = left + 1;
+    buildBinary(refs, nodes, left, first, middle - first, depth + 1, subtrees);
+    buildBinary(refs, nodes, left + 1, middle, first + count - middle, depth + 1, subtrees);
+}
+
+// The binary tree over `refs`: the top levels on this thread, the subtrees below them on
+// `threads` threads, each into its own nodes, then appended in order, so that the tree is the
+// same for any thread count.
+std::vector<BinaryNode> buildBinary(std::vector<Reference>& refs, int threads) {
+    std::vector<BinaryNode> nodes(1);
+    std::vector<Subtree> subtrees;
+    buildBinary(refs, nodes, 0, 0, std::uint32_t(refs.size()), 0, &subtrees);
+    std::vector<std::vector<BinaryNode>> built(subtrees.size());
+    parallelFor(int(subtrees.size()), threads, [&](int s) {
+        built[s].reserve(subtrees[s].count); // about 0.8 nodes a triangle
+        built[s].resize(1);
+        buildBinary(refs, built[s], 0, subtrees[s].first, subtrees[s].count, kParallelDepth,
+                    nullptr);
+    });
+    std::size_t total = nodes.size();
+    for (const auto& b : built)
+        total += b.size() - 1;
+    nodes.reserve(total);
+    for (std::size_t s = 0; s < subtrees.size(); ++s) {
+        const auto base = std::uint32_t(nodes.size());
+        auto place = [&](std::uint32_t i) { return i == 0 ? subtrees[s].node : base + i - 1; };
+        for (std::size_t i = 0; i < built[s].size(); ++i) {
+            BinaryNode node = built[s][i];
+            if (node.count == 0) {
+                node.first = place(node.first);
+                node.right = place(node.right);
+            }
+            if (i == 0)
+                nodes[subtrees[s].node] = node;
+            else
+                nodes.push_back(node);
+        }
+        built[s] = {};
+    }
+    return nodes;
 }
 
 } // namespace
 
-Bvh::Bvh(const Scene& scene) : m_cutOuts(scene) {
+Bvh::Bvh(const Scene& scene, int threads) : m_cutOuts(scene) {
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
         const bool cutOut = m_cutOuts.cutsOut(std::int32_t(m));
@@ -31,93 +185,83 @@ Bvh::Bvh(const Scene& scene) : m_cutOuts(scene) {
                                    std::int32_t(m), std::uint32_t(f), cutOut});
         }
     }
-    std::vector<Point3> centroids;
-    centroids.reserve(m_triangles.size());
-    for (const Triangle& t : m_triangles)
-        centroids.push_back((t.a + t.b + t.c) / 3.0f);
-    m_nodes.reserve(2 * m_triangles.size() / kLeafSize + 1);
-    m_nodes.push_back({{}, 0, std::uint32_t(m_triangles.size())});
-    build(0, centroids, 0);
-}
-
-void Bvh::build(std::uint32_t index, std::vector<Point3>& centroids, int depth) {
-    const std::uint32_t first = m_nodes[index].first, count = m_nodes[index].count;
-    Bounds bounds, centroidBounds;
-    for (std::uint32_t i = first; i < first + count; ++i) {
-        const Triangle& t = m_triangles[i];
-        bounds.grow(t.a);
-        bounds.grow(t.b);
-        bounds.grow(t.c);
-        centroidBounds.grow(centroids[i]);
-    }
-    // A hair of padding keeps rays that graze a box face, where 0 * inf is NaN, inside it.
-    Vector3 pad = 1e-6f * (glm::max(glm::abs(bounds.lo), glm::abs(bounds.hi)) + Vector3(1e-6f));
-    m_nodes[index].bounds = {bounds.lo - pad, bounds.hi + pad};
-    if (count <= kLeafSize || depth >= 60)
+    if (m_triangles.empty())
         return;
-
-    Vector3 extent = centroidBounds.hi - centroidBounds.lo;
-    int axis = extent.x > extent.y ? (extent.x > extent.z ? 0 : 2) : (extent.y > extent.z ? 1 : 2);
-    std::uint32_t middle = first + count / 2;
-    if (extent[axis] > 0) {
-        // Binned SAH: cost of a split = area(left) n(left) + area(right) n(right).
-        std::array<Bounds, kBins> binBounds;
-        std::array<std::uint32_t, kBins> binCount{};
-        const float scale = kBins / extent[axis];
-        auto binOf = [&](std::uint32_t i) {
-            return std::min(kBins - 1, int((centroids[i][axis] - centroidBounds.lo[axis]) * scale));
-        };
-        for (std::uint32_t i = first; i < first + count; ++i) {
-            int b = binOf(i);
-            ++binCount[b];
-            binBounds[b].grow(m_triangles[i].a);
-            binBounds[b].grow(m_triangles[i].b);
-            binBounds[b].grow(m_triangles[i].c);
+    const auto count = std::uint32_t(m_triangles.size());
+    std::vector<BinaryNode> binary;
+    {
+        std::vector<Reference> refs(count);
+        for (std::uint32_t i = 0; i < count; ++i) {
+            const Triangle& t = m_triangles[i];
+            refs[i].box.grow(t.a);
+            refs[i].box.grow(t.b);
+            refs[i].box.grow(t.c);
+            refs[i].centroid = (t.a + t.b + t.c) / 3.0f;
+            refs[i].triangle = i;
         }
-        std::array<float, kBins - 1> leftCost{};
-        Bounds left, right;
-        std::uint32_t n = 0;
-        for (int b = 0; b < kBins - 1; ++b) {
-            left.grow(binBounds[b]);
-            n += binCount[b];
-            leftCost[b] = left.area() * float(n);
-        }
-        float bestCost = 1e30f;
-        int bestSplit = -1;
-        n = 0;
-        for (int b = kBins - 1; b > 0; --b) {
-            right.grow(binBounds[b]);
-            n += binCount[b];
-            float cost = leftCost[b - 1] + right.area() * float(n);
-            if (cost < bestCost) {
-                bestCost = cost;
-                bestSplit = b;
+        binary = buildBinary(refs, threads);
+        // The triangles into the references' order, in place, by following each cycle of the
+        // permutation (a done reference's index becomes `count`).
+        for (std::uint32_t i = 0; i < count; ++i) {
+            if (refs[i].triangle == count)
+                continue;
+            const Triangle first = m_triangles[i];
+            std::uint32_t j = i;
+            for (;;) {
+                const std::uint32_t from = refs[j].triangle;
+                refs[j].triangle = count;
+                if (from == i) {
+                    m_triangles[j] = first;
+                    break;
+                }
+                m_triangles[j] = m_triangles[from];
+                j = from;
             }
         }
-        // Splitting costs one more box test; a leaf costs a triangle test per triangle.
-        float leafCost = bounds.area() * float(count);
-        if (bestCost >= leafCost && count <= 4 * kLeafSize)
-            return;
-        std::uint32_t i = first, j = first + count;
-        while (i < j) { // partition triangles (and their centroids) by the chosen bin
-            if (binOf(i) < bestSplit) {
-                ++i;
-            } else {
-                --j;
-                std::swap(m_triangles[i], m_triangles[j]);
-                std::swap(centroids[i], centroids[j]);
-            }
-        }
-        if (i != first && i != first + count)
-            middle = i;
     }
-    auto leftIndex = std::uint32_t(m_nodes.size());
-    m_nodes.push_back({{}, first, middle - first});
-    m_nodes.push_back({{}, middle, first + count - middle});
-    m_nodes[index].first = leftIndex;
-    m_nodes[index].count = 0;
-    build(leftIndex, centroids, depth + 1);
-    build(leftIndex + 1, centroids, depth + 1);
+
+    // Collapse: each 4-wide node takes a binary node's children, then opens the largest inner
+    // one among them until it holds four.
+    auto collapse = [&](auto& self, std::uint32_t index) -> std::uint32_t {
+        const auto at = std::uint32_t(m_nodes.size());
+        m_nodes.emplace_back();
+        std::array<std::uint32_t, 4> slots{};
+        int n = 0;
+        if (binary[index].count > 0) {
+            slots[n++] = index; // a root that is a leaf
+        } else {
+            slots[n++] = binary[index].first;
+            slots[n++] = binary[index].right;
+            while (n < 4) {
+                int widest = -1;
+                float area = -1;
+                for (int i = 0; i < n; ++i)
+                    if (binary[slots[i]].count == 0 && binary[slots[i]].bounds.area() > area) {
+                        widest = i;
+                        area = binary[slots[i]].bounds.area();
+                    }
+                if (widest < 0)
+                    break;
+                const BinaryNode& open = binary[slots[widest]];
+                slots[widest] = open.first;
+                slots[n++] = open.right;
+            }
+        }
+        Node node{};
+        node.children = std::uint32_t(n);
+        for (int i = 0; i < n; ++i) {
+            const BinaryNode& child = binary[slots[i]];
+            for (int axis = 0; axis < 3; ++axis) {
+                node.lo[axis][i] = child.bounds.lo[axis];
+                node.hi[axis][i] = child.bounds.hi[axis];
+            }
+            node.count[i] = child.count;
+            node.child[i] = child.count > 0 ? child.first : self(self, slots[i]);
+        }
+        m_nodes[at] = node;
+        return at;
+    };
+    collapse(collapse, 0);
 }
 
 template <bool anyHit>
@@ -126,45 +270,72 @@ std::optional<Hit> Bvh::traverse(const Ray& ray, float tMin, float tMax) const {
         return std::nullopt;
     const ShearedRay sheared(ray);
     const Vector3 inverse = 1.0f / ray.direction;
+    const Floats ox(ray.origin.x), oy(ray.origin.y), oz(ray.origin.z);
+    const Floats ix(inverse.x), iy(inverse.y), iz(inverse.z);
+    const Floats lane([](int i) { return float(i); });
     std::optional<Hit> best;
+    std::uint64_t bestKey = 0; // mesh, then triangle: which of equally near hits is taken
     struct Entry {
-        std::uint32_t node;
+        std::uint32_t index; // a node, or a leaf's first triangle
+        std::uint32_t count; // a leaf's triangles; 0 for a node
         float tEnter;
-    } stack[64];
+    } stack[kStackSize];
     int top = 0;
-    if (float t = enter(m_nodes[0].bounds, ray.origin, inverse, tMin, tMax); t < 1e30f)
-        stack[top++] = {0, t};
+    stack[top++] = {0, 0, tMin};
     while (top > 0) {
         const Entry entry = stack[--top];
         if (entry.tEnter > tMax) // a nearer hit was found since this box was pushed
             continue;
-        const Node& node = m_nodes[entry.node];
-        if (node.count > 0) {
-            for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+        if (entry.count > 0) {
+            for (std::uint32_t i = entry.index; i < entry.index + entry.count; ++i) {
                 const Triangle& t = m_triangles[i];
-                if (auto hit = intersectTriangle(sheared, t.a, t.b, t.c, tMin, tMax)) {
-                    if (t.cutOut && m_cutOuts.hole(t.mesh, t.index, hit->bary))
-                        continue;
-                    best = Hit{hit->t, hit->bary, t.mesh, t.index};
-                    if (anyHit)
-                        return best;
-                    tMax = hit->t;
-                }
+                // Past the first hit, an equally near one is still looked at, for the tie rule.
+                const float limit =
+                    best ? std::nextafter(tMax, std::numeric_limits<float>::infinity()) : tMax;
+                const auto hit = intersectTriangle(sheared, t.a, t.b, t.c, tMin, limit);
+                if (!hit)
+                    continue;
+                const std::uint64_t key = std::uint64_t(std::uint32_t(t.mesh)) << 32 | t.index;
+                if (best && hit->t == best->t && key > bestKey)
+                    continue;
+                if (t.cutOut && m_cutOuts.hole(t.mesh, t.index, hit->bary))
+                    continue;
+                best = Hit{hit->t, hit->bary, t.mesh, t.index};
+                bestKey = key;
+                if (anyHit)
+                    return best;
+                tMax = hit->t;
             }
             continue;
         }
-        float nearLeft = enter(m_nodes[node.first].bounds, ray.origin, inverse, tMin, tMax);
-        float nearRight = enter(m_nodes[node.first + 1].bounds, ray.origin, inverse, tMin, tMax);
-        std::uint32_t first = node.first, second = node.first + 1;
-        if (nearRight < nearLeft) {
-            std::swap(first, second);
-            std::swap(nearLeft, nearRight);
-        }
-        // Push the farther child first, so the nearer one is visited first.
-        if (nearRight < 1e30f)
-            stack[top++] = {second, nearRight};
-        if (nearLeft < 1e30f)
-            stack[top++] = {first, nearLeft};
+        // The slab test (Kay & Kajiya 1986) on the node's four boxes at once.
+        const Node& node = m_nodes[entry.index];
+        const Floats x0 = (Floats(node.lo[0], stdx::element_aligned) - ox) * ix;
+        const Floats x1 = (Floats(node.hi[0], stdx::element_aligned) - ox) * ix;
+        const Floats y0 = (Floats(node.lo[1], stdx::element_aligned) - oy) * iy;
+        const Floats y1 = (Floats(node.hi[1], stdx::element_aligned) - oy) * iy;
+        const Floats z0 = (Floats(node.lo[2], stdx::element_aligned) - oz) * iz;
+        const Floats z1 = (Floats(node.hi[2], stdx::element_aligned) - oz) * iz;
+        const Floats near = stdx::max(stdx::max(stdx::min(x0, x1), stdx::min(y0, y1)),
+                                      stdx::max(stdx::min(z0, z1), Floats(tMin)));
+        const Floats far = stdx::min(stdx::min(stdx::max(x0, x1), stdx::max(y0, y1)),
+                                     stdx::min(stdx::max(z0, z1), Floats(tMax)));
+        const Mask entered = near <= far && lane < Floats(float(node.children));
+        if (stdx::none_of(entered))
+            continue;
+        float nears[4];
+        near.copy_to(nears, stdx::element_aligned);
+        Entry found[4];
+        int n = 0;
+        for (int i = 0; i < 4; ++i)
+            if (entered[i])
+                found[n++] = {node.child[i], node.count[i], nears[i]};
+        if (!anyHit) // farthest first onto the stack, so that the nearest is visited first
+            for (int i = 1; i < n; ++i)
+                for (int j = i; j > 0 && found[j - 1].tEnter < found[j].tEnter; --j)
+                    std::swap(found[j - 1], found[j]);
+        for (int i = 0; i < n; ++i)
+            stack[top++] = found[i];
     }
     return best;
 }

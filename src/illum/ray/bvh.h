@@ -1,4 +1,5 @@
-// A bounding-volume hierarchy over the scene's triangles: binned SAH build, flat node array.
+// A bounding-volume hierarchy over the scene's triangles: a binary binned-SAH build (its subtrees
+// in parallel), collapsed into nodes of four children that a ray tests at once in SIMD.
 // In: the scene's meshes. Out: nearest-hit and any-hit (shadow) queries for rays.
 #pragma once
 
@@ -23,24 +24,32 @@ struct Hit {
 
 class Bvh {
 public:
-    /// Builds over every triangle of every mesh (Wald 2007 binned SAH, 16 bins, leaves of <= 4);
+    /// Builds over every triangle of every mesh (Wald 2007 binned SAH, 16 bins, leaves of <= 4),
+    /// then collapses the binary tree into 4-wide nodes (Wald, Benthin & Boulos 2008); subtrees
+    /// below the top levels are built on `threads` threads, the same tree for any count.
     /// `scene` must outlive it (its alpha maps are read at each query).
-    explicit Bvh(const Scene& scene);
+    explicit Bvh(const Scene& scene, int threads = 1);
 
     /// The nearest hit with t in (tMin, tMax); a cut-out's holes (scene/cut_out.h) are not hit.
+    /// Where several triangles are hit at the same nearest t (a shared edge or vertex), the one
+    /// first in the scene (lowest mesh, then triangle) is the hit, however the tree is shaped.
     std::optional<Hit> intersect(const Ray& ray, float tMin, float tMax) const;
-    /// Whether anything is hit with t in (tMin, tMax); stops at the first hit (for shadow rays).
-    /// Holes let the ray through.
+    /// Whether anything is hit with t in (tMin, tMax); stops at the first hit, visiting children
+    /// in no particular order (for shadow rays). Holes let the ray through.
     bool occluded(const Ray& ray, float tMin, float tMax) const;
 
     std::size_t nodeCount() const { return m_nodes.size(); }
     std::size_t triangleCount() const { return m_triangles.size(); }
 
 private:
+    /// Four children's boxes side by side (structure of arrays: lo[axis][child]), so that one
+    /// SIMD slab test covers all four; 128 bytes, two cache lines.
     struct Node {
-        Bounds bounds;
-        std::uint32_t first; // leaf: first triangle; inner: index of the left child (right = +1)
-        std::uint32_t count; // leaf: triangle count; inner: 0
+        float lo[3][4], hi[3][4];
+        std::uint32_t child[4]; // leaf: its first triangle; inner: its node
+        std::uint32_t count[4]; // leaf: its triangle count (1 or more); inner: 0
+        std::uint32_t children; // slots in use, 1 to 4; the rest are never entered
+        std::uint32_t pad[3];
     };
     struct Triangle {
         Point3 a, b, c;
@@ -50,7 +59,6 @@ private:
     };
     template <bool anyHit>
     std::optional<Hit> traverse(const Ray& ray, float tMin, float tMax) const;
-    void build(std::uint32_t node, std::vector<Point3>& centroids, int depth);
 
     std::vector<Node> m_nodes;
     std::vector<Triangle> m_triangles;
