@@ -173,51 +173,106 @@ std::vector<BinaryNode> buildBinary(std::vector<Reference>& refs, int threads) {
     return nodes;
 }
 
+// The lanes' numbers, 0 to 3.
+Floats laneNumbers() {
+    return Floats([](int i) { return float(i); });
+}
+
+// A pack's hits, lane by lane: t and the barycentrics (weights of corners a, b, c).
+struct PackHits {
+    float t[4], u[4], v[4], w[4];
+};
+
+// The watertight test (ray/ray.h's intersectTriangle) on a pack's four triangles at once: lane
+// for lane the same float operations in the same order, so that each lane's answer is the
+// scalar test's to the bit; a lane where an edge function is exactly zero takes the scalar test
+// itself, for its redo in double. Answers a bit per lane hit with t in (tMin, tMax).
+template <class Pack>
+int intersectPack(const ShearedRay& r, const Pack& pack, float tMin, float tMax, PackHits& out) {
+    auto load = [&](int vertex, int axis) {
+        return Floats(pack.corner[vertex][axis], stdx::element_aligned);
+    };
+    const Floats ox(r.origin[r.kx]), oy(r.origin[r.ky]), oz(r.origin[r.kz]);
+    const Floats sx(r.sx), sy(r.sy), sz(r.sz), zero(0);
+    Floats x[3], y[3], z[3];
+    for (int v = 0; v < 3; ++v) {
+        z[v] = load(v, r.kz) - oz;
+        x[v] = (load(v, r.kx) - ox) - sx * z[v];
+        y[v] = (load(v, r.ky) - oy) - sy * z[v];
+    }
+    const Floats u = x[2] * y[1] - y[2] * x[1];
+    const Floats v = x[0] * y[2] - y[0] * x[2];
+    const Floats w = x[1] * y[0] - y[1] * x[0];
+    const Mask inUse = laneNumbers() < Floats(float(pack.count));
+    const Mask edge = (u == zero || v == zero || w == zero) && inUse;
+    const Mask outside = (u < zero || v < zero || w < zero) && (u > zero || v > zero || w > zero);
+    const Floats det = u + v + w;
+    const Floats t = (u * sz * z[0] + v * sz * z[1] + w * sz * z[2]) / det;
+    const Mask hit =
+        inUse && !edge && !outside && det != zero && t > Floats(tMin) && t < Floats(tMax);
+    int bits = 0;
+    if (stdx::any_of(hit)) {
+        t.copy_to(out.t, stdx::element_aligned);
+        (u / det).copy_to(out.u, stdx::element_aligned);
+        (v / det).copy_to(out.v, stdx::element_aligned);
+        (w / det).copy_to(out.w, stdx::element_aligned);
+        for (int lane = 0; lane < 4; ++lane)
+            bits |= int(hit[lane]) << lane;
+    }
+    if (stdx::any_of(edge)) {
+        for (int lane = 0; lane < 4; ++lane) {
+            if (!edge[lane])
+                continue;
+            auto corner = [&](int vertex) {
+                return Point3(pack.corner[vertex][0][lane], pack.corner[vertex][1][lane],
+                              pack.corner[vertex][2][lane]);
+            };
+            if (auto h = intersectTriangle(r, corner(0), corner(1), corner(2), tMin, tMax)) {
+                out.t[lane] = h->t;
+                out.u[lane] = h->bary[0];
+                out.v[lane] = h->bary[1];
+                out.w[lane] = h->bary[2];
+                bits |= 1 << lane;
+            }
+        }
+    }
+    return bits;
+}
+
 } // namespace
 
 Bvh::Bvh(const Scene& scene, int threads) : m_cutOuts(scene) {
-    for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
-        const Mesh& mesh = scene.meshes[m];
-        const bool cutOut = m_cutOuts.cutsOut(std::int32_t(m));
-        for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-            const auto& t = mesh.triangles[f];
-            m_triangles.push_back({mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]],
-                                   std::int32_t(m), std::uint32_t(f), cutOut});
-        }
+    // Triangles are numbered through the meshes in order; meshStart[m] is mesh m's first.
+    std::vector<std::uint32_t> meshStart;
+    std::uint32_t count = 0;
+    for (const Mesh& mesh : scene.meshes) {
+        meshStart.push_back(count);
+        count += std::uint32_t(mesh.triangles.size());
     }
-    if (m_triangles.empty())
+    if (count == 0)
         return;
-    const auto count = std::uint32_t(m_triangles.size());
+    m_triangleCount = count;
     std::vector<BinaryNode> binary;
+    std::vector<std::uint32_t> order(count); // the triangles in the leaves' order
     {
         std::vector<Reference> refs(count);
-        for (std::uint32_t i = 0; i < count; ++i) {
-            const Triangle& t = m_triangles[i];
-            refs[i].box.grow(t.a);
-            refs[i].box.grow(t.b);
-            refs[i].box.grow(t.c);
-            refs[i].centroid = (t.a + t.b + t.c) / 3.0f;
-            refs[i].triangle = i;
-        }
-        binary = buildBinary(refs, threads);
-        // The triangles into the references' order, in place, by following each cycle of the
-        // permutation (a done reference's index becomes `count`).
-        for (std::uint32_t i = 0; i < count; ++i) {
-            if (refs[i].triangle == count)
-                continue;
-            const Triangle first = m_triangles[i];
-            std::uint32_t j = i;
-            for (;;) {
-                const std::uint32_t from = refs[j].triangle;
-                refs[j].triangle = count;
-                if (from == i) {
-                    m_triangles[j] = first;
-                    break;
-                }
-                m_triangles[j] = m_triangles[from];
-                j = from;
+        for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+            const Mesh& mesh = scene.meshes[m];
+            for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+                const auto& t = mesh.triangles[f];
+                const Point3 a = mesh.positions[t[0]], b = mesh.positions[t[1]],
+                             c = mesh.positions[t[2]];
+                Reference& r = refs[meshStart[m] + f];
+                r.box.grow(a);
+                r.box.grow(b);
+                r.box.grow(c);
+                r.centroid = (a + b + c) / 3.0f;
+                r.triangle = meshStart[m] + std::uint32_t(f);
             }
         }
+        binary = buildBinary(refs, threads);
+        for (std::uint32_t i = 0; i < count; ++i)
+            order[i] = refs[i].triangle;
     }
 
     // Collapse: each 4-wide node takes a binary node's children, then opens the largest inner
@@ -262,17 +317,53 @@ Bvh::Bvh(const Scene& scene, int threads) : m_cutOuts(scene) {
         return at;
     };
     collapse(collapse, 0);
+    binary = {};
+
+    // Each leaf's triangles into packs of four, in the nodes' order.
+    std::size_t packs = 0;
+    for (const Node& node : m_nodes)
+        for (std::uint32_t slot = 0; slot < node.children; ++slot)
+            packs += (node.count[slot] + 3u) / 4;
+    m_packs.reserve(packs);
+    for (Node& node : m_nodes) {
+        for (std::uint32_t slot = 0; slot < node.children; ++slot) {
+            if (node.count[slot] == 0)
+                continue;
+            const std::uint32_t first = node.child[slot], end = first + node.count[slot];
+            node.child[slot] = std::uint32_t(m_packs.size());
+            node.count[slot] = std::uint8_t((end - first + 3) / 4);
+            for (std::uint32_t i = first; i < end; i += 4) {
+                TrianglePack& pack = m_packs.emplace_back();
+                pack = {};
+                pack.count = std::min(4u, end - i);
+                for (std::uint32_t lane = 0; lane < pack.count; ++lane) {
+                    const std::uint32_t triangle = order[i + lane];
+                    const auto m = std::uint32_t(
+                        std::upper_bound(meshStart.begin(), meshStart.end(), triangle) -
+                        meshStart.begin() - 1);
+                    const Mesh& mesh = scene.meshes[m];
+                    const auto& t = mesh.triangles[triangle - meshStart[m]];
+                    for (int v = 0; v < 3; ++v)
+                        for (int axis = 0; axis < 3; ++axis)
+                            pack.corner[v][axis][lane] = mesh.positions[t[v]][axis];
+                    pack.mesh[lane] = std::int32_t(m);
+                    pack.index[lane] = triangle - meshStart[m];
+                    pack.cutOut |= std::uint32_t(m_cutOuts.cutsOut(std::int32_t(m))) << lane;
+                }
+            }
+        }
+    }
 }
 
 template <bool anyHit>
 std::optional<Hit> Bvh::traverse(const Ray& ray, float tMin, float tMax) const {
-    if (m_triangles.empty())
+    if (m_packs.empty())
         return std::nullopt;
     const ShearedRay sheared(ray);
     const Vector3 inverse = 1.0f / ray.direction;
     const Floats ox(ray.origin.x), oy(ray.origin.y), oz(ray.origin.z);
     const Floats ix(inverse.x), iy(inverse.y), iz(inverse.z);
-    const Floats lane([](int i) { return float(i); });
+    const Floats lane = laneNumbers();
     std::optional<Hit> best;
     std::uint64_t bestKey = 0; // mesh, then triangle: which of equally near hits is taken
     struct Entry {
@@ -287,24 +378,30 @@ std::optional<Hit> Bvh::traverse(const Ray& ray, float tMin, float tMax) const {
         if (entry.tEnter > tMax) // a nearer hit was found since this box was pushed
             continue;
         if (entry.count > 0) {
-            for (std::uint32_t i = entry.index; i < entry.index + entry.count; ++i) {
-                const Triangle& t = m_triangles[i];
+            for (std::uint32_t p = entry.index; p < entry.index + entry.count; ++p) {
+                const TrianglePack& pack = m_packs[p];
                 // Past the first hit, an equally near one is still looked at, for the tie rule.
                 const float limit =
                     best ? std::nextafter(tMax, std::numeric_limits<float>::infinity()) : tMax;
-                const auto hit = intersectTriangle(sheared, t.a, t.b, t.c, tMin, limit);
-                if (!hit)
-                    continue;
-                const std::uint64_t key = std::uint64_t(std::uint32_t(t.mesh)) << 32 | t.index;
-                if (best && hit->t == best->t && key > bestKey)
-                    continue;
-                if (t.cutOut && m_cutOuts.hole(t.mesh, t.index, hit->bary))
-                    continue;
-                best = Hit{hit->t, hit->bary, t.mesh, t.index};
-                bestKey = key;
-                if (anyHit)
-                    return best;
-                tMax = hit->t;
+                PackHits hits;
+                const int found = intersectPack(sheared, pack, tMin, limit, hits);
+                for (int i = 0; i < 4 && found; ++i) {
+                    if (!(found >> i & 1))
+                        continue;
+                    const float t = hits.t[i];
+                    const std::uint64_t key =
+                        std::uint64_t(std::uint32_t(pack.mesh[i])) << 32 | pack.index[i];
+                    if (best && (t > best->t || (t == best->t && key > bestKey)))
+                        continue;
+                    const glm::vec3 bary(hits.u[i], hits.v[i], hits.w[i]);
+                    if ((pack.cutOut >> i & 1) && m_cutOuts.hole(pack.mesh[i], pack.index[i], bary))
+                        continue;
+                    best = Hit{t, bary, pack.mesh[i], pack.index[i]};
+                    bestKey = key;
+                    if (anyHit)
+                        return best;
+                    tMax = t;
+                }
             }
             continue;
         }
