@@ -36,6 +36,7 @@ using illum::Image;
 
 struct Args {
     std::string scene;
+    std::string only; // "raster" or "rays": that half alone
     int threads = 1, warmup = 2, frames = 7;
     int width = 1920, height = 1080;
 };
@@ -59,11 +60,13 @@ Args parseArgs(int argc, char** argv) {
             a.width = number();
         else if (arg == "--height")
             a.height = number();
+        else if (arg == "--only" && i + 1 < argc)
+            a.only = argv[++i];
         else if (arg[0] != '-' && a.scene.empty())
             a.scene = arg;
         else
             throw std::runtime_error("usage: illum_peers SCENE.json [--threads N] [--frames N] "
-                                     "[--warmup N] [--width N] [--height N]");
+                                     "[--warmup N] [--width N] [--height N] [--only raster|rays]");
     }
     if (a.scene.empty() || a.threads < 1 || a.frames < 1 || a.warmup < 0)
         throw std::runtime_error("usage: illum_peers SCENE.json [--threads N] [--frames N] ...");
@@ -691,8 +694,10 @@ int main(int argc, char** argv) {
                     args.scene.c_str(), scene.triangleCount(), args.threads, args.frames,
                     args.warmup);
         std::fflush(stdout);
-        compareRaster(args, scene, options);
-        compareRays(args, scene);
+        if (args.only != "rays")
+            compareRaster(args, scene, options);
+        if (args.only != "raster")
+            compareRays(args, scene);
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "illum_peers: %s\n", e.what());
