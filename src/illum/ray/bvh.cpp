@@ -69,7 +69,9 @@ std::uint32_t split(std::vector<Reference>& refs, std::uint32_t first, std::uint
     const std::uint32_t median = first + count / 2;
     if (!(extent[axis] > 0))
         return median;
-    // Cost of a split = area(left) n(left) + area(right) n(right).
+    // Cost of a split = area(left) packs(left) + area(right) packs(right), a pack being the
+    // four triangles a leaf tests at once.
+    auto packs = [](std::uint32_t n) { return float((n + 3) / 4); };
     std::array<Bounds, kBins> binBounds;
     std::array<std::uint32_t, kBins> binCount{};
     const float lo = centroidBounds.lo[axis], scale = kBins / extent[axis];
@@ -87,7 +89,7 @@ std::uint32_t split(std::vector<Reference>& refs, std::uint32_t first, std::uint
     for (int b = 0; b < kBins - 1; ++b) {
         left.grow(binBounds[b]);
         n += binCount[b];
-        leftCost[b] = left.area() * float(n);
+        leftCost[b] = left.area() * packs(n);
     }
     float bestCost = 1e30f;
     int bestSplit = -1;
@@ -95,14 +97,14 @@ std::uint32_t split(std::vector<Reference>& refs, std::uint32_t first, std::uint
     for (int b = kBins - 1; b > 0; --b) {
         right.grow(binBounds[b]);
         n += binCount[b];
-        const float cost = leftCost[b - 1] + right.area() * float(n);
+        const float cost = leftCost[b - 1] + right.area() * packs(n);
         if (cost < bestCost) {
             bestCost = cost;
             bestSplit = b;
         }
     }
-    // Splitting costs one more box test; a leaf costs a triangle test per triangle.
-    if (bestCost >= box.area() * float(count) && count <= 4 * kLeafSize)
+    // Splitting costs one more box test; a leaf costs a pack test per pack.
+    if (bestCost >= box.area() * packs(count) && count <= 4 * kLeafSize)
         return 0;
     const auto middle = std::partition(refs.begin() + first, refs.begin() + first + count,
                                        [&](const Reference& r) { return binOf(r) < bestSplit; });
@@ -334,7 +336,6 @@ Bvh::Bvh(const Scene& scene, int threads) : m_cutOuts(scene) {
             node.count[slot] = std::uint8_t((end - first + 3) / 4);
             for (std::uint32_t i = first; i < end; i += 4) {
                 TrianglePack& pack = m_packs.emplace_back();
-                pack = {};
                 pack.count = std::min(4u, end - i);
                 for (std::uint32_t lane = 0; lane < pack.count; ++lane) {
                     const std::uint32_t triangle = order[i + lane];
