@@ -19,6 +19,7 @@ using Mask = stdx::fixed_size_simd_mask<float, 4>;
 constexpr int kBins = 16;
 constexpr std::uint32_t kLeafSize = 4;
 constexpr int kMaxDepth = 60;
+constexpr int kHalvings = 24;
 // The build splits the top levels on one thread, then builds the (up to) 2^kParallelDepth
 // subtrees below them in parallel, each on its own range of triangles.
 constexpr int kParallelDepth = 4;
@@ -67,7 +68,9 @@ std::uint32_t split(std::vector<Reference>& refs, std::uint32_t first, std::uint
     const int axis =
         extent.x > extent.y ? (extent.x > extent.z ? 0 : 2) : (extent.y > extent.z ? 1 : 2);
     const std::uint32_t median = first + count / 2;
-    if (!(extent[axis] > 0))
+    // Near the depth limit, halves: then no leaf there holds more than 2^32 / 2^kHalvings
+    // triangles, however lopsided the splits above it were.
+    if (!(extent[axis] > 0) || depth >= kMaxDepth - kHalvings)
         return median;
     // Cost of a split = area(left) packs(left) + area(right) packs(right), a pack being the
     // four triangles a leaf tests at once.
@@ -244,6 +247,7 @@ int intersectPack(const ShearedRay& r, const Pack& pack, float tMin, float tMax,
 } // namespace
 
 Bvh::Bvh(const Scene& scene, int threads) : m_cutOuts(scene) {
+    static_assert(sizeof(Node) == 128, "a node is two cache lines");
     // Triangles are numbered through the meshes in order; meshStart[m] is mesh m's first.
     std::vector<std::uint32_t> meshStart;
     std::uint32_t count = 0;
@@ -312,28 +316,30 @@ Bvh::Bvh(const Scene& scene, int threads) : m_cutOuts(scene) {
                 node.lo[axis][i] = child.bounds.lo[axis];
                 node.hi[axis][i] = child.bounds.hi[axis];
             }
-            node.count[i] = child.count;
-            node.child[i] = child.count > 0 ? child.first : self(self, slots[i]);
+            // A leaf keeps its binary node until its triangles are packed below.
+            node.count[i] = child.count > 0 ? 1 : 0;
+            node.child[i] = child.count > 0 ? slots[i] : self(self, slots[i]);
         }
         m_nodes[at] = node;
         return at;
     };
     collapse(collapse, 0);
-    binary = {};
 
     // Each leaf's triangles into packs of four, in the nodes' order.
     std::size_t packs = 0;
     for (const Node& node : m_nodes)
         for (std::uint32_t slot = 0; slot < node.children; ++slot)
-            packs += (node.count[slot] + 3u) / 4;
+            if (node.count[slot] > 0)
+                packs += (binary[node.child[slot]].count + 3u) / 4;
     m_packs.reserve(packs);
     for (Node& node : m_nodes) {
         for (std::uint32_t slot = 0; slot < node.children; ++slot) {
             if (node.count[slot] == 0)
                 continue;
-            const std::uint32_t first = node.child[slot], end = first + node.count[slot];
+            const BinaryNode& leaf = binary[node.child[slot]];
+            const std::uint32_t first = leaf.first, end = first + leaf.count;
             node.child[slot] = std::uint32_t(m_packs.size());
-            node.count[slot] = std::uint8_t((end - first + 3) / 4);
+            node.count[slot] = std::uint16_t((end - first + 3) / 4);
             for (std::uint32_t i = first; i < end; i += 4) {
                 TrianglePack& pack = m_packs.emplace_back();
                 pack.count = std::min(4u, end - i);

@@ -47,9 +47,9 @@ private:
     struct Node {
         float lo[3][4], hi[3][4];
         std::uint32_t child[4]; // leaf: its first pack; inner: its node
-        std::uint8_t count[4];  // leaf: its packs (1 to 4); inner: 0
+        std::uint16_t count[4]; // leaf: its packs (1 or more); inner: 0
         std::uint32_t children; // slots in use, 1 to 4; the rest are never entered
-        std::uint32_t pad[2];
+        std::uint32_t pad;
     };
     /// A leaf's triangles four at a time, side by side (corner[vertex][axis][lane]), so that one
     /// SIMD watertight test covers four; lanes past `count` are never hit.
