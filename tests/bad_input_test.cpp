@@ -27,7 +27,8 @@ const fs::path kInputs = fs::path(ILLUM_SOURCE_DIR) / "tests" / "bad_inputs";
 
 struct BadInput {
     const char* name;
-    // The command after "illum render", run in tests/bad_inputs; {tmp} is a fresh folder, and
+    // The command after "illum render" (or "illum explain", where it starts "explain "), run in
+    // tests/bad_inputs; {tmp} is a fresh folder, and
     // "-o {tmp}/out/out.png" is added unless the row names its own output.
     std::string args;
     // The line after "illum: error: ", with {in} (tests/bad_inputs) and {tmp} filled in.
@@ -218,6 +219,10 @@ std::vector<BadInput> badInputs() {
         {"PassesLightOutOfRange", "scenes/passes-light-out-of-range.json",
          "scenes/passes-light-out-of-range.json:2:24: the pass shadow:1 names light 1, but the "
          "scene has 1 light (index 0) (render.passes[0])"},
+        {"ExplainPixelOutsideTheImage", "explain scenes/sphere.json 800 10",
+         "the pixel (800, 10) is outside the 800 x 600 image"},
+        {"ExplainPixelOutsideTheImageAbove", "explain scenes/sphere.json 0 -1 --width 20",
+         "the pixel (0, -1) is outside the 20 x 600 image"},
         {"AreaLightWithParallelEdges", "scenes/area-light-parallel-edges.json",
          "scenes/area-light-parallel-edges.json:2:58: the rectangle has no area: u x v is zero "
          "(u and v are parallel or zero) (lights[0].u)"},
@@ -723,8 +728,13 @@ TEST_P(BadInputTest, ExitsTwoWithTheExactErrorAndWritesNothing) {
 
     std::string args = replaceAll(row.args, "{tmp}", tmp.string());
     args = replaceAll(args, "{in}", kInputs.string());
-    if (args.find(" -o ") == std::string::npos)
+    std::string subcommand = "render";
+    if (args.rfind("explain ", 0) == 0) { // explain writes no file
+        subcommand = "explain";
+        args = args.substr(8);
+    } else if (args.find(" -o ") == std::string::npos) {
         args += " -o " + (tmp / "out" / "out.png").string();
+    }
     std::istringstream words(args);
     std::string quoted;
     for (std::string word; words >> word;) {
@@ -735,8 +745,8 @@ TEST_P(BadInputTest, ExitsTwoWithTheExactErrorAndWritesNothing) {
     const fs::path err = capture.path() / "stderr", out = capture.path() / "stdout";
     const std::string command = "cd " + quote(kInputs.string()) + " && " +
                                 (row.unprivileged && root ? "runuser -u nobody -- " : "") +
-                                quote(ILLUM_CLI) + " render" + quoted + " >" + quote(out.string()) +
-                                " 2>" + quote(err.string()) + " </dev/null";
+                                quote(ILLUM_CLI) + " " + subcommand + quoted + " >" +
+                                quote(out.string()) + " 2>" + quote(err.string()) + " </dev/null";
     const int status = std::system(command.c_str());
 
     ASSERT_TRUE(WIFEXITED(status)) << command;

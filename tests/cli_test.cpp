@@ -113,8 +113,8 @@ TEST_F(Cli, NoSubcommandIsAUsageError) {
 TEST_F(Cli, UnknownSubcommandIsNamed) {
     CliResult r = run("draw " + quote(m_scene));
     EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(r.err, "illum: error: unknown subcommand \"draw\"; expected render, compare or "
-                     "bench; run 'illum --help' for usage\n");
+    EXPECT_EQ(r.err, "illum: error: unknown subcommand \"draw\"; expected render, compare, "
+                     "explain or bench; run 'illum --help' for usage\n");
 }
 
 // The bad-input contract: one line, however the command line is wrong, and a long argument

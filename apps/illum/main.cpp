@@ -14,6 +14,7 @@
 #include "illum.h"
 #include "render_passes.h"
 #include "report/compare.h"
+#include "report/explain.h"
 #include "report/passes_sheet.h"
 #include "report/scaling.h"
 #include "report/vision_sheet.h"
@@ -58,12 +59,13 @@ void override(const std::optional<std::string>& flag, const Names<Enum>& names, 
             field = e;
 }
 
-void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr) {
+void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr, bool withOutput = true) {
     command->add_option("scene", flags.scene, "Scene file (JSON)")->required();
-    command
-        ->add_option("-o,--output", flags.output,
-                     "Output image: PNG, or OpenEXR (linear, untoned) for a name ending .exr")
-        ->required();
+    if (withOutput)
+        command
+            ->add_option("-o,--output", flags.output,
+                         "Output image: PNG, or OpenEXR (linear, untoned) for a name ending .exr")
+            ->required();
     const Limits defaults;
     command->add_option("--width", flags.width, "Image width in pixels")
         ->check(CLI::Range(1, defaults.maxStreamedImageSide));
@@ -104,7 +106,7 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr) {
                      "How a dichromacy is simulated: machado (Machado et al. 2009) or brettel "
                      "(Brettel et al. 1997)")
         ->check(CLI::IsMember(keys(kVisionModelNames)));
-    if (withHsr)
+    if (withHsr && withOutput)
         command
             ->add_option("--passes", flags.passes,
                          "Per-term images besides the beauty (OUT.NAME.png, or layers of one "
@@ -112,7 +114,7 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr) {
                          "specular[:LIGHT], reflection, refraction, background, fog_light, "
                          "shadow[:LIGHT], fog, depth, normal, albedo, object")
             ->type_name("all|LIST");
-    else
+    else if (!withHsr)
         command
             ->add_option("--passes", flags.passes,
                          "Instead of the algorithms, the per-term images side by side with the "
@@ -222,11 +224,13 @@ Limits limitsOf(const SceneFlags& flags) {
 // compare's list of visions).
 SceneFile loadFor(const SceneFlags& flags, bool oneVision = true) {
     std::error_code error;
-    if (std::filesystem::equivalent(flags.scene, flags.output, error))
+    const bool output = !flags.output.empty(); // explain writes none
+    if (output && std::filesystem::equivalent(flags.scene, flags.output, error))
         throw UsageError("the output " + excerpt(flags.output, kQuotedPath) +
                          " is the scene file itself");
     // Before the scene is read: a typo in the output's folder or a flag should not wait for it.
-    checkOutputPath(flags.output);
+    if (output)
+        checkOutputPath(flags.output);
     const std::optional<Colour> filter =
         flags.eyeFilter ? std::optional(parseFilter(*flags.eyeFilter)) : std::nullopt;
     const bool visionFlag = flags.vision && oneVision;
@@ -236,7 +240,7 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision = true) {
     const Eye vision = visionFlag ? parseVision(*flags.vision) : Eye();
     SceneFile file = loadScene(flags.scene, limitsOf(flags));
     for (const std::string& input : file.scene.inputs)
-        if (std::filesystem::equivalent(input, flags.output, error))
+        if (output && std::filesystem::equivalent(input, flags.output, error))
             throw UsageError("the output " + excerpt(flags.output, kQuotedPath) +
                              " is one of the scene's inputs (" + excerpt(input, kQuotedPath) + ")");
     printWarnings(file.scene.warnings);
@@ -395,6 +399,18 @@ int compareCommand(const SceneFlags& flags, double timeout) {
     return 0;
 }
 
+// explain X Y: the equation at one pixel, as the chosen algorithm and shading mode computed it.
+int explainCommand(const SceneFlags& flags, int x, int y, bool json) {
+    const auto [scene, options] = loadFor(flags);
+    Stats stats;
+    const Explanation explanation = explain(scene, options, {{x, y}}, stats, limitsOf(flags));
+    printWarnings(stats.warnings);
+    const std::string text =
+        json ? explanationJson(scene, explanation) : explanationText(scene, explanation);
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return 0;
+}
+
 int benchCommand(const ScalingOptions& options, const std::string& hsrList, const std::string& plot,
                  const std::string& table) {
     // Before the study, which takes minutes: a typo in a folder should not wait for it.
@@ -476,6 +492,16 @@ int main(int argc, char** argv) {
     addSceneFlags(compare, compareFlags, false);
     compare->add_option("--timeout", timeout, "Seconds one algorithm may take")->check(kSeconds);
 
+    SceneFlags explainFlags;
+    int explainX = 0, explainY = 0;
+    bool explainJson = false;
+    CLI::App* explainApp = app.add_subcommand(
+        "explain", "Print the lighting equation at one pixel, term by term, to its 8-bit value");
+    addSceneFlags(explainApp, explainFlags, true, false);
+    explainApp->add_option("x", explainX, "Pixel column, 0 at the left")->required();
+    explainApp->add_option("y", explainY, "Pixel row, 0 at the top")->required();
+    explainApp->add_flag("--json", explainJson, "The same as JSON");
+
     ScalingOptions scaling;
     std::string hsrList = "all", plot, table;
     CLI::App* bench = app.add_subcommand(
@@ -497,8 +523,8 @@ int main(int argc, char** argv) {
     if ((first.empty() || first[0] != '-') &&
         app.get_subcommands([&](CLI::App* sub) { return sub->check_name(first); }).empty()) {
         std::fprintf(stderr,
-                     "illum: error: unknown subcommand \"%s\"; expected render, compare or "
-                     "bench; run 'illum --help' for usage\n",
+                     "illum: error: unknown subcommand \"%s\"; expected render, compare, "
+                     "explain or bench; run 'illum --help' for usage\n",
                      excerpt(argv[1]).c_str());
         return 2;
     }
@@ -515,6 +541,8 @@ int main(int argc, char** argv) {
             return renderCommand(renderFlags, renderTimeout);
         if (compare->parsed())
             return compareCommand(compareFlags, timeout);
+        if (explainApp->parsed())
+            return explainCommand(explainFlags, explainX, explainY, explainJson);
         return benchCommand(scaling, hsrList, plot, table);
     } catch (const InputError& e) {
         std::fprintf(stderr, "illum: error: %s\n", e.what());

@@ -61,6 +61,7 @@ add_library(illum
     render_memory.cpp
     render_passes.cpp
     report/compare.cpp
+    report/explain.cpp
     report/passes_sheet.cpp
     report/plot.cpp
     report/scaling.cpp

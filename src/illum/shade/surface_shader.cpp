@@ -84,6 +84,17 @@ UvFootprint uvFootprint(const Mesh& mesh, const SurfaceHit& hit, int samples) {
 
 namespace {
 
+// A material's coefficients times the maps' values.
+Material mapped(Material surface, const MapValues& map) {
+    surface.colour *= map.colour;
+    surface.ka *= map.ka;
+    surface.kd *= map.kd;
+    surface.ks *= map.ks;
+    surface.ke *= map.ke;
+    surface.shininess *= map.shininess;
+    return surface;
+}
+
 MapValues lookUp(const MaterialMaps& maps, TexCoord uv, UvFootprint footprint) {
     auto at = [&](const TextureMap& map) {
         const UvFootprint scaled{footprint.dx * map.scale, footprint.dy * map.scale};
@@ -340,13 +351,7 @@ template <class V> V SurfaceShader::texturedLocal(const SurfaceHit& hit, RayCoun
     const UvFootprint footprint = uvFootprint(m, hit, m_samples);
     const MapValues map = mapsAt(hit, uv, footprint);
     const PlainMaterial& p = m_plain[std::size_t(m.material)];
-    Material surface = p.plain;
-    surface.colour *= map.colour;
-    surface.ka *= map.ka;
-    surface.kd *= map.kd;
-    surface.ks *= map.ks;
-    surface.ke *= map.ke;
-    surface.shininess *= map.shininess;
+    const Material surface = mapped(p.plain, map);
     if (!hit.frontFacing && !s.twoSided)
         return unlit<V>(surface);
     const Point3 viewer = hit.ray.origin;
@@ -407,6 +412,57 @@ template <class V> V SurfaceShader::texturedLocal(const SurfaceHit& hit, RayCoun
     if (!point)
         return unlit<V>(surface);
     return illuminateCounted<V>(*point, surface, s.specular, viewer, rays);
+}
+
+std::vector<SurfaceShader::LitPoint> SurfaceShader::litPoints(const SurfaceHit& hit) const {
+    const MeshShading& s = m_meshes[hit.mesh];
+    const Mesh& m = m_scene.meshes[hit.mesh];
+    if (!hit.frontFacing && !s.twoSided)
+        return {};
+    const bool modulated = s.textured || s.coloured;
+    const Material& material =
+        modulated ? m_plain[std::size_t(m.material)].plain : m_scene.materials[m.material];
+    const float side = hit.frontFacing ? 1.0f : -1.0f;
+    const Point3 viewer = hit.ray.origin;
+    const auto& t = m.triangles[hit.triangle];
+    std::vector<LitPoint> out;
+    switch (s.shading) {
+    case Shading::Flat: {
+        const Point3 p0 = m.positions[t[0]], p1 = m.positions[t[1]], p2 = m.positions[t[2]];
+        const Vector3 n = glm::cross(p1 - p0, p2 - p0);
+        if (glm::length(n) > 0)
+            out.push_back({{(p0 + p1 + p2) / 3.0f, side * n / glm::length(n), true, hit.triangle},
+                           1,
+                           hit.triangle,
+                           material,
+                           s.specular,
+                           viewer});
+        break;
+    }
+    case Shading::Gouraud:
+        for (int i = 0; i < 3; ++i)
+            out.push_back({{m.positions[t[i]], side * m.normals[t[i]], true, t[i]},
+                           hit.bary[i],
+                           t[i],
+                           material,
+                           s.specular,
+                           viewer});
+        break;
+    case Shading::Phong: {
+        TexCoord uv{0};
+        UvFootprint footprint{};
+        Material surface = material;
+        if (modulated) {
+            uv = interpolatedUv(m, hit);
+            footprint = uvFootprint(m, hit, m_samples);
+            surface = mapped(surface, mapsAt(hit, uv, footprint));
+        }
+        if (const std::optional<SurfacePoint> point = phongPoint(hit, uv, footprint))
+            out.push_back({*point, 1, hit.triangle, surface, s.specular, viewer});
+        break;
+    }
+    }
+    return out;
 }
 
 SampleTerms SurfaceShader::sampleTerms(const SurfaceHit& hit, float zEye) const {

@@ -64,6 +64,23 @@ public:
     /// colour up to rounding: each term depth-cued (times s), the fog's own share (1 - s) I_fog
     /// apart; and the sample's shading normal and albedo.
     SampleTerms sampleTerms(const SurfaceHit& hit, float zEye) const;
+
+    /// A point the local colour of a hit is lit at, with what it is lit with and its weight.
+    struct LitPoint {
+        SurfacePoint point;
+        float weight;        // Gouraud: the corner's barycentric; else 1
+        std::uint32_t index; // the vertex (Gouraud) or the triangle (flat, Phong)
+        Material material;   // a textured Phong hit's mapped coefficients; flat and Gouraud
+                             // light the plain ones and modulate after (docs/textures.md)
+        SpecularModel specular;
+        Point3 viewer;
+    };
+    /// Where the local colour of a camera hit is lit, as local() lights it: Phong at the hit,
+    /// Gouraud at the triangle's corners (weights the barycentrics), flat at its centroid; none
+    /// on a one-sided back face, which only ke + ka Ia Od reach.
+    std::vector<LitPoint> litPoints(const SurfaceHit& hit) const;
+    /// The shadow method the shader asks (null: no shadows).
+    const LightVisibility* shadows() const { return m_shadows; }
     /// Whether mesh's hits read textures, or trace rays in a scene with textures (which carry
     /// the footprint on), so that a camera sample's pixel footprint is worth computing.
     bool needsFootprint(int mesh) const { return m_meshes[std::size_t(mesh)].footprint; }
