@@ -2,6 +2,7 @@
 // against the integrals it stands for, colour bleeding, determinism.
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
@@ -459,6 +460,100 @@ TEST(Radiosity, PatchLimitIsAUsageError) {
         EXPECT_NE(std::string(e.what()).find("more than the limit of 1000"), std::string::npos)
             << e.what();
     }
+}
+
+// The Cornell box (scene 37), each object's meshes given an emission of its index + 1 and
+// nothing else: the local model's picture of which object each pixel sees.
+Image objectIds(const SceneFile& file, const RenderOptions& options) {
+    Scene ids = file.scene;
+    ids.lights.clear();
+    for (Mesh& mesh : ids.meshes) {
+        Material m;
+        m.ka = m.kd = m.ks = Colour(0);
+        m.ke = Colour(float(mesh.object + 1));
+        ids.materials.push_back(m);
+        mesh.material = int(ids.materials.size() - 1);
+    }
+    RenderOptions o = options;
+    o.gi = Gi::None;
+    o.samples = 1;
+    Stats stats;
+    return renderLight(ids, o, stats);
+}
+
+// The mean colour of the 4 x 4 block at (bx, by), or nothing where the block and the pixels
+// around it do not all see object `id` (1: the white walls, 2: red, 3: green).
+std::optional<Colour> blockOn(const Image& image, const Image& ids, int bx, int by, float id) {
+    for (int y = std::max(0, by * 4 - 1); y < std::min(ids.height, by * 4 + 5); ++y)
+        for (int x = std::max(0, bx * 4 - 1); x < std::min(ids.width, bx * 4 + 5); ++x)
+            if (ids.at(x, y).r != id)
+                return std::nullopt;
+    Colour sum(0);
+    for (int y = by * 4; y < by * 4 + 4; ++y)
+        for (int x = bx * 4; x < bx * 4 + 4; ++x)
+            sum += image.at(x, y);
+    return sum / 16.0f;
+}
+
+// The white walls' redness, R / G, in the image's left and right thirds (the red wall is on
+// the left).
+std::pair<double, double> whiteRedness(const Image& image, const Image& ids) {
+    double r[2] = {0, 0}, g[2] = {0, 0};
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const int third = 3 * x / image.width;
+            if (third == 1 || ids.at(x, y).r != 1)
+                continue;
+            r[third / 2] += image.at(x, y).r;
+            g[third / 2] += image.at(x, y).g;
+        }
+    return {r[0] / g[0], r[1] / g[1]};
+}
+
+TEST(RadiosityStatistics, CornellBoxAgreesWithThePathTracer) {
+    const SceneFile file =
+        loadScene(std::string(ILLUM_SOURCE_DIR) + "/scenes/37-cornell-box.json", {});
+    RenderOptions options = file.options;
+    options.width = options.height = 48;
+    options.samples = 1;
+    const Image ids = objectIds(file, options);
+    RenderOptions radiosity = options;
+    radiosity.gi = Gi::Radiosity;
+    radiosity.patchSize = 50;
+    radiosity.samples = 4;
+    RenderOptions path = options;
+    path.gi = Gi::Path;
+    path.samples = 1024;
+    Stats stats;
+    const Image byRadiosity = renderLight(file.scene, radiosity, stats);
+    const Image byPaths = renderLight(file.scene, path, stats);
+    const Image local = renderLight(file.scene, options, stats);
+    // 4 x 4 blocks wholly on one diffuse wall: mean absolute difference over the mean.
+    double difference = 0, total = 0;
+    int blocks = 0;
+    for (float id : {1.0f, 2.0f, 3.0f})
+        for (int by = 0; by < 12; ++by)
+            for (int bx = 0; bx < 12; ++bx) {
+                const auto a = blockOn(byRadiosity, ids, bx, by, id);
+                const auto b = blockOn(byPaths, ids, bx, by, id);
+                if (!a || !b)
+                    continue;
+                ++blocks;
+                const Colour d = glm::abs(*a - *b);
+                difference += d.r + d.g + d.b;
+                total += b->r + b->g + b->b;
+            }
+    EXPECT_GE(blocks, 6);
+    ASSERT_GT(total, 0.05 * blocks) << "black";
+    EXPECT_LT(difference / total, 0.03) << blocks << " blocks";
+    // Colour bleeding: the white walls redder beside the red wall than beside the green one, by
+    // both methods; not at all by the local model (flat ambient white).
+    for (const Image* image : {&byRadiosity, &byPaths}) {
+        const auto [left, right] = whiteRedness(*image, ids);
+        EXPECT_GT(left, 1.1 * right) << (image == &byPaths ? "path" : "radiosity");
+    }
+    const auto [localLeft, localRight] = whiteRedness(local, ids);
+    EXPECT_NEAR(localLeft, localRight, 1e-3 * localRight);
 }
 
 } // namespace
