@@ -384,6 +384,29 @@ TEST(Radiosity, PatchesShareTheMeshesVertices) {
     EXPECT_EQ(at[0].size(), 25u);
 }
 
+TEST(Radiosity, EachConnectedPieceIsCutByItsOwnLongestEdge) {
+    // One mesh of two unconnected squares, sides 1 and 0.25: the large one cut 4 x 4 (32
+    // patches), the small one 1 x 1 (2), not 4 x 4 as the mesh's longest edge would have it.
+    Scene scene;
+    scene.materials = {diffuse(Colour(0.5f))};
+    Mesh mesh = quad({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0);
+    const Mesh small = quad({2, 0, 0}, {0.25f, 0, 0}, {0, 0.25f, 0}, 0);
+    for (auto t : small.triangles) {
+        for (auto& v : t)
+            v += std::uint32_t(mesh.positions.size());
+        mesh.triangles.push_back(t);
+    }
+    mesh.positions.insert(mesh.positions.end(), small.positions.begin(), small.positions.end());
+    mesh.normals.insert(mesh.normals.end(), small.normals.begin(), small.normals.end());
+    scene.meshes = {mesh};
+    EXPECT_EQ(subdivisions(mesh, 0.36f), (std::vector<std::uint32_t>{4, 4, 1, 1}));
+    EXPECT_EQ(patchCount(scene, 0.36f), 34u);
+    const Patches p = makePatches(scene, 0.36f);
+    ASSERT_EQ(p.count(), 34u);
+    EXPECT_EQ(p.scene.meshes[0].positions.size(), 25u + 4u);
+    EXPECT_NEAR(std::accumulate(p.area.begin(), p.area.end(), 0.0), 1.0625, 1e-6);
+}
+
 // The red-wall box as --gi radiosity shows it, at 48 x 48.
 RenderOptions smallRender() {
     RenderOptions options;
@@ -510,40 +533,63 @@ std::pair<double, double> whiteRedness(const Image& image, const Image& ids) {
     return {r[0] / g[0], r[1] / g[1]};
 }
 
+// Scene 37 seen through a band of 8 rows of its view at 48 x 48, across the back wall between
+// the tall block's top and the ceiling (y = 450 on the wall), the red and green walls at its ends.
+// The camera is turned up to look at that height and its field of view narrowed to the band, so
+// each pixel is as wide as in the 48 x 48 view.
+SceneFile cornellBand() {
+    SceneFile file = loadScene(std::string(ILLUM_SOURCE_DIR) + "/scenes/37-cornell-box.json", {});
+    Camera& camera = file.scene.camera;
+    constexpr int kRows = 8, kWidth = 48;
+    constexpr float kBackWall = 559.2f, kHeight = 450;
+    camera.fov =
+        2 * glm::degrees(std::atan(std::tan(glm::radians(camera.fov / 2)) * kRows / kWidth));
+    camera.target.y = camera.eye.y + (kHeight - camera.eye.y) * (camera.target.z - camera.eye.z) /
+                                         (kBackWall - camera.eye.z);
+    file.options.width = kWidth;
+    file.options.height = kRows;
+    return file;
+}
+
+// Radiosity's error here falls as the patch size squared (1.9% at patch_size 55, 1.5% at 50,
+// 0.8% at 35, against 4096-spp paths), so it converges on the paths' answer; 55 keeps it under
+// 3% with the paths' noise at 512 spp (0.3%) on top. Halving the green wall's reflectance for
+// radiosity alone makes it 8%, the white walls' 55%.
 TEST(RadiosityStatistics, CornellBoxAgreesWithThePathTracer) {
-    const SceneFile file =
-        loadScene(std::string(ILLUM_SOURCE_DIR) + "/scenes/37-cornell-box.json", {});
+    const SceneFile file = cornellBand();
     RenderOptions options = file.options;
-    options.width = options.height = 48;
     options.samples = 1;
     const Image ids = objectIds(file, options);
     RenderOptions radiosity = options;
     radiosity.gi = Gi::Radiosity;
-    radiosity.patchSize = 50;
+    radiosity.patchSize = 55;
     radiosity.samples = 4;
     RenderOptions path = options;
     path.gi = Gi::Path;
-    path.samples = 1024;
+    path.samples = 512;
     Stats stats;
     const Image byRadiosity = renderLight(file.scene, radiosity, stats);
     const Image byPaths = renderLight(file.scene, path, stats);
     const Image local = renderLight(file.scene, options, stats);
     // 4 x 4 blocks wholly on one diffuse wall: mean absolute difference over the mean.
     double difference = 0, total = 0;
-    int blocks = 0;
+    int blocks = 0, perWall[3] = {0, 0, 0};
     for (float id : {1.0f, 2.0f, 3.0f})
-        for (int by = 0; by < 12; ++by)
-            for (int bx = 0; bx < 12; ++bx) {
+        for (int by = 0; by < ids.height / 4; ++by)
+            for (int bx = 0; bx < ids.width / 4; ++bx) {
                 const auto a = blockOn(byRadiosity, ids, bx, by, id);
                 const auto b = blockOn(byPaths, ids, bx, by, id);
                 if (!a || !b)
                     continue;
                 ++blocks;
+                ++perWall[int(id) - 1];
                 const Colour d = glm::abs(*a - *b);
                 difference += d.r + d.g + d.b;
                 total += b->r + b->g + b->b;
             }
-    EXPECT_GE(blocks, 6);
+    EXPECT_GE(perWall[0], 8) << "white";
+    EXPECT_GE(perWall[1], 2) << "red";
+    EXPECT_GE(perWall[2], 2) << "green";
     ASSERT_GT(total, 0.05 * blocks) << "black";
     EXPECT_LT(difference / total, 0.03) << blocks << " blocks";
     // Colour bleeding: the white walls redder beside the red wall than beside the green one, by

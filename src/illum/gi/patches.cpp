@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <unordered_map>
 
 namespace illum {
@@ -25,8 +26,9 @@ template <class T> T lerp(const T& a, const T& b, float t) {
     return a + t * (b - a);
 }
 
-// The patch mesh of `mesh`, each triangle cut n x n.
-Mesh subdivide(const Mesh& mesh, std::uint32_t n) {
+// The patch mesh of `mesh`, triangle t cut cuts[t] x cuts[t] (the same for triangles that
+// share an edge).
+Mesh subdivide(const Mesh& mesh, const std::vector<std::uint32_t>& cuts) {
     Mesh out;
     out.material = mesh.material;
     out.shading = mesh.shading;
@@ -46,6 +48,7 @@ Mesh subdivide(const Mesh& mesh, std::uint32_t n) {
             out.uvs.push_back(uv);
         return std::uint32_t(out.positions.size() - 1);
     };
+    std::uint32_t n = 1; // the current triangle's cuts
     // The grid vertex `step` of n along the edge from u to v.
     auto edgeVertex = [&](std::uint32_t u, std::uint32_t v, std::uint32_t step) {
         if (step == 0)
@@ -65,7 +68,9 @@ Mesh subdivide(const Mesh& mesh, std::uint32_t n) {
         return index;
     };
     std::vector<std::uint32_t> grid;
-    for (const auto& t : mesh.triangles) {
+    for (std::size_t index = 0; index < mesh.triangles.size(); ++index) {
+        const auto& t = mesh.triangles[index];
+        n = cuts[index];
         // Grid point (i, j), i + j <= n, has barycentrics ((n - i - j), i, j) / n.
         grid.assign(std::size_t(n + 1) * (n + 1), 0);
         auto at = [&](std::uint32_t i, std::uint32_t j) -> std::uint32_t& {
@@ -107,22 +112,38 @@ float automaticPatchSize(const Scene& scene) {
     return diagonal > 0 ? diagonal / 16 : 1.0f;
 }
 
-std::uint32_t subdivisions(const Mesh& mesh, float patchSize) {
-    float longest = 0;
+std::vector<std::uint32_t> subdivisions(const Mesh& mesh, float patchSize) {
+    // The connected pieces (triangles joined through shared vertices), by union-find.
+    std::vector<std::uint32_t> parent(mesh.positions.size());
+    std::iota(parent.begin(), parent.end(), 0u);
+    auto root = [&](std::uint32_t v) {
+        while (parent[v] != v)
+            v = parent[v] = parent[parent[v]];
+        return v;
+    };
     for (const auto& t : mesh.triangles)
-        for (int i = 0; i < 3; ++i)
-            longest = std::max(longest,
-                               glm::length(mesh.positions[t[(i + 1) % 3]] - mesh.positions[t[i]]));
+        for (int i = 1; i < 3; ++i)
+            parent[root(t[i])] = root(t[0]);
+    std::vector<float> longest(mesh.positions.size(), 0.0f); // per piece, at its root
+    for (const auto& t : mesh.triangles)
+        for (int i = 0; i < 3; ++i) {
+            float& l = longest[root(t[0])];
+            l = std::max(l, glm::length(mesh.positions[t[(i + 1) % 3]] - mesh.positions[t[i]]));
+        }
+    std::vector<std::uint32_t> cuts;
+    cuts.reserve(mesh.triangles.size());
     // Past 2^16 a side the count overflows any limit anyway; the caller checks patchCount().
-    return std::uint32_t(std::clamp(std::ceil(double(longest) / patchSize), 1.0, 65536.0));
+    for (const auto& t : mesh.triangles)
+        cuts.push_back(std::uint32_t(
+            std::clamp(std::ceil(double(longest[root(t[0])]) / patchSize), 1.0, 65536.0)));
+    return cuts;
 }
 
 std::uint64_t patchCount(const Scene& scene, float patchSize) {
     std::uint64_t count = 0;
-    for (const Mesh& mesh : scene.meshes) {
-        const std::uint64_t n = subdivisions(mesh, patchSize);
-        count += mesh.triangles.size() * n * n;
-    }
+    for (const Mesh& mesh : scene.meshes)
+        for (const std::uint64_t n : subdivisions(mesh, patchSize))
+            count += n * n;
     return count;
 }
 

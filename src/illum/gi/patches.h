@@ -11,7 +11,9 @@
 namespace illum {
 
 /// Each triangle of the scene's meshes cut into n^2 triangles by a regular barycentric grid, n
-/// the same for the whole mesh: ceil(the mesh's longest edge / patchSize). A vertex of the grid
+/// the same for each connected piece of a mesh (triangles joined through shared vertices):
+/// ceil(the piece's longest edge / patchSize), so a small piece is not cut as finely as the
+/// largest piece of its mesh. A vertex of the grid
 /// on a shared edge (or corner) of the mesh is shared, as the mesh shares it, so radiosities
 /// averaged to vertices are continuous where the mesh is, and no T-junction opens a crack.
 struct Patches {
@@ -34,8 +36,9 @@ struct Patches {
 /// diagonal.
 float automaticPatchSize(const Scene& scene);
 
-/// How many pieces a side of each of `mesh`'s triangles is cut into.
-std::uint32_t subdivisions(const Mesh& mesh, float patchSize);
+/// How many pieces a side of each of `mesh`'s triangles is cut into, triangle by triangle: the
+/// same for every triangle of a connected piece.
+std::vector<std::uint32_t> subdivisions(const Mesh& mesh, float patchSize);
 
 /// How many patches makePatches() would make, counted without making them (for the limit).
 std::uint64_t patchCount(const Scene& scene, float patchSize);
