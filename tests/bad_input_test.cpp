@@ -255,6 +255,9 @@ std::vector<BadInput> badInputs() {
         {"AreaLightOfRadiusZero", "scenes/area-light-radius-zero.json",
          "scenes/area-light-radius-zero.json:2:63: value 0 is out of range [1e-12, 1e+12] "
          "(lights[0].radius)"},
+        {"LocalOnlyNotABoolean", "scenes/local-only-not-a-boolean.json",
+         "scenes/local-only-not-a-boolean.json:3:28: expected true or false, found a number "
+         "(lights[0].local_only)"},
         {"AreaLightWithNoSamples", "scenes/area-light-no-samples.json",
          "scenes/area-light-no-samples.json:2:96: value 0 is out of range [1, 4096] "
          "(lights[0].samples)"},

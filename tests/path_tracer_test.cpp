@@ -127,6 +127,32 @@ TEST(PathTracer, SameBytesOnAnyThreadCount) {
     EXPECT_EQ(one.pixels, three.pixels);
 }
 
+// Scene 37's area light is local_only: it lights the local model in the emissive quad's place,
+// and the global methods leave it out, so the quad's light is counted once. Path tracing gives
+// the same bytes without it; the same light not marked local_only adds about as much again (it
+// sits where the quad is, with radiance ke / pi, pi times that under the path tracer).
+TEST(PathTracer, ALocalOnlyLightLightsTheLocalModelAlone) {
+    SceneFile file = loadScene(kCornell);
+    ASSERT_EQ(file.scene.lights.size(), 2u);
+    ASSERT_TRUE(file.scene.lights[1].localOnly);
+    const RenderOptions options = cornellOptions(file, 16, 2);
+    const Image with = light(file, options);
+    SceneFile without = file;
+    without.scene.lights.pop_back();
+    EXPECT_EQ(with.pixels, light(without, options).pixels);
+    SceneFile twice = file;
+    twice.scene.lights[1].localOnly = false;
+    const double ratio = meanOf(light(twice, options)) / meanOf(with);
+    EXPECT_GT(ratio, 1.5);
+    EXPECT_LT(ratio, 2.5);
+    // The local model is lit by it: brighter than by the ambient light (and the quad's own ke,
+    // which lights nothing) alone.
+    RenderOptions local = options;
+    local.gi = Gi::None;
+    local.shadows = Shadows::None;
+    EXPECT_GT(meanOf(light(file, local)), 1.2 * meanOf(light(without, local)));
+}
+
 // --time-limit stops at a whole number of samples per pixel, and the image is the one asked for
 // with that many: here the limit is past after the first, which is always taken.
 TEST(PathTracer, TimeLimitStopsAtAWholeSamplePerPixelAndSaysSo) {
@@ -225,7 +251,9 @@ TEST(PathTraceStatistics, CornellBoxBleedsColourOntoTheWhiteWalls) {
         return r / g;
     };
     const Image local = light(file, options);
-    EXPECT_NEAR(redness(local, 8), redness(local, 21), 1e-4);
+    // The local model's area light and ambient light mix in a slightly different share on
+    // each side; no bounce tints either.
+    EXPECT_NEAR(redness(local, 8), redness(local, 21), 1e-3 * redness(local, 21));
     options.gi = Gi::Path;
     const Image traced = light(file, options);
     ASSERT_GT(meanOf(traced), 0.01);

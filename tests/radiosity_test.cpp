@@ -407,6 +407,39 @@ TEST(Radiosity, EachConnectedPieceIsCutByItsOwnLongestEdge) {
     EXPECT_NEAR(std::accumulate(p.area.begin(), p.area.end(), 0.0), 1.0625, 1e-6);
 }
 
+TEST(Radiosity, ALocalOnlyLightIsLeftOut) {
+    // The red-wall box lit by an area light marked local_only: radiosity leaves it out (the
+    // emissive surface it would stand in for emits by itself), so the solution is the same as
+    // without it; not marked, it lights the box.
+    Scene scene = redWallBox();
+    Light area;
+    area.type = LightType::Area;
+    area.position = {0.5f, 0.9f, 0.5f};
+    area.u = {0.2f, 0, 0};
+    area.v = {0, 0, -0.2f};
+    area.direction = {0, -1, 0};
+    area.colour = Colour(3);
+    area.samples = 4;
+    area.localOnly = true;
+    scene.lights.push_back(area);
+    RadiositySettings settings;
+    settings.hemicubeSide = 32;
+    settings.lightSide = 64;
+    const RadiositySolution with = solveRadiosity(makePatches(scene, 0.5f), settings);
+    Scene without = scene;
+    without.lights.pop_back();
+    const RadiositySolution none = solveRadiosity(makePatches(without, 0.5f), settings);
+    EXPECT_EQ(with.radiosity, none.radiosity);
+    scene.lights.back().localOnly = false;
+    const RadiositySolution lit = solveRadiosity(makePatches(scene, 0.5f), settings);
+    double sumWith = 0, sumLit = 0;
+    for (std::size_t i = 0; i < lit.radiosity.size(); ++i) {
+        sumWith += with.radiosity[i].g;
+        sumLit += lit.radiosity[i].g;
+    }
+    EXPECT_GT(sumLit, sumWith + 0.1);
+}
+
 // The red-wall box as --gi radiosity shows it, at 48 x 48.
 RenderOptions smallRender() {
     RenderOptions options;

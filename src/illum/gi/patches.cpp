@@ -152,7 +152,10 @@ Patches makePatches(const Scene& scene, float patchSize) {
     p.scene.camera = scene.camera;
     p.scene.fog = scene.fog;
     p.scene.materials = scene.materials;
-    p.scene.lights = scene.lights;
+    // A local-only light stands in for an emissive surface, which emits here itself.
+    for (const Light& light : scene.lights)
+        if (!light.localOnly)
+            p.scene.lights.push_back(light);
     p.scene.inputs = scene.inputs;
     bool clamped = false;
     for (const Mesh& mesh : scene.meshes) {

@@ -54,6 +54,8 @@ public:
         m_offset = b.empty() ? 1e-4f : 1e-4f * glm::length(b.hi - b.lo);
         for (std::size_t i = 0; i < scene.lights.size(); ++i) {
             const LightType type = scene.lights[i].type;
+            if (scene.lights[i].localOnly) // the emissive surface it stands in for emits
+                continue;
             if (type == LightType::Area)
                 m_areaLights.push_back(i);
             else if (type != LightType::Ambient)

@@ -44,6 +44,8 @@ struct Light {
     Vector3 u{0.0f}, v{0.0f}; // a rectangle's edge vectors, centred on `position`
     float radius = 0;         // a disc's radius
     int samples = 16;         // an area light's points per shaded point
+    bool localOnly = false;   // lights the local model only: under --gi path and radiosity it is
+                              // left out (the emissive surface it stands in for emits there)
     ShadowSettings shadow;
 
     /// An area light's area: |u x v|, or pi r^2.

@@ -457,6 +457,8 @@ private:
             readAreaLight(light, l);
         if (l.type != LightType::Ambient && light.has("shadow"))
             l.shadow = readShadow(light["shadow"]);
+        if (light.has("local_only"))
+            l.localOnly = light["local_only"].boolean();
         light.rejectUnknownKeys();
         m_scene.lights.push_back(l);
     }
