@@ -105,8 +105,9 @@ void checkScene(const SceneFile& file, const Limits& limits) {
     const RenderOptions& o = file.options;
     ILLUM_CHECK(o.width >= 1 && o.width <= limits.maxStreamedImageSide);
     ILLUM_CHECK(o.height >= 1 && o.height <= limits.maxStreamedImageSide);
-    ILLUM_CHECK(o.samples >= 1 &&
-                o.samples <= (o.gi == Gi::Path ? limits.maxPathSamples : limits.maxSamples));
+    // The loader grants path tracing's limit whatever the file's gi: render() checks the one
+    // that applies, once --gi has had its say.
+    ILLUM_CHECK(o.samples >= 1 && o.samples <= limits.maxPathSamples);
     const Camera& c = scene.camera;
     ILLUM_CHECK(finite(c.eye) && finite(c.target) && finite(c.up) && c.eye != c.target);
     ILLUM_CHECK(c.fov > 0 && c.fov < 180 && c.near > 0 && c.far > c.near);

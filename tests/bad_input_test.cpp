@@ -130,7 +130,7 @@ std::vector<BadInput> badInputs() {
          "scenes/number-beyond-a-double.json:2:44: number 1e400 is out of range "
          "(objects[0].translate[1])"},
         {"IntegerBeyond64Bits", "scenes/integer-beyond-64-bits.json",
-         "scenes/integer-beyond-64-bits.json:2:24: value 1e+20 is out of range [1, 256] "
+         "scenes/integer-beyond-64-bits.json:2:24: value 1e+20 is out of range [1, 65536] "
          "(render.samples)"},
         {"IorZero", "scenes/ior-zero.json",
          "scenes/ior-zero.json:2:52: ior must be greater than 0 (materials.glass.ior)"},
@@ -177,6 +177,10 @@ std::vector<BadInput> badInputs() {
          "(render.samples)"},
         {"SamplesBeyond256WithoutPath", "scenes/sphere.json --samples 300",
          "samples must be between 1 and 256 (up to 65536 with --gi path)"},
+        // The file's samples are checked against the gi the flags leave: at the file's place.
+        {"FileSamplesBeyond256WithoutPath", "scenes/path-samples-300.json --gi none",
+         "scenes/path-samples-300.json:2:38: samples must be between 1 and 256 (up to 65536 with "
+         "--gi path) (render.samples)"},
         {"TimeLimitWithoutPath", "scenes/sphere.json --time-limit 5",
          "--time-limit is for --gi path, which stops at a whole number of samples per pixel; "
          "--timeout bounds any render"},
@@ -652,8 +656,8 @@ std::vector<BadInput> badInputs() {
          "scenes/width-beyond-the-streamed-limit.json:2:21: value 100000 is out of range "
          "[1, 65536] (image.width)"},
         {"SamplesBeyondTheLimit", "scenes/samples-beyond-the-limit.json",
-         "scenes/samples-beyond-the-limit.json:2:24: value 300 is out of range [1, 256] "
-         "(render.samples)"},
+         "scenes/samples-beyond-the-limit.json:2:24: samples must be between 1 and 256 (up to "
+         "65536 with --gi path) (render.samples)"},
         {"TooManyLights", "scenes/three-lights.json --max-lights 2",
          "scenes/three-lights.json:4:13: more than 2 lights; raise the limit with --max-lights "
          "(lights[2])"},

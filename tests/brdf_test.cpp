@@ -120,6 +120,29 @@ TEST(Brdf, SamplingDensityIntegratesAndWeightsAverageToTheIntegral) {
     EXPECT_NEAR(overSphere([](Vector3 w) { return w.z > 0 ? w.z / kPi : 0.0f; }), 1, 1e-3);
 }
 
+// A translucent surface with a wide Phong lobe seen at a grazing angle: the lobe about the
+// mirror direction reaches below the surface, where the direction it draws scatters by
+// translucency. The density must count the lobe there too, or the weights f cos / pdf of such
+// directions come out too large (the surface too bright): it integrates to 1 over the sphere,
+// and the weights average to the quadrature of f |cos| over both sides.
+TEST(Brdf, GlossyLobeBelowAGrazingTranslucentSurfaceKeepsItsDensity) {
+    Material m = phong(0.2f, 0.4f, 2);
+    m.translucency = Colour(0.3f);
+    const Vector3 wo = direction(1.45f, 0.3f); // 83 degrees from the normal
+    const Bsdf b = bsdfFor(m, wo);
+    EXPECT_NEAR(overSphere([&](Vector3 wi) { return density(b, wo, wi); }), 1, 0.005);
+    const double scattered =
+        overSphere([&](Vector3 wi) { return evaluate(b, wo, wi).r * std::abs(wi.z); });
+    double weights = 0;
+    constexpr int kSamples = 40000;
+    for (int i = 0; i < kSamples; ++i) {
+        const PathRng rng(std::uint32_t(i), 2);
+        if (const auto s = sample(b, wo, rng.uniform(0, 0), {rng.uniform(0, 1), rng.uniform(0, 2)}))
+            weights += s->weight.r;
+    }
+    EXPECT_NEAR(weights / kSamples, scattered, 0.01);
+}
+
 TEST(Brdf, CoefficientsOverOneAreScaledToConserveEnergy) {
     const Material bright = phong(0.8f, 0.6f, 10);
     EXPECT_TRUE(makesEnergy(bright));

@@ -114,6 +114,18 @@ TEST_F(Cli, TimeLimitSaysHowManySamplesWereReached) {
     EXPECT_TRUE(fs::exists(m_output));
 }
 
+// The file's samples are checked against the gi that --gi leaves, not the file's own: 300 under
+// the file's local model is path tracing's to take once --gi path says so.
+TEST_F(Cli, FileSamplesAreCheckedAfterTheGiFlag) {
+    const std::string scene = m_dir.write("many.json", R"({"image": {"width": 2, "height": 2},
+        "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+        "render": {"samples": 300, "max_depth": 0},
+        "objects": [{"sphere": {}}]})");
+    CliResult r = render(scene, "--gi path");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::exists(m_output));
+}
+
 TEST_F(Cli, NoSubcommandIsAUsageError) {
     CliResult r = run("");
     EXPECT_EQ(r.status, 2);

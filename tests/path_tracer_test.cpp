@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numeric>
 
+#include "gi/emitters.h"
 #include "gi/path_tracer.h"
 #include "test_util.h"
 
@@ -151,6 +153,59 @@ TEST(PathTracer, ALocalOnlyLightLightsTheLocalModelAlone) {
     local.gi = Gi::None;
     local.shadows = Shadows::None;
     EXPECT_GT(meanOf(light(file, local)), 1.2 * meanOf(light(without, local)));
+}
+
+// An emissive plane filling a 1 x 1 view, seen directly (max_depth 0): every sample is ke = 0.1,
+// so the pixel is 0.1 at any count. A float sum of 65536 such samples drifts by 6e-5 of itself
+// (each addition rounds to the sum's last bit); a double one does not.
+TEST(PathTracer, ManySamplesSumWithoutDrift) {
+    SceneFile file = test::sceneFileFromJson(R"({
+      "image": {"width": 1, "height": 1},
+      "camera": {"eye": [0, 1, 0], "target": [0, 0, 0], "up": [0, 0, -1], "fov": 10},
+      "render": {"gi": "path", "samples": 65536, "max_depth": 0},
+      "materials": {"glow": {"ka": 0, "kd": 0, "ke": [0.1, 0.1, 0.1]}},
+      "objects": [{"plane": {"size": 40}, "material": "glow"}]})");
+    const Image image = light(file, file.options);
+    EXPECT_NEAR(image.at(0, 0).g, 0.1f, 1e-7f);
+}
+
+// Two emissive triangles, the second with a 1e-9 share of the power: in a float CDF the first's
+// running sum rounds to 1 and the second could never be drawn, though its density says it is.
+TEST(PathTracer, AnEmitterWithATinyShareIsStillDrawn) {
+    Scene scene;
+    Material glow;
+    glow.ke = Colour(1);
+    scene.materials = {glow};
+    Mesh mesh;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {5, 0, 0}, {5 + 1e-4f, 0, 0}, {5, 1e-5f, 0}};
+    mesh.normals.assign(6, Normal3(0, 0, 1));
+    mesh.triangles = {{0, 1, 2}, {3, 4, 5}};
+    scene.meshes = {mesh};
+    const Emitters emitters(scene);
+    EXPECT_LT(emitters.sampleTriangle(0.5, {0.3f, 0.3f}).point.x, 1);
+    EXPECT_GT(emitters.sampleTriangle(1 - 5e-10, {0.3f, 0.3f}).point.x, 4);
+}
+
+// A sample that comes out NaN (here: a mesh whose vertex normals are NaN, so the BSDF's frame
+// is) is left out of its pixel, which stays finite, and the render says how many were.
+TEST(PathTracer, NonFiniteSamplesAreLeftOutAndCounted) {
+    SceneFile file = test::sceneFileFromJson(R"({
+      "image": {"width": 4, "height": 4},
+      "camera": {"eye": [0, 3, 3], "target": [0, 0, 0], "fov": 40},
+      "render": {"gi": "path", "samples": 2, "max_depth": 2, "shading": "phong"},
+      "materials": {"floor": {"ka": 0, "kd": 0.8}},
+      "lights": [{"type": "point", "position": [0.5, 3, 0.5], "color": [4, 4, 4]}],
+      "objects": [{"plane": {"size": 40}, "material": "floor"}]})");
+    for (Normal3& n : file.scene.meshes[0].normals)
+        n = Normal3(std::numeric_limits<float>::quiet_NaN());
+    Stats stats;
+    const Image image = renderLight(file.scene, file.options, stats);
+    for (const Colour& c : image.pixels)
+        EXPECT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b));
+    bool said = false;
+    for (const std::string& w : stats.warnings)
+        said = said || w.find("were not finite") != std::string::npos;
+    EXPECT_TRUE(said);
 }
 
 // --time-limit stops at a whole number of samples per pixel, and the image is the one asked for

@@ -268,20 +268,36 @@ TEST(Radiosity, DirectionalLightIrradianceIsIpCosTheta) {
     EXPECT_NEAR(total / 4, exact, 0.005 * exact);
 }
 
-TEST(Radiosity, AreaLightIrradianceIsTheIntegral) {
-    // A 0.5 x 0.5 light at height 1 facing down: E = integral of L cos cos' / d^2 over it.
+// A square area light of side `side` at `height` over the origin, facing down, its floor patches
+// of reflectance 0.5 and their solution on a 64-pixel hemicube.
+struct LitFloor {
     Light light;
+    Patches patches;
+    RadiositySolution solution;
+};
+LitFloor squareLightOverTheFloor(float height, float side, float radiance, int samples) {
+    LitFloor out;
+    Light& light = out.light;
     light.type = LightType::Area;
-    light.position = {0, 1, 0};
-    light.u = {0.5f, 0, 0};
-    light.v = {0, 0, 0.5f};
+    light.position = {0, height, 0};
+    light.u = {side, 0, 0};
+    light.v = {0, 0, side};
     light.direction = {0, -1, 0};
-    light.colour = Colour(2);
-    light.samples = 32;
-    const Patches p = litFloor(light, 0.5f);
+    light.colour = Colour(radiance);
+    light.samples = samples;
+    out.patches = litFloor(light, 0.5f);
     RadiositySettings settings;
     settings.hemicubeSide = 64;
-    const RadiositySolution s = solveRadiosity(p, settings);
+    out.solution = solveRadiosity(out.patches, settings);
+    return out;
+}
+
+TEST(Radiosity, AreaLightIrradianceIsTheIntegral) {
+    // A 0.5 x 0.5 light at height 1 facing down: E = integral of L cos cos' / d^2 over it.
+    const LitFloor lit = squareLightOverTheFloor(1, 0.5f, 2, 32);
+    const Light& light = lit.light;
+    const Patches& p = lit.patches;
+    const RadiositySolution& s = lit.solution;
     double total = 0, exactTotal = 0;
     for (std::uint32_t i = 0; i < p.count(); ++i) {
         const double exact = 0.5 * patchMean(p, i, [&](Point3 x) {
@@ -305,6 +321,25 @@ TEST(Radiosity, AreaLightIrradianceIsTheIntegral) {
         exactTotal += p.area[i] * exact;
     }
     EXPECT_NEAR(total, exactTotal, 0.01 * exactTotal);
+}
+
+TEST(Radiosity, AFarAreaLightStillReachesTheFloor) {
+    // A small light 8 above the 2 x 2 floor, farther than twice the scene's diagonal (2.8): the
+    // hemicube's far plane must still hold the floor. Small beside its distance, it lights each
+    // patch as a point of power L A would: E = L A cos^2 / d^2.
+    const LitFloor lit = squareLightOverTheFloor(8, 0.2f, 100, 1);
+    const Light& light = lit.light;
+    const Patches& p = lit.patches;
+    const RadiositySolution& s = lit.solution;
+    double total = 0, exactTotal = 0;
+    for (std::uint32_t i = 0; i < p.count(); ++i) {
+        const Vector3 d = light.position - p.centre[i];
+        const double r2 = glm::dot(d, d);
+        exactTotal += p.area[i] * 0.5 * 100 * light.area() * (d.y * d.y / r2) / r2;
+        total += p.area[i] * s.radiosity[i].r;
+    }
+    ASSERT_GT(exactTotal, 0.1);
+    EXPECT_NEAR(total, exactTotal, 0.02 * exactTotal);
 }
 
 // The unit box, its x = 0 wall red, the rest white, lit by a point light under the ceiling.
@@ -518,6 +553,27 @@ TEST(Radiosity, PatchLimitIsAUsageError) {
     }
 }
 
+// The memory estimate counts the patch meshes as well as the rows of form factors: it bounds
+// what makePatches() makes, and a limit that holds the rows alone refuses the render.
+TEST(Radiosity, MemoryEstimateCountsThePatchMeshes) {
+    const Scene scene = redWallBox();
+    const float size = 0.25f;
+    const Patches p = makePatches(scene, size);
+    std::uint64_t made = 0;
+    for (Mesh mesh : p.scene.meshes) {
+        mesh.radiosity.resize(mesh.positions.size());
+        made += sizeOf(mesh).bytes();
+    }
+    EXPECT_GE(patchMeshBytes(scene, size), made);
+    EXPECT_LE(patchMeshBytes(scene, size), 3 * made);
+    RenderOptions options = smallRender();
+    options.patchSize = size;
+    Limits limits;
+    limits.maxMemoryBytes = radiosityBytes(p.count()) + made / 2;
+    Stats stats;
+    EXPECT_THROW((void)radiosityScene(scene, options, stats, limits), UsageError);
+}
+
 // The Cornell box (scene 37), each object's meshes given an emission of its index + 1 and
 // nothing else: the local model's picture of which object each pixel sees.
 Image objectIds(const SceneFile& file, const RenderOptions& options) {
@@ -626,13 +682,14 @@ TEST(RadiosityStatistics, CornellBoxAgreesWithThePathTracer) {
     ASSERT_GT(total, 0.05 * blocks) << "black";
     EXPECT_LT(difference / total, 0.03) << blocks << " blocks";
     // Colour bleeding: the white walls redder beside the red wall than beside the green one, by
-    // both methods; not at all by the local model (flat ambient white).
+    // both methods (by 65%); not by the local model, whose area light and ambient grey mix in a
+    // share that differs a little from side to side (under 1%).
     for (const Image* image : {&byRadiosity, &byPaths}) {
         const auto [left, right] = whiteRedness(*image, ids);
         EXPECT_GT(left, 1.1 * right) << (image == &byPaths ? "path" : "radiosity");
     }
     const auto [localLeft, localRight] = whiteRedness(local, ids);
-    EXPECT_NEAR(localLeft, localRight, 1e-3 * localRight);
+    EXPECT_NEAR(localLeft, localRight, 1e-2 * localRight);
 }
 
 } // namespace

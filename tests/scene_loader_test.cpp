@@ -563,7 +563,7 @@ std::vector<BadScene> badScenes() {
          R"(test.json:2:22: value -5 is out of range [1, 65536] (image.height))"},
         {"SamplesZero",
          {kCamera, R"( "render": {"samples": 0}, "objects": []})"},
-         R"(test.json:2:24: value 0 is out of range [1, 256] (render.samples))"},
+         R"(test.json:2:24: value 0 is out of range [1, 65536] (render.samples))"},
         {"NegativeShininess",
          {kCamera, R"( "materials": {"red": {"shininess": -1}}, "objects": []})"},
          R"(test.json:2:37: value -1 is out of range [0, 1000000] (materials.red.shininess))"},

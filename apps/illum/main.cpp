@@ -136,7 +136,8 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr, bool with
         command
             ->add_option("--time-limit", flags.timeLimit,
                          "Path tracing: stop at the whole number of samples per pixel reached "
-                         "in this many seconds (at least one), and say how many")
+                         "in this many seconds of tracing (at least one; the clock starts after "
+                         "the BVH is built), and say how many")
             ->check(kSeconds);
     command
         ->add_option("--samples", flags.samples,
@@ -278,8 +279,10 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision = true) {
         options.height = *flags.height;
         options.heightAt = {};
     }
-    if (flags.samples)
+    if (flags.samples) {
         options.samples = *flags.samples;
+        options.samplesAt = {};
+    }
     if (flags.threads)
         options.threads = *flags.threads;
     override(flags.hsr, kHsrNames, options.hsr);

@@ -55,12 +55,17 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
     if (const EyeProblem problem = eyeProblem(eye); !problem.message.empty())
         throw UsageError("the eye: " + problem.message);
     const int maxSamples = options.gi == Gi::Path ? limits.maxPathSamples : limits.maxSamples;
-    if (options.samples < 1 || options.samples > maxSamples)
-        throw UsageError(
+    if (options.samples < 1 || options.samples > maxSamples) {
+        const std::string message =
             "samples must be between 1 and " + std::to_string(maxSamples) +
             (options.gi == Gi::Path
                  ? " under --gi path"
-                 : " (up to " + std::to_string(limits.maxPathSamples) + " with --gi path)"));
+                 : " (up to " + std::to_string(limits.maxPathSamples) + " with --gi path)");
+        // At the scene file's render.samples, where it is the file's (not --samples').
+        if (options.samplesAt.line > 0)
+            throw InputError(options.samplesAt, message);
+        throw UsageError(message);
+    }
     if (options.timeLimit > 0 && options.gi != Gi::Path)
         throw UsageError("--time-limit is for --gi path, which stops at a whole number of samples "
                          "per pixel; --timeout bounds any render");

@@ -186,6 +186,8 @@ std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& optio
         break;
     case Hsr::Raycast: bytes += image + c.triangles * kBvhBytesPerTriangle; break;
     }
+    if (options.gi == Gi::Path) // gi/path_tracer: each pixel's sum of samples, in double
+        bytes += width * height * 3 * sizeof(double);
     return bytes;
 }
 

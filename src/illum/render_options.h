@@ -124,6 +124,9 @@ struct RenderOptions {
     // Where the scene file set image.width and image.height (line 0: not from the file, or a
     // flag has overridden it), so that a side too large for the algorithm is reported there.
     SourceLocation widthAt, heightAt;
+    // Where the scene file set render.samples (line 0: not from the file, or --samples has
+    // overridden it): how many are allowed depends on gi, which a flag may still change.
+    SourceLocation samplesAt;
 };
 
 /// The threads to use (options.threads, where 0 means one per core).

@@ -88,17 +88,16 @@ Colour evaluate(const Bsdf& b, Vector3 wo, Vector3 wi) {
 }
 
 float density(const Bsdf& b, Vector3 wo, Vector3 wi) {
+    // Each lobe's density as sample() draws it, whichever side of the surface wi lies on: the
+    // Phong lobe about the mirror direction reaches below a grazing surface, and the cosine lobes
+    // about the shading normal below the geometric one.
     const float cosI = glm::dot(b.normal, wi);
-    if (glm::dot(b.geometric, wi) > 0) {
-        if (cosI <= 0)
-            return 0;
-        float p = b.choice[int(Lobe::Diffuse)] * cosI * kInvPi;
-        if (b.choice[int(Lobe::Glossy)] > 0)
-            p += b.choice[int(Lobe::Glossy)] *
-                 phongLobeDensity(glm::dot(reflect(b.normal, wo), wi), b.exponent);
-        return p;
-    }
-    return cosI < 0 ? b.choice[int(Lobe::Translucent)] * -cosI * kInvPi : 0.0f;
+    float p = cosI > 0 ? b.choice[int(Lobe::Diffuse)] * cosI * kInvPi
+                       : b.choice[int(Lobe::Translucent)] * -cosI * kInvPi;
+    if (b.choice[int(Lobe::Glossy)] > 0)
+        p += b.choice[int(Lobe::Glossy)] *
+             phongLobeDensity(glm::dot(reflect(b.normal, wo), wi), b.exponent);
+    return p;
 }
 
 std::optional<BsdfSample> sample(const Bsdf& b, Vector3 wo, float pick, glm::vec2 u) {
@@ -115,10 +114,7 @@ std::optional<BsdfSample> sample(const Bsdf& b, Vector3 wo, float pick, glm::vec
     switch (Lobe(lobe)) {
     case Lobe::Diffuse: s.wi = aroundAxis(b.normal, cosineHemisphere(u)); break;
     case Lobe::Glossy: s.wi = aroundAxis(reflect(b.normal, wo), phongLobe(u, b.exponent)); break;
-    case Lobe::Translucent:
-        s.wi = aroundAxis(-b.normal, cosineHemisphere(u));
-        s.transmitted = true;
-        break;
+    case Lobe::Translucent: s.wi = aroundAxis(-b.normal, cosineHemisphere(u)); break;
     case Lobe::Mirror: {
         const Vector3 r = reflect(b.normal, wo);
         s.wi = b.gloss > 0 ? inCone(r, b.gloss, 0, 1, u) : r;
@@ -142,9 +138,11 @@ std::optional<BsdfSample> sample(const Bsdf& b, Vector3 wo, float pick, glm::vec
     // A smooth lobe: the weight is of all the smooth lobes together, so that each direction has
     // one density however it was drawn (the one-sample model over lobes, Veach 1997).
     s.pdf = density(b, wo, s.wi);
-    if (!(s.pdf > 0))
-        return std::nullopt;
-    s.weight = evaluate(b, wo, s.wi) * (std::abs(glm::dot(b.normal, s.wi)) / s.pdf);
+    const Colour f = evaluate(b, wo, s.wi);
+    if (!(s.pdf > 0) || f == Colour(0))
+        return std::nullopt; // below the surface where nothing transmits, or no density
+    s.weight = f * (std::abs(glm::dot(b.normal, s.wi)) / s.pdf);
+    s.transmitted = glm::dot(s.wi, b.geometric) < 0;
     return s;
 }
 

@@ -51,7 +51,8 @@ bool makesEnergy(const Material& material);
 Colour evaluate(const Bsdf& bsdf, Vector3 wo, Vector3 wi);
 
 /// The density, per solid angle, with which sample() draws wi from its smooth lobes (each
-/// lobe's density times the probability of choosing it).
+/// lobe's density times the probability of choosing it), on either side of the surface: a
+/// glossy lobe at a grazing angle reaches below it, where only translucency scatters.
 float density(const Bsdf& bsdf, Vector3 wo, Vector3 wi);
 
 /// A direction drawn from the BSDF: the weight f cos(theta_i) / pdf to multiply the path's

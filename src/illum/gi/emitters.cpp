@@ -38,7 +38,7 @@ Emitters::Emitters(const Scene& scene) : m_scene(scene), m_meshPdf(scene.meshes.
         return;
     m_cdf.reserve(sums.size());
     for (double s : sums)
-        m_cdf.push_back(float(s / total));
+        m_cdf.push_back(s / total);
     m_cdf.back() = 1;
     for (const Entry& e : m_entries)
         m_meshPdf[std::size_t(e.mesh)] = float(
@@ -46,15 +46,15 @@ Emitters::Emitters(const Scene& scene) : m_scene(scene), m_meshPdf(scene.meshes.
             total);
 }
 
-EmitterPoint Emitters::sampleTriangle(glm::vec3 u) const {
+EmitterPoint Emitters::sampleTriangle(double pick, glm::vec2 u) const {
     const std::size_t i = std::min<std::size_t>(
-        std::size_t(std::upper_bound(m_cdf.begin(), m_cdf.end(), u.x) - m_cdf.begin()),
+        std::size_t(std::upper_bound(m_cdf.begin(), m_cdf.end(), pick) - m_cdf.begin()),
         m_cdf.size() - 1);
     const Entry& e = m_entries[i];
     const Mesh& mesh = m_scene.meshes[std::size_t(e.mesh)];
     const auto& c = mesh.triangles[e.triangle];
     const Point3 a = mesh.positions[c[0]], b = mesh.positions[c[1]], d = mesh.positions[c[2]];
-    const glm::vec3 w = uniformTriangle({u.y, u.z});
+    const glm::vec3 w = uniformTriangle(u);
     return {w[0] * a + w[1] * b + w[2] * d, glm::normalize(glm::cross(b - a, d - a)),
             m_scene.materials[std::size_t(mesh.material)].ke, m_meshPdf[std::size_t(e.mesh)]};
 }

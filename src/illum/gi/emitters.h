@@ -30,9 +30,9 @@ public:
 
     /// Whether some triangle emits.
     bool anyTriangle() const { return !m_cdf.empty(); }
-    /// A point on the emissive triangles: a triangle by area times mean(ke) (with u.x), then a
-    /// point uniform on it (u.y, u.z). Call only where anyTriangle().
-    EmitterPoint sampleTriangle(glm::vec3 u) const;
+    /// A point on the emissive triangles: a triangle by area times mean(ke) (with `pick`, in
+    /// [0, 1)), then a point uniform on it (u). Call only where anyTriangle().
+    EmitterPoint sampleTriangle(double pick, glm::vec2 u) const;
     /// The density per unit area with which sampleTriangle() draws a point of mesh `mesh`.
     float trianglePdfArea(int mesh) const;
 
@@ -48,7 +48,9 @@ private:
     };
     const Scene& m_scene;
     std::vector<Entry> m_entries;
-    std::vector<float> m_cdf;     // running sums of area times mean(ke), normalised to end at 1
+    std::vector<double> m_cdf;    // running sums of area times mean(ke), normalised to end at 1:
+                                  // in double, so that a triangle with a share below a float's
+                                  // last bit beside the running sum is still drawn
     std::vector<float> m_meshPdf; // per mesh: mean(ke) / the total (0: it does not emit)
 };
 

@@ -82,6 +82,21 @@ float diagonal(const Patches& patches) {
     return b.empty() ? 1.0f : std::max(glm::length(b.hi - b.lo), 1e-6f);
 }
 
+// A far plane for views from `eye` that holds every patch: past the farthest corner of the
+// scene's bounds (the eye may be outside them: an area light's point, far off), and never
+// nearer than 2 `size`.
+float farPlane(const Patches& patches, Point3 eye, float size) {
+    const Bounds b = patches.scene.bounds();
+    float farthest = 0;
+    if (!b.empty())
+        for (int corner = 0; corner < 8; ++corner) {
+            const Point3 c((corner & 1) ? b.hi.x : b.lo.x, (corner & 2) ? b.hi.y : b.lo.y,
+                           (corner & 4) ? b.hi.z : b.lo.z);
+            farthest = std::max(farthest, glm::length(c - eye));
+        }
+    return std::max(2 * size, 1.01f * farthest);
+}
+
 } // namespace
 
 Hemicube::Hemicube(int side) : m_side(side) {
@@ -119,8 +134,9 @@ void Hemicube::formFactors(const Patches& patches, const CutOuts* cutOuts, Point
     // Lifted off the surface a little, so that the patch's coplanar neighbours lie below the
     // horizon instead of on it.
     const float size = diagonal(patches);
-    const float near = 1e-5f * size, far = 2 * size;
+    const float near = 1e-5f * size;
     const Point3 eye = origin + near * normal;
+    const float far = farPlane(patches, eye, size);
     const DepthPlanes planes = DepthPlanes::perspective(near, far);
     auto add = [&](const ItemBuffer& seen, const std::vector<float>& factors) {
         for (std::size_t i = 0; i < seen.patch.size(); ++i) {
@@ -145,8 +161,7 @@ void lightPower(const Patches& patches, const CutOuts* cutOuts, const Light& lig
     const float pixel = 2.0f / float(side);
     if (light.type == LightType::Point || light.type == LightType::Spot) {
         const float near = 1e-5f * size;
-        const float far = 2 * size + glm::length(light.position - patches.scene.bounds().lo) +
-                          glm::length(light.position - patches.scene.bounds().hi);
+        const float far = farPlane(patches, light.position, size);
         const Matrix4 face = glm::frustum(-near, near, -near, near, near, far);
         const Vector3 axes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                  {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};

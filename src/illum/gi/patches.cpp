@@ -147,6 +147,19 @@ std::uint64_t patchCount(const Scene& scene, float patchSize) {
     return count;
 }
 
+std::uint64_t patchMeshBytes(const Scene& scene, float patchSize) {
+    std::uint64_t bytes = 0;
+    for (const Mesh& mesh : scene.meshes) {
+        MeshSize size{mesh.positions.size(), 0, !mesh.uvs.empty(), false, true};
+        for (const std::uint64_t n : subdivisions(mesh, patchSize)) {
+            size.vertices += (n + 1) * (n + 2) / 2;
+            size.triangles += n * n;
+        }
+        bytes += size.bytes();
+    }
+    return bytes;
+}
+
 Patches makePatches(const Scene& scene, float patchSize) {
     Patches p;
     p.scene.camera = scene.camera;

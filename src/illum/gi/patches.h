@@ -43,6 +43,11 @@ std::vector<std::uint32_t> subdivisions(const Mesh& mesh, float patchSize);
 /// How many patches makePatches() would make, counted without making them (for the limit).
 std::uint64_t patchCount(const Scene& scene, float patchSize);
 
+/// At least the heap bytes of the patch meshes makePatches() would make, with a radiosity per
+/// vertex (as the solution is shown): every grid point of every triangle counted, shared or
+/// not, so at most 3 vertices a patch.
+std::uint64_t patchMeshBytes(const Scene& scene, float patchSize);
+
 /// The patches of `scene`, each mesh cut by subdivisions(); a reflectance channel above 1 is
 /// clamped to 1 (and warned of in the patches' scene).
 Patches makePatches(const Scene& scene, float patchSize);

@@ -214,9 +214,9 @@ private:
                       kLightScale * area.colour, 1 / area.area());
         }
         if (m_emitters.anyTriangle()) {
-            const EmitterPoint e = m_emitters.sampleTriangle({rng.uniform(bounce, kTriangle),
-                                                              rng.uniform(bounce, kTriangleU),
-                                                              rng.uniform(bounce, kTriangleV)});
+            const EmitterPoint e = m_emitters.sampleTriangle(
+                rng.uniformDouble(bounce, kTriangle),
+                {rng.uniform(bounce, kTriangleU), rng.uniform(bounce, kTriangleV)});
             fromPoint(e.point, e.normal, true, e.radiance, e.pdfArea);
         }
         return sum;
@@ -271,10 +271,13 @@ Image renderPathTraced(const Scene& scene, const RenderOptions& options, Stats& 
     timer = StageTimer();
     const PathTracer tracer(scene, options, bvh);
     const CameraRays camera(scene.camera, options.width, options.height);
-    Image image(options.width, options.height); // the sums, until divided at the end
-    constexpr int kRows = 8;                    // a band of rows per task
+    // Each pixel's sum of samples, in double: at thousands of samples a float sum loses the
+    // low bits of each one added.
+    std::vector<glm::dvec3> sums(std::size_t(options.width) * std::size_t(options.height));
+    constexpr int kRows = 8; // a band of rows per task
     const int bands = (options.height + kRows - 1) / kRows;
     std::vector<RayCounts> rays(bands);
+    std::vector<std::int64_t> dropped(bands); // samples not finite, left out of their pixel
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -290,13 +293,19 @@ Image renderPathTraced(const Scene& scene, const RenderOptions& options, Stats& 
                     const auto pixel = std::uint32_t(y * options.width + x);
                     const PathRng shift(pixel, 0xffffffffu);
                     const glm::vec2 offset(shift.uniform(0, 0), shift.uniform(0, 1));
-                    Colour& sum = image.at(x, y);
+                    glm::dvec3& sum = sums[pixel];
                     for (int s = first; s < last; ++s) {
                         const glm::vec2 in = pixelSample(std::uint32_t(s), offset);
                         const PrimaryRay primary = camera.at(float(x) + in.x, float(y) + in.y);
                         ++rays[band].primary;
-                        sum += tracer.trace(pixel, std::uint32_t(s), primary.ray, primary.tMin,
-                                            primary.tMax, rays[band]);
+                        const Colour c = tracer.trace(pixel, std::uint32_t(s), primary.ray,
+                                                      primary.tMin, primary.tMax, rays[band]);
+                        // One NaN or infinite sample (a degenerate normal, a density that
+                        // overflowed) would spoil the pixel for good: it is left out.
+                        if (std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b))
+                            sum += glm::dvec3(c);
+                        else
+                            ++dropped[band];
                     }
                 }
             if (options.progress)
@@ -319,11 +328,18 @@ Image renderPathTraced(const Scene& scene, const RenderOptions& options, Stats& 
         pass(reached, next);
         reached = next;
     }
-    const float weight = 1.0f / float(reached);
-    for (Colour& c : image.pixels)
-        c *= weight;
+    Image image(options.width, options.height);
+    for (std::size_t i = 0; i < sums.size(); ++i)
+        image.pixels[i] = Colour(sums[i] / double(reached));
     for (const RayCounts& r : rays)
         stats.rays += r;
+    std::int64_t notFinite = 0;
+    for (const std::int64_t d : dropped)
+        notFinite += d;
+    if (notFinite > 0)
+        stats.warnings.push_back(std::to_string(notFinite) +
+                                 " path samples were not finite (NaN or infinite) and were left "
+                                 "out of their pixels' means");
     stats.addStage("path trace", timer.ms());
     if (options.timeLimit > 0) {
         char seconds[32];

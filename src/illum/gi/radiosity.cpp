@@ -172,7 +172,7 @@ Scene radiosityScene(const Scene& scene, const RenderOptions& options, Stats& st
                          std::to_string(count) + ", more than the limit of " +
                          std::to_string(limits.maxPatches) +
                          "; raise render.patch_size or --max-patches");
-    const std::uint64_t bytes = radiosityBytes(count) + count * 3 * sizeOf(Mesh{}).bytes();
+    const std::uint64_t bytes = radiosityBytes(count) + patchMeshBytes(scene, patchSize);
     if (bytes > limits.maxMemoryBytes)
         throw UsageError("radiosity: " + std::to_string(count) + " patches would take about " +
                          std::to_string(bytes / kMiB + 1) + " MiB, more than the limit of " +

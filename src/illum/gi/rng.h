@@ -32,6 +32,10 @@ public:
     float uniform(int bounce, std::uint32_t dimension) const {
         return float(bits(bounce, dimension) >> 40) / 16777216.0f;
     }
+    /// A number in [0, 1) for `dimension` at `bounce` in double: the top 53 bits.
+    double uniformDouble(int bounce, std::uint32_t dimension) const {
+        return double(bits(bounce, dimension) >> 11) / 9007199254740992.0;
+    }
 
 private:
     std::uint64_t m_key;

@@ -175,16 +175,17 @@ private:
             o.tone = pick(render["tone"], kToneNames);
         if (render.has("gi"))
             o.gi = pick(render["gi"], kGiNames);
-        // Path tracing accumulates its samples one at a time, so it may take many more.
-        if (render.has("samples"))
-            o.samples = int(render["samples"].integer(1, o.gi == Gi::Path ? m_limits.maxPathSamples
-                                                                          : m_limits.maxSamples));
+        // Path tracing accumulates its samples one at a time, so it may take many more: which
+        // limit applies is checked by render(), once --gi has had its say.
+        if (render.has("samples")) {
+            JsonValue samples = render["samples"];
+            o.samples = int(samples.integer(1, m_limits.maxPathSamples));
+            o.samplesAt = samples.where();
+        }
         if (render.has("max_depth"))
             o.maxDepth = int(render["max_depth"].integer(0, 64));
         if (render.has("passes"))
             readPasses(render["passes"]);
-        if (render.has("gi"))
-            o.gi = pick(render["gi"], kGiNames);
         if (render.has("patch_size"))
             o.patchSize = render["patch_size"].number(kSmallestLength, kLargestCoordinate);
         if (render.has("radiosity_tolerance"))
