@@ -126,6 +126,24 @@ TEST_F(Cli, FileSamplesAreCheckedAfterTheGiFlag) {
     EXPECT_TRUE(fs::exists(m_output));
 }
 
+// compare --gi: the local model, radiosity and the path tracer side by side (the gallery's
+// Cornell sheet, docs/images/37-cornell-box-compare.png, is this at 256 x 256): each method
+// renders, and the sheet is written.
+TEST_F(Cli, CompareGiRendersEachMethod) {
+    const std::string scene = m_dir.write("gi.json", R"({"image": {"width": 8, "height": 6},
+        "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+        "render": {"samples": 2, "patch_size": 10},
+        "materials": {"glow": {"ke": [1, 1, 1]}},
+        "objects": [{"cube": {}}, {"sphere": {"radius": 0.2}, "material": "glow",
+                                   "translate": [0, 0, 1]}]})");
+    CliResult r = run("compare " + quote(scene) + " --gi -o " + quote(m_output));
+    EXPECT_EQ(r.status, 0) << r.err;
+    for (const char* method : {"none ", "radiosity ", "path "})
+        EXPECT_TRUE(contains(r.out, method)) << r.out;
+    EXPECT_FALSE(contains(r.out, "failed")) << r.out;
+    EXPECT_TRUE(fs::exists(m_output));
+}
+
 TEST_F(Cli, NoSubcommandIsAUsageError) {
     CliResult r = run("");
     EXPECT_EQ(r.status, 2);

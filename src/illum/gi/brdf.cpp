@@ -4,6 +4,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "core/colour.h"
 #include "gi/sampling.h"
 #include "shade/lighting.h"
 
@@ -12,14 +13,6 @@ namespace illum {
 namespace {
 
 constexpr float kInvPi = 1 / glm::pi<float>();
-
-float mean(Colour c) {
-    return (c.r + c.g + c.b) / 3;
-}
-
-float largest(Colour c) {
-    return std::max({c.r, c.g, c.b});
-}
 
 } // namespace
 
@@ -45,12 +38,12 @@ Bsdf makeBsdf(const Material& material, Normal3 shading, Normal3 geometric, Vect
     Colour total(0);
     for (const Colour& a : b.albedo)
         total += a;
-    if (const float most = largest(total); most > 1)
+    if (const float most = largestChannel(total); most > 1)
         for (Colour& a : b.albedo)
             a /= most;
     float sum = 0;
     for (int i = 0; i < kLobes; ++i)
-        sum += b.choice[i] = mean(b.albedo[i]);
+        sum += b.choice[i] = meanChannel(b.albedo[i]);
     for (float& c : b.choice)
         c = sum > 0 ? c / sum : 0;
     b.exponent = material.shininess;
@@ -66,8 +59,8 @@ bool makesEnergy(const Material& material) {
         kr = Colour(r0 * r0);
     }
     const Colour kt = material.fresnel ? material.transparency * (1 - kr.r) : material.transparency;
-    return largest(material.kd * material.colour + material.ks + material.translucency + kr + kt) >
-           1 + 1e-6f;
+    return largestChannel(material.kd * material.colour + material.ks + material.translucency + kr +
+                          kt) > 1 + 1e-6f;
 }
 
 Colour evaluate(const Bsdf& b, Vector3 wo, Vector3 wi) {

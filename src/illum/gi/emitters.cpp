@@ -2,24 +2,17 @@
 
 #include <algorithm>
 
+#include "core/colour.h"
 #include "gi/sampling.h"
 
 namespace illum {
-
-namespace {
-
-float mean(Colour c) {
-    return (c.r + c.g + c.b) / 3;
-}
-
-} // namespace
 
 Emitters::Emitters(const Scene& scene) : m_scene(scene), m_meshPdf(scene.meshes.size(), 0) {
     double total = 0;
     std::vector<double> sums;
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
-        const float power = mean(scene.materials[std::size_t(mesh.material)].ke);
+        const float power = meanChannel(scene.materials[std::size_t(mesh.material)].ke);
         if (!(power > 0))
             continue;
         for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -41,9 +34,10 @@ Emitters::Emitters(const Scene& scene) : m_scene(scene), m_meshPdf(scene.meshes.
         m_cdf.push_back(s / total);
     m_cdf.back() = 1;
     for (const Entry& e : m_entries)
-        m_meshPdf[std::size_t(e.mesh)] = float(
-            mean(scene.materials[std::size_t(scene.meshes[std::size_t(e.mesh)].material)].ke) /
-            total);
+        m_meshPdf[std::size_t(e.mesh)] =
+            float(meanChannel(
+                      scene.materials[std::size_t(scene.meshes[std::size_t(e.mesh)].material)].ke) /
+                  total);
 }
 
 EmitterPoint Emitters::sampleTriangle(double pick, glm::vec2 u) const {

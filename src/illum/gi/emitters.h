@@ -9,11 +9,19 @@
 #include <optional>
 #include <vector>
 
+#include <glm/gtc/constants.hpp>
+
 #include "core/types.h"
 #include "ray/ray.h"
 #include "scene/scene.h"
 
 namespace illum {
+
+/// The factor on the local model's lights under global illumination: it makes a white
+/// Lambertian surface (f = 1 / pi) look as the local model lights it (kd Od Ip N.L, no 1 / pi).
+/// A delta light's irradiance is pi Ip f_att spot N.L, an area light's radiance pi L (and its
+/// exitance, which radiosity shoots, pi L too: pi times pi L / pi).
+inline constexpr float kLightPower = glm::pi<float>();
 
 /// A point drawn on an emissive triangle: where, its unit geometric normal, the radiance it
 /// emits and the density per unit area it was drawn with.

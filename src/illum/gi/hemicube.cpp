@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
+#include "core/frame.h"
 #include "core/parallel.h"
 #include "raster/assemble.h"
 #include "raster/rasterize.h"
@@ -59,14 +60,6 @@ ItemBuffer drawPatches(const Patches& patches, const CutOuts* cutOuts, const Mat
             }
     });
     return out;
-}
-
-// Two unit vectors completing the unit `n` to an orthonormal basis (Duff et al. 2017).
-void basis(Normal3 n, Vector3& t, Vector3& b) {
-    const float sign = std::copysign(1.0f, n.z);
-    const float a = -1 / (sign + n.z), c = n.x * n.y * a;
-    t = Vector3(1 + sign * n.x * n.x * a, sign * c, -sign * n.x);
-    b = Vector3(c, sign + n.y * n.y * a, -n.y);
 }
 
 // A view from `origin` along `axis` with `up`, in double as the shadow maps' is: at the
@@ -130,7 +123,7 @@ Hemicube::Hemicube(int side) : m_side(side) {
 void Hemicube::formFactors(const Patches& patches, const CutOuts* cutOuts, Point3 origin,
                            Normal3 normal, std::uint32_t self, float* row) const {
     Vector3 t, b;
-    basis(normal, t, b);
+    orthonormalFrame(normal, t, b);
     // Lifted off the surface a little, so that the patch's coplanar neighbours lie below the
     // horizon instead of on it.
     const float size = diagonal(patches);

@@ -7,6 +7,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "core/colour.h"
 #include "core/parallel.h"
 #include "gi/brdf.h"
 #include "gi/emitters.h"
@@ -36,15 +37,6 @@ enum Dimension : std::uint32_t {
     kAreaLights // and one on each area light, kAreaLights + its index
 };
 
-float largest(Colour c) {
-    return std::max({c.r, c.g, c.b});
-}
-
-// The local model's lights give the path tracer the power that makes a white Lambertian surface
-// (f = 1 / pi) look as the local model lights it (kd Od Ip N.L, no 1 / pi): a delta light's
-// irradiance is pi Ip f_att spot N.L, an area light's radiance pi L.
-constexpr float kLightScale = kPi;
-
 class PathTracer {
 public:
     PathTracer(const Scene& scene, const RenderOptions& options, const Bvh& bvh)
@@ -66,66 +58,30 @@ public:
     }
 
     // The radiance arriving at the eye along `ray` (t in (tMin, tMax), in its own units) for
-    // sample `sample` of pixel `pixel`.
+    // sample `sample` of pixel `pixel`: at each bounce, what the path meets emits (weighed
+    // against next-event estimation, which found the same light one bounce earlier), the light
+    // next-event estimation finds from here, then the next direction drawn from the BSDF.
     Colour trace(std::uint32_t pixel, std::uint32_t sample, Ray ray, float tMin, float tMax,
                  RayCounts& rays) const {
         const PathRng rng(pixel, sample);
         Colour light(0), throughput(1);
-        bool delta = true; // the last bounce was a delta lobe (or there was none): no MIS
-        float lastPdf = 0; // the density the last smooth bounce drew its direction with
+        Arrival from; // how the path arrived: a camera ray (or a delta lobe) is not weighed
         for (int bounce = 0;; ++bounce) {
             const std::optional<Hit> hit = m_bvh.intersect(ray, tMin, tMax);
-            const float tHit = hit ? hit->t : tMax;
-            for (std::size_t i : m_areaLights) {
-                const Light& area = m_scene.lights[i];
-                const std::optional<float> t = Emitters::meetArea(area, ray, tMin, tHit);
-                if (!t)
-                    continue;
-                float weight = 1;
-                if (!delta) {
-                    const float distance = *t * glm::length(ray.direction);
-                    const float cosAtLight =
-                        -glm::dot(area.direction, glm::normalize(ray.direction));
-                    weight =
-                        powerHeuristic(lastPdf, distance * distance / (area.area() * cosAtLight));
-                }
-                light += throughput * (weight * kLightScale) * area.colour;
-            }
+            light += throughput * areaLightsMet(ray, tMin, hit ? hit->t : tMax, from);
             if (!hit) {
                 light += throughput * m_background;
                 break;
             }
-            const Mesh& mesh = m_scene.meshes[std::size_t(hit->mesh)];
-            const Material& material = m_scene.materials[std::size_t(mesh.material)];
-            const auto& corners = mesh.triangles[hit->triangle];
-            const Point3 p0 = mesh.positions[corners[0]], p1 = mesh.positions[corners[1]],
-                         p2 = mesh.positions[corners[2]];
-            const Vector3 crossed = glm::cross(p1 - p0, p2 - p0);
-            const float area = glm::length(crossed);
-            if (!(area > 0))
-                break;
-            const Normal3 geometric = crossed / area;
-            const Vector3 d = glm::normalize(ray.direction);
-            const bool front = glm::dot(geometric, d) < 0;
-            const SurfaceHit surface{hit->mesh, hit->triangle, hit->bary, front, ray};
-            const std::optional<SurfacePoint> at = interpolatedPoint(mesh, surface);
+            const std::optional<PathVertex> at = vertexAt(*hit, ray);
             if (!at)
                 break;
-            const Normal3 shading = m_flat[std::size_t(hit->mesh)] ? geometric : at->normal;
-            if (material.ke != Colour(0)) {
-                float weight = 1;
-                if (!delta) {
-                    const float distance = hit->t * glm::length(ray.direction);
-                    const float cosAtLight = std::abs(glm::dot(geometric, d));
-                    weight = powerHeuristic(lastPdf, m_emitters.trianglePdfArea(hit->mesh) *
-                                                         distance * distance / cosAtLight);
-                }
-                light += throughput * weight * material.ke;
-            }
+            if (at->material->ke != Colour(0))
+                light += throughput * emissionMet(*at, *hit, ray, from);
             if (bounce >= m_maxDepth)
                 break;
-            const Bsdf bsdf = makeBsdf(material, shading, geometric, d, front);
-            const Vector3 wo = -d;
+            const Bsdf bsdf = makeBsdf(*at->material, at->shading, at->geometric, at->d, at->front);
+            const Vector3 wo = -at->d;
             if (bsdf.smooth())
                 light += throughput * direct(bsdf, at->position, wo, rng, bounce, rays);
             const std::optional<BsdfSample> next =
@@ -134,11 +90,10 @@ public:
             if (!next)
                 break;
             throughput *= next->weight;
-            delta = next->delta;
-            lastPdf = next->pdf;
+            from = {next->delta, next->pdf};
             if (bounce + 1 >= kRouletteAfter) {
                 // Russian roulette (Arvo & Kirk 1990): go on with probability q, weighted 1 / q.
-                const float q = std::min(1.0f, largest(throughput));
+                const float q = std::min(1.0f, largestChannel(throughput));
                 if (!(rng.uniform(bounce, kRoulette) < q))
                     break;
                 throughput /= q;
@@ -153,6 +108,79 @@ public:
     }
 
 private:
+    // How a path arrived at its current ray: by a delta lobe (or from the camera), which no other
+    // strategy could have found, or drawn from smooth lobes with density `pdf` per solid angle.
+    struct Arrival {
+        bool delta = true;
+        float pdf = 0;
+    };
+
+    // The weight of light a path met by BSDF sampling, which next-event estimation draws with
+    // density `pdfLight` per solid angle (the power heuristic); 1 after a delta lobe.
+    static float weightMet(const Arrival& from, float pdfLight) {
+        return from.delta ? 1.0f : powerHeuristic(from.pdf, pdfLight);
+    }
+
+    // What the area lights crossed before the surface at tHit send back along the ray.
+    Colour areaLightsMet(const Ray& ray, float tMin, float tHit, const Arrival& from) const {
+        Colour sum(0);
+        for (std::size_t i : m_areaLights) {
+            const Light& area = m_scene.lights[i];
+            const std::optional<float> t = Emitters::meetArea(area, ray, tMin, tHit);
+            if (!t)
+                continue;
+            const float distance = *t * glm::length(ray.direction);
+            const float cosAtLight = -glm::dot(area.direction, glm::normalize(ray.direction));
+            const float weight = weightMet(from, distance * distance / (area.area() * cosAtLight));
+            sum += (weight * kLightPower) * area.colour;
+        }
+        return sum;
+    }
+
+    // A surface a path met: its material, normals (geometric, and the one it is shaded with),
+    // the ray's unit direction and which side it arrived from, and the point.
+    struct PathVertex {
+        const Material* material;
+        Normal3 geometric, shading;
+        Vector3 d;
+        bool front;
+        Point3 position;
+    };
+
+    std::optional<PathVertex> vertexAt(const Hit& hit, const Ray& ray) const {
+        const Mesh& mesh = m_scene.meshes[std::size_t(hit.mesh)];
+        const auto& corners = mesh.triangles[hit.triangle];
+        const Point3 p0 = mesh.positions[corners[0]], p1 = mesh.positions[corners[1]],
+                     p2 = mesh.positions[corners[2]];
+        const Vector3 crossed = glm::cross(p1 - p0, p2 - p0);
+        const float area = glm::length(crossed);
+        if (!(area > 0))
+            return std::nullopt;
+        const Normal3 geometric = crossed / area;
+        const Vector3 d = glm::normalize(ray.direction);
+        const bool front = glm::dot(geometric, d) < 0;
+        const std::optional<SurfacePoint> at =
+            interpolatedPoint(mesh, {hit.mesh, hit.triangle, hit.bary, front, ray});
+        if (!at)
+            return std::nullopt;
+        return PathVertex{&m_scene.materials[std::size_t(mesh.material)],
+                          geometric,
+                          m_flat[std::size_t(hit.mesh)] ? geometric : at->normal,
+                          d,
+                          front,
+                          at->position};
+    }
+
+    // What the emissive surface at `at` sends back along the ray.
+    Colour emissionMet(const PathVertex& at, const Hit& hit, const Ray& ray,
+                       const Arrival& from) const {
+        const float distance = hit.t * glm::length(ray.direction);
+        const float cosAtLight = std::abs(glm::dot(at.geometric, at.d));
+        return weightMet(from,
+                         m_emitters.trianglePdfArea(hit.mesh) * distance * distance / cosAtLight) *
+               at.material->ke;
+    }
+
     // The point a ray toward `w` leaves from: off the surface on w's side.
     Point3 offsetAlong(Point3 p, Normal3 geometric, Vector3 w) const {
         return p + (glm::dot(geometric, w) > 0 ? m_offset : -m_offset) * geometric;
@@ -180,7 +208,7 @@ private:
             const Colour f = evaluate(bsdf, wo, in->toLight);
             if (f == Colour(0) || !unoccluded(p, bsdf.geometric, in->toLight, in->distance, rays))
                 continue;
-            sum += f * (std::abs(glm::dot(bsdf.normal, in->toLight)) * kLightScale * in->falloff) *
+            sum += f * (std::abs(glm::dot(bsdf.normal, in->toLight)) * kLightPower * in->falloff) *
                    delta.colour;
         }
         // A point y on an emitter of radiance `radiance`, normal `normal` (two-sided or not),
@@ -211,7 +239,7 @@ private:
             const Light& area = m_scene.lights[m_areaLights[k]];
             const auto seed = std::uint32_t(rng.bits(bounce, kAreaLights + std::uint32_t(k)) >> 32);
             fromPoint(areaLightPoint(area, 0, seed), area.direction, false,
-                      kLightScale * area.colour, 1 / area.area());
+                      kLightPower * area.colour, 1 / area.area());
         }
         if (m_emitters.anyTriangle()) {
             const EmitterPoint e = m_emitters.sampleTriangle(

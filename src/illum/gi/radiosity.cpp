@@ -7,8 +7,10 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "core/colour.h"
 #include "core/error.h"
 #include "core/parallel.h"
+#include "gi/emitters.h"
 #include "gi/hemicube.h"
 #include "scene/cut_out.h"
 #include "shade/lighting.h"
@@ -16,10 +18,6 @@
 namespace illum {
 
 namespace {
-
-float energy(Colour c) {
-    return c.r + c.g + c.b;
-}
 
 int threadsOf(int threads) {
     return threads > 0 ? threads : defaultThreadCount();
@@ -49,7 +47,7 @@ std::vector<Colour> receivedFromLights(const Patches& patches, const CutOuts& cu
         // Each point of the light shoots a share of its power, pi L A / samples, through a
         // hemicube facing the light's front; drawn in parallel batches, summed in point order.
         const int samples = std::max(1, light.samples);
-        const Colour exitance = glm::pi<float>() * light.colour;
+        const Colour exitance = kLightPower * light.colour;
         const float share = light.area() / float(samples);
         const int batch = std::max(1, 2 * threads);
         std::vector<std::vector<float>> rows(std::size_t(batch), std::vector<float>(n, 0.0f));
@@ -95,7 +93,7 @@ RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings
             continue;
         unshot[i] = patches.emission[i] + patches.reflectance[i] * power[i] / area;
         out.radiosity[i] = unshot[i];
-        putIn += double(area) * energy(unshot[i]);
+        putIn += double(area) * channelSum(unshot[i]);
     }
     // Each patch's row of form factors, drawn the first time it is to shoot, together with the
     // rows of the next patches likely to shoot after it (the most unshot energy without a row).
@@ -105,13 +103,13 @@ RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings
         std::vector<std::size_t> todo{shooter};
         std::vector<std::size_t> waiting;
         for (std::size_t i = 0; i < n; ++i)
-            if (i != shooter && rows[i].empty() && energy(unshot[i]) > 0)
+            if (i != shooter && rows[i].empty() && channelSum(unshot[i]) > 0)
                 waiting.push_back(i);
         const std::size_t more = std::min(batch - 1, waiting.size());
         std::partial_sort(waiting.begin(), waiting.begin() + std::ptrdiff_t(more), waiting.end(),
                           [&](std::size_t a, std::size_t b) {
-                              const double ea = patches.area[a] * energy(unshot[a]),
-                                           eb = patches.area[b] * energy(unshot[b]);
+                              const double ea = patches.area[a] * channelSum(unshot[a]),
+                                           eb = patches.area[b] * channelSum(unshot[b]);
                               return ea != eb ? ea > eb : a < b;
                           });
         todo.insert(todo.end(), waiting.begin(), waiting.begin() + std::ptrdiff_t(more));
@@ -129,7 +127,7 @@ RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings
         std::size_t shooter = n;
         double best = 0, left = 0;
         for (std::size_t i = 0; i < n; ++i) {
-            const double e = double(patches.area[i]) * energy(unshot[i]);
+            const double e = double(patches.area[i]) * channelSum(unshot[i]);
             left += e;
             if (e > best) {
                 best = e;

@@ -2,6 +2,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "core/frame.h"
 #include "core/hash.h"
 
 namespace illum {
@@ -48,8 +49,8 @@ Interface interfaceAt(const Material& material, Vector3 d, Normal3 n, float n1, 
 }
 
 Vector3 aroundAxis(Vector3 axis, Vector3 local) {
-    const Vector3 helper = std::abs(axis.x) > 0.9f ? Vector3(0, 1, 0) : Vector3(1, 0, 0);
-    const Vector3 t = glm::normalize(glm::cross(helper, axis)), b = glm::cross(axis, t);
+    Vector3 t, b;
+    orthonormalFrame(axis, t, b);
     return local.x * t + local.y * b + local.z * axis;
 }
 
@@ -127,9 +128,8 @@ Point3 areaLightPoint(const Light& light, int sample, std::uint32_t seed) {
     const glm::vec2 s = latticePoint(sample, light.samples, {unitFloat(a), unitFloat(b)});
     if (light.shape == AreaShape::Rectangle)
         return light.position + (s.x - 0.5f) * light.u + (s.y - 0.5f) * light.v;
-    const Vector3 n = light.direction;
-    const Vector3 helper = std::abs(n.x) > 0.9f ? Vector3(0, 1, 0) : Vector3(1, 0, 0);
-    const Vector3 t = glm::normalize(glm::cross(helper, n)), bitangent = glm::cross(n, t);
+    Vector3 t, bitangent;
+    orthonormalFrame(light.direction, t, bitangent);
     const glm::vec2 d = light.radius * concentricDisc(s);
     return light.position + d.x * t + d.y * bitangent;
 }

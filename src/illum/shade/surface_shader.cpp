@@ -6,6 +6,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "core/colour.h"
 #include "core/hash.h"
 #include "core/parallel.h"
 
@@ -541,10 +542,6 @@ namespace {
 
 constexpr float kLeastWeight = 1.0f / 256; // Hall & Greenberg 1983: fainter rays are not traced
 
-float largest(Colour c) {
-    return std::max({c.r, c.g, c.b});
-}
-
 // Two numbers in [0, 1) from (pixel, sample, depth, which ray): a hash, never the thread.
 glm::vec2 jitter(std::uint32_t pixel, std::uint32_t sample, int depth, std::uint32_t which) {
     const std::uint32_t a =
@@ -641,28 +638,28 @@ void SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight, Ra
                                            m_samples, jitter(hit.pixel, hit.sample, depth, which))
                                   : axis;
     };
-    if (largest(kr) * weight >= kLeastWeight) {
+    if (largestChannel(kr) * weight >= kLeastWeight) {
         Vector3 r = spread(mirror(d, n), 0);
         if (glm::dot(r, ng) <= 0) // the cone reaches below the surface: keep the mirror ray
             r = mirror(d, n);
         ++rays.reflection;
         add(true, kr * trace({above, r}, reflectedDifferential(dHit, d, n), hit, depth,
-                             weight * largest(kr), rays));
+                             weight * largestChannel(kr), rays));
     }
-    if (refracted && largest(kt) * weight >= kLeastWeight) {
+    if (refracted && largestChannel(kt) * weight >= kLeastWeight) {
         ++rays.refraction;
         add(false, kt * trace({below, glm::normalize(*refracted)},
                               refractedDifferential(dHit, d, n, n1 / n2), hit, depth,
-                              weight * largest(kt), rays));
+                              weight * largestChannel(kt), rays));
     }
     const Colour ktl = material.translucency;
-    if (largest(ktl) * weight >= kLeastWeight) {
+    if (largestChannel(ktl) * weight >= kLeastWeight) {
         Vector3 through = spread(d, 1);
         if (glm::dot(through, ng) >= 0)
             through = d;
         ++rays.refraction;
         add(false, ktl * trace({below, through}, {dHit.dPdx, dHit.dPdy, dHit.dDdx, dHit.dDdy}, hit,
-                               depth, weight * largest(ktl), rays));
+                               depth, weight * largestChannel(ktl), rays));
     }
 }
 
