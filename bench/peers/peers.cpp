@@ -527,8 +527,9 @@ void compareRays(const Args& args, const illum::Scene& scene) {
     std::printf("\nray casting: %zu primary rays, one shadow ray per hit toward the first light\n",
                 pixels);
     // illum
-    double illumBuild = medianMs(args, [&] { illum::Bvh bvh(scene); });
-    const illum::Bvh bvh(scene);
+    // Both builds on --threads threads (Embree's device has threads=N).
+    double illumBuild = medianMs(args, [&] { illum::Bvh bvh(scene, args.threads); });
+    const illum::Bvh bvh(scene, args.threads);
     std::vector<Cast> illumCasts(pixels);
     const double illumPrimary = medianMs(args, [&] {
         forBands(pixels, args.threads, [&](std::size_t i) {

@@ -1,6 +1,7 @@
 add_library(illum
     core/error.cpp
     core/measure.cpp
+    core/huge_pages.cpp
     core/parallel.cpp
     core/progress.cpp
     core/stats.cpp
@@ -58,6 +59,7 @@ add_library(illum
     hsr/scanline.cpp
     hsr/zbuffer.cpp
     ray/bvh.cpp
+    ray/bvh_build.cpp
     ray/camera_rays.cpp
     ray/pixel_footprint.cpp
     shadow/shadow_maps.cpp

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/bounds.h"
+#include "ray/bvh_nodes.h"
 #include "ray/ray.h"
 #include "scene/cut_out.h"
 #include "scene/scene.h"
@@ -38,33 +39,14 @@ public:
     /// in no particular order (for shadow rays). Holes let the ray through.
     bool occluded(const Ray& ray, float tMin, float tMax) const;
 
-    std::size_t nodeCount() const { return m_nodes.size(); }
+    std::size_t nodeCount() const { return m_tree.nodes.size(); }
     std::size_t triangleCount() const { return m_triangleCount; }
 
 private:
-    /// Four children's boxes side by side (structure of arrays: lo[axis][child]), so that one
-    /// SIMD slab test covers all four; 128 bytes, two cache lines.
-    struct Node {
-        float lo[3][4], hi[3][4];
-        std::uint32_t child[4]; // leaf: its first pack; inner: its node
-        std::uint16_t count[4]; // leaf: its packs (1 or more); inner: 0
-        std::uint32_t children; // slots in use, 1 to 4; the rest are never entered
-        std::uint32_t pad;
-    };
-    /// A leaf's triangles four at a time, side by side (corner[vertex][axis][lane]), so that one
-    /// SIMD watertight test covers four; lanes past `count` are never hit.
-    struct TrianglePack {
-        float corner[3][3][4];
-        std::int32_t mesh[4];
-        std::uint32_t index[4];
-        std::uint32_t count;  // lanes in use, 1 to 4
-        std::uint32_t cutOut; // bit i: lane i's mesh has an alpha map, so a hit asks for a hole
-    };
     template <bool anyHit>
     std::optional<Hit> traverse(const Ray& ray, float tMin, float tMax) const;
 
-    std::vector<Node> m_nodes;
-    std::vector<TrianglePack> m_packs;
+    BvhTree m_tree;
     std::size_t m_triangleCount = 0;
     CutOuts m_cutOuts;
 };

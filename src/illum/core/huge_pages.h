@@ -1,0 +1,36 @@
+// Memory for the large arrays that are filled once and then read at random (the BVH's nodes,
+// packs and build references): in 2 MiB pages where Linux grants them (transparent huge pages,
+// asked for with madvise), so that filling them takes a page fault per 2 MiB instead of per
+// 4 KiB, and reading them misses the TLB far less. Elsewhere, or for small arrays, ordinary
+// memory. In: a size. Out: memory that std::vector can use.
+#pragma once
+
+#include <cstddef>
+#include <new>
+#include <vector>
+
+namespace illum {
+
+/// At least `bytes` of memory aligned for any type; large blocks in huge pages where possible.
+/// Never null (throws std::bad_alloc). Free it with freeLarge(p, bytes).
+void* allocateLarge(std::size_t bytes);
+void freeLarge(void* p, std::size_t bytes) noexcept;
+
+/// An allocator for std::vector whose blocks come from allocateLarge.
+template <class T> struct HugePageAllocator {
+    using value_type = T;
+    HugePageAllocator() = default;
+    template <class U> HugePageAllocator(const HugePageAllocator<U>&) {}
+    T* allocate(std::size_t n) {
+        if (n > std::size_t(-1) / sizeof(T))
+            throw std::bad_array_new_length();
+        return static_cast<T*>(allocateLarge(n * sizeof(T)));
+    }
+    void deallocate(T* p, std::size_t n) noexcept { freeLarge(p, n * sizeof(T)); }
+    template <class U> bool operator==(const HugePageAllocator<U>&) const { return true; }
+};
+
+/// A vector for large arrays.
+template <class T> using LargeVector = std::vector<T, HugePageAllocator<T>>;
+
+} // namespace illum

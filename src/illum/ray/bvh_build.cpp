@@ -1,0 +1,298 @@
+#include "ray/bvh_build.h"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+#include "core/bounds.h"
+#include "core/parallel.h"
+
+namespace illum {
+
+namespace {
+
+constexpr int kBins = 16;
+constexpr std::uint32_t kLeafSize = 4;
+constexpr int kMaxDepth = 60;
+constexpr int kHalvings = 24;
+// The build splits the top levels on one thread, then builds the (up to) 2^kParallelDepth
+// subtrees below them in parallel, each on its own range of triangles.
+constexpr int kParallelDepth = 4;
+// The binary tree the build makes, before it is collapsed.
+struct BinaryNode {
+    Bounds bounds;
+    std::uint32_t first = 0; // leaf: its first reference; inner: its left child
+    std::uint32_t right = 0; // inner: its right child
+    std::uint32_t count = 0; // leaf: its triangles (1 or more); inner: 0
+};
+
+// What the build sorts: a triangle's box, centroid and index, side by side so that the
+// partitions move them together through memory.
+struct Reference {
+    Bounds box;
+    Point3 centroid;
+    std::uint32_t triangle;
+};
+
+// A subtree left for the parallel phase: the placeholder node it replaces and its range.
+struct Subtree {
+    std::uint32_t node, first, count;
+};
+
+// Binned SAH (Wald 2007) over refs[first, first + count): partitions the range at the cheapest
+// of the kBins - 1 planes along its centroids' longest axis and answers where the right half
+// starts, or 0 where the range stays a leaf. `bounds` gets the range's box, padded by a hair so
+// that rays grazing a box face, where 0 * inf is NaN, stay inside it.
+std::uint32_t split(LargeVector<Reference>& refs, std::uint32_t first, std::uint32_t count,
+                    int depth, Bounds& bounds) {
+    Bounds box, centroidBounds;
+    for (std::uint32_t i = first; i < first + count; ++i) {
+        box.grow(refs[i].box);
+        centroidBounds.grow(refs[i].centroid);
+    }
+    const Vector3 pad = 1e-6f * (glm::max(glm::abs(box.lo), glm::abs(box.hi)) + Vector3(1e-6f));
+    bounds = {box.lo - pad, box.hi + pad};
+    if (count <= kLeafSize || depth >= kMaxDepth)
+        return 0;
+
+    const Vector3 extent = centroidBounds.hi - centroidBounds.lo;
+    const int axis =
+        extent.x > extent.y ? (extent.x > extent.z ? 0 : 2) : (extent.y > extent.z ? 1 : 2);
+    const std::uint32_t median = first + count / 2;
+    // Near the depth limit, halves: then no leaf there holds more than 2^32 / 2^kHalvings
+    // triangles, however lopsided the splits above it were.
+    if (!(extent[axis] > 0) || depth >= kMaxDepth - kHalvings)
+        return median;
+    // Cost of a split = area(left) packs(left) + area(right) packs(right), a pack being the
+    // four triangles a leaf tests at once.
+    auto packs = [](std::uint32_t n) { return float((n + 3) / 4); };
+    std::array<Bounds, kBins> binBounds;
+    std::array<std::uint32_t, kBins> binCount{};
+    const float lo = centroidBounds.lo[axis], scale = kBins / extent[axis];
+    auto binOf = [&](const Reference& r) {
+        return std::min(kBins - 1, int((r.centroid[axis] - lo) * scale));
+    };
+    for (std::uint32_t i = first; i < first + count; ++i) {
+        const int b = binOf(refs[i]);
+        ++binCount[b];
+        binBounds[b].grow(refs[i].box);
+    }
+    std::array<float, kBins - 1> leftCost{};
+    Bounds left, right;
+    std::uint32_t n = 0;
+    for (int b = 0; b < kBins - 1; ++b) {
+        left.grow(binBounds[b]);
+        n += binCount[b];
+        leftCost[b] = left.area() * packs(n);
+    }
+    float bestCost = 1e30f;
+    int bestSplit = -1;
+    n = 0;
+    for (int b = kBins - 1; b > 0; --b) {
+        right.grow(binBounds[b]);
+        n += binCount[b];
+        const float cost = leftCost[b - 1] + right.area() * packs(n);
+        if (cost < bestCost) {
+            bestCost = cost;
+            bestSplit = b;
+        }
+    }
+    // Splitting costs one more box test; a leaf costs a pack test per pack.
+    if (bestCost >= box.area() * packs(count) && count <= 4 * kLeafSize)
+        return 0;
+    const auto middle = std::partition(refs.begin() + first, refs.begin() + first + count,
+                                       [&](const Reference& r) { return binOf(r) < bestSplit; });
+    const auto i = std::uint32_t(middle - refs.begin());
+    return i != first && i != first + count ? i : median;
+}
+
+// Builds refs[first, first + count) into `nodes` as node `index` and its descendants. With
+// `subtrees`, a node at kParallelDepth is left as a placeholder and recorded there instead.
+void buildBinary(LargeVector<Reference>& refs, LargeVector<BinaryNode>& nodes, std::uint32_t index,
+                 std::uint32_t first, std::uint32_t count, int depth,
+                 std::vector<Subtree>* subtrees) {
+    if (subtrees && depth == kParallelDepth) {
+        subtrees->push_back({index, first, count});
+        return;
+    }
+    Bounds bounds;
+    const std::uint32_t middle = split(refs, first, count, depth, bounds);
+    nodes[index].bounds = bounds;
+    if (middle == 0) {
+        nodes[index].first = first;
+        nodes[index].count = count;
+        return;
+    }
+    const auto left = std::uint32_t(nodes.size());
+    nodes.emplace_back();
+    nodes.emplace_back();
+    nodes[index].first = left;
+    nodes[index].right = left + 1;
+    buildBinary(refs, nodes, left, first, middle - first, depth + 1, subtrees);
+    buildBinary(refs, nodes, left + 1, middle, first + count - middle, depth + 1, subtrees);
+}
+
+// The binary tree over `refs`: the top levels on this thread, the subtrees below them on
+// `threads` threads, each into its own nodes, then appended in order, so that the tree is the
+// same for any thread count.
+LargeVector<BinaryNode> buildBinary(LargeVector<Reference>& refs, int threads) {
+    LargeVector<BinaryNode> nodes(1);
+    std::vector<Subtree> subtrees;
+    buildBinary(refs, nodes, 0, 0, std::uint32_t(refs.size()), 0, &subtrees);
+    std::vector<LargeVector<BinaryNode>> built(subtrees.size());
+    parallelFor(int(subtrees.size()), threads, [&](int s) {
+        built[s].reserve(subtrees[s].count); // about 0.8 nodes a triangle
+        built[s].resize(1);
+        buildBinary(refs, built[s], 0, subtrees[s].first, subtrees[s].count, kParallelDepth,
+                    nullptr);
+    });
+    std::size_t total = nodes.size();
+    for (const auto& b : built)
+        total += b.size() - 1;
+    nodes.reserve(total);
+    for (std::size_t s = 0; s < subtrees.size(); ++s) {
+        const auto base = std::uint32_t(nodes.size());
+        auto place = [&](std::uint32_t i) { return i == 0 ? subtrees[s].node : base + i - 1; };
+        for (std::size_t i = 0; i < built[s].size(); ++i) {
+            BinaryNode node = built[s][i];
+            if (node.count == 0) {
+                node.first = place(node.first);
+                node.right = place(node.right);
+            }
+            if (i == 0)
+                nodes[subtrees[s].node] = node;
+            else
+                nodes.push_back(node);
+        }
+        built[s] = {};
+    }
+    return nodes;
+}
+
+} // namespace
+
+BvhTree buildBvh(const Scene& scene, int threads) {
+    BvhTree tree;
+    // Triangles are numbered through the meshes in order; meshStart[m] is mesh m's first.
+    std::uint32_t count = 0;
+    for (const Mesh& mesh : scene.meshes) {
+        tree.meshStart.push_back(count);
+        count += std::uint32_t(mesh.triangles.size());
+    }
+    if (count == 0)
+        return tree;
+    const std::vector<std::uint32_t>& meshStart = tree.meshStart;
+    LargeVector<BinaryNode> binary;
+    LargeVector<std::uint32_t> order(count); // the triangles in the leaves' order
+    {
+        LargeVector<Reference> refs(count);
+        for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+            const Mesh& mesh = scene.meshes[m];
+            for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+                const auto& t = mesh.triangles[f];
+                const Point3 a = mesh.positions[t[0]], b = mesh.positions[t[1]],
+                             c = mesh.positions[t[2]];
+                Reference& r = refs[meshStart[m] + f];
+                r.box.grow(a);
+                r.box.grow(b);
+                r.box.grow(c);
+                r.centroid = (a + b + c) / 3.0f;
+                r.triangle = meshStart[m] + std::uint32_t(f);
+            }
+        }
+        binary = buildBinary(refs, threads);
+        for (std::uint32_t i = 0; i < count; ++i)
+            order[i] = refs[i].triangle;
+    }
+
+    // Collapse: each 4-wide node takes a binary node's children, then opens the largest inner
+    // one among them until it holds four.
+    auto& nodes = tree.nodes;
+    auto collapse = [&](auto& self, std::uint32_t index) -> std::uint32_t {
+        const auto at = std::uint32_t(nodes.size());
+        nodes.emplace_back();
+        std::array<std::uint32_t, 4> slots{};
+        int n = 0;
+        if (binary[index].count > 0) {
+            slots[n++] = index; // a root that is a leaf
+        } else {
+            slots[n++] = binary[index].first;
+            slots[n++] = binary[index].right;
+            while (n < 4) {
+                int widest = -1;
+                float area = -1;
+                for (int i = 0; i < n; ++i)
+                    if (binary[slots[i]].count == 0 && binary[slots[i]].bounds.area() > area) {
+                        widest = i;
+                        area = binary[slots[i]].bounds.area();
+                    }
+                if (widest < 0)
+                    break;
+                const BinaryNode& open = binary[slots[widest]];
+                slots[widest] = open.first;
+                slots[n++] = open.right;
+            }
+        }
+        BvhNode node{};
+        node.children = std::uint32_t(n);
+        for (int i = 0; i < 4; ++i) {
+            for (int axis = 0; axis < 3; ++axis) {
+                node.box[0][axis][i] = std::numeric_limits<float>::infinity();
+                node.box[1][axis][i] = -std::numeric_limits<float>::infinity();
+            }
+        }
+        for (int i = 0; i < n; ++i) {
+            const BinaryNode& child = binary[slots[i]];
+            for (int axis = 0; axis < 3; ++axis) {
+                node.box[0][axis][i] = child.bounds.lo[axis];
+                node.box[1][axis][i] = child.bounds.hi[axis];
+            }
+            // A leaf keeps its binary node until its triangles are packed below.
+            node.count[i] = child.count > 0 ? 1 : 0;
+            node.child[i] = child.count > 0 ? slots[i] : self(self, slots[i]);
+        }
+        nodes[at] = node;
+        return at;
+    };
+    collapse(collapse, 0);
+
+    // Each leaf's triangles into packs of four, in the nodes' order.
+    std::size_t packs = 0;
+    for (const BvhNode& node : nodes)
+        for (std::uint32_t slot = 0; slot < node.children; ++slot)
+            if (node.count[slot] > 0)
+                packs += (binary[node.child[slot]].count + 3u) / 4;
+    tree.packs.reserve(packs);
+    for (BvhNode& node : nodes) {
+        for (std::uint32_t slot = 0; slot < node.children; ++slot) {
+            if (node.count[slot] == 0)
+                continue;
+            const BinaryNode& leaf = binary[node.child[slot]];
+            const std::uint32_t first = leaf.first, end = first + leaf.count;
+            node.child[slot] = std::uint32_t(tree.packs.size());
+            node.count[slot] = std::uint16_t((end - first + 3) / 4);
+            for (std::uint32_t i = first; i < end; i += 4) {
+                BvhPack& pack = tree.packs.emplace_back();
+                for (auto& vertex : pack.corner)
+                    for (auto& axis : vertex)
+                        for (float& lane : axis)
+                            lane = std::numeric_limits<float>::quiet_NaN();
+                for (std::uint32_t lane = 0; lane < 4 && i + lane < end; ++lane) {
+                    const std::uint32_t triangle = order[i + lane];
+                    const auto m = std::uint32_t(
+                        std::upper_bound(meshStart.begin(), meshStart.end(), triangle) -
+                        meshStart.begin() - 1);
+                    const Mesh& mesh = scene.meshes[m];
+                    const auto& t = mesh.triangles[triangle - meshStart[m]];
+                    for (int v = 0; v < 3; ++v)
+                        for (int axis = 0; axis < 3; ++axis)
+                            pack.corner[v][axis][lane] = mesh.positions[t[v]][axis];
+                    pack.triangle[lane] = triangle;
+                }
+            }
+        }
+    }
+    return tree;
+}
+
+} // namespace illum

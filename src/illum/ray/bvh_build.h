@@ -1,0 +1,16 @@
+// The BVH's build: a binary binned-SAH tree (its subtrees in parallel), collapsed into 4-wide
+// nodes whose leaves hold packs of four triangles.
+// In: the scene's meshes. Out: the tree (ray/bvh_nodes.h), the same bytes for any thread count.
+#pragma once
+
+#include "ray/bvh_nodes.h"
+#include "scene/scene.h"
+
+namespace illum {
+
+/// Wald 2007 binned SAH (16 bins, a leaf's cost counted in packs of four), then collapsed into
+/// 4-wide nodes (Wald, Benthin & Boulos 2008); subtrees below the top levels are built on
+/// `threads` threads, the same tree for any count.
+BvhTree buildBvh(const Scene& scene, int threads);
+
+} // namespace illum
