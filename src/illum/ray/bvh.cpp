@@ -70,9 +70,11 @@ struct PackHits {
 // for lane the same float operations in the same order, so that each lane's answer is the
 // scalar test's to the bit; a lane where an edge function is exactly zero takes the scalar test
 // itself, for its redo in double. A lane not in use has NaN corners: no comparison holds there.
-// Answers a bit per lane hit with t in (tMin, tMax).
+// Answers a bit per lane hit with t in (tMin, tMax); `out` gets their t and, with `weights`, their
+// barycentrics.
 [[gnu::always_inline]] inline int intersectPack(const ShearedRay& r, const BvhPack& pack,
-                                                float tMin, float tMax, PackHits& out) {
+                                                float tMin, float tMax, bool weights,
+                                                PackHits& out) {
     auto load = [&](int vertex, int axis) {
         return Floats(pack.corner[vertex][axis], stdx::vector_aligned);
     };
@@ -95,9 +97,11 @@ struct PackHits {
     int bits = bitsOf(hit);
     if (bits) {
         t.copy_to(out.t, stdx::element_aligned);
-        (u / det).copy_to(out.u, stdx::element_aligned);
-        (v / det).copy_to(out.v, stdx::element_aligned);
-        (w / det).copy_to(out.w, stdx::element_aligned);
+        if (weights) {
+            (u / det).copy_to(out.u, stdx::element_aligned);
+            (v / det).copy_to(out.v, stdx::element_aligned);
+            (w / det).copy_to(out.w, stdx::element_aligned);
+        }
     }
     for (int edges = bitsOf(edge); edges; edges &= edges - 1) {
         const int lane = __builtin_ctz(unsigned(edges));
@@ -141,6 +145,7 @@ std::optional<Hit> Bvh::traverse(const Ray& ray, float tMin, float tMax) const {
                             meshStart.begin() - 1);
     };
     const bool cutOuts = m_cutOuts.any();
+    const bool weights = !anyHit || cutOuts; // a shadow ray needs a hit's weights for holes only
     // The nearest hit so far; its scene-wide triangle number decides between equally near ones.
     bool found = false;
     float bestT = 0;
@@ -191,7 +196,7 @@ std::optional<Hit> Bvh::traverse(const Ray& ray, float tMin, float tMax) const {
             for (std::uint32_t p = current.index; p < current.index + current.count; ++p) {
                 const BvhPack& pack = m_tree.packs[p];
                 PackHits hits;
-                for (int bits = intersectPack(sheared, pack, tMin, limit, hits); bits;
+                for (int bits = intersectPack(sheared, pack, tMin, limit, weights, hits); bits;
                      bits &= bits - 1) {
                     const int i = __builtin_ctz(unsigned(bits));
                     const float t = hits.t[i];
