@@ -47,9 +47,24 @@ Vector3 randomDirection(std::mt19937& random) {
     return glm::normalize(d);
 }
 
+// Every layout this CPU runs: both widths under each instruction set (core/isa.h).
+std::vector<BvhLayout> runnableLayouts() {
+    std::vector<BvhLayout> layouts;
+    for (Isa isa : {Isa::Baseline, Isa::Avx2})
+        if (cpuRuns(isa))
+            for (int width : {4, 8})
+                layouts.push_back({isa, width});
+    return layouts;
+}
+
 TEST(Bvh, NearestHitEqualsBruteForce) {
     Scene scene = bunnyAndFriends();
-    Bvh bvh(scene);
+    std::vector<Bvh> bvhs;
+    for (BvhLayout layout : runnableLayouts()) {
+        const Bvh& bvh = bvhs.emplace_back(scene, 1, layout);
+        ASSERT_EQ(bvh.layout().isa, layout.isa);
+        ASSERT_EQ(bvh.layout().width, layout.width);
+    }
     std::mt19937 random(42);
     std::uniform_real_distribution<float> coordinate(-2, 2);
     int hits = 0;
@@ -57,16 +72,21 @@ TEST(Bvh, NearestHitEqualsBruteForce) {
         Ray ray{{coordinate(random), coordinate(random) + 1, coordinate(random)},
                 randomDirection(random)};
         auto expected = bruteForce(scene, ray, 0, 1e30f);
-        auto got = bvh.intersect(ray, 0, 1e30f);
-        ASSERT_EQ(got.has_value(), expected.has_value()) << i;
-        if (!got)
-            continue;
-        ++hits;
-        EXPECT_EQ(got->t, expected->t) << i;
-        EXPECT_EQ(got->mesh, expected->mesh) << i;
-        EXPECT_EQ(got->triangle, expected->triangle) << i;
-        EXPECT_EQ(bvh.occluded(ray, 0, expected->t * 1.001f), true);
-        EXPECT_EQ(bvh.occluded(ray, 0, expected->t * 0.999f), false);
+        hits += expected.has_value();
+        for (const Bvh& bvh : bvhs) {
+            SCOPED_TRACE(std::string(isaName(bvh.layout().isa)) + " " +
+                         std::to_string(bvh.layout().width) + " wide");
+            auto got = bvh.intersect(ray, 0, 1e30f);
+            ASSERT_EQ(got.has_value(), expected.has_value()) << i;
+            if (!got)
+                continue;
+            EXPECT_EQ(got->t, expected->t) << i;
+            EXPECT_EQ(got->bary, expected->bary) << i;
+            EXPECT_EQ(got->mesh, expected->mesh) << i;
+            EXPECT_EQ(got->triangle, expected->triangle) << i;
+            EXPECT_EQ(bvh.occluded(ray, 0, expected->t * 1.001f), true);
+            EXPECT_EQ(bvh.occluded(ray, 0, expected->t * 0.999f), false);
+        }
     }
     EXPECT_GT(hits, 500); // the test must exercise hits, not only misses
 }
@@ -151,19 +171,22 @@ TEST(Bvh, EquallyNearHitsGoToTheFirstTriangleInTheScene) {
 
 TEST(Bvh, TheSameTreeForAnyThreadCount) {
     Scene scene = bunnyAndFriends();
-    const Bvh one(scene, 1), three(scene, 3);
-    EXPECT_EQ(one.nodeCount(), three.nodeCount());
-    std::mt19937 random(9);
-    std::uniform_real_distribution<float> coordinate(-2, 2);
-    for (int i = 0; i < 2000; ++i) {
-        const Ray ray{{coordinate(random), coordinate(random) + 1, coordinate(random)},
-                      randomDirection(random)};
-        const auto a = one.intersect(ray, 0, 1e30f), b = three.intersect(ray, 0, 1e30f);
-        ASSERT_EQ(a.has_value(), b.has_value()) << i;
-        if (a) {
-            EXPECT_EQ(a->t, b->t);
-            EXPECT_EQ(a->bary, b->bary);
-            EXPECT_EQ(a->triangle, b->triangle);
+    for (int width : {4, 8}) {
+        const Bvh one(scene, 1, {Isa::Baseline, width}), three(scene, 3, {Isa::Baseline, width});
+        EXPECT_EQ(one.nodeCount(), three.nodeCount());
+        EXPECT_EQ(one.fingerprint(), three.fingerprint()) << width << " wide";
+        std::mt19937 random(9);
+        std::uniform_real_distribution<float> coordinate(-2, 2);
+        for (int i = 0; i < 500; ++i) {
+            const Ray ray{{coordinate(random), coordinate(random) + 1, coordinate(random)},
+                          randomDirection(random)};
+            const auto a = one.intersect(ray, 0, 1e30f), b = three.intersect(ray, 0, 1e30f);
+            ASSERT_EQ(a.has_value(), b.has_value()) << i;
+            if (a) {
+                EXPECT_EQ(a->t, b->t);
+                EXPECT_EQ(a->bary, b->bary);
+                EXPECT_EQ(a->triangle, b->triangle);
+            }
         }
     }
 }

@@ -26,9 +26,10 @@ constexpr std::uint64_t kTileListBytes =
     24 + 16; // a std::vector per tile per chunk, and its heap block
 // A bin entry is a 16-bit index in a tile's list, which grows by doubling: at most 4 bytes.
 constexpr std::uint64_t kBinEntryBytes = 2 * 2;
-// The BVH: a 48-byte triangle record (three corners, mesh, index, cut-out flag), its nodes and
-// the build's centroids; measured 139 to 140 bytes a triangle at its peak (spheres of 9,800 to
-// 159,200 triangles), 111 kept.
+// The BVH: packs of four triangles (160 bytes: 40 a triangle), its 4- or 8-wide nodes, and at
+// the build's peak its 40-byte references and binary nodes; measured 139 to 140 bytes a
+// triangle at its peak with the earlier 48-byte triangle records (spheres of 9,800 to 159,200
+// triangles); tests/render_memory_test.cpp checks that the figure still bounds the peak.
 constexpr std::uint64_t kBvhBytesPerTriangle = 160;
 constexpr std::uint64_t kScanlineBytesPerTriangle = 1024; // measured about 800
 constexpr std::uint64_t kBaseBytes = 1 << 20; // sample patterns, counters, thread stacks' heap

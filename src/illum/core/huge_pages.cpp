@@ -1,6 +1,7 @@
 #include "core/huge_pages.h"
 
-#include <cstdlib>
+#include <cstdint>
+#include <cstring>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -10,33 +11,37 @@ namespace illum {
 
 namespace {
 
-constexpr std::size_t kHugePage = std::size_t(1) << 21;
-
-// A block this large is worth its own huge pages; below, the rounding would waste too much.
-bool large(std::size_t bytes) {
-    return bytes >= 4 * kHugePage;
-}
+constexpr std::uintptr_t kHugePage = std::uintptr_t(1) << 21;
+constexpr std::uintptr_t kLine = 64; // every block starts a cache line
 
 } // namespace
 
+// The block comes from the ordinary operator new (so that whoever counts the heap counts it),
+// kLine more than asked, aligned up within it; the pointer operator new gave sits just before
+// the aligned block. The whole 2 MiB pages inside it are marked for huge pages before anything
+// touches them: the kernel then backs each with one page (or, where it cannot, with small ones).
 void* allocateLarge(std::size_t bytes) {
-    if (!large(bytes))
-        return ::operator new(bytes);
-    const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-    void* p = std::aligned_alloc(kHugePage, rounded);
-    if (!p)
+    if (bytes > std::size_t(-1) - kLine)
         throw std::bad_alloc();
+    auto* block = static_cast<unsigned char*>(::operator new(bytes + kLine));
+    const auto address = (reinterpret_cast<std::uintptr_t>(block) + kLine) & ~(kLine - 1);
+    auto* aligned = reinterpret_cast<unsigned char*>(address);
+    std::memcpy(aligned - sizeof(void*), &block, sizeof(void*));
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    madvise(p, rounded, MADV_HUGEPAGE); // a hint: where refused, the pages stay 4 KiB
+    const std::uintptr_t first = (address + kHugePage - 1) & ~(kHugePage - 1);
+    const std::uintptr_t end = (address + bytes) & ~(kHugePage - 1);
+    if (end > first)
+        madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE); // a hint only
 #endif
-    return p;
+    return aligned;
 }
 
-void freeLarge(void* p, std::size_t bytes) noexcept {
-    if (!large(bytes))
-        ::operator delete(p);
-    else
-        std::free(p);
+void freeLarge(void* p) noexcept {
+    if (!p)
+        return;
+    void* block;
+    std::memcpy(&block, static_cast<unsigned char*>(p) - sizeof(void*), sizeof(void*));
+    ::operator delete(block);
 }
 
 } // namespace illum

@@ -11,10 +11,11 @@
 
 namespace illum {
 
-/// At least `bytes` of memory aligned for any type; large blocks in huge pages where possible.
-/// Never null (throws std::bad_alloc). Free it with freeLarge(p, bytes).
+/// At least `bytes` of memory aligned to a cache line (64 bytes), its whole 2 MiB pages in huge
+/// pages where the kernel grants them. Never null (throws std::bad_alloc). Free it with
+/// freeLarge.
 void* allocateLarge(std::size_t bytes);
-void freeLarge(void* p, std::size_t bytes) noexcept;
+void freeLarge(void* p) noexcept;
 
 /// An allocator for std::vector whose blocks come from allocateLarge.
 template <class T> struct HugePageAllocator {
@@ -26,7 +27,7 @@ template <class T> struct HugePageAllocator {
             throw std::bad_array_new_length();
         return static_cast<T*>(allocateLarge(n * sizeof(T)));
     }
-    void deallocate(T* p, std::size_t n) noexcept { freeLarge(p, n * sizeof(T)); }
+    void deallocate(T* p, std::size_t) noexcept { freeLarge(p); }
     template <class U> bool operator==(const HugePageAllocator<U>&) const { return true; }
 };
 

@@ -1,5 +1,6 @@
 // A bounding-volume hierarchy over the scene's triangles: a binary binned-SAH build (its subtrees
-// in parallel), collapsed into nodes of four children that a ray tests at once in SIMD.
+// in parallel), collapsed into nodes of four or eight children that a ray tests at once in SIMD,
+// walked by the traversal compiled for the CPU's instruction set (AVX2: 8-wide nodes).
 // In: the scene's meshes. Out: nearest-hit and any-hit (shadow) queries for rays.
 #pragma once
 
@@ -8,7 +9,9 @@
 #include <vector>
 
 #include "core/bounds.h"
+#include "core/isa.h"
 #include "ray/bvh_nodes.h"
+#include "ray/bvh_traverse.h"
 #include "ray/ray.h"
 #include "scene/cut_out.h"
 #include "scene/scene.h"
@@ -23,13 +26,19 @@ struct Hit {
     std::uint32_t triangle;
 };
 
+/// How a BVH is laid out and which compiled traversal (core/isa.h) walks it.
+struct BvhLayout {
+    Isa isa = hostIsa(); // a set this CPU does not run falls back to the baseline
+    int width = 0;       // children per node, 4 or 8; 0: the set's own (baseline 4, AVX2 8)
+};
+
 class Bvh {
 public:
-    /// Builds over every triangle of every mesh (Wald 2007 binned SAH, 16 bins, leaves of <= 4),
-    /// then collapses the binary tree into 4-wide nodes (Wald, Benthin & Boulos 2008); subtrees
-    /// below the top levels are built on `threads` threads, the same tree for any count.
-    /// `scene` must outlive it (its alpha maps are read at each query).
-    explicit Bvh(const Scene& scene, int threads = 1);
+    /// Builds over every triangle of every mesh (Wald 2007 binned SAH, 16 bins, leaves in packs
+    /// of four), then collapses the binary tree into 4- or 8-wide nodes (Wald, Benthin & Boulos
+    /// 2008); subtrees below the top levels are built on `threads` threads, the same tree for any
+    /// count. `scene` must outlive it (its alpha maps are read at each query).
+    explicit Bvh(const Scene& scene, int threads = 1, BvhLayout layout = {});
 
     /// The nearest hit with t in (tMin, tMax); a cut-out's holes (scene/cut_out.h) are not hit.
     /// Where several triangles are hit at the same nearest t (a shared edge or vertex), the one
@@ -39,14 +48,21 @@ public:
     /// in no particular order (for shadow rays). Holes let the ray through.
     bool occluded(const Ray& ray, float tMin, float tMax) const;
 
-    std::size_t nodeCount() const { return m_tree.nodes.size(); }
+    std::size_t nodeCount() const;
     std::size_t triangleCount() const { return m_triangleCount; }
+    /// The layout used: the instruction set and width actually chosen.
+    BvhLayout layout() const { return m_layout; }
+    /// A hash of every node's and pack's fields: equal for equal trees.
+    std::uint64_t fingerprint() const;
 
 private:
-    template <bool anyHit>
-    std::optional<Hit> traverse(const Ray& ray, float tMin, float tMax) const;
+    /// What the kernels need to walk the tree with `ray` (prepared as `sheared`).
+    BvhQuery query(const ShearedRay& sheared, const Ray& ray, float tMin, float tMax) const;
 
-    BvhTree m_tree;
+    BvhLayout m_layout;
+    const BvhKernels* m_kernels;
+    BvhTree<4> m_tree4; // the one of the two trees that the width chose
+    BvhTree<8> m_tree8;
     std::size_t m_triangleCount = 0;
     CutOuts m_cutOuts;
 };

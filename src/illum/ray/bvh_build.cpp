@@ -171,8 +171,8 @@ LargeVector<BinaryNode> buildBinary(LargeVector<Reference>& refs, int threads) {
 
 } // namespace
 
-BvhTree buildBvh(const Scene& scene, int threads) {
-    BvhTree tree;
+template <int W> BvhTree<W> buildBvh(const Scene& scene, int threads) {
+    BvhTree<W> tree;
     // Triangles are numbered through the meshes in order; meshStart[m] is mesh m's first.
     std::uint32_t count = 0;
     for (const Mesh& mesh : scene.meshes) {
@@ -205,20 +205,20 @@ BvhTree buildBvh(const Scene& scene, int threads) {
             order[i] = refs[i].triangle;
     }
 
-    // Collapse: each 4-wide node takes a binary node's children, then opens the largest inner
-    // one among them until it holds four.
+    // Collapse: each W-wide node takes a binary node's children, then opens the largest inner
+    // one among them until it holds W.
     auto& nodes = tree.nodes;
     auto collapse = [&](auto& self, std::uint32_t index) -> std::uint32_t {
         const auto at = std::uint32_t(nodes.size());
         nodes.emplace_back();
-        std::array<std::uint32_t, 4> slots{};
+        std::array<std::uint32_t, W> slots{};
         int n = 0;
         if (binary[index].count > 0) {
             slots[n++] = index; // a root that is a leaf
         } else {
             slots[n++] = binary[index].first;
             slots[n++] = binary[index].right;
-            while (n < 4) {
+            while (n < W) {
                 int widest = -1;
                 float area = -1;
                 for (int i = 0; i < n; ++i)
@@ -233,9 +233,9 @@ BvhTree buildBvh(const Scene& scene, int threads) {
                 slots[n++] = open.right;
             }
         }
-        BvhNode node{};
+        BvhNode<W> node{};
         node.children = std::uint32_t(n);
-        for (int i = 0; i < 4; ++i) {
+        for (int i = 0; i < W; ++i) {
             for (int axis = 0; axis < 3; ++axis) {
                 node.box[0][axis][i] = std::numeric_limits<float>::infinity();
                 node.box[1][axis][i] = -std::numeric_limits<float>::infinity();
@@ -258,12 +258,12 @@ BvhTree buildBvh(const Scene& scene, int threads) {
 
     // Each leaf's triangles into packs of four, in the nodes' order.
     std::size_t packs = 0;
-    for (const BvhNode& node : nodes)
+    for (const BvhNode<W>& node : nodes)
         for (std::uint32_t slot = 0; slot < node.children; ++slot)
             if (node.count[slot] > 0)
                 packs += (binary[node.child[slot]].count + 3u) / 4;
     tree.packs.reserve(packs);
-    for (BvhNode& node : nodes) {
+    for (BvhNode<W>& node : nodes) {
         for (std::uint32_t slot = 0; slot < node.children; ++slot) {
             if (node.count[slot] == 0)
                 continue;
@@ -294,5 +294,8 @@ BvhTree buildBvh(const Scene& scene, int threads) {
     }
     return tree;
 }
+
+template BvhTree<4> buildBvh<4>(const Scene&, int);
+template BvhTree<8> buildBvh<8>(const Scene&, int);
 
 } // namespace illum

@@ -1,5 +1,5 @@
 // The BVH's memory layout, shared by its build (ray/bvh_build.cpp) and its traversal
-// (ray/bvh.cpp): nodes of four children's boxes side by side and leaves of triangle packs.
+// (ray/bvh_traverse.cpp): nodes of W children's boxes side by side, and leaves of triangle packs.
 // In: nothing. Out: the two record types and the tree that holds them.
 #pragma once
 
@@ -10,17 +10,17 @@
 
 namespace illum {
 
-/// Four children's boxes side by side (structure of arrays: box[side][axis][child], side 0 the
-/// low corner, 1 the high one), so that one SIMD slab test covers all four; 128 bytes, two cache
-/// lines. A slot not in use has an empty box (lo +inf, hi -inf) that no ray enters.
-struct alignas(16) BvhNode {
-    float box[2][3][4];
-    std::uint32_t child[4]; // leaf: its first pack; inner: its node
-    std::uint16_t count[4]; // leaf: its packs (1 or more); inner: 0
-    std::uint32_t children; // slots in use, 1 to 4
-    std::uint32_t pad;
+/// W children's boxes side by side (structure of arrays: box[side][axis][child], side 0 the low
+/// corner, 1 the high one), so that one SIMD slab test covers all W; 4 wide: 128 bytes, two
+/// cache lines; 8 wide: 256 bytes. A slot not in use has an empty box (lo +inf, hi -inf) that no
+/// ray enters.
+template <int W> struct alignas(64) BvhNode {
+    float box[2][3][W];
+    std::uint32_t child[W]; // leaf: its first pack; inner: its node
+    std::uint16_t count[W]; // leaf: its packs (1 or more); inner: 0
+    std::uint32_t children; // slots in use, 1 to W
 };
-static_assert(sizeof(BvhNode) == 128, "a node is two cache lines");
+static_assert(sizeof(BvhNode<4>) == 128 && sizeof(BvhNode<8>) == 256);
 
 /// A leaf's triangles four at a time, side by side (corner[vertex][axis][lane]), so that one
 /// SIMD watertight test covers four; a lane not in use has NaN corners, which no ray hits.
@@ -33,8 +33,8 @@ struct alignas(16) BvhPack {
 static_assert(sizeof(BvhPack) == 160);
 
 /// The built tree: node 0 is the root.
-struct BvhTree {
-    LargeVector<BvhNode> nodes;
+template <int W> struct BvhTree {
+    LargeVector<BvhNode<W>> nodes;
     LargeVector<BvhPack> packs;
     std::vector<std::uint32_t> meshStart; // the scene-wide number of each mesh's first triangle
 };

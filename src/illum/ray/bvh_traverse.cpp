@@ -1,0 +1,235 @@
+// Compiled once per instruction set (cmake/isa.cmake): ILLUM_ISA_NAMESPACE is its namespace.
+#include "ray/bvh_traverse.h"
+
+#include <experimental/simd>
+#include <limits>
+
+namespace illum::ILLUM_ISA_NAMESPACE {
+
+namespace {
+
+namespace stdx = std::experimental;
+// W floats side by side: one lane per child of a node (W = 4 or 8), or per triangle of a pack
+// (4). deduce_t picks the machine's own vectors where they are that wide (SSE2's 4, AVX2's 8),
+// whose operations GCC inlines.
+template <int W> using Floats = stdx::simd<float, stdx::simd_abi::deduce_t<float, W>>;
+using Pack4 = Floats<4>;
+using Mask4 = Pack4::mask_type;
+
+// The tree is at most 60 deep (the build's limit), and a W-wide node pushes at most W - 1
+// entries more than it pops.
+template <int W> constexpr int kStackSize = (W - 1) * 60 + W;
+
+// Bit i set where lane i of `mask` is (GCC's extension of the simd TS; one movemask).
+template <class M> int bitsOf(const M& mask) {
+    return int(mask.__to_bitset().to_ulong());
+}
+
+int lowestBit(int bits) {
+    return __builtin_ctz(unsigned(bits));
+}
+
+// A ray prepared for the slab test (Kay & Kajiya 1986): its origin and inverse direction in
+// every lane, and for each axis the side of a box (BvhNode::box[side]) the ray enters by, so
+// that the test needs no min / max to order each slab's two distances.
+template <int W> struct SlabRay {
+    Floats<W> origin[3], inverse[3];
+    int nearSide[3];
+    explicit SlabRay(const BvhQuery& q) {
+        for (int axis = 0; axis < 3; ++axis) {
+            const float inverseDirection = 1.0f / q.direction[axis];
+            origin[axis] = Floats<W>(q.origin[axis]);
+            inverse[axis] = Floats<W>(inverseDirection);
+            // A direction of -0 gives -inf, which enters by the high side.
+            nearSide[axis] = __builtin_signbit(inverseDirection) ? 1 : 0;
+        }
+    }
+};
+
+// The children of `node` that the ray enters with t in [tMin, tMax], as bits; `near` gets each
+// child's entry distance. A slot not in use has an empty box, which no ray enters. Inlined into
+// the traversal, as the pack test is (GCC would call both, once per node and pack).
+template <int W>
+[[gnu::always_inline]] inline int enteredChildren(const BvhNode<W>& node, const SlabRay<W>& r,
+                                                  float tMin, float tMax, Floats<W>& near) {
+    auto distance = [&](int side, int axis) {
+        return (Floats<W>(node.box[side][axis], stdx::vector_aligned) - r.origin[axis]) *
+               r.inverse[axis];
+    };
+    const int nx = r.nearSide[0], ny = r.nearSide[1], nz = r.nearSide[2];
+    near = stdx::max(stdx::max(distance(nx, 0), distance(ny, 1)),
+                     stdx::max(distance(nz, 2), Floats<W>(tMin)));
+    const Floats<W> far = stdx::min(stdx::min(distance(1 - nx, 0), distance(1 - ny, 1)),
+                                    stdx::min(distance(1 - nz, 2), Floats<W>(tMax)));
+    return bitsOf(near <= far);
+}
+
+// A pack's hits, lane by lane: t and the barycentrics (weights of corners a, b, c).
+struct PackHits {
+    float t[4], u[4], v[4], w[4];
+};
+
+// The watertight test (ray/ray.h's intersectTriangle) on a pack's four triangles at once: lane
+// for lane the same float operations in the same order, so that each lane's answer is the
+// scalar test's to the bit; a lane where an edge function is exactly zero takes the scalar test
+// itself, for its redo in double. A lane not in use has NaN corners: no comparison holds there.
+// Answers a bit per lane hit with t in (tMin, tMax); `out` gets their t and, with `weights`, their
+// barycentrics.
+[[gnu::always_inline]] inline int intersectPack(const ShearedRay& r, const BvhPack& pack,
+                                                float tMin, float tMax, bool weights,
+                                                PackHits& out) {
+    auto load = [&](int vertex, int axis) {
+        return Pack4(pack.corner[vertex][axis], stdx::vector_aligned);
+    };
+    const float o[3] = {r.origin.x, r.origin.y, r.origin.z};
+    const Pack4 ox(o[r.kx]), oy(o[r.ky]), oz(o[r.kz]);
+    const Pack4 sx(r.sx), sy(r.sy), sz(r.sz), zero(0);
+    Pack4 x[3], y[3], z[3];
+    for (int v = 0; v < 3; ++v) {
+        z[v] = load(v, r.kz) - oz;
+        x[v] = (load(v, r.kx) - ox) - sx * z[v];
+        y[v] = (load(v, r.ky) - oy) - sy * z[v];
+    }
+    const Pack4 u = x[2] * y[1] - y[2] * x[1];
+    const Pack4 v = x[0] * y[2] - y[0] * x[2];
+    const Pack4 w = x[1] * y[0] - y[1] * x[0];
+    const Mask4 edge = u == zero || v == zero || w == zero;
+    const Mask4 outside = (u < zero || v < zero || w < zero) && (u > zero || v > zero || w > zero);
+    const Pack4 det = u + v + w;
+    const Pack4 t = (u * sz * z[0] + v * sz * z[1] + w * sz * z[2]) / det;
+    const Mask4 hit = !edge && !outside && det != zero && t > Pack4(tMin) && t < Pack4(tMax);
+    int bits = bitsOf(hit);
+    if (bits) {
+        t.copy_to(out.t, stdx::element_aligned);
+        if (weights) {
+            (u / det).copy_to(out.u, stdx::element_aligned);
+            (v / det).copy_to(out.v, stdx::element_aligned);
+            (w / det).copy_to(out.w, stdx::element_aligned);
+        }
+    }
+    for (int edges = bitsOf(edge); edges; edges &= edges - 1) {
+        const int lane = lowestBit(edges);
+        float corner[3][3];
+        for (int vertex = 0; vertex < 3; ++vertex)
+            for (int axis = 0; axis < 3; ++axis)
+                corner[vertex][axis] = pack.corner[vertex][axis][lane];
+        RawHit h;
+        if (scalarTriangleTest(r, corner[0], corner[1], corner[2], tMin, tMax, h)) {
+            out.t[lane] = h.t;
+            out.u[lane] = h.u;
+            out.v[lane] = h.v;
+            out.w[lane] = h.w;
+            bits |= 1 << lane;
+        }
+    }
+    return bits;
+}
+
+// What the traversal's stack holds: a node, or a leaf's packs, and where the ray enters it.
+struct Entry {
+    std::uint32_t index; // a node, or a leaf's first pack
+    std::uint32_t count; // a leaf's packs; 0 for a node
+    float tEnter;
+};
+
+// The nearest hit (anyHit: any hit) in (tMin, tMax). Equally near hits go to the lowest
+// scene-wide triangle number, whatever the visiting order.
+template <int W, bool anyHit>
+bool traverse(const BvhTree<W>& tree, const BvhQuery& q, RawHit& best) {
+    if (tree.packs.empty())
+        return false;
+    const ShearedRay& sheared = *q.sheared;
+    const SlabRay<W> slab(q);
+    const float tMin = q.tMin;
+    float tMax = q.tMax;
+    const bool weights = !anyHit || q.cutOuts; // a shadow ray needs a hit's weights for holes only
+    bool found = false;
+
+    Entry stack[kStackSize<W>];
+    int top = 0;
+    Entry current{0, 0, tMin};
+    for (;;) {
+        if (current.count == 0) {
+            const BvhNode<W>& node = tree.nodes[current.index];
+            Floats<W> near;
+            int entered = enteredChildren(node, slab, tMin, tMax, near);
+            if (entered) {
+                alignas(32) float nears[W];
+                near.copy_to(nears, stdx::vector_aligned);
+                auto entry = [&](int i) { return Entry{node.child[i], node.count[i], nears[i]}; };
+                current = entry(lowestBit(entered));
+                entered &= entered - 1;
+                if (!entered)
+                    continue; // one child: no stack, no ordering
+                if (anyHit) { // the rest in stored order, no ordering work
+                    for (; entered; entered &= entered - 1)
+                        stack[top++] = entry(lowestBit(entered));
+                    continue;
+                }
+                // Nearest hit: visit the nearest child next and push the others farthest first,
+                // ordering only the children entered.
+                Entry more[W];
+                int n = 0;
+                more[n++] = current;
+                for (; entered; entered &= entered - 1)
+                    more[n++] = entry(lowestBit(entered));
+                for (int a = 1; a < n; ++a)
+                    for (int b = a; b > 0 && more[b - 1].tEnter < more[b].tEnter; --b) {
+                        const Entry swap = more[b - 1];
+                        more[b - 1] = more[b];
+                        more[b] = swap;
+                    }
+                for (int a = 0; a < n - 1; ++a)
+                    stack[top++] = more[a];
+                current = more[n - 1];
+                continue;
+            }
+        } else {
+            // Past the first hit, an equally near one is still looked at, for the tie rule.
+            const float limit =
+                found ? __builtin_nextafterf(tMax, std::numeric_limits<float>::infinity()) : tMax;
+            for (std::uint32_t p = current.index; p < current.index + current.count; ++p) {
+                const BvhPack& pack = tree.packs[p];
+                PackHits hits;
+                for (int bits = intersectPack(sheared, pack, tMin, limit, weights, hits); bits;
+                     bits &= bits - 1) {
+                    const int i = lowestBit(bits);
+                    const float t = hits.t[i];
+                    const std::uint32_t triangle = pack.triangle[i];
+                    if (found && (t > best.t || (t == best.t && triangle > best.triangle)))
+                        continue;
+                    if (q.cutOuts &&
+                        isHole(*q.cutOuts, tree.meshStart.data(), tree.meshStart.size(), triangle,
+                               hits.u[i], hits.v[i], hits.w[i]))
+                        continue;
+                    found = true;
+                    best = {t, hits.u[i], hits.v[i], hits.w[i], triangle};
+                    if (anyHit)
+                        return true;
+                    tMax = t;
+                }
+            }
+        }
+        // The next entry that a nearer hit has not ruled out since it was pushed.
+        do {
+            if (top == 0)
+                return found;
+            current = stack[--top];
+        } while (current.tEnter > tMax);
+    }
+}
+
+template <int W> bool intersect(const BvhTree<W>& tree, const BvhQuery& query, RawHit& hit) {
+    return traverse<W, false>(tree, query, hit);
+}
+
+template <int W> bool occluded(const BvhTree<W>& tree, const BvhQuery& query) {
+    RawHit hit;
+    return traverse<W, true>(tree, query, hit);
+}
+
+} // namespace
+
+const BvhKernels kBvhKernels = {intersect<4>, occluded<4>, intersect<8>, occluded<8>};
+
+} // namespace illum::ILLUM_ISA_NAMESPACE

@@ -1,0 +1,53 @@
+// The BVH's traversal, compiled once per instruction set (core/isa.h): nearest-hit and any-hit
+// walks of a 4- or 8-wide tree, its nodes tested by one SIMD slab test, its packs by a SIMD
+// watertight test that is the scalar one lane for lane.
+// In: a tree, a prepared ray and its interval. Out: the nearest (or any) hit's raw numbers.
+#pragma once
+
+#include <cstdint>
+
+#include "ray/bvh_nodes.h"
+#include "ray/ray.h"
+#include "scene/cut_out.h"
+
+namespace illum {
+
+/// A hit as the kernels report it: t, the barycentrics and the scene-wide triangle number.
+struct RawHit {
+    float t, u, v, w;
+    std::uint32_t triangle;
+};
+
+/// What a walk needs besides the tree: the ray twice prepared (by baseline code, ray/bvh.cpp),
+/// its interval, and the scene's cut-outs (null where none is cut out).
+struct BvhQuery {
+    const ShearedRay* sheared;
+    float origin[3], direction[3];
+    float tMin, tMax;
+    const CutOuts* cutOuts;
+};
+
+/// The scalar watertight test (ray/ray.h) as baseline code, for the lanes whose edge function
+/// is exactly zero: its redo in double then rounds as everywhere else.
+bool scalarTriangleTest(const ShearedRay& ray, const float* a, const float* b, const float* c,
+                        float tMin, float tMax, RawHit& hit);
+/// Whether the point (u, v, w) of scene-wide triangle `triangle` is a cut-out's hole.
+bool isHole(const CutOuts& cutOuts, const std::uint32_t* meshStart, std::size_t meshes,
+            std::uint32_t triangle, float u, float v, float w);
+
+/// One instruction set's walks, for both widths.
+struct BvhKernels {
+    bool (*intersect4)(const BvhTree<4>& tree, const BvhQuery& query, RawHit& hit);
+    bool (*occluded4)(const BvhTree<4>& tree, const BvhQuery& query);
+    bool (*intersect8)(const BvhTree<8>& tree, const BvhQuery& query, RawHit& hit);
+    bool (*occluded8)(const BvhTree<8>& tree, const BvhQuery& query);
+};
+
+namespace baseline {
+extern const BvhKernels kBvhKernels;
+}
+namespace avx2 {
+extern const BvhKernels kBvhKernels;
+}
+
+} // namespace illum
