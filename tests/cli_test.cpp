@@ -133,9 +133,8 @@ TEST_F(Cli, CompareGiRendersEachMethod) {
     const std::string scene = m_dir.write("gi.json", R"({"image": {"width": 8, "height": 6},
         "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
         "render": {"samples": 2, "patch_size": 10},
-        "materials": {"glow": {"ke": [1, 1, 1]}},
-        "objects": [{"cube": {}}, {"sphere": {"radius": 0.2}, "material": "glow",
-                                   "translate": [0, 0, 1]}]})");
+        "lights": [{"type": "directional", "direction": [0, 0, -1]}],
+        "objects": [{"cube": {}}]})");
     CliResult r = run("compare " + quote(scene) + " --gi -o " + quote(m_output));
     EXPECT_EQ(r.status, 0) << r.err;
     for (const char* method : {"none ", "radiosity ", "path "})
