@@ -1,6 +1,8 @@
 // Homogeneous clipping: what survives is inside every plane, and the cut is where it should be.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "raster/clip.h"
@@ -111,6 +113,30 @@ TEST(Clip, PerspectivePlanesAreTestedOnTheEyeDepth) {
                   outcode(beyond[2].position, planes),
               0u);
     EXPECT_EQ(clipTriangle(beyond, 2, planes, out), 0);
+}
+
+// A vertex's clip code, computed once, gives outcode() in its low bits and, of any three,
+// needsClipping() of their triangle.
+TEST(Clip, ClipCodeAgreesWithOutcodeAndNeedsClipping) {
+    std::mt19937 random(3);
+    std::uniform_real_distribution<float> coordinate(-4, 4), depth(-0.5f, 3);
+    for (const DepthPlanes planes : {kOnZ, DepthPlanes::perspective(0.1f, 2)}) {
+        for (int i = 0; i < 2000; ++i) {
+            Point4 p[3];
+            unsigned code[3];
+            for (int k = 0; k < 3; ++k) {
+                const float w = planes.onW ? depth(random) : 1;
+                p[k] = {coordinate(random) * std::abs(w), coordinate(random) * std::abs(w),
+                        planes.onW ? w : coordinate(random) / 3, w};
+                code[k] = clipCode(p[k], 2, planes);
+                ASSERT_EQ(code[k] & 0x3Fu, outcode(p[k], planes));
+            }
+            ASSERT_EQ(needsClipping(code[0], code[1], code[2]),
+                      needsClipping(p[0], p[1], p[2], 2, planes));
+            ASSERT_EQ(outsideView(code[0], code[1], code[2]),
+                      (outcode(p[0], planes) & outcode(p[1], planes) & outcode(p[2], planes)) != 0);
+        }
+    }
 }
 
 } // namespace

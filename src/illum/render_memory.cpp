@@ -51,48 +51,85 @@ std::uint64_t tilesOf(std::uint64_t width, std::uint64_t height) {
     return ((width + kTileSize - 1) / kTileSize) * ((height + kTileSize - 1) / kTileSize);
 }
 
+// A screen box's tiles, the box taken one pixel wider on each side than setup's snapped one
+// (it is taken from float corners), so never fewer than raster/assemble bins it into.
+struct ScreenBox {
+    double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
+
+    void add(const Point4& p, Viewport viewport) { // w > 0: clipped to the near plane
+        const double x = (double(p.x) / p.w * 0.5 + 0.5) * viewport.width;
+        const double y = (0.5 - double(p.y) / p.w * 0.5) * viewport.height;
+        minX = std::min(minX, x), maxX = std::max(maxX, x);
+        minY = std::min(minY, y), maxY = std::max(maxY, y);
+    }
+    void add(const ScreenBox& b) {
+        minX = std::min(minX, b.minX), maxX = std::max(maxX, b.maxX);
+        minY = std::min(minY, b.minY), maxY = std::max(maxY, b.maxY);
+    }
+    std::uint64_t tiles(Viewport viewport) const {
+        const int columns = int(tilesOf(std::uint64_t(viewport.width), 1));
+        const int rows = int(tilesOf(1, std::uint64_t(viewport.height)));
+        auto tile = [](double pixel, int count) {
+            return std::clamp(int(std::floor(pixel / kTileSize)), 0, count - 1);
+        };
+        if (maxX < -1 || maxY < -1 || minX > viewport.width + 1 || minY > viewport.height + 1)
+            return 0;
+        return std::uint64_t(tile(maxX + 1, columns) - tile(minX - 1, columns) + 1) *
+               std::uint64_t(tile(maxY + 1, rows) - tile(minY - 1, rows) + 1);
+    }
+};
+
 // The tiles raster/assemble bins a triangle into: every tile its screen box touches, for each
-// piece clipping makes of it. The box is taken from float corners, one pixel wider on each side
-// than setup's snapped one, so this is never fewer.
+// piece clipping makes of it.
 std::uint64_t tilesTouched(const ClipTriangle& triangle, Viewport viewport,
                            const DepthPlanes& depth, std::vector<ClipTriangle>& pieces) {
     pieces.clear();
     if (!clipForSetup(triangle, viewport, depth, pieces))
         return 0;
     std::uint64_t tiles = 0;
-    const int columns = int(tilesOf(std::uint64_t(viewport.width), 1));
-    const int rows = int(tilesOf(1, std::uint64_t(viewport.height)));
     for (const ClipTriangle& piece : pieces) {
-        double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
-        for (const ClipVertex& v : piece.corners) {
-            const Point4& p = v.position; // w > 0: clipped to the near plane
-            double x = (double(p.x) / p.w * 0.5 + 0.5) * viewport.width;
-            double y = (0.5 - double(p.y) / p.w * 0.5) * viewport.height;
-            minX = std::min(minX, x), maxX = std::max(maxX, x);
-            minY = std::min(minY, y), maxY = std::max(maxY, y);
-        }
-        auto tile = [](double pixel, int count) {
-            return std::clamp(int(std::floor(pixel / kTileSize)), 0, count - 1);
-        };
-        if (maxX < -1 || maxY < -1 || minX > viewport.width + 1 || minY > viewport.height + 1)
-            continue;
-        tiles += std::uint64_t(tile(maxX + 1, columns) - tile(minX - 1, columns) + 1) *
-                 std::uint64_t(tile(maxY + 1, rows) - tile(minY - 1, rows) + 1);
+        ScreenBox box;
+        for (const ClipVertex& v : piece.corners)
+            box.add(v.position, viewport);
+        tiles += box.tiles(viewport);
     }
     return tiles;
 }
 
 // The bin entries of a view (the camera's, a shadow map's): each triangle projected as assembly
-// will, without setting it up or keeping anything.
+// will, without setting it up or keeping anything. Each vertex is projected once; a triangle
+// that needs clipping is clipped as assembly would.
 std::uint64_t binEntries(const Scene& scene, const Matrix4& clipFromWorld, Viewport viewport,
                          const DepthPlanes& depth) {
+    const float guard = guardBand(viewport);
     std::vector<ClipTriangle> pieces;
+    std::vector<Point4> clip;
+    std::vector<unsigned> codes;
+    std::vector<ScreenBox> boxes;
     std::uint64_t entries = 0;
     for (const Mesh& mesh : scene.meshes) {
+        const std::size_t n = mesh.positions.size();
+        clip.resize(n), codes.resize(n), boxes.assign(n, ScreenBox{});
+        for (std::size_t v = 0; v < n; ++v) {
+            clip[v] = clipFromWorld * Point4(mesh.positions[v], 1);
+            codes[v] = clipCode(clip[v], guard, depth);
+            if (!needsClipping(codes[v], codes[v], codes[v]))
+                boxes[v].add(clip[v], viewport);
+        }
         for (const auto& t : mesh.triangles) {
+            const unsigned a = codes[t[0]], b = codes[t[1]], c = codes[t[2]];
+            if (outsideView(a, b, c))
+                continue;
+            if (!needsClipping(a, b, c)) {
+                ScreenBox box = boxes[t[0]];
+                box.add(boxes[t[1]]);
+                box.add(boxes[t[2]]);
+                entries += box.tiles(viewport);
+                continue;
+            }
             ClipTriangle triangle{};
             for (int i = 0; i < 3; ++i)
-                triangle.corners[i].position = clipFromWorld * Point4(mesh.positions[t[i]], 1);
+                triangle.corners[i].position = clip[t[i]];
             entries += tilesTouched(triangle, viewport, depth, pieces);
         }
     }

@@ -35,7 +35,7 @@ struct RayCounts {
 struct Stats {
     std::int64_t trianglesIn = 0;
     std::int64_t trianglesClipped = 0; // crossed a clip plane and were cut
-    std::int64_t trianglesCulled = 0;  // wholly outside the view volume, or of zero area
+    std::int64_t trianglesCulled = 0;  // outside the view volume, of zero area, or between samples
     std::int64_t trianglesRasterized = 0;
     std::int64_t fragments = 0;       // samples covered by some triangle
     std::int64_t depthTestPasses = 0; // of those, the ones nearer than what was there

@@ -25,14 +25,15 @@ Image drawInOrder(const DepthSorted& sorted, const Scene& scene, const DepthPlan
     // The triangles are already clipped (and maybe split): count the scene's triangles as in.
     Stats assembly;
     const int threads = threadCount(options);
+    const SampleBox samples = SampleBox::of(samplePattern(options.samples));
     BinnedTriangles binned =
-        assembleTriangles(sorted.ordered, viewport, depth, grid, threads, assembly);
+        assembleTriangles(sorted.ordered, viewport, depth, grid, threads, assembly, samples);
     for (BinnedTriangles::Chunk& chunk : binned.chunks)
         chunk.test = DepthTest::Always;
     if (!sorted.leftOver.empty()) {
         // Chunks keep their triangles' names (chunk, index) wherever the chunk stands.
         BinnedTriangles rest =
-            assembleTriangles(sorted.leftOver, viewport, depth, grid, threads, assembly);
+            assembleTriangles(sorted.leftOver, viewport, depth, grid, threads, assembly, samples);
         std::move(rest.chunks.begin(), rest.chunks.end(), std::back_inserter(binned.chunks));
     }
     stats.trianglesIn += std::int64_t(scene.triangleCount());

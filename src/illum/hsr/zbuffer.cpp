@@ -15,8 +15,9 @@ Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& sta
     timer = StageTimer();
     const Viewport viewport{options.width, options.height};
     const TileGrid grid(viewport, kTileSize);
-    const BinnedTriangles binned = assembleTriangles(scene, clip, viewport, cameraPlanes(scene),
-                                                     grid, threadCount(options), stats);
+    const BinnedTriangles binned =
+        assembleTriangles(scene, clip, viewport, cameraPlanes(scene), grid, threadCount(options),
+                          stats, SampleBox::of(samplePattern(options.samples)));
     stats.addStage("clip, setup, bin", timer.ms());
 
     const CutOuts cutOuts(scene);

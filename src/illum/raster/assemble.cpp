@@ -23,19 +23,57 @@ void bin(Chunk& chunk, const ScreenTriangle& t, const TileGrid& grid) {
             chunk.tiles[std::size_t(ty) * grid.columns + tx].push_back(index);
 }
 
-// Clip-space guard band: wide enough that little is ever clipped at the sides, narrow enough
-// that fixed-point screen coordinates stay below 2^29 and edge functions fit in 64 bits.
-float guardBand(Viewport viewport) {
-    return float((1 << 21) / std::max(viewport.width, viewport.height));
-}
+// What every triangle of one assembly is set up and binned against.
+struct Assembly {
+    Viewport viewport;
+    DepthPlanes depth;
+    const TileGrid& grid;
+    SampleBox samples;
+    float guard = guardBand(viewport);
+    DepthKey key = depth.onW ? DepthKey::InverseW : DepthKey::NdcZ;
 
-// Assembles `count` triangles, triangle(i) giving the i-th in draw order, in chunks of kChunk.
-template <class Source>
-BinnedTriangles assemble(std::size_t count, Source triangle, Viewport viewport,
-                         const DepthPlanes& depth, const TileGrid& grid, int threads,
+    // Culls, clips, sets up and bins a triangle.
+    void draw(Chunk& chunk, const ClipTriangle& t) const {
+        const auto& v = t.corners;
+        if (outcode(v[0].position, depth) & outcode(v[1].position, depth) &
+            outcode(v[2].position, depth)) {
+            ++chunk.culled;
+            return;
+        }
+        bool drawn = false;
+        auto emit = [&](const ClipVertex& a, const ClipVertex& b, const ClipVertex& c) {
+            if (auto screen = setupTriangle(a, b, c, viewport, t.mesh, t.triangle, key, samples)) {
+                bin(chunk, *screen, grid);
+                drawn = true;
+            }
+        };
+        if (!needsClipping(v[0].position, v[1].position, v[2].position, guard, depth)) {
+            emit(v[0], v[1], v[2]);
+        } else {
+            ++chunk.clipped;
+            ClippedPolygon polygon;
+            int n = clipTriangle(v, guard, depth, polygon);
+            for (int k = 1; k + 1 < n; ++k)
+                emit(polygon[0], polygon[k], polygon[k + 1]);
+        }
+        chunk.culled += !drawn;
+    }
+
+    // Sets up and bins a whole triangle that needs no clipping, its corners projected already.
+    void draw(Chunk& chunk, const ScreenVertex (&corners)[3], std::int32_t mesh,
+              std::uint32_t triangle) const {
+        static const glm::vec3 kCorners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        if (auto screen = setupTriangle(corners, kCorners, viewport, mesh, triangle, samples))
+            bin(chunk, *screen, grid);
+        else
+            ++chunk.culled;
+    }
+};
+
+// Assembles `count` triangles in chunks of kChunk, draw(chunk, i) drawing the i-th in draw order.
+template <class Draw>
+BinnedTriangles assemble(std::size_t count, Draw draw, const TileGrid& grid, int threads,
                          Stats& stats) {
-    const float guard = guardBand(viewport);
-    const DepthKey key = depth.onW ? DepthKey::InverseW : DepthKey::NdcZ;
     BinnedTriangles out;
     out.chunks.resize((count + kChunk - 1) / kChunk);
     parallelFor(int(out.chunks.size()), threads, [&](int c) {
@@ -43,32 +81,8 @@ BinnedTriangles assemble(std::size_t count, Source triangle, Viewport viewport,
         chunk.tiles.resize(grid.count());
         const std::size_t first = std::size_t(c) * kChunk, end = std::min(count, first + kChunk);
         chunk.triangles.reserve(end - first);
-        for (std::size_t i = first; i < end; ++i) {
-            const ClipTriangle t = triangle(i);
-            const auto& v = t.corners;
-            if (outcode(v[0].position, depth) & outcode(v[1].position, depth) &
-                outcode(v[2].position, depth)) {
-                ++chunk.culled;
-                continue;
-            }
-            bool drawn = false;
-            auto emit = [&](const ClipVertex& a, const ClipVertex& b, const ClipVertex& cc) {
-                if (auto screen = setupTriangle(a, b, cc, viewport, t.mesh, t.triangle, key)) {
-                    bin(chunk, *screen, grid);
-                    drawn = true;
-                }
-            };
-            if (!needsClipping(v[0].position, v[1].position, v[2].position, guard, depth)) {
-                emit(v[0], v[1], v[2]);
-            } else {
-                ++chunk.clipped;
-                ClippedPolygon polygon;
-                int n = clipTriangle(v, guard, depth, polygon);
-                for (int k = 1; k + 1 < n; ++k)
-                    emit(polygon[0], polygon[k], polygon[k + 1]);
-            }
-            chunk.culled += !drawn;
-        }
+        for (std::size_t i = first; i < end; ++i)
+            draw(chunk, i);
     });
     for (const Chunk& chunk : out.chunks) {
         stats.trianglesClipped += chunk.clipped;
@@ -76,6 +90,36 @@ BinnedTriangles assemble(std::size_t count, Source triangle, Viewport viewport,
         stats.trianglesRasterized += std::int64_t(chunk.triangles.size());
     }
     stats.trianglesIn += std::int64_t(count);
+    return out;
+}
+
+// A mesh's vertices as assembly reads them: each one's clip code, and where it needs no
+// clipping its projection, once per vertex rather than once per triangle that shares it.
+struct MeshVertices {
+    std::vector<unsigned> codes;
+    std::vector<ScreenVertex> screen;
+};
+
+std::vector<MeshVertices> projectVertices(const std::vector<std::vector<Point4>>& clip,
+                                          const Assembly& assembly, int threads) {
+    constexpr std::size_t kVertexChunk = 16384;
+    std::vector<MeshVertices> out(clip.size());
+    for (std::size_t m = 0; m < clip.size(); ++m) {
+        const std::vector<Point4>& positions = clip[m];
+        MeshVertices& mesh = out[m];
+        mesh.codes.resize(positions.size());
+        mesh.screen.resize(positions.size());
+        const int chunks = int((positions.size() + kVertexChunk - 1) / kVertexChunk);
+        parallelFor(chunks, threads, [&](int c) {
+            const std::size_t end = std::min(positions.size(), (c + 1) * kVertexChunk);
+            for (std::size_t v = c * kVertexChunk; v < end; ++v) {
+                const unsigned code = clipCode(positions[v], assembly.guard, assembly.depth);
+                mesh.codes[v] = code;
+                if (!needsClipping(code, code, code))
+                    mesh.screen[v] = projectVertex(positions[v], assembly.viewport, assembly.key);
+            }
+        });
+    }
     return out;
 }
 
@@ -90,31 +134,51 @@ ClipTriangle sceneTriangle(const Scene& scene, const std::vector<std::vector<Poi
 
 } // namespace
 
+float guardBand(Viewport viewport) {
+    return float((1 << 21) / std::max(viewport.width, viewport.height));
+}
+
 BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vector<Point4>>& clip,
                                   Viewport viewport, const DepthPlanes& depth, const TileGrid& grid,
-                                  int threads, Stats& stats) {
+                                  int threads, Stats& stats, SampleBox samples) {
     std::vector<std::size_t> firstOfMesh; // global index of each mesh's first triangle
     std::size_t count = 0;
     for (const Mesh& mesh : scene.meshes) {
         firstOfMesh.push_back(count);
         count += mesh.triangles.size();
     }
-    auto triangle = [&](std::size_t i) {
+    const Assembly assembly{viewport, depth, grid, samples};
+    const std::vector<MeshVertices> vertices = projectVertices(clip, assembly, threads);
+    auto draw = [&](Chunk& chunk, std::size_t i) {
         // The last mesh starting at or before i; an empty mesh shares its successor's start.
-        int m =
+        const int m =
             int(std::upper_bound(firstOfMesh.begin(), firstOfMesh.end(), i) - firstOfMesh.begin()) -
             1;
-        return sceneTriangle(scene, clip, m, std::uint32_t(i - firstOfMesh[m]));
+        const auto triangle = std::uint32_t(i - firstOfMesh[m]);
+        const auto& corners = scene.meshes[m].triangles[triangle];
+        const MeshVertices& mesh = vertices[m];
+        const unsigned a = mesh.codes[corners[0]], b = mesh.codes[corners[1]],
+                       c = mesh.codes[corners[2]];
+        if (outsideView(a, b, c)) {
+            ++chunk.culled;
+        } else if (!needsClipping(a, b, c)) {
+            const ScreenVertex screen[3] = {mesh.screen[corners[0]], mesh.screen[corners[1]],
+                                            mesh.screen[corners[2]]};
+            assembly.draw(chunk, screen, m, triangle);
+        } else {
+            assembly.draw(chunk, sceneTriangle(scene, clip, m, triangle));
+        }
     };
-    return assemble(count, triangle, viewport, depth, grid, threads, stats);
+    return assemble(count, draw, grid, threads, stats);
 }
 
 BinnedTriangles assembleTriangles(const std::vector<ClipTriangle>& triangles, Viewport viewport,
                                   const DepthPlanes& depth, const TileGrid& grid, int threads,
-                                  Stats& stats) {
+                                  Stats& stats, SampleBox samples) {
+    const Assembly assembly{viewport, depth, grid, samples};
     return assemble(
-        triangles.size(), [&](std::size_t i) { return triangles[i]; }, viewport, depth, grid,
-        threads, stats);
+        triangles.size(), [&](Chunk& chunk, std::size_t i) { assembly.draw(chunk, triangles[i]); },
+        grid, threads, stats);
 }
 
 std::vector<ClipTriangle> clipTriangles(const Scene& scene,

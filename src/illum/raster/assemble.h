@@ -56,17 +56,23 @@ struct ClipTriangle {
     std::uint32_t triangle;
 };
 
+/// The clip-space guard band |x|, |y| <= guard * w: wide enough that little is ever clipped at
+/// the sides, narrow enough that fixed-point screen coordinates stay below 2^29 and edge
+/// functions fit in 64 bits.
+float guardBand(Viewport viewport);
+
 /// Assembles all triangles of all meshes in scene order, in parallel over fixed chunks; the
 /// result does not depend on the thread count. A perspective view's depth test compares 1/w,
-/// an orthographic one's NDC z.
+/// an orthographic one's NDC z. A triangle whose box holds no sample of `samples` (setupTriangle)
+/// is culled.
 BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vector<Point4>>& clip,
                                   Viewport viewport, const DepthPlanes& depth, const TileGrid& grid,
-                                  int threads, Stats& stats);
+                                  int threads, Stats& stats, SampleBox samples = {});
 
 /// Assembles triangles in the order given (the painter's algorithm draws in this order).
 BinnedTriangles assembleTriangles(const std::vector<ClipTriangle>& triangles, Viewport viewport,
                                   const DepthPlanes& depth, const TileGrid& grid, int threads,
-                                  Stats& stats);
+                                  Stats& stats, SampleBox samples = {});
 
 /// Every clip-space triangle of the scene, in scene order, with its corners' barycentrics.
 std::vector<ClipTriangle> clipTriangles(const Scene& scene,

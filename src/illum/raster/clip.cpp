@@ -30,6 +30,13 @@ unsigned outcode(Point4 p, const DepthPlanes& depth) {
            unsigned(planeDistance(p, 1, 0, depth) < 0) << 5;
 }
 
+unsigned clipCode(Point4 p, float guard, const DepthPlanes& depth) {
+    unsigned code = outcode(p, depth);
+    for (int plane = 2; plane < 6; ++plane)
+        code |= unsigned(planeDistance(p, plane, guard, depth) < 0) << (4 + plane);
+    return code;
+}
+
 bool needsClipping(const Point4& a, const Point4& b, const Point4& c, float guard,
                    const DepthPlanes& depth) {
     for (int plane = 0; plane < 6; ++plane)

@@ -37,6 +37,20 @@ struct DepthPlanes {
 /// triangle whose three vertices share a bit is wholly outside.
 unsigned outcode(Point4 p, const DepthPlanes& depth);
 
+/// Outcode's bits (the low six), and above them a bit for each side of the guard band the vertex
+/// lies beyond: computed once per vertex, they give a triangle's cull and clip tests at once.
+unsigned clipCode(Point4 p, float guard, const DepthPlanes& depth);
+
+/// Of three vertices' clipCode()s: all outside one plane of the view volume.
+inline bool outsideView(unsigned a, unsigned b, unsigned c) {
+    return (a & b & c & 0x3Fu) != 0;
+}
+
+/// Of three vertices' clipCode()s: needsClipping() of the triangle.
+inline bool needsClipping(unsigned a, unsigned b, unsigned c) {
+    return ((a | b | c) & 0x3F0u) != 0; // near, far and the guard band's four sides
+}
+
 /// True if the triangle reaches outside near, far or the guard band |x|, |y| <= guard * w.
 bool needsClipping(const Point4& a, const Point4& b, const Point4& c, float guard,
                    const DepthPlanes& depth);

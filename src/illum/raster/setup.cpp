@@ -20,23 +20,35 @@ std::int32_t roundToFixed(double v) {
 
 } // namespace
 
-std::optional<ScreenTriangle> setupTriangle(const ClipVertex& a, const ClipVertex& b,
-                                            const ClipVertex& c, Viewport viewport,
+ScreenVertex projectVertex(const Point4& p, Viewport viewport, DepthKey key) {
+    const float invW = 1 / p.w;
+    // Viewport: NDC x in [-1, 1] to [0, width], NDC y up to rows down.
+    const double sx = (double(p.x) * invW * 0.5 + 0.5) * viewport.width;
+    const double sy = (0.5 - double(p.y) * invW * 0.5) * viewport.height;
+    return {roundToFixed(sx * kSubpixel), roundToFixed(sy * kSubpixel), invW,
+            key == DepthKey::InverseW ? invW : (1 - p.z * invW) / 2};
+}
+
+SampleBox SampleBox::of(const std::vector<SampleOffset>& pattern) {
+    SampleBox box{kSubpixel, kSubpixel, -1, -1};
+    for (const SampleOffset& s : pattern) {
+        box.minX = std::min(box.minX, s.x), box.maxX = std::max(box.maxX, s.x);
+        box.minY = std::min(box.minY, s.y), box.maxY = std::max(box.maxY, s.y);
+    }
+    return box;
+}
+
+std::optional<ScreenTriangle> setupTriangle(const ScreenVertex (&corners)[3],
+                                            const glm::vec3 (&bary)[3], Viewport viewport,
                                             std::int32_t mesh, std::uint32_t triangle,
-                                            DepthKey key) {
+                                            SampleBox samples) {
     ScreenTriangle t{};
-    const ClipVertex* v[3] = {&a, &b, &c};
     for (int i = 0; i < 3; ++i) {
-        const Point4& p = v[i]->position;
-        float invW = 1 / p.w;
-        // Viewport: NDC x in [-1, 1] to [0, width], NDC y up to rows down.
-        double sx = (double(p.x) * invW * 0.5 + 0.5) * viewport.width;
-        double sy = (0.5 - double(p.y) * invW * 0.5) * viewport.height;
-        t.x[i] = roundToFixed(sx * kSubpixel);
-        t.y[i] = roundToFixed(sy * kSubpixel);
-        t.invW[i] = invW;
-        t.depth[i] = key == DepthKey::InverseW ? invW : (1 - p.z * invW) / 2;
-        t.bary[i] = v[i]->bary;
+        t.x[i] = corners[i].x;
+        t.y[i] = corners[i].y;
+        t.invW[i] = corners[i].invW;
+        t.depth[i] = corners[i].depth;
+        t.bary[i] = bary[i];
     }
     t.area2 = t.edge(0, t.x[0], t.y[0]);
     if (t.area2 == 0)
@@ -58,17 +70,35 @@ std::optional<ScreenTriangle> setupTriangle(const ClipVertex& a, const ClipVerte
         bool topLeft = dy < 0 || (dy == 0 && dx > 0);
         t.bias[i] = topLeft ? 0 : 1;
     }
+    // Pixel p holds samples at p * kSubpixel + [min, max]: the pixels whose samples can fall in
+    // the snapped box [lo, hi] run from ceil((lo - max) / kSubpixel) to floor((hi - min) /
+    // kSubpixel). (With the whole pixel, min 0 and max kSubpixel - 1, that is lo >> 8 to hi >> 8.)
     auto [minX, maxX] = std::minmax({t.x[0], t.x[1], t.x[2]});
     auto [minY, maxY] = std::minmax({t.y[0], t.y[1], t.y[2]});
-    t.minX = std::max(0, minX >> kSubpixelBits);
-    t.minY = std::max(0, minY >> kSubpixelBits);
-    t.maxX = std::min(viewport.width - 1, maxX >> kSubpixelBits);
-    t.maxY = std::min(viewport.height - 1, maxY >> kSubpixelBits);
+    auto firstPixel = [](std::int32_t lo, int most) {
+        return (lo - most + kSubpixel - 1) >> kSubpixelBits;
+    };
+    auto lastPixel = [](std::int32_t hi, int least) { return (hi - least) >> kSubpixelBits; };
+    t.minX = std::max(0, firstPixel(minX, samples.maxX));
+    t.minY = std::max(0, firstPixel(minY, samples.maxY));
+    t.maxX = std::min(viewport.width - 1, lastPixel(maxX, samples.minX));
+    t.maxY = std::min(viewport.height - 1, lastPixel(maxY, samples.minY));
     if (t.minX > t.maxX || t.minY > t.maxY)
         return std::nullopt;
     t.mesh = mesh;
     t.triangle = triangle;
     return t;
+}
+
+std::optional<ScreenTriangle> setupTriangle(const ClipVertex& a, const ClipVertex& b,
+                                            const ClipVertex& c, Viewport viewport,
+                                            std::int32_t mesh, std::uint32_t triangle, DepthKey key,
+                                            SampleBox samples) {
+    const ScreenVertex corners[3] = {projectVertex(a.position, viewport, key),
+                                     projectVertex(b.position, viewport, key),
+                                     projectVertex(c.position, viewport, key)};
+    const glm::vec3 bary[3] = {a.bary, b.bary, c.bary};
+    return setupTriangle(corners, bary, viewport, mesh, triangle, samples);
 }
 
 Interpolated interpolate(const ScreenTriangle& t, std::int64_t e0, std::int64_t e1,

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "raster/clip.h"
 #include "raster/sample_pattern.h"
@@ -44,11 +45,40 @@ struct Viewport {
 /// any projection, orthographic ones included (shadow maps of directional lights).
 enum class DepthKey { InverseW, NdcZ };
 
+/// A vertex in front of the eye on screen, as setup takes it: projected once, it serves every
+/// triangle that shares it.
+struct ScreenVertex {
+    std::int32_t x, y; // 24.8 fixed point, y down
+    float invW;        // 1 / w
+    float depth;       // the depth key
+};
+
+/// Projects and snaps a clip-space vertex with w > 0.
+ScreenVertex projectVertex(const Point4& p, Viewport viewport, DepthKey key);
+
+/// Where in its pixel a sample may lie, in sub-pixel units, inclusive: a triangle's pixel box
+/// keeps only the pixels one of whose samples its snapped box holds. The default, the whole
+/// pixel, keeps every pixel the box touches.
+struct SampleBox {
+    int minX = 0, minY = 0, maxX = kSubpixel - 1, maxY = kSubpixel - 1;
+
+    /// The box around a sample pattern's offsets.
+    static SampleBox of(const std::vector<SampleOffset>& pattern);
+};
+
+/// Sets up the triangle of three projected corners, each with its barycentrics in the scene
+/// triangle; nullopt if it has no area after snapping, or its box holds no sample of `samples`.
+std::optional<ScreenTriangle> setupTriangle(const ScreenVertex (&corners)[3],
+                                            const glm::vec3 (&bary)[3], Viewport viewport,
+                                            std::int32_t mesh, std::uint32_t triangle,
+                                            SampleBox samples = {});
+
 /// Projects, snaps and sets up a triangle; nullopt if it covers no sample centre's grid cell.
 std::optional<ScreenTriangle> setupTriangle(const ClipVertex& a, const ClipVertex& b,
                                             const ClipVertex& c, Viewport viewport,
                                             std::int32_t mesh, std::uint32_t triangle,
-                                            DepthKey key = DepthKey::InverseW);
+                                            DepthKey key = DepthKey::InverseW,
+                                            SampleBox samples = {});
 
 /// Perspective-correct barycentrics in the original triangle at a sample whose edge functions
 /// are e0, e1, e2, and the eye-space depth w there.

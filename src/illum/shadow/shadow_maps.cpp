@@ -46,9 +46,9 @@ DepthMap renderDepth(const Scene& scene, const ShadowView& view, int threads) {
     const TileGrid grid(viewport, kTileSize);
     Stats ignored;
     const auto clip = transformVertices(scene, map.clipFromWorld, threads);
-    const BinnedTriangles binned =
-        assembleTriangles(scene, clip, viewport, view.depth, grid, threads, ignored);
     const auto centre = samplePattern(1);
+    const BinnedTriangles binned = assembleTriangles(scene, clip, viewport, view.depth, grid,
+                                                     threads, ignored, SampleBox::of(centre));
     const CutOuts cutOuts(scene); // a hole casts no shadow
     parallelFor(grid.count(), threads, [&](int index) {
         TileBuffer tile = TileBuffer::of(grid, index, viewport, 1);
