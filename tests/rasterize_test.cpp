@@ -117,6 +117,41 @@ TEST(Rasterize, EdgesThroughSampleCentresGoToOneSideOnly) {
     EXPECT_EQ(counters.fragments, 32 * 32);
 }
 
+// Triangles reaching far into the guard band have edge values beyond 32 bits inside the
+// viewport, so they take the rasteriser's 64-bit path (small ones take its 32-bit lanes): a fan
+// of them around a point inside the viewport, and a small quad cut out of the fan's middle,
+// still covers each sample exactly once, with several samples a pixel too.
+TEST(Rasterize, GuardBandFanAndSmallTrianglesCoverEverySampleExactlyOnce) {
+    for (int samples : {1, 4}) {
+        const Viewport viewport{70, 45};
+        auto at = [](float x, float y) { return ClipVertex{Point4(x, y, 0, 1), {1, 0, 0}}; };
+        const float far = 3000; // NDC: about 10^5 pixels out, inside the guard band
+        const ClipVertex outer[4] = {at(-far, -far), at(far, -far), at(far, far), at(-far, far)};
+        // The quad (-0.3, -0.2) .. (0.4, 0.5) is cut out; the fan joins its corners to outer's.
+        const ClipVertex inner[4] = {at(-0.3f, -0.2f), at(0.4f, -0.2f), at(0.4f, 0.5f),
+                                     at(-0.3f, 0.5f)};
+        std::vector<ScreenTriangle> triangles;
+        auto add = [&](const ClipVertex& a, const ClipVertex& b, const ClipVertex& c) {
+            if (auto t = setupTriangle(a, b, c, viewport, 0, std::uint32_t(triangles.size())))
+                triangles.push_back(*t);
+        };
+        for (int i = 0; i < 4; ++i) {
+            const int j = (i + 1) % 4;
+            add(inner[i], outer[i], outer[j]);
+            add(inner[i], outer[j], inner[j]);
+        }
+        add(inner[0], inner[1], inner[2]);
+        add(inner[0], inner[2], inner[3]);
+        TileBuffer tile{0, 0, viewport.width, viewport.height, samples, {}};
+        tile.samples.resize(std::size_t(viewport.width) * viewport.height * samples);
+        RasterCounters counters;
+        rasterizeTile(oneTile(triangles), 0, samplePattern(samples), tile, counters);
+        EXPECT_EQ(counters.fragments, std::int64_t(tile.samples.size())) << samples;
+        for (const VisibilitySample& s : tile.samples)
+            ASSERT_NE(s.triangle, kNoTriangle);
+    }
+}
+
 TEST(Rasterize, SetupRejectsZeroAreaAndOffscreen) {
     Viewport viewport{16, 16};
     ClipVertex a{{0, 0, 0, 1}, {}}, b{{0.5f, 0, 0, 1}, {}}, c{{1, 0, 0, 1}, {}};

@@ -1,13 +1,35 @@
 #include "raster/rasterize.h"
 
 #include <algorithm>
+#include <experimental/simd>
 
 namespace illum {
 
 namespace {
 
-// `cutOut`: the triangle's mesh has an alpha map, so a sample that passes the depth test is
-// asked whether it is a hole before it is taken.
+namespace stdx = std::experimental;
+
+using Ints = stdx::native_simd<std::int32_t>;
+constexpr int kWidth = int(Ints::size());
+
+// What one covered sample does, at depth `depth` and edge values e0, e1, e2 (each less its
+// edge's bias): the depth test, then (`cutOut`: the triangle's mesh has an alpha map) the hole
+// test, then the write. Both paths below come here for every covered sample.
+template <DepthTest test, bool cutOut>
+void coverSample(const ScreenTriangle& t, std::uint32_t id, float depth, std::int64_t e0,
+                 std::int64_t e1, std::int64_t e2, VisibilitySample& out, RasterCounters& counters,
+                 const CutOuts* cutOuts) {
+    ++counters.fragments;
+    if (test == DepthTest::Always || depth > out.depth) {
+        if (cutOut &&
+            cutOuts->hole(t.mesh, t.triangle,
+                          interpolate(t, e0 + t.bias[0], e1 + t.bias[1], e2 + t.bias[2]).bary))
+            return;
+        out = {depth, id};
+        ++counters.depthTestPasses;
+    }
+}
+
 template <DepthTest test, bool cutOut>
 void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id,
                        const std::vector<SampleOffset>& pattern, std::vector<std::int64_t>& offsets,
@@ -18,11 +40,16 @@ void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id,
     if (x0 > x1 || y0 > y1)
         return;
     std::int64_t stepX[3], stepY[3];
+    std::int64_t lowest = 0, highest = 0; // of the offsets below
     for (int i = 0; i < 3; ++i) {
         stepX[i] = t.stepX(i) * kSubpixel;
         stepY[i] = t.stepY(i) * kSubpixel;
-        for (int s = 0; s < n; ++s) // edge value at sample s relative to the pixel's corner
-            offsets[s * 3 + i] = t.stepX(i) * pattern[s].x + t.stepY(i) * pattern[s].y - t.bias[i];
+        for (int s = 0; s < n; ++s) { // edge value at sample s relative to the pixel's corner
+            const std::int64_t o =
+                t.stepX(i) * pattern[s].x + t.stepY(i) * pattern[s].y - t.bias[i];
+            offsets[s * 3 + i] = o;
+            lowest = std::min(lowest, o), highest = std::max(highest, o);
+        }
     }
     // The depth key = sum e_i * depth_i / area2 is linear in the edge functions.
     const double inverseArea = 1.0 / double(t.area2);
@@ -31,6 +58,68 @@ void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id,
     std::int64_t rowStart[3];
     for (int i = 0; i < 3; ++i)
         rowStart[i] = t.edge(i, std::int64_t(x0) * kSubpixel, std::int64_t(y0) * kSubpixel);
+
+    // Edge values are linear, so over the box, widened to whole groups of kWidth pixels, they
+    // are largest and smallest at its corners: where those fit in 32 bits, so does every value
+    // the lanes step through, and kWidth pixels are tested at once, exactly. (A box of a pixel
+    // or two, as most of a fine mesh's are, is quicker tested one sample at a time.)
+    const int groups = (x1 - x0) / kWidth + 1;
+    bool narrow = (x1 - x0 + 1) * (y1 - y0 + 1) > 2;
+    for (int i = 0; i < 3; ++i) {
+        const std::int64_t right = stepX[i] * (groups * kWidth - 1), down = stepY[i] * (y1 - y0);
+        const std::int64_t lo = rowStart[i] + std::min<std::int64_t>(0, right) +
+                                std::min<std::int64_t>(0, down) + lowest;
+        const std::int64_t hi = rowStart[i] + std::max<std::int64_t>(0, right) +
+                                std::max<std::int64_t>(0, down) + highest;
+        const std::int64_t groupStep = std::abs(stepX[i]) * kWidth;
+        narrow = narrow && lo >= std::numeric_limits<std::int32_t>::min() &&
+                 hi < std::numeric_limits<std::int32_t>::max() && // plus a bias of 1
+                 groupStep <= std::numeric_limits<std::int32_t>::max();
+    }
+    if (narrow) {
+        // The depth, as the scalar path below computes it, lane for lane: each edge value plus
+        // its bias to float (exact for the same integer), times its weight, summed left to right.
+        using Depths = stdx::rebind_simd_t<float, Ints>;
+        const Ints lane([](int i) { return i; });
+        Ints across[3], groupStep[3], bias[3];
+        Depths weight[3];
+        for (int i = 0; i < 3; ++i) {
+            across[i] = lane * Ints(std::int32_t(stepX[i]));
+            groupStep[i] = Ints(std::int32_t(stepX[i] * kWidth));
+            bias[i] = Ints(t.bias[i]);
+            weight[i] = Depths(depthWeight[i]);
+        }
+        for (int y = y0; y <= y1; ++y) {
+            VisibilitySample* row = &tile.samples[tile.index(x0, y, 0)];
+            for (int s = 0; s < n; ++s) {
+                Ints e[3];
+                for (int i = 0; i < 3; ++i)
+                    e[i] = Ints(std::int32_t(rowStart[i] + offsets[s * 3 + i])) + across[i];
+                for (int g = 0;; ++g) {
+                    const auto inside =
+                        ((e[0] | e[1] | e[2]) >= 0) && (lane <= x1 - x0 - g * kWidth);
+                    if (stdx::any_of(inside)) {
+                        const Depths depth =
+                            stdx::static_simd_cast<Depths>(e[0] + bias[0]) * weight[0] +
+                            stdx::static_simd_cast<Depths>(e[1] + bias[1]) * weight[1] +
+                            stdx::static_simd_cast<Depths>(e[2] + bias[2]) * weight[2];
+                        for (int k = stdx::find_first_set(inside); k < kWidth; ++k)
+                            if (inside[k])
+                                coverSample<test, cutOut>(t, id, depth[k], e[0][k], e[1][k],
+                                                          e[2][k], row[(g * kWidth + k) * n + s],
+                                                          counters, cutOuts);
+                    }
+                    if (g + 1 == groups)
+                        break; // (a step more might leave 32 bits)
+                    for (int i = 0; i < 3; ++i)
+                        e[i] += groupStep[i];
+                }
+            }
+            for (int i = 0; i < 3; ++i)
+                rowStart[i] += stepY[i];
+        }
+        return;
+    }
     for (int y = y0; y <= y1; ++y) {
         std::int64_t e[3] = {rowStart[0], rowStart[1], rowStart[2]};
         for (int x = x0; x <= x1; ++x) {
@@ -40,20 +129,11 @@ void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id,
                              e2 = e[2] + offsets[s * 3 + 2];
                 if ((e0 | e1 | e2) < 0)
                     continue;
-                ++counters.fragments;
                 // The bias moved the edge by one unit for the rule; depth uses true values.
-                float depth = float(e0 + t.bias[0]) * depthWeight[0] +
-                              float(e1 + t.bias[1]) * depthWeight[1] +
-                              float(e2 + t.bias[2]) * depthWeight[2];
-                if (test == DepthTest::Always || depth > out[s].depth) {
-                    if (cutOut &&
-                        cutOuts->hole(
-                            t.mesh, t.triangle,
-                            interpolate(t, e0 + t.bias[0], e1 + t.bias[1], e2 + t.bias[2]).bary))
-                        continue;
-                    out[s] = {depth, id};
-                    ++counters.depthTestPasses;
-                }
+                const float depth = float(e0 + t.bias[0]) * depthWeight[0] +
+                                    float(e1 + t.bias[1]) * depthWeight[1] +
+                                    float(e2 + t.bias[2]) * depthWeight[2];
+                coverSample<test, cutOut>(t, id, depth, e0, e1, e2, out[s], counters, cutOuts);
             }
             for (int i = 0; i < 3; ++i)
                 e[i] += stepX[i];

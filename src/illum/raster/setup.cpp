@@ -103,16 +103,7 @@ std::optional<ScreenTriangle> setupTriangle(const ClipVertex& a, const ClipVerte
 
 Interpolated interpolate(const ScreenTriangle& t, std::int64_t e0, std::int64_t e1,
                          std::int64_t e2) {
-    // Screen-space weights l_i = e_i / area2; perspective-correct weights l_i / w_i, renormalised.
-    double inverseArea = 1.0 / double(t.area2);
-    double q0 = double(e0) * inverseArea * t.invW[0];
-    double q1 = double(e1) * inverseArea * t.invW[1];
-    double q2 = double(e2) * inverseArea * t.invW[2];
-    double invW = q0 + q1 + q2;
-    double w = 1 / invW;
-    glm::dvec3 bary =
-        (q0 * glm::dvec3(t.bary[0]) + q1 * glm::dvec3(t.bary[1]) + q2 * glm::dvec3(t.bary[2])) * w;
-    return {glm::vec3(bary), float(w)};
+    return Interpolator(t).at(e0, e1, e2);
 }
 
 PixelFootprint pixelFootprint(const ScreenTriangle& t, const Interpolated& at) {

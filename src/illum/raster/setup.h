@@ -89,6 +89,32 @@ struct Interpolated {
 Interpolated interpolate(const ScreenTriangle& t, std::int64_t e0, std::int64_t e1,
                          std::int64_t e2);
 
+/// interpolate() for the samples of one triangle, its per-triangle terms computed once.
+class Interpolator {
+public:
+    explicit Interpolator(const ScreenTriangle& t)
+        : m_inverseArea(1.0 / double(t.area2)), m_invW{t.invW[0], t.invW[1], t.invW[2]},
+          m_bary{glm::dvec3(t.bary[0]), glm::dvec3(t.bary[1]), glm::dvec3(t.bary[2])} {}
+
+    /// interpolate(t, e0, e1, e2).
+    Interpolated at(std::int64_t e0, std::int64_t e1, std::int64_t e2) const {
+        // Screen-space weights l_i = e_i / area2; perspective-correct weights l_i / w_i,
+        // renormalised.
+        const double q0 = double(e0) * m_inverseArea * m_invW[0];
+        const double q1 = double(e1) * m_inverseArea * m_invW[1];
+        const double q2 = double(e2) * m_inverseArea * m_invW[2];
+        const double invW = q0 + q1 + q2;
+        const double w = 1 / invW;
+        const glm::dvec3 bary = (q0 * m_bary[0] + q1 * m_bary[1] + q2 * m_bary[2]) * w;
+        return {glm::vec3(bary), float(w)};
+    }
+
+private:
+    double m_inverseArea;
+    float m_invW[3];
+    glm::dvec3 m_bary[3];
+};
+
 /// The pixel footprint of a sample of `t` where interpolate() gave `at`: its barycentrics'
 /// derivatives along the screen.
 PixelFootprint pixelFootprint(const ScreenTriangle& t, const Interpolated& at);

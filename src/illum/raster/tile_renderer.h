@@ -6,6 +6,7 @@
 
 #include <concepts>
 #include <functional>
+#include <optional>
 
 #include "core/stats.h"
 #include "image/image.h"
@@ -80,6 +81,11 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Cam
                     store(targets[i], out[i]);
                 lanes.count = 0;
             };
+            // Neighbouring samples mostly see one triangle: its terms are looked up once a run.
+            std::uint32_t seen = kNoTriangle;
+            const ScreenTriangle* triangle = nullptr;
+            std::optional<Interpolator> interpolator;
+            bool inLanes = false;
             std::size_t slot = 0;
             for (int y = tile.y0; y < tile.y1; ++y) {
                 for (int x = tile.x0; x < tile.x1; ++x) {
@@ -89,11 +95,17 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Cam
                             store(target(slot, x, y), options.background);
                             continue;
                         }
-                        const ScreenTriangle& t = binned[sample.triangle];
+                        if (sample.triangle != seen) {
+                            seen = sample.triangle;
+                            triangle = &binned[seen];
+                            interpolator.emplace(*triangle);
+                            inLanes = shader.shadesInLanes(triangle->mesh);
+                        }
+                        const ScreenTriangle& t = *triangle;
                         std::int64_t e[3];
                         edgesAt(t, x, y, pattern[s], e);
-                        const Interpolated at = interpolate(t, e[0], e[1], e[2]);
-                        if (shader.shadesInLanes(t.mesh)) {
+                        const Interpolated at = interpolator->at(e[0], e[1], e[2]);
+                        if (inLanes) {
                             if (lanes.count > 0 && lanes.mesh != t.mesh)
                                 flush();
                             const int i = lanes.count++;
