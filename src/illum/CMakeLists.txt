@@ -8,6 +8,7 @@ add_library(illum
     core/stats.cpp
     image/compare.cpp
     image/exr_writer.cpp
+    image/image.cpp
     image/image_writer.cpp
     image/output_file.cpp
     image/png_writer.cpp
