@@ -3,13 +3,17 @@
 // In: visible samples' triangles, barycentrics and depths. Out: nothing; a plain record.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <experimental/simd>
 
 #include "core/types.h"
 
 namespace illum {
 
-inline constexpr int kLanes = 8;
+/// Samples gathered for the shader at once: 8, or the machine's SIMD width of floats where that
+/// is wider (16 under AVX-512), so that a batch is always whole registers.
+inline constexpr int kLanes = std::max(8, int(std::experimental::native_simd<float>::size()));
 
 /// Up to kLanes camera samples of one mesh, all seen from the eye.
 struct SampleLanes {

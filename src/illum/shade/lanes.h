@@ -17,8 +17,9 @@ namespace illum {
 
 namespace stdx = std::experimental;
 
-// The machine's own width (4 lanes with SSE2), whose operations GCC inlines; a batch of kLanes
-// samples is lit kLanes / Floats::size() registers at a time.
+// The machine's own width (4 lanes with SSE2, 16 with AVX-512), whose operations GCC inlines; a
+// batch of kLanes samples (a multiple of it at any width) is lit kLanes / Floats::size()
+// registers at a time.
 using Floats = stdx::native_simd<float>;
 using FloatMask = stdx::native_simd_mask<float>;
 static_assert(kLanes % Floats::size() == 0);
