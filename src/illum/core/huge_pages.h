@@ -11,6 +11,12 @@
 
 namespace illum {
 
+/// Asks the kernel to back the whole 2 MiB pages inside [data, data + bytes) with huge pages,
+/// before anything touches them (a framebuffer of 1920 x 1080 floats is 24 MiB: 12 faults rather
+/// than 6,000). Only advice: where transparent huge pages are off, or on another system, nothing
+/// changes but the fault count.
+void adviseHugePages(void* data, std::size_t bytes);
+
 /// At least `bytes` of memory aligned to a cache line (64 bytes), its whole 2 MiB pages in huge
 /// pages where the kernel grants them. Never null (throws std::bad_alloc). Free it with
 /// freeLarge.

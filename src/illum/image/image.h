@@ -16,7 +16,8 @@ struct Image {
 
     Image() = default;
     /// Every pixel `fill`. A large image's memory is asked for in huge pages where the system
-    /// offers them (image.cpp), so that its first touch costs a few page faults, not thousands.
+    /// offers them (core/huge_pages.h), so that its first touch costs a few page faults, not
+    /// thousands.
     Image(int w, int h, Colour fill = Colour(0));
     Colour& at(int x, int y) { return pixels[std::size_t(y) * width + x]; }
     const Colour& at(int x, int y) const { return pixels[std::size_t(y) * width + x]; }
