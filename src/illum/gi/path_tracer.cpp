@@ -305,7 +305,7 @@ Image renderPathTraced(const Scene& scene, const RenderOptions& options, Stats& 
     constexpr int kRows = 8; // a band of rows per task
     const int bands = (options.height + kRows - 1) / kRows;
     std::vector<RayCounts> rays(bands);
-    std::vector<std::int64_t> dropped(bands); // samples not finite, left out of their pixel
+    std::vector<std::int64_t> dropped(bands); // samples not finite, counted as black
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -366,8 +366,8 @@ Image renderPathTraced(const Scene& scene, const RenderOptions& options, Stats& 
         notFinite += d;
     if (notFinite > 0)
         stats.warnings.push_back(std::to_string(notFinite) +
-                                 " path samples were not finite (NaN or infinite) and were left "
-                                 "out of their pixels' means");
+                                 " path samples were not finite (NaN or infinite) and were "
+                                 "counted as black in their pixels' means");
     stats.addStage("path trace", timer.ms());
     if (options.timeLimit > 0) {
         char seconds[32];
