@@ -118,6 +118,71 @@ TEST(PathTracer, DirectLightEqualsTheLocalModel) {
     EXPECT_LT(worst, 0.01f);
 }
 
+// The fraction of pixels whose channels are all within `tolerance` of `reference`'s (relative,
+// over at least 0.01).
+double fractionWithin(const Image& image, const Image& reference, float tolerance) {
+    std::size_t close = 0;
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+        bool all = true;
+        for (int c = 0; c < 3; ++c)
+            all = all && std::abs(image.pixels[i][c] - reference.pixels[i][c]) <=
+                             tolerance * std::max(0.01f, reference.pixels[i][c]);
+        close += all;
+    }
+    return double(close) / double(image.pixels.size());
+}
+
+// Maps and vertex colours modulate a path's material as they do the local model's Phong
+// shading: direct light alone (max_depth 1) on a diffuse floor then gives the local picture,
+// here under a checker colour map (nearest: its edge pixels differ by where their samples
+// fall), a normal map tilting every normal alike, and vertex colours varying across the floor.
+// Each mapped picture is far from the plain one, so a tracer reading no map fails.
+TEST(PathTracer, MapsAndVertexColoursModulateAsInTheLocalModel) {
+    // A diffuse floor whose material adds `maps`, naming the textures `textures` defines.
+    auto floor = [](const std::string& textures, const std::string& maps) {
+        return test::sceneFileFromJson(R"({
+          "image": {"width": 32, "height": 24},
+          "camera": {"eye": [0, 3, 3], "target": [0, 0, 0], "fov": 40},
+          "render": {"samples": 32, "max_depth": 1, "shading": "phong"},
+          "textures": {)" + textures + R"(},
+          "materials": {"floor": {"color": [0.9, 0.6, 0.3], "ka": 0, "kd": 0.8)" +
+                                       maps + R"(}},
+          "lights": [{"type": "point", "position": [0.5, 3, 0.5], "color": [4, 4, 4],
+                      "attenuation": "inverse-square"}],
+          "objects": [{"plane": {"size": 8, "segments": 8}, "material": "floor"}]})");
+    };
+    SceneFile coloured = floor("", "");
+    RenderOptions path = coloured.options;
+    path.gi = Gi::Path;
+    const Image plain = light(coloured, path);
+    Mesh& mesh = coloured.scene.meshes.at(0);
+    ASSERT_GT(mesh.positions.size(), 4u);
+    mesh.colours.clear();
+    for (const Point3& p : mesh.positions)
+        mesh.colours.push_back({0.5f + p.x / 8, 1, 0.5f - p.z / 8, 1});
+    const SceneFile cases[] = {
+        floor(R"("checks": {"checker": {"colors": [[1, 0.2, 0.2], [0.2, 0.3, 1]], "squares": 4},
+                            "filter": "nearest"})",
+              R"(, "color_map": "checks")"),
+        floor(R"("tilt": {"checker": {"colors": [[0.85, 0.5, 0.8], [0.85, 0.5, 0.8]],
+                                      "squares": 1}})",
+              R"(, "normal_map": "tilt")"),
+        coloured};
+    for (const SceneFile& file : cases) {
+        SCOPED_TRACE(&file - cases);
+        const Image local = light(file, file.options);
+        const Image traced = light(file, path);
+        double apart = 0;
+        for (int c = 0; c < 3; ++c) {
+            ASSERT_GT(meanOf(local, c), 0.02);
+            EXPECT_NEAR(meanOf(traced, c), meanOf(local, c), 5e-3 * meanOf(local, c));
+            apart = std::max(apart, std::abs(meanOf(plain, c) / meanOf(local, c) - 1));
+        }
+        EXPECT_GT(apart, 0.1);
+        EXPECT_GT(fractionWithin(traced, local, 0.02f), 0.85);
+    }
+}
+
 TEST(PathTracer, SameBytesOnAnyThreadCount) {
     const SceneFile file = loadScene(kCornell);
     RenderOptions options = cornellOptions(file, 20, 3);

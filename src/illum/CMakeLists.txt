@@ -36,6 +36,7 @@ add_library(illum
     texture/sampler.cpp
     texture/texture.cpp
     shade/lighting.cpp
+    shade/mapped_material.cpp
     shade/bump.cpp
     shade/surface_shader.cpp
     shade/terms.cpp

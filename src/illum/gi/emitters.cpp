@@ -4,6 +4,7 @@
 
 #include "core/colour.h"
 #include "gi/sampling.h"
+#include "shade/mapped_material.h"
 
 namespace illum {
 
@@ -49,8 +50,12 @@ EmitterPoint Emitters::sampleTriangle(double pick, glm::vec2 u) const {
     const auto& c = mesh.triangles[e.triangle];
     const Point3 a = mesh.positions[c[0]], b = mesh.positions[c[1]], d = mesh.positions[c[2]];
     const glm::vec3 w = uniformTriangle(u);
-    return {w[0] * a + w[1] * b + w[2] * d, glm::normalize(glm::cross(b - a, d - a)),
-            m_scene.materials[std::size_t(mesh.material)].ke, m_meshPdf[std::size_t(e.mesh)]};
+    const Material& material = m_scene.materials[std::size_t(mesh.material)];
+    const Colour radiance =
+        material.maps.ke ? material.ke * lookUp(material.maps, uvAt(mesh, e.triangle, w), {}).ke
+                         : material.ke;
+    return {w[0] * a + w[1] * b + w[2] * d, glm::normalize(glm::cross(b - a, d - a)), radiance,
+            m_meshPdf[std::size_t(e.mesh)]};
 }
 
 float Emitters::trianglePdfArea(int mesh) const {

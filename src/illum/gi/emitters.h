@@ -24,7 +24,8 @@ namespace illum {
 inline constexpr float kLightPower = glm::pi<float>();
 
 /// A point drawn on an emissive triangle: where, its unit geometric normal, the radiance it
-/// emits and the density per unit area it was drawn with.
+/// emits (ke, times its ke map there at the finest level) and the density per unit area it was
+/// drawn with.
 struct EmitterPoint {
     Point3 point;
     Normal3 normal;

@@ -15,7 +15,9 @@
 #include "gi/sampling.h"
 #include "ray/bvh.h"
 #include "ray/camera_rays.h"
+#include "shade/bump.h"
 #include "shade/lighting.h"
+#include "shade/mapped_material.h"
 #include "shade/surface_shader.h"
 
 namespace illum {
@@ -54,7 +56,12 @@ public:
                 m_deltaLights.push_back(i);
         }
         for (const Mesh& mesh : scene.meshes)
-            m_flat.push_back(mesh.shading.value_or(options.shading) == Shading::Flat);
+            m_surfaces.push_back(surfaceOf(mesh, options));
+        for (Material plain : scene.materials) {
+            plain.name.clear();
+            plain.maps = {};
+            m_plain.push_back(std::move(plain));
+        }
     }
 
     // The radiance arriving at the eye along `ray` (t in (tMin, tMax), in its own units) for
@@ -65,7 +72,8 @@ public:
                  RayCounts& rays) const {
         const PathRng rng(pixel, sample);
         Colour light(0), throughput(1);
-        Arrival from; // how the path arrived: a camera ray (or a delta lobe) is not weighed
+        Material mapped; // the material of a hit whose maps or vertex colours modulate it
+        Arrival from;    // how the path arrived: a camera ray (or a delta lobe) is not weighed
         for (int bounce = 0;; ++bounce) {
             const std::optional<Hit> hit = m_bvh.intersect(ray, tMin, tMax);
             light += throughput * areaLightsMet(ray, tMin, hit ? hit->t : tMax, from);
@@ -73,7 +81,7 @@ public:
                 light += throughput * m_background;
                 break;
             }
-            const std::optional<PathVertex> at = vertexAt(*hit, ray);
+            const std::optional<PathVertex> at = vertexAt(*hit, ray, mapped);
             if (!at)
                 break;
             if (at->material->ke != Colour(0))
@@ -147,7 +155,28 @@ private:
         Point3 position;
     };
 
-    std::optional<PathVertex> vertexAt(const Hit& hit, const Ray& ray) const {
+    // What a mesh's hits need beyond its material: whether it is shaded flat (with the geometric
+    // normal), whether maps or vertex colours modulate it, and its vertices' dP/du and dP/dv
+    // where a map bumps it (not flat).
+    struct MeshSurface {
+        bool flat = false;
+        bool mapped = false;
+        std::vector<SurfaceDerivatives> derivatives;
+    };
+
+    MeshSurface surfaceOf(const Mesh& mesh, const RenderOptions& options) const {
+        const MaterialMaps& maps = m_scene.materials[std::size_t(mesh.material)].maps;
+        MeshSurface s;
+        s.flat = mesh.shading.value_or(options.shading) == Shading::Flat;
+        s.mapped = maps.any() || !mesh.colours.empty();
+        if (maps.bumpy() && !s.flat)
+            s.derivatives = vertexDerivatives(mesh);
+        return s;
+    }
+
+    // The path vertex of a hit; where the mesh is mapped, its material is written to `mapped`,
+    // which the vertex then points to.
+    std::optional<PathVertex> vertexAt(const Hit& hit, const Ray& ray, Material& mapped) const {
         const Mesh& mesh = m_scene.meshes[std::size_t(hit.mesh)];
         const auto& corners = mesh.triangles[hit.triangle];
         const Point3 p0 = mesh.positions[corners[0]], p1 = mesh.positions[corners[1]],
@@ -159,16 +188,48 @@ private:
         const Normal3 geometric = crossed / area;
         const Vector3 d = glm::normalize(ray.direction);
         const bool front = glm::dot(geometric, d) < 0;
-        const std::optional<SurfacePoint> at =
-            interpolatedPoint(mesh, {hit.mesh, hit.triangle, hit.bary, front, ray});
+        const SurfaceHit surface{hit.mesh, hit.triangle, hit.bary, front, ray};
+        const std::optional<SurfacePoint> at = interpolatedPoint(mesh, surface);
         if (!at)
             return std::nullopt;
-        return PathVertex{&m_scene.materials[std::size_t(mesh.material)],
-                          geometric,
-                          m_flat[std::size_t(hit.mesh)] ? geometric : at->normal,
-                          d,
-                          front,
-                          at->position};
+        const MeshSurface& s = m_surfaces[std::size_t(hit.mesh)];
+        PathVertex v{&m_scene.materials[std::size_t(mesh.material)],
+                     geometric,
+                     s.flat ? geometric : at->normal,
+                     d,
+                     front,
+                     at->position};
+        if (s.mapped) {
+            const TexCoord uv = interpolatedUv(mesh, surface);
+            mapped = mappedAt(mesh, s, hit, uv);
+            v.material = &mapped;
+            if (!s.derivatives.empty())
+                v.shading = bumpedAt(mesh, s, surface, uv, at->normal);
+        }
+        return v;
+    }
+
+    // The mesh's coefficients times its maps at `uv` (the finest level: a pixel's many samples
+    // filter them) and its vertex colours (a flat face's the mean of its corners', as the local
+    // model takes them).
+    Material mappedAt(const Mesh& mesh, const MeshSurface& s, const Hit& hit, TexCoord uv) const {
+        const std::size_t material = std::size_t(mesh.material);
+        MapValues map = lookUp(m_scene.materials[material].maps, uv, {});
+        const glm::vec3 b = s.flat ? glm::vec3(1.0f / 3) : hit.bary;
+        map.colour *= Colour(vertexColourAt(mesh, hit.triangle, b));
+        return mapped(m_plain[material], map);
+    }
+
+    // The unit shading normal tilted by the mesh's bump or normal map at `uv`, as the local
+    // model's Phong shading tilts it; `unit`, the untilted one, where the tilt leaves no length.
+    Normal3 bumpedAt(const Mesh& mesh, const MeshSurface& s, const SurfaceHit& hit, TexCoord uv,
+                     Normal3 unit) const {
+        const SurfaceDerivatives d =
+            interpolatedDerivatives(s.derivatives, mesh.triangles[hit.triangle], hit.bary);
+        const Normal3 bumped = bumpedNormal(m_scene.materials[std::size_t(mesh.material)].maps,
+                                            interpolatedNormal(mesh, hit), d, uv, {});
+        const float length = glm::length(bumped);
+        return length > 0 ? bumped / length : unit;
     }
 
     // What the emissive surface at `at` sends back along the ray.
@@ -257,7 +318,8 @@ private:
     int m_maxDepth;
     float m_offset;
     std::vector<std::size_t> m_areaLights, m_deltaLights;
-    std::vector<bool> m_flat; // per mesh: flat shading, so the geometric normal shades
+    std::vector<MeshSurface> m_surfaces; // per mesh
+    std::vector<Material> m_plain;       // per material: its coefficients without name or maps
 };
 
 void warn(const Scene& scene, Stats& stats) {
@@ -269,20 +331,12 @@ void warn(const Scene& scene, Stats& stats) {
                 "ambient term stands for");
             break;
         }
-    bool textured = false;
-    for (const Mesh& mesh : scene.meshes) {
-        const Material& m = scene.materials[std::size_t(mesh.material)];
-        textured = textured || m.maps.any() || !mesh.colours.empty();
-    }
     for (const Material& m : scene.materials)
         if (makesEnergy(m))
             stats.warnings.push_back(
                 "material \"" + m.name +
                 "\": kd Od + ks + translucency + reflectivity + transparency exceed 1, so the "
                 "path tracer scales them down together to reflect no more light than arrives");
-    if (textured)
-        stats.warnings.push_back("--gi path reads no texture maps or vertex colours yet: those "
-                                 "materials are path traced with their plain coefficients");
 }
 
 } // namespace

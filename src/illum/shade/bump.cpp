@@ -36,6 +36,15 @@ std::vector<SurfaceDerivatives> vertexDerivatives(const Mesh& mesh) {
     return sums;
 }
 
+SurfaceDerivatives interpolatedDerivatives(const std::vector<SurfaceDerivatives>& derivatives,
+                                           const std::array<std::uint32_t, 3>& corners,
+                                           glm::vec3 bary) {
+    const SurfaceDerivatives &d0 = derivatives[corners[0]], &d1 = derivatives[corners[1]],
+                             &d2 = derivatives[corners[2]];
+    return {bary[0] * d0.dpdu + bary[1] * d1.dpdu + bary[2] * d2.dpdu,
+            bary[0] * d0.dpdv + bary[1] * d1.dpdv + bary[2] * d2.dpdv};
+}
+
 namespace {
 
 // A map's value at uv, placed by its offset and scale.

@@ -5,6 +5,8 @@
 // coordinate. Out: the tilted shading normal; warnings where a shading mode cannot show it.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,12 @@ struct SurfaceDerivatives {
 /// their areas (each triangle's from its corners' positions and texture coordinates, Lengyel
 /// 2001). Zero where no triangle's texture coordinates span an area (a mesh without them).
 std::vector<SurfaceDerivatives> vertexDerivatives(const Mesh& mesh);
+
+/// dP/du and dP/dv at barycentrics `bary` of the triangle with vertices `corners`, interpolated
+/// from its vertices' `derivatives` (vertexDerivatives()).
+SurfaceDerivatives interpolatedDerivatives(const std::vector<SurfaceDerivatives>& derivatives,
+                                           const std::array<std::uint32_t, 3>& corners,
+                                           glm::vec3 bary);
 
 /// The shading normal `normal` (interpolated, not yet unit length) tilted by the maps at `uv`
 /// over the frame `d`, not yet unit length; `normal` itself, bit for bit, where the maps tilt

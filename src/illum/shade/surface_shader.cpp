@@ -83,43 +83,6 @@ UvFootprint uvFootprint(const Mesh& mesh, const SurfaceHit& hit, int samples) {
             share * (f.dBaryDy[0] * uv[0] + f.dBaryDy[1] * uv[1] + f.dBaryDy[2] * uv[2])};
 }
 
-namespace {
-
-// A material's coefficients times the maps' values.
-Material mapped(Material surface, const MapValues& map) {
-    surface.colour *= map.colour;
-    surface.ka *= map.ka;
-    surface.kd *= map.kd;
-    surface.ks *= map.ks;
-    surface.ke *= map.ke;
-    surface.shininess *= map.shininess;
-    return surface;
-}
-
-MapValues lookUp(const MaterialMaps& maps, TexCoord uv, UvFootprint footprint) {
-    auto at = [&](const TextureMap& map) {
-        const UvFootprint scaled{footprint.dx * map.scale, footprint.dy * map.scale};
-        return glm::vec4(
-            sampleTexture(*map.texture, map.sampling, uv * map.scale + map.offset, scaled));
-    };
-    MapValues v;
-    if (maps.colour)
-        v.colour = Colour(at(maps.colour));
-    if (maps.ka)
-        v.ka = Colour(at(maps.ka));
-    if (maps.kd)
-        v.kd = Colour(at(maps.kd));
-    if (maps.ks)
-        v.ks = Colour(at(maps.ks));
-    if (maps.ke)
-        v.ke = Colour(at(maps.ke));
-    if (maps.shininess)
-        v.shininess = at(maps.shininess).r;
-    return v;
-}
-
-} // namespace
-
 SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
                              const LightVisibility* shadows, const Bvh* bvh)
     : m_scene(scene), m_shadows(shadows), m_observer(options.observer),
@@ -350,12 +313,8 @@ std::optional<SurfacePoint> SurfaceShader::phongPoint(const SurfaceHit& hit, Tex
     if (!s.derivatives.empty()) {
         // Tilted before it is made unit length, as interpolatedPoint() does: a map that tilts
         // nothing leaves the normal bit for bit.
-        const auto& t = m.triangles[hit.triangle];
-        const SurfaceDerivatives &d0 = s.derivatives[t[0]], &d1 = s.derivatives[t[1]],
-                                 &d2 = s.derivatives[t[2]];
-        const glm::vec3 b = hit.bary;
-        const SurfaceDerivatives d{b[0] * d0.dpdu + b[1] * d1.dpdu + b[2] * d2.dpdu,
-                                   b[0] * d0.dpdv + b[1] * d1.dpdv + b[2] * d2.dpdv};
+        const SurfaceDerivatives d =
+            interpolatedDerivatives(s.derivatives, m.triangles[hit.triangle], hit.bary);
         const Normal3 bumped = bumpedNormal(m_scene.materials[m.material].maps,
                                             interpolatedNormal(m, hit), d, uv, footprint);
         const float length = glm::length(bumped);

@@ -14,16 +14,11 @@
 #include "scene/scene.h"
 #include "shade/bump.h"
 #include "shade/lighting.h"
+#include "shade/mapped_material.h"
 #include "shade/sample_observer.h"
 #include "shade/terms.h"
 
 namespace illum {
-
-/// The value of each texture map of a material at a hit: 1 where there is none.
-struct MapValues {
-    Colour colour{1}, ka{1}, kd{1}, ks{1}, ke{1};
-    float shininess = 1;
-};
 
 /// Shades points on the scene's triangles, seen from the origin of the ray that found them, so
 /// one call shades a camera sample or a secondary ray. Flat colours (lit at each triangle's

@@ -1,0 +1,25 @@
+// A material's texture maps at a point: the value of each map, and the coefficients they make.
+// In: a material's maps, a texture coordinate and its footprint. Out: the mapped coefficients
+// that the local model (shade/surface_shader.h) and the path tracer (gi/path_tracer.h) light.
+#pragma once
+
+#include "core/types.h"
+#include "scene/material.h"
+
+namespace illum {
+
+/// The value of each texture map of a material at a hit: 1 where there is none.
+struct MapValues {
+    Colour colour{1}, ka{1}, kd{1}, ks{1}, ke{1};
+    float shininess = 1;
+};
+
+/// Each of `maps`' colour and coefficient maps at `uv`, filtered over `footprint` (zero: the
+/// finest level); its bump, normal and alpha maps are read elsewhere.
+MapValues lookUp(const MaterialMaps& maps, TexCoord uv, UvFootprint footprint);
+
+/// A material's coefficients times the maps' values: Od, ka, kd, ks, ke per channel, n by the
+/// shininess map's first channel.
+Material mapped(Material surface, const MapValues& map);
+
+} // namespace illum
