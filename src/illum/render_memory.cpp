@@ -141,14 +141,16 @@ std::uint64_t cameraBinEntries(const Scene& scene, const RenderOptions& options)
                       cameraPlanes(scene));
 }
 
-// raster/vertex + raster/assemble + raster/tile_renderer: clip-space vertices, screen triangles
-// (clipping can cut one into several), their bin entries, per chunk a list per tile, and per
-// thread a tile's visibility buffer and its samples' colours.
+// raster/vertex + raster/assemble + raster/tile_renderer: clip-space vertices and, per vertex,
+// assembly's clip code and projection (its MeshVertices), screen triangles (clipping can cut one
+// into several), their bin entries, per chunk a list per tile, and per thread a tile's
+// visibility buffer and its samples' colours.
 std::uint64_t rasterBytes(const Counts& c, std::uint64_t binEntries, std::uint64_t width,
                           std::uint64_t height, std::uint64_t samples, std::uint64_t threads) {
     const std::uint64_t chunks = (c.triangles + kChunkTriangles - 1) / kChunkTriangles;
-    return c.vertices * sizeof(Point4) + c.triangles * 2 * sizeof(ScreenTriangle) +
-           binEntries * kBinEntryBytes + chunks * tilesOf(width, height) * kTileListBytes +
+    return c.vertices * (sizeof(Point4) + sizeof(unsigned) + sizeof(ScreenVertex)) +
+           c.triangles * 2 * sizeof(ScreenTriangle) + binEntries * kBinEntryBytes +
+           chunks * tilesOf(width, height) * kTileListBytes +
            threads * kTileSize * kTileSize * samples * (sizeof(VisibilitySample) + sizeof(Colour));
 }
 
