@@ -32,8 +32,8 @@ struct Assembly {
     float guard = guardBand(viewport);
     DepthKey key = depth.onW ? DepthKey::InverseW : DepthKey::NdcZ;
 
-    // Culls, clips, sets up and bins a triangle.
-    void draw(Chunk& chunk, const ClipTriangle& t) const {
+    // Culls, clips, sets up and bins a clip-space triangle.
+    void clipSetUpAndBin(Chunk& chunk, const ClipTriangle& t) const {
         const auto& v = t.corners;
         if (outcode(v[0].position, depth) & outcode(v[1].position, depth) &
             outcode(v[2].position, depth)) {
@@ -60,8 +60,8 @@ struct Assembly {
     }
 
     // Sets up and bins a whole triangle that needs no clipping, its corners projected already.
-    void draw(Chunk& chunk, const ScreenVertex (&corners)[3], std::int32_t mesh,
-              std::uint32_t triangle) const {
+    void setUpAndBin(Chunk& chunk, const ScreenVertex (&corners)[3], std::int32_t mesh,
+                     std::uint32_t triangle) const {
         static const glm::vec3 kCorners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
         if (auto screen = setupTriangle(corners, kCorners, viewport, mesh, triangle, samples))
             bin(chunk, *screen, grid);
@@ -164,9 +164,9 @@ BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vec
         } else if (!needsClipping(a, b, c)) {
             const ScreenVertex screen[3] = {mesh.screen[corners[0]], mesh.screen[corners[1]],
                                             mesh.screen[corners[2]]};
-            assembly.draw(chunk, screen, m, triangle);
+            assembly.setUpAndBin(chunk, screen, m, triangle);
         } else {
-            assembly.draw(chunk, sceneTriangle(scene, clip, m, triangle));
+            assembly.clipSetUpAndBin(chunk, sceneTriangle(scene, clip, m, triangle));
         }
     };
     return assemble(count, draw, grid, threads, stats);
@@ -177,8 +177,9 @@ BinnedTriangles assembleTriangles(const std::vector<ClipTriangle>& triangles, Vi
                                   Stats& stats, SampleBox samples) {
     const Assembly assembly{viewport, depth, grid, samples};
     return assemble(
-        triangles.size(), [&](Chunk& chunk, std::size_t i) { assembly.draw(chunk, triangles[i]); },
-        grid, threads, stats);
+        triangles.size(),
+        [&](Chunk& chunk, std::size_t i) { assembly.clipSetUpAndBin(chunk, triangles[i]); }, grid,
+        threads, stats);
 }
 
 std::vector<ClipTriangle> clipTriangles(const Scene& scene,
