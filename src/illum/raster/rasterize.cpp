@@ -30,99 +30,129 @@ void coverSample(const ScreenTriangle& t, std::uint32_t id, float depth, std::in
     }
 }
 
-template <DepthTest test, bool cutOut>
-void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id,
-                       const std::vector<SampleOffset>& pattern, std::vector<std::int64_t>& offsets,
-                       TileBuffer& tile, RasterCounters& counters, const CutOuts* cutOuts) {
-    const int n = int(pattern.size());
-    const int x0 = std::max(t.minX, tile.x0), x1 = std::min(t.maxX, tile.x1 - 1);
-    const int y0 = std::max(t.minY, tile.y0), y1 = std::min(t.maxY, tile.y1 - 1);
-    if (x0 > x1 || y0 > y1)
-        return;
+// A triangle's terms over its box within one tile: the box, the edge functions' steps per pixel,
+// their values at the box's first pixel's corner and at each sample relative to a pixel's corner
+// (bias included), and the depth's weights.
+struct BoxInTile {
+    int x0, x1, y0, y1; // inclusive
     std::int64_t stepX[3], stepY[3];
-    std::int64_t lowest = 0, highest = 0; // of the offsets below
+    std::int64_t rowStart[3];     // at (x0, y0)'s corner
+    const std::int64_t* offsets;  // [s * 3 + i]: edge i at sample s, less its bias
+    std::int64_t lowest, highest; // of the offsets
+    float depthWeight[3];
+};
+
+// The triangle's box within the tile and its terms; false if the box is empty.
+bool boxInTile(const ScreenTriangle& t, const TileBuffer& tile,
+               const std::vector<SampleOffset>& pattern, std::vector<std::int64_t>& offsets,
+               BoxInTile& box) {
+    box.x0 = std::max(t.minX, tile.x0), box.x1 = std::min(t.maxX, tile.x1 - 1);
+    box.y0 = std::max(t.minY, tile.y0), box.y1 = std::min(t.maxY, tile.y1 - 1);
+    if (box.x0 > box.x1 || box.y0 > box.y1)
+        return false;
+    const int n = int(pattern.size());
+    box.lowest = 0, box.highest = 0;
     for (int i = 0; i < 3; ++i) {
-        stepX[i] = t.stepX(i) * kSubpixel;
-        stepY[i] = t.stepY(i) * kSubpixel;
+        box.stepX[i] = t.stepX(i) * kSubpixel;
+        box.stepY[i] = t.stepY(i) * kSubpixel;
         for (int s = 0; s < n; ++s) { // edge value at sample s relative to the pixel's corner
             const std::int64_t o =
                 t.stepX(i) * pattern[s].x + t.stepY(i) * pattern[s].y - t.bias[i];
             offsets[s * 3 + i] = o;
-            lowest = std::min(lowest, o), highest = std::max(highest, o);
+            box.lowest = std::min(box.lowest, o), box.highest = std::max(box.highest, o);
         }
+        box.rowStart[i] =
+            t.edge(i, std::int64_t(box.x0) * kSubpixel, std::int64_t(box.y0) * kSubpixel);
     }
+    box.offsets = offsets.data();
     // The depth key = sum e_i * depth_i / area2 is linear in the edge functions.
     const double inverseArea = 1.0 / double(t.area2);
-    const float depthWeight[3] = {float(t.depth[0] * inverseArea), float(t.depth[1] * inverseArea),
-                                  float(t.depth[2] * inverseArea)};
-    std::int64_t rowStart[3];
     for (int i = 0; i < 3; ++i)
-        rowStart[i] = t.edge(i, std::int64_t(x0) * kSubpixel, std::int64_t(y0) * kSubpixel);
+        box.depthWeight[i] = float(t.depth[i] * inverseArea);
+    return true;
+}
 
-    // Edge values are linear, so over the box, widened to whole groups of kWidth pixels, they
-    // are largest and smallest at its corners: where those fit in 32 bits, so does every value
-    // the lanes step through, and kWidth pixels are tested at once, exactly. (A box of a pixel
-    // or two, as most of a fine mesh's are, is quicker tested one sample at a time.)
-    const int groups = (x1 - x0) / kWidth + 1;
-    bool narrow = (x1 - x0 + 1) * (y1 - y0 + 1) > 2;
+// Whether the lanes take the box: edge values are linear, so over the box, widened to whole
+// groups of kWidth pixels, they are largest and smallest at its corners; where those fit in 32
+// bits, so does every value the lanes step through, and kWidth pixels are tested at once,
+// exactly. (A box of one or two pixels, as most of a fine mesh's are, is quicker tested one
+// sample at a time.)
+bool fitsInLanes(const BoxInTile& box) {
+    if ((box.x1 - box.x0 + 1) * (box.y1 - box.y0 + 1) <= 2)
+        return false;
+    const int groups = (box.x1 - box.x0) / kWidth + 1;
     for (int i = 0; i < 3; ++i) {
-        const std::int64_t right = stepX[i] * (groups * kWidth - 1), down = stepY[i] * (y1 - y0);
-        const std::int64_t lo = rowStart[i] + std::min<std::int64_t>(0, right) +
-                                std::min<std::int64_t>(0, down) + lowest;
-        const std::int64_t hi = rowStart[i] + std::max<std::int64_t>(0, right) +
-                                std::max<std::int64_t>(0, down) + highest;
-        const std::int64_t groupStep = std::abs(stepX[i]) * kWidth;
-        narrow = narrow && lo >= std::numeric_limits<std::int32_t>::min() &&
-                 hi < std::numeric_limits<std::int32_t>::max() && // plus a bias of 1
-                 groupStep <= std::numeric_limits<std::int32_t>::max();
+        const std::int64_t right = box.stepX[i] * (groups * kWidth - 1),
+                           down = box.stepY[i] * (box.y1 - box.y0);
+        const std::int64_t lo = box.rowStart[i] + std::min<std::int64_t>(0, right) +
+                                std::min<std::int64_t>(0, down) + box.lowest;
+        const std::int64_t hi = box.rowStart[i] + std::max<std::int64_t>(0, right) +
+                                std::max<std::int64_t>(0, down) + box.highest;
+        const std::int64_t groupStep = std::abs(box.stepX[i]) * kWidth;
+        if (lo < std::numeric_limits<std::int32_t>::min() ||
+            hi >= std::numeric_limits<std::int32_t>::max() || // plus a bias of 1
+            groupStep > std::numeric_limits<std::int32_t>::max())
+            return false;
     }
-    if (narrow) {
-        // The depth, as the scalar path below computes it, lane for lane: each edge value plus
-        // its bias to float (exact for the same integer), times its weight, summed left to right.
-        using Depths = stdx::rebind_simd_t<float, Ints>;
-        const Ints lane([](int i) { return i; });
-        Ints across[3], groupStep[3], bias[3];
-        Depths weight[3];
-        for (int i = 0; i < 3; ++i) {
-            across[i] = lane * Ints(std::int32_t(stepX[i]));
-            groupStep[i] = Ints(std::int32_t(stepX[i] * kWidth));
-            bias[i] = Ints(t.bias[i]);
-            weight[i] = Depths(depthWeight[i]);
-        }
-        for (int y = y0; y <= y1; ++y) {
-            VisibilitySample* row = &tile.samples[tile.index(x0, y, 0)];
-            for (int s = 0; s < n; ++s) {
-                Ints e[3];
-                for (int i = 0; i < 3; ++i)
-                    e[i] = Ints(std::int32_t(rowStart[i] + offsets[s * 3 + i])) + across[i];
-                for (int g = 0;; ++g) {
-                    const auto inside =
-                        ((e[0] | e[1] | e[2]) >= 0) && (lane <= x1 - x0 - g * kWidth);
-                    if (stdx::any_of(inside)) {
-                        const Depths depth =
-                            stdx::static_simd_cast<Depths>(e[0] + bias[0]) * weight[0] +
-                            stdx::static_simd_cast<Depths>(e[1] + bias[1]) * weight[1] +
-                            stdx::static_simd_cast<Depths>(e[2] + bias[2]) * weight[2];
-                        for (int k = stdx::find_first_set(inside); k < kWidth; ++k)
-                            if (inside[k])
-                                coverSample<test, cutOut>(t, id, depth[k], e[0][k], e[1][k],
-                                                          e[2][k], row[(g * kWidth + k) * n + s],
-                                                          counters, cutOuts);
-                    }
-                    if (g + 1 == groups)
-                        break; // (a step more might leave 32 bits)
-                    for (int i = 0; i < 3; ++i)
-                        e[i] += groupStep[i];
-                }
-            }
+    return true;
+}
+
+// The box kWidth pixels at a time in 32-bit lanes (fitsInLanes). The depth, as the scalar path
+// computes it, lane for lane: each edge value plus its bias to float (exact for the same
+// integer), times its weight, summed left to right.
+template <DepthTest test, bool cutOut>
+void rasterizeInLanes(const ScreenTriangle& t, std::uint32_t id, BoxInTile box, int n,
+                      TileBuffer& tile, RasterCounters& counters, const CutOuts* cutOuts) {
+    using Depths = stdx::rebind_simd_t<float, Ints>;
+    const int groups = (box.x1 - box.x0) / kWidth + 1;
+    const Ints lane([](int i) { return i; });
+    Ints across[3], groupStep[3], bias[3];
+    Depths weight[3];
+    for (int i = 0; i < 3; ++i) {
+        across[i] = lane * Ints(std::int32_t(box.stepX[i]));
+        groupStep[i] = Ints(std::int32_t(box.stepX[i] * kWidth));
+        bias[i] = Ints(t.bias[i]);
+        weight[i] = Depths(box.depthWeight[i]);
+    }
+    for (int y = box.y0; y <= box.y1; ++y) {
+        VisibilitySample* row = &tile.samples[tile.index(box.x0, y, 0)];
+        for (int s = 0; s < n; ++s) {
+            Ints e[3];
             for (int i = 0; i < 3; ++i)
-                rowStart[i] += stepY[i];
+                e[i] = Ints(std::int32_t(box.rowStart[i] + box.offsets[s * 3 + i])) + across[i];
+            for (int g = 0;; ++g) {
+                const auto inside =
+                    ((e[0] | e[1] | e[2]) >= 0) && (lane <= box.x1 - box.x0 - g * kWidth);
+                if (stdx::any_of(inside)) {
+                    const Depths depth =
+                        stdx::static_simd_cast<Depths>(e[0] + bias[0]) * weight[0] +
+                        stdx::static_simd_cast<Depths>(e[1] + bias[1]) * weight[1] +
+                        stdx::static_simd_cast<Depths>(e[2] + bias[2]) * weight[2];
+                    for (int k = stdx::find_first_set(inside); k < kWidth; ++k)
+                        if (inside[k])
+                            coverSample<test, cutOut>(t, id, depth[k], e[0][k], e[1][k], e[2][k],
+                                                      row[(g * kWidth + k) * n + s], counters,
+                                                      cutOuts);
+                }
+                if (g + 1 == groups)
+                    break; // (a step more might leave 32 bits)
+                for (int i = 0; i < 3; ++i)
+                    e[i] += groupStep[i];
+            }
         }
-        return;
+        for (int i = 0; i < 3; ++i)
+            box.rowStart[i] += box.stepY[i];
     }
-    for (int y = y0; y <= y1; ++y) {
-        std::int64_t e[3] = {rowStart[0], rowStart[1], rowStart[2]};
-        for (int x = x0; x <= x1; ++x) {
+}
+
+// The box one sample at a time, in 64 bits.
+template <DepthTest test, bool cutOut>
+void rasterizeSampleBySample(const ScreenTriangle& t, std::uint32_t id, BoxInTile box, int n,
+                             TileBuffer& tile, RasterCounters& counters, const CutOuts* cutOuts) {
+    const std::int64_t* offsets = box.offsets;
+    for (int y = box.y0; y <= box.y1; ++y) {
+        std::int64_t e[3] = {box.rowStart[0], box.rowStart[1], box.rowStart[2]};
+        for (int x = box.x0; x <= box.x1; ++x) {
             VisibilitySample* out = &tile.samples[tile.index(x, y, 0)];
             for (int s = 0; s < n; ++s) {
                 std::int64_t e0 = e[0] + offsets[s * 3], e1 = e[1] + offsets[s * 3 + 1],
@@ -130,17 +160,31 @@ void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id,
                 if ((e0 | e1 | e2) < 0)
                     continue;
                 // The bias moved the edge by one unit for the rule; depth uses true values.
-                const float depth = float(e0 + t.bias[0]) * depthWeight[0] +
-                                    float(e1 + t.bias[1]) * depthWeight[1] +
-                                    float(e2 + t.bias[2]) * depthWeight[2];
+                const float depth = float(e0 + t.bias[0]) * box.depthWeight[0] +
+                                    float(e1 + t.bias[1]) * box.depthWeight[1] +
+                                    float(e2 + t.bias[2]) * box.depthWeight[2];
                 coverSample<test, cutOut>(t, id, depth, e0, e1, e2, out[s], counters, cutOuts);
             }
             for (int i = 0; i < 3; ++i)
-                e[i] += stepX[i];
+                e[i] += box.stepX[i];
         }
         for (int i = 0; i < 3; ++i)
-            rowStart[i] += stepY[i];
+            box.rowStart[i] += box.stepY[i];
     }
+}
+
+template <DepthTest test, bool cutOut>
+void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id,
+                       const std::vector<SampleOffset>& pattern, std::vector<std::int64_t>& offsets,
+                       TileBuffer& tile, RasterCounters& counters, const CutOuts* cutOuts) {
+    BoxInTile box;
+    if (!boxInTile(t, tile, pattern, offsets, box))
+        return;
+    const int n = int(pattern.size());
+    if (fitsInLanes(box))
+        rasterizeInLanes<test, cutOut>(t, id, box, n, tile, counters, cutOuts);
+    else
+        rasterizeSampleBySample<test, cutOut>(t, id, box, n, tile, counters, cutOuts);
 }
 
 } // namespace
