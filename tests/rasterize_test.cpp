@@ -152,6 +152,65 @@ TEST(Rasterize, GuardBandFanAndSmallTrianglesCoverEverySampleExactlyOnce) {
     }
 }
 
+// At the lanes' 32-bit bound: a thin wedge through a 64 x 64 tile, its apex far out in the
+// guard band, so that its edge values over the box (up to about 2^31, linear in the apex's
+// distance) fall just below 2^31 for the nearer apexes (the 32-bit lanes take it) and just above
+// for the farther (the 64-bit path does). Either way each sample's coverage and depth are the
+// scalar arithmetic's: covered where every edge value is at least its bias, depth the sum of
+// each value, as float, times its corner's depth over twice the area, left to right.
+TEST(Rasterize, LanesAndScalarPathAgreeAtTheThirtyTwoBitBound) {
+    const Viewport viewport{64, 64};
+    const glm::vec3 bary[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    double smallest = 1e300, largest = 0; // of the largest edge value over each wedge's samples
+    for (int samples : {1, 4}) {
+        const std::vector<SampleOffset> pattern = samplePattern(samples);
+        for (std::int32_t apex = 800000; apex <= 1100000; apex += 10000) {
+            const ScreenVertex corners[3] = {{-apex, 8192 + 37, 0.5f, 0.5f},
+                                             {16684, 8192 - 1024, 0.25f, 0.25f},
+                                             {16684, 8192 + 1075, 0.125f, 0.125f}};
+            const std::optional<ScreenTriangle> t = setupTriangle(corners, bary, viewport, 0, 0);
+            ASSERT_TRUE(t);
+            TileBuffer tile{0, 0, 64, 64, samples, {}};
+            tile.samples.resize(std::size_t(64) * 64 * samples);
+            RasterCounters counters;
+            rasterizeTile(oneTile({*t}), 0, pattern, tile, counters);
+            const float weight[3] = {float(t->depth[0] * (1.0 / double(t->area2))),
+                                     float(t->depth[1] * (1.0 / double(t->area2))),
+                                     float(t->depth[2] * (1.0 / double(t->area2)))};
+            double most = 0;
+            for (int y = 0; y < 64; ++y) {
+                for (int x = 0; x < 64; ++x) {
+                    for (int s = 0; s < samples; ++s) {
+                        std::int64_t e[3];
+                        edgesAt(*t, x, y, pattern[s], e);
+                        const bool inBox =
+                            x >= t->minX && x <= t->maxX && y >= t->minY && y <= t->maxY;
+                        bool covered = inBox;
+                        for (int i = 0; i < 3; ++i) {
+                            covered = covered && e[i] >= t->bias[i];
+                            if (inBox)
+                                most = std::max(most, std::abs(double(e[i])));
+                        }
+                        const VisibilitySample& got = tile.samples[tile.index(x, y, s)];
+                        if (!covered) {
+                            ASSERT_EQ(got.triangle, kNoTriangle) << apex << " " << x << " " << y;
+                            continue;
+                        }
+                        const float depth = float(e[0]) * weight[0] + float(e[1]) * weight[1] +
+                                            float(e[2]) * weight[2];
+                        ASSERT_EQ(got.triangle, 0u) << apex << " " << x << " " << y;
+                        ASSERT_EQ(got.depth, depth) << apex << " " << x << " " << y;
+                    }
+                }
+            }
+            EXPECT_GT(counters.fragments, 64);
+            smallest = std::min(smallest, most), largest = std::max(largest, most);
+        }
+    }
+    EXPECT_LT(smallest, 0.9 * 2147483648.0); // both sides of the bound are tested
+    EXPECT_GT(largest, 1.1 * 2147483648.0);
+}
+
 TEST(Rasterize, SetupRejectsZeroAreaAndOffscreen) {
     Viewport viewport{16, 16};
     ClipVertex a{{0, 0, 0, 1}, {}}, b{{0.5f, 0, 0, 1}, {}}, c{{1, 0, 0, 1}, {}};
