@@ -11,8 +11,9 @@
 
 namespace illum {
 
-/// Samples gathered for the shader at once: 8, or the machine's SIMD width of floats where that
-/// is wider (16 under AVX-512), so that a batch is always whole registers.
+/// Samples gathered for the shader at once: 8, or the build's SIMD width of floats where that is
+/// wider, so that a batch is always whole registers. (This header is the baseline build's only,
+/// never a per-ISA variant's, so that is 8: two SSE2 registers.)
 inline constexpr int kLanes = std::max(8, int(std::experimental::native_simd<float>::size()));
 
 /// Up to kLanes camera samples of one mesh, all seen from the eye.
