@@ -8,6 +8,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -137,8 +138,14 @@ TEST_F(Cli, CompareGiRendersEachMethod) {
         "objects": [{"cube": {}}]})");
     CliResult r = run("compare " + quote(scene) + " --gi -o " + quote(m_output));
     EXPECT_EQ(r.status, 0) << r.err;
-    for (const char* method : {"none ", "radiosity ", "path "})
-        EXPECT_TRUE(contains(r.out, method)) << r.out;
+    // compare's table: a line per method, its name, its time and its peak memory.
+    const std::regex line("(none|radiosity|path) +[0-9.]+ ms +[0-9.]+ MiB peak");
+    std::set<std::string> timed;
+    std::istringstream lines(r.out);
+    for (std::string text; std::getline(lines, text);)
+        if (std::smatch m; std::regex_match(text, m, line))
+            timed.insert(m[1]);
+    EXPECT_EQ(timed, (std::set<std::string>{"none", "path", "radiosity"})) << r.out;
     EXPECT_FALSE(contains(r.out, "failed")) << r.out;
     EXPECT_TRUE(fs::exists(m_output));
 }

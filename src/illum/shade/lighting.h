@@ -118,8 +118,8 @@ struct Interface {
 };
 Interface interfaceAt(const Material& material, Vector3 d, Normal3 n, float n1, float n2);
 
-/// `local` (its z along unit `axis`) in world space: the frame the direction samplers share,
-/// x and y perpendicular to the axis, right-handed.
+/// `local` (its z along unit `axis`) in world space, x and y along orthonormalFrame()'s t and b
+/// (core/frame.h): the one frame the direction samplers, area discs and hemicubes share.
 Vector3 aroundAxis(Vector3 axis, Vector3 local);
 
 /// A direction in the cone of half-angle `degrees` about unit `axis`, uniform over its cap: sample
