@@ -79,8 +79,9 @@ TEST(Lanes, EquationFunctionsMatchTheScalarOnesLaneForLane) {
 }
 
 // Random camera samples of a sphere (front and back faces, any triangle, any barycentrics)
-// under random lights of every kind that lanes take, every specular model and shading mode,
-// with and without fog, in batches of 1 to kLanes: each colour is shadeSample()'s to the bit.
+// under random lights of every kind that lanes take (each attenuation, soft- and hard-edged
+// spots), every specular model and shading mode, with and without fog (and with fog no
+// specular term, ks = 0), in batches of 1 to kLanes: each colour is shadeSample()'s to the bit.
 TEST(Lanes, ShadeLanesIsShadeSampleToTheBit) {
     SceneFile file = test::sceneFileFromJson(R"({
       "camera": {"eye": [0.3, 0.5, 4], "target": [0, 0, 0]},
@@ -109,13 +110,21 @@ TEST(Lanes, ShadeLanesIsShadeSampleToTheBit) {
         spot.position = 3.0f * randomUnit(random);
         spot.direction = glm::normalize(-spot.position + 0.3f * randomUnit(random));
         spot.angle = 30, spot.penumbra = 10, spot.exponent = 3;
-        scene.lights.insert(scene.lights.end(), {directional, point, square, spot});
+        Light plain = point; // no attenuation
+        plain.position = 2.5f * randomUnit(random);
+        plain.attenuation.kind = Attenuation::Kind::None;
+        Light hard = spot; // a hard edge, no exponent
+        hard.direction = glm::normalize(-hard.position + 0.5f * randomUnit(random));
+        hard.angle = 40, hard.penumbra = 0, hard.exponent = 0;
+        scene.lights.insert(scene.lights.end(), {directional, point, square, spot, plain, hard});
     };
     const Mesh& mesh = scene.meshes[0];
     for (const auto& [shadingName, shading] : kShadingNames)
         for (const auto& [specularName, specular] : kSpecularNames)
             for (bool fog : {false, true}) {
                 SCOPED_TRACE(shadingName + " " + specularName + (fog ? " fog" : ""));
+                // with fog, a material with no specular term (ks = 0)
+                scene.materials[0].ks = Colour(fog ? 0.0f : 0.5f);
                 addLights();
                 scene.fog.reset();
                 if (fog)

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <experimental/simd>
+#include <type_traits>
 
 #include "core/types.h"
 #include "raster/sample_lanes.h"
@@ -46,6 +47,10 @@ template <class F> Vec3<F> operator*(F s, const Vec3<F>& a) {
 template <class F> Vec3<F> operator*(const Vec3<F>& a, F s) {
     return {a.x * s, a.y * s, a.z * s};
 }
+/// Channel by channel, as GLM multiplies colours: (x x', y y', z z').
+template <class F> Vec3<F> operator*(const Vec3<F>& a, const Vec3<F>& b) {
+    return {a.x * b.x, a.y * b.y, a.z * b.z};
+}
 template <class F> Vec3<F> operator/(const Vec3<F>& a, F s) {
     return {a.x / s, a.y / s, a.z / s};
 }
@@ -66,6 +71,10 @@ template <class F> Vec3<F> normalize(const Vec3<F>& a) {
 inline glm::vec3 toGlm(const Vec3<float>& v) {
     return {v.x, v.y, v.z};
 }
+
+/// The colour of F: Colour (GLM's) for one point, a Vec3 of lanes (r, g, b in x, y, z) for
+/// Floats; the equation's colour functions take either.
+template <class F> using RgbOf = std::conditional_t<std::is_same_v<F, float>, Colour, Vec3<F>>;
 
 /// c ? a : b, for a bool or a lane mask.
 inline float select(bool c, float a, float b) {

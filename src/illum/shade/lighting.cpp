@@ -20,7 +20,7 @@ Colour emissiveAndAmbient(const Material& material, const std::vector<Light>& li
     Colour intensity = material.ke;
     for (const Light& light : lights)
         if (light.type == LightType::Ambient)
-            intensity += material.ka * light.colour * material.colour;
+            intensity += ambientTerm(material, light);
     return intensity;
 }
 
@@ -107,20 +107,15 @@ glm::vec2 latticePoint(int sample, int count, glm::vec2 shift) {
 std::optional<Incidence> incidence(const Light& light, Point3 point) {
     switch (light.type) {
     case LightType::Ambient: return std::nullopt;
-    case LightType::Directional:
-        return Incidence{-light.direction, std::numeric_limits<float>::infinity(), 1};
     case LightType::Area: return fromAreaPoint(light, point, light.position, light.area());
     default: break;
     }
-    const Vector3 offset = light.position - point;
-    const float distance = glm::length(offset);
-    if (distance == 0)
+    const IncidenceOf<float> in = incidenceOf(light, Vec3<float>(point));
+    if (in.distance == 0)
         return std::nullopt;
-    Incidence in{offset / distance, distance, attenuation(light.attenuation, distance),
-                 light.position};
-    if (light.type == LightType::Spot)
-        in.falloff *= spotFactor(light, -in.toLight);
-    return in;
+    const bool directional = light.type == LightType::Directional; // no source: d infinite
+    return Incidence{toGlm(in.toLight), in.distance, in.falloff,
+                     directional ? Point3(0) : light.position};
 }
 
 Point3 areaLightPoint(const Light& light, int sample, std::uint32_t seed) {

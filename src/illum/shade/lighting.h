@@ -168,6 +168,55 @@ inline float spotFactor(const Light& spot, Vector3 fromLight) {
     return spotFactorOf(spot, Vec3<float>(fromLight));
 }
 
+/// How a point, spot or directional light reaches points P, one per lane of F: the unit
+/// direction L = (P_light - P) / d toward it, d = |P_light - P|, and f_att(d) times the spot
+/// factor of -L; for a directional light L = -direction, d infinite, 1. Where d = 0 (P at the
+/// light) there is no direction and L is not a number: incidence() gives nothing there.
+template <class F> struct IncidenceOf {
+    Vec3<F> toLight;
+    F distance, falloff;
+};
+template <class F> IncidenceOf<F> incidenceOf(const Light& light, const Vec3<F>& point) {
+    if (light.type == LightType::Directional)
+        return {Vec3<F>(-light.direction), F(std::numeric_limits<float>::infinity()), F(1)};
+    const Vec3<F> offset = Vec3<F>(light.position) - point;
+    const F distance = length(offset);
+    IncidenceOf<F> in{offset / distance, distance, attenuationOf(light.attenuation, distance)};
+    if (light.type == LightType::Spot)
+        in.falloff = in.falloff * spotFactorOf(light, -in.toLight);
+    return in;
+}
+
+/// The ambient term of the equation for one ambient light, per channel: ka Ia Od.
+inline Colour ambientTerm(const Material& material, const Light& ambient) {
+    return material.ka * ambient.colour * material.colour;
+}
+
+/// One light's diffuse term before its weight, per channel: kd max(0, N.L) Od (or k_tl's).
+template <class F> RgbOf<F> diffuseTermOf(const Material& material, const F& cosine) {
+    return RgbOf<F>(material.kd) * cosine * RgbOf<F>(material.colour);
+}
+
+/// One light's specular term before its weight, per channel: ks spec, spec the specular
+/// model's factor.
+template <class F> RgbOf<F> specularTermOf(const Material& material, const F& specular) {
+    return RgbOf<F>(material.ks) * specular;
+}
+
+/// One light's weight, per channel: f_att spot S Ip, `factor` = f_att spot S.
+template <class C> C lightWeightOf(const C& factor, Colour ip) {
+    return factor * C(ip);
+}
+
+/// One light's share of the equation, per channel: weight (diffuse + specular), or weight
+/// diffuse where there is no specular term (ks = 0, or light through from behind).
+template <class C> C shareOf(const C& weight, const C& diffuse) {
+    return weight * diffuse;
+}
+template <class C> C shareOf(const C& weight, const C& diffuse, const C& specular) {
+    return weight * (diffuse + specular);
+}
+
 /// Light evaluation, once for lighting, both shadow methods and the memory estimate: the unit
 /// direction L from `point` toward the light, the distance d, and f_att(d) times the spot factor
 /// (a directional light: L = -direction, d infinite, 1). Nothing for an ambient light, or at the
@@ -244,10 +293,7 @@ struct BeautySink {
     static Colour shadowed(const LightSample&) { return Colour(0); }
     // weight (f_att spot S Ip) times (the diffuse term + the specular term, where there is one)
     static Colour lit(const LightSample&, Colour weight, Colour diffuse, const Colour* specular) {
-        Colour term = diffuse;
-        if (specular)
-            term += *specular;
-        return weight * term;
+        return specular ? shareOf(weight, diffuse, *specular) : shareOf(weight, diffuse);
     }
     static void add(Colour& into, Colour share) { into += share; }
     static bool any(Colour share) { return share != Colour(0); }
@@ -290,12 +336,13 @@ typename Sink::Share lightShare(const SurfacePoint& point, const Material& mater
     const Colour factor = in.falloff * sample.visibility; // S per channel
     if (factor == Colour(0))
         return Sink::shadowed(sample);
-    const Colour diffuseTerm = material.kd * diffuse * material.colour;
+    const Colour weight = lightWeightOf(factor, ip);
+    const Colour diffuseTerm = diffuseTermOf(material, diffuse);
     if (material.ks == Colour(0))
-        return Sink::lit(sample, factor * ip, diffuseTerm, nullptr);
+        return Sink::lit(sample, weight, diffuseTerm, nullptr);
     sample.specular = specularFactor(model, point.normal, in.toLight, toViewer, material.shininess);
-    const Colour specularTerm = material.ks * sample.specular;
-    return Sink::lit(sample, factor * ip, diffuseTerm, &specularTerm);
+    const Colour specularTerm = specularTermOf(material, sample.specular);
+    return Sink::lit(sample, weight, diffuseTerm, &specularTerm);
 }
 
 } // namespace detail
@@ -312,7 +359,7 @@ void illuminateInto(Sink& sink, const SurfacePoint& point, const Material& mater
     sink.emission(material.ke);
     for (const Light& light : lights)
         if (light.type == LightType::Ambient)
-            sink.ambient(material.ka * light.colour * material.colour);
+            sink.ambient(ambientTerm(material, light));
     if (!point.frontFacing)
         return;
     const Vector3 toViewer = glm::normalize(viewer - point.position);

@@ -695,51 +695,36 @@ void SurfaceShader::illuminateLanes(const Vec3<Floats>& position, const Vec3<Flo
                                     const FloatMask& lit, const Material& material,
                                     SpecularModel model, Point3 viewer, Floats* intensity) const {
     using V = Vec3<Floats>;
-    // illuminateInto() with the BeautySink: ke, the ambient terms, then each light's share.
-    for (int c = 0; c < 3; ++c)
-        intensity[c] = Floats(material.ke[c]);
-    for (const Light& light : m_scene.lights)
-        if (light.type == LightType::Ambient) {
-            const Colour term = material.ka * light.colour * material.colour;
-            for (int c = 0; c < 3; ++c)
-                intensity[c] += term[c];
-        }
-    if (!stdx::any_of(lit))
-        return;
-    const V toViewer = normalize(V(viewer) - position);
-    for (const Light& light : m_scene.lights) {
-        if (light.type == LightType::Ambient)
-            continue;
-        // incidence(): L, and f_att times the spot factor.
-        FloatMask reaches = lit;
-        V toLight(-light.direction);
-        Floats falloff(1);
-        if (light.type != LightType::Directional) {
-            const V offset = V(light.position) - position;
-            const Floats distance = length(offset);
-            reaches = reaches && distance != Floats(0);
-            toLight = offset / distance;
-            falloff = attenuationOf(light.attenuation, distance);
-            if (light.type == LightType::Spot)
-                falloff = falloff * spotFactorOf(light, -toLight);
-        }
-        // detail::lightShare(), unshadowed and one-sided: nothing where N.L <= 0.
-        const Floats diffuse = lambertOf(normal, toLight);
-        reaches = reaches && falloff != Floats(0) && diffuse != Floats(0);
-        if (!stdx::any_of(reaches))
-            continue;
+    // illuminateInto() with the BeautySink, by the same functions of the equation at F = Floats:
+    // ke and the ambient terms, then each light's share where detail::lightShare() gives one.
+    const Colour unlit = emissiveAndAmbient(material, m_scene.lights);
+    V sum(Floats(unlit.r), Floats(unlit.g), Floats(unlit.b));
+    if (stdx::any_of(lit)) {
+        const V toViewer = normalize(V(viewer) - position);
         const bool shiny = material.ks != Colour(0);
-        const Floats specular =
-            shiny ? specularFactorOf(model, normal, toLight, toViewer, material.shininess)
-                  : Floats(0);
-        for (int c = 0; c < 3; ++c) {
-            const Floats weight = falloff * light.colour[c];
-            Floats term = material.kd[c] * diffuse * material.colour[c];
-            if (shiny)
-                term = term + material.ks[c] * specular;
-            stdx::where(reaches, intensity[c]) += weight * term;
+        for (const Light& light : m_scene.lights) {
+            if (light.type == LightType::Ambient)
+                continue;
+            const IncidenceOf<Floats> in = incidenceOf(light, position);
+            const Floats cosine = lambertOf(normal, in.toLight);
+            // Unshadowed and one-sided: nothing at the light itself, nor where N.L <= 0.
+            const FloatMask reaches =
+                lit && in.distance != Floats(0) && in.falloff != Floats(0) && cosine != Floats(0);
+            if (!stdx::any_of(reaches))
+                continue;
+            const V weight = lightWeightOf(V(in.falloff, in.falloff, in.falloff), light.colour);
+            const V diffuse = diffuseTermOf(material, cosine);
+            const Floats specular =
+                shiny ? specularFactorOf(model, normal, in.toLight, toViewer, material.shininess)
+                      : Floats(0);
+            const V share = shiny ? shareOf(weight, diffuse, specularTermOf(material, specular))
+                                  : shareOf(weight, diffuse);
+            stdx::where(reaches, sum.x) += share.x;
+            stdx::where(reaches, sum.y) += share.y;
+            stdx::where(reaches, sum.z) += share.z;
         }
     }
+    intensity[0] = sum.x, intensity[1] = sum.y, intensity[2] = sum.z;
 }
 
 void SurfaceShader::vertexColourLanes(int mesh, std::size_t first, std::size_t end,
