@@ -542,6 +542,36 @@ TEST(ObjLoader, VertexWeightsAreIgnoredWhateverTheirNumbers) {
     EXPECT_EQ(model.meshes[0].positions.size(), 3u);
 }
 
+// `v x y z r g b` gives the vertex a display colour, decoded from sRGB; a vertex without one, in
+// a file where others have one, is white; a w alone is no colour. Each mesh vertex takes its
+// position's colour.
+TEST(ObjLoader, VertexColoursAreReadAndDecodedFromSrgb) {
+    test::TempDir dir;
+    const ObjModel model = loadObj(dir.write(
+        "c.obj", "v 0 0 0 1 0 0.5\nv 1 0 0\nv 0 1 0 0 1 0\nv 1 1 0 1\nf 1 2 3\nf 2 4 3\n"));
+    ASSERT_EQ(model.meshes.size(), 1u);
+    const Mesh& mesh = model.meshes[0];
+    ASSERT_EQ(mesh.colours.size(), mesh.positions.size());
+    const float half = std::pow((0.5f + 0.055f) / 1.055f, 2.4f); // sRGB 0.5, by hand: 0.214
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        const Point3 p = mesh.positions[i];
+        SCOPED_TRACE(i);
+        const glm::vec4 c = mesh.colours[i];
+        if (p == Point3(0, 0, 0)) {
+            EXPECT_EQ(c.r, 1);
+            EXPECT_EQ(c.g, 0);
+            EXPECT_NEAR(c.b, half, 1e-5);
+        } else if (p == Point3(0, 1, 0)) {
+            EXPECT_EQ(c, glm::vec4(0, 1, 0, 1));
+        } else {
+            EXPECT_EQ(c, glm::vec4(1)); // no colour, or a w
+        }
+    }
+    const ObjModel plain = loadObj(dir.write("w.obj", "v 0 0 0 1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+    ASSERT_EQ(plain.meshes.size(), 1u);
+    EXPECT_TRUE(plain.meshes[0].colours.empty());
+}
+
 // Every number of a statement illum uses is checked, every channel, against 0 and the colour
 // limit, and the error points at the number in the MTL file (columns counted by hand).
 TEST(ObjLoader, MtlValuesMustBeInRange) {
@@ -636,6 +666,10 @@ std::ostream& operator<<(std::ostream& out, const BadObj& row) {
 }
 
 const BadObj kBadObjs[] = {
+    {"VertexColourAboveOne", "v 0 0 0 1 1.5 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+     "1:11: the vertex colour's green is outside [0, 1]"},
+    {"VertexColourNegative", "v 0 0 0\nv 1 0 0 -0.25 0 0\nv 0 1 0\nf 1 2 3\n",
+     "2:9: the vertex colour's red is outside [0, 1]"},
     {"PositiveIndexOutOfRange", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n",
      "4:7: vertex index 4 is out of range (3 defined)"},
     {"NegativeIndexBeyondTheStart", "v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n",
@@ -908,9 +942,15 @@ std::string polygonObj(int corners) {
 TEST_P(ObjMemory, EstimateBoundsWhatLoadingAllocates) {
     test::TempDir dir;
     std::string path;
-    if (std::string(GetParam()) == "bunny")
+    if (std::string(GetParam()) == "bunny") {
         path = std::string(ILLUM_SOURCE_DIR) + "/scenes/models/bunny.obj";
-    else
+    } else if (std::string(GetParam()) == "coloured-grid") {
+        std::istringstream grid(test::gridObj(150));
+        std::string coloured;
+        for (std::string line; std::getline(grid, line);)
+            coloured += line + (line.rfind("v ", 0) == 0 ? " 0.5 0.25 1\n" : "\n");
+        path = dir.write("mesh.obj", coloured);
+    } else
         path = dir.write("mesh.obj", std::string(GetParam()) == "grid" ? test::gridObj(150)
                                                                        : polygonObj(20000));
     std::size_t before = test::resetHeapPeak();
@@ -926,7 +966,8 @@ TEST_P(ObjMemory, EstimateBoundsWhatLoadingAllocates) {
     EXPECT_EQ(objError(path, roomy), "(loaded without an error)") << "peak " << peak << " bytes";
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, ObjMemory, testing::Values("bunny", "grid", "polygon"));
+INSTANTIATE_TEST_SUITE_P(Models, ObjMemory,
+                         testing::Values("bunny", "grid", "coloured-grid", "polygon"));
 
 } // namespace
 } // namespace illum

@@ -16,6 +16,7 @@
 #include "scene/mtl_loader.h"
 #include "scene/obj_text.h"
 #include "scene/triangulate.h"
+#include "texture/image_file.h"
 
 namespace illum {
 
@@ -27,6 +28,7 @@ namespace {
 // and the mesh builder allocate.
 struct ObjCounts {
     std::uint64_t vertices = 0, textures = 0, normals = 0;
+    bool colours = false; // some vertex has a colour (v x y z r g b)
     std::uint64_t faces = 0, corners = 0, triangles = 0, largestFace = 0;
     std::uint64_t materials = 0; // usemtl statements, which bound the meshes
 };
@@ -35,8 +37,9 @@ struct ObjCounts {
 // texture coordinates and normals, per corner its indices, per face its record, per mesh vertex
 // its position, normal and texture coordinate (twice: vectors grow by doubling), its vertex-map
 // entry and its computed normal's sum, the triangles (twice), and ear clipping's scratch for the
-// largest face. A mesh vertex is one (position, texture coordinate, normal) triple of one
-// material's mesh: at most one per corner, and at most one per such triple and material.
+// largest face; with vertex colours, a colour per vertex and per mesh vertex (twice). A mesh vertex
+// is one (position, texture coordinate, normal) triple of one material's mesh: at most one per
+// corner, and at most one per such triple and material.
 std::uint64_t objLoadBytes(std::uint64_t textBytes, const ObjCounts& counts) {
     const double triples = double(counts.vertices) * double(counts.textures + 1) *
                            double(counts.normals + 1) *
@@ -45,7 +48,8 @@ std::uint64_t objLoadBytes(std::uint64_t textBytes, const ObjCounts& counts) {
         triples < double(counts.corners) ? std::uint64_t(triples) : counts.corners;
     return textBytes + counts.vertices * 12 + counts.textures * 8 + counts.normals * 12 +
            counts.faces * 24 + counts.corners * 12 + meshVertices * (2 * 32 + 56 + 24 + 12) +
-           2 * counts.triangles * 12 + counts.largestFace * 64;
+           2 * counts.triangles * 12 + counts.largestFace * 64 +
+           (counts.colours ? counts.vertices * 12 + meshVertices * 2 * 16 : 0);
 }
 
 // One face corner: a position, a texture coordinate and a normal (-1 for none), 0-based.
@@ -75,6 +79,7 @@ public:
 
     ObjModel read() {
         ObjCounts counts = count();
+        m_coloured = counts.colours;
         m_counts[0] = counts.vertices;
         m_counts[1] = counts.textures;
         m_counts[2] = counts.normals;
@@ -82,6 +87,8 @@ public:
         checkLoadMemory(m_file, loadBytes, m_bytesBefore, m_limits, "about ");
         m_images.emplace(m_folder, m_limits, m_bytesBefore + loadBytes);
         m_positions.reserve(counts.vertices);
+        if (m_coloured)
+            m_colours.reserve(counts.vertices);
         m_textures.reserve(counts.textures);
         m_normals.reserve(counts.normals);
         m_faces.reserve(counts.faces);
@@ -113,6 +120,12 @@ private:
         forEachStatement(m_text, [&](const ObjStatement& s) {
             if (s.keyword == "v") {
                 ++counts.vertices;
+                if (!counts.colours) {
+                    int numbers = 0;
+                    forEachToken(m_text, s.rest, s.end,
+                                 [&](std::size_t, std::string_view) { ++numbers; });
+                    counts.colours = numbers >= 6;
+                }
             } else if (s.keyword == "vt") {
                 ++counts.textures;
             } else if (s.keyword == "vn") {
@@ -136,14 +149,19 @@ private:
 
     void statement(const ObjStatement& s) {
         if (s.keyword == "v") {
-            const std::array<double, 3> xyz = coordinates(s, "vertex", 3);
-            m_positions.emplace_back(float(xyz[0]), float(xyz[1]), float(xyz[2]));
+            const Coordinates xyz = coordinates(s, "vertex", 3);
+            m_positions.emplace_back(float(xyz.values[0]), float(xyz.values[1]),
+                                     float(xyz.values[2]));
+            if (m_coloured)
+                m_colours.push_back(vertexColour(xyz));
         } else if (s.keyword == "vt") {
-            const std::array<double, 3> uvw = coordinates(s, "texture", 1);
-            m_textures.emplace_back(float(uvw[0]), float(uvw[1])); // a w is checked, not kept
+            const Coordinates uvw = coordinates(s, "texture", 1);
+            m_textures.emplace_back(float(uvw.values[0]),
+                                    float(uvw.values[1])); // a w is checked, not kept
         } else if (s.keyword == "vn") {
-            const std::array<double, 3> xyz = coordinates(s, "normal", 3);
-            m_normals.emplace_back(float(xyz[0]), float(xyz[1]), float(xyz[2]));
+            const Coordinates xyz = coordinates(s, "normal", 3);
+            m_normals.emplace_back(float(xyz.values[0]), float(xyz.values[1]),
+                                   float(xyz.values[2]));
         } else if (s.keyword == "f") {
             face(s);
         } else if (s.keyword == "usemtl") {
@@ -161,12 +179,19 @@ private:
         }
     }
 
-    // At least `minimum` finite numbers that fit a float; the first three are returned (a
-    // vertex may carry a w or a colour, which illum does not use).
-    std::array<double, 3> coordinates(const ObjStatement& s, const char* what,
-                                      std::size_t minimum) const {
-        std::array<double, 3> values = {0, 0, 0};
+    // A statement's numbers: the first six (x y z and a vertex's r g b), how many there are
+    // and where each of the first six stands.
+    struct Coordinates {
+        std::array<double, 6> values{};
+        std::array<std::size_t, 6> at{};
         std::size_t count = 0;
+    };
+
+    // At least `minimum` finite numbers that fit a float (a vertex may carry a w, which illum
+    // does not use, or a colour).
+    Coordinates coordinates(const ObjStatement& s, const char* what, std::size_t minimum) const {
+        Coordinates c;
+        std::size_t& count = c.count;
         forEachToken(m_text, s.rest, s.end, [&](std::size_t at, std::string_view token) {
             NumberToken number = readNumberToken(token);
             if (number.problem == NumberToken::Problem::NotANumber)
@@ -178,8 +203,10 @@ private:
             if (number.problem == NumberToken::Problem::Overflows ||
                 !(std::abs(number.value) <= double(std::numeric_limits<float>::max())))
                 fail(at, std::string(what) + " coordinate " + excerpt(token) + " is out of range");
-            if (count < 3) // a w or a colour after them is checked, not kept
-                values[count] = number.value;
+            if (count < c.values.size()) {
+                c.values[count] = number.value;
+                c.at[count] = at;
+            }
             ++count;
         });
         if (count < minimum)
@@ -187,7 +214,25 @@ private:
                  (minimum == 1 ? std::string("a texture coordinate needs at least 1 number")
                                : std::string("a ") + what + " needs at least 3 coordinates") +
                      ", this one has " + std::to_string(count));
-        return values;
+        return c;
+    }
+
+    // The colour of a vertex `v x y z r g b` (MeshLab's and ZBrush's extension), each in
+    // [0, 1], a display's colour decoded from sRGB as a PLY's are; white where the vertex has
+    // none (v x y z, or x y z w) in a file where others have one.
+    glm::vec4 vertexColour(const Coordinates& c) const {
+        if (c.count < 6)
+            return glm::vec4(1);
+        static const char* kChannels[3] = {"red", "green", "blue"};
+        glm::vec4 colour(1);
+        for (int i = 0; i < 3; ++i) {
+            const double value = c.values[std::size_t(3 + i)];
+            if (!(value >= 0 && value <= 1))
+                fail(c.at[std::size_t(3 + i)], std::string("the vertex colour's ") +
+                                                   kChannels[i] + " is outside [0, 1]");
+            colour[i] = srgbToLinear(float(value));
+        }
+        return colour;
     }
 
     // A face: three or more corners, each v, v/t, v//n or v/t/n, every index naming an
@@ -363,6 +408,8 @@ private:
                     part.vertexOf.try_emplace(corner, std::uint32_t(part.mesh.positions.size()));
                 if (inserted) {
                     part.mesh.positions.push_back(m_positions[corner.vertex]);
+                    if (m_coloured)
+                        part.mesh.colours.push_back(m_colours[corner.vertex]);
                     part.mesh.uvs.push_back(
                         corner.texture < 0 ? TexCoord(0) : m_textures[std::size_t(corner.texture)]);
                     part.textured |= corner.texture >= 0;
@@ -398,6 +445,8 @@ private:
     fs::path m_folder;
 
     std::vector<Point3> m_positions;
+    std::vector<glm::vec4> m_colours; // per position, where the file has vertex colours
+    bool m_coloured = false;
     std::vector<Normal3> m_normals;
     std::vector<TexCoord> m_textures;
     std::vector<Corner> m_corners;
