@@ -32,6 +32,6 @@ for ((i = 0; i < shards; ++i)); do
 done
 tail -n 1 build-asan/tests/shard-*.log
 ((failed == 0)) || { echo "the sanitizer suite failed"; exit 1; }
-ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$(nproc)" -R '^FuzzRegressions[.]'
+ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$(nproc)" -R '^(FuzzRegressions|IsaSymbols)[.]'
 
 scripts/fuzz.sh "${ILLUM_FUZZ_SECONDS:-15}"

@@ -88,8 +88,8 @@ std::optional<Hit> Bvh::intersect(const Ray& ray, float tMin, float tMax) const 
     const ShearedRay sheared(ray);
     const BvhQuery query = this->query(sheared, ray, tMin, tMax);
     RawHit hit;
-    const bool found = m_layout.width == 8 ? m_kernels->intersect8(m_tree8, query, hit)
-                                           : m_kernels->intersect4(m_tree4, query, hit);
+    const bool found = m_layout.width == 8 ? m_kernels->intersect8(arraysOf(m_tree8), query, hit)
+                                           : m_kernels->intersect4(arraysOf(m_tree4), query, hit);
     if (!found)
         return std::nullopt;
     const std::vector<std::uint32_t>& meshStart =
@@ -102,8 +102,8 @@ std::optional<Hit> Bvh::intersect(const Ray& ray, float tMin, float tMax) const 
 bool Bvh::occluded(const Ray& ray, float tMin, float tMax) const {
     const ShearedRay sheared(ray);
     const BvhQuery query = this->query(sheared, ray, tMin, tMax);
-    return m_layout.width == 8 ? m_kernels->occluded8(m_tree8, query)
-                               : m_kernels->occluded4(m_tree4, query);
+    return m_layout.width == 8 ? m_kernels->occluded8(arraysOf(m_tree8), query)
+                               : m_kernels->occluded4(arraysOf(m_tree4), query);
 }
 
 } // namespace illum

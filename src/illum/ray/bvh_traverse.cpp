@@ -2,7 +2,6 @@
 #include "ray/bvh_traverse.h"
 
 #include <experimental/simd>
-#include <limits>
 
 namespace illum::ILLUM_ISA_NAMESPACE {
 
@@ -20,8 +19,11 @@ using Mask4 = Pack4::mask_type;
 // entries more than it pops.
 template <int W> constexpr int kStackSize = (W - 1) * 60 + W;
 
-// Bit i set where lane i of `mask` is (GCC's extension of the simd TS; one movemask).
-template <class M> int bitsOf(const M& mask) {
+// Bit i set where lane i of `mask` is (GCC's extension of the simd TS; one movemask). Its
+// std::bitset is inlined away: the IsaSymbols test fails where the variant's object keeps a copy
+// of std::bitset's functions, which baseline code instantiates too (core/isa.h). A loop over the
+// lanes instead makes the walk about a fifth slower (docs/performance.md).
+template <class M> [[gnu::always_inline]] inline int bitsOf(const M& mask) {
     return int(mask.__to_bitset().to_ulong());
 }
 
@@ -132,98 +134,124 @@ struct Entry {
     float tEnter;
 };
 
-// The nearest hit (anyHit: any hit) in (tMin, tMax). Equally near hits go to the lowest
-// scene-wide triangle number, whatever the visiting order.
+// Orders entries farthest first (insertion sort, stable: there are at most W).
+[[gnu::always_inline]] inline void sortFarthestFirst(Entry* entries, int n) {
+    for (int a = 1; a < n; ++a)
+        for (int b = a; b > 0 && entries[b - 1].tEnter < entries[b].tEnter; --b) {
+            const Entry swap = entries[b - 1];
+            entries[b - 1] = entries[b];
+            entries[b] = swap;
+        }
+}
+
+// The next entry to visit among the children of `node` whose bits `entered` holds (not 0), the
+// others pushed onto the stack: for a nearest hit the nearest next and the others farthest
+// first; for any hit the first next and the rest in stored order, no ordering work.
 template <int W, bool anyHit>
-bool traverse(const BvhTree<W>& tree, const BvhQuery& q, RawHit& best) {
-    if (tree.packs.empty())
-        return false;
-    const ShearedRay& sheared = *q.sheared;
-    const SlabRay<W> slab(q);
-    const float tMin = q.tMin;
-    float tMax = q.tMax;
-    const bool weights = !anyHit || q.cutOuts; // a shadow ray needs a hit's weights for holes only
+[[gnu::always_inline]] inline Entry visitChildren(const BvhNode<W>& node, int entered,
+                                                  const Floats<W>& near, Entry* stack, int& top) {
+    alignas(32) float nears[W];
+    near.copy_to(nears, stdx::vector_aligned);
+    auto entry = [&](int i) { return Entry{node.child[i], node.count[i], nears[i]}; };
+    const Entry first = entry(lowestBit(entered));
+    entered &= entered - 1;
+    if (!entered)
+        return first; // one child: no stack, no ordering
+    if (anyHit) {
+        for (; entered; entered &= entered - 1)
+            stack[top++] = entry(lowestBit(entered));
+        return first;
+    }
+    Entry more[W];
+    int n = 0;
+    more[n++] = first;
+    for (; entered; entered &= entered - 1)
+        more[n++] = entry(lowestBit(entered));
+    sortFarthestFirst(more, n);
+    for (int a = 0; a < n - 1; ++a)
+        stack[top++] = more[a];
+    return more[n - 1];
+}
+
+// The nearest hit so far and the interval still open to a nearer one.
+struct NearestSoFar {
     bool found = false;
+    float tMax;
+    RawHit& best;
+};
+
+// Tests a leaf's packs against the ray and takes each hit that beats `nearest` (anyHit: answers
+// true at the first hit). Past the first hit, an equally near one is still looked at, for the tie
+// rule: equally near hits go to the lowest scene-wide triangle number.
+template <int W, bool anyHit>
+[[gnu::always_inline]] inline bool testLeaf(const BvhArrays<W>& tree, const BvhQuery& q,
+                                            const Entry& leaf, NearestSoFar& nearest) {
+    const bool weights = !anyHit || q.cutOuts; // a shadow ray needs a hit's weights for holes only
+    const float limit =
+        nearest.found ? __builtin_nextafterf(nearest.tMax, __builtin_inff()) : nearest.tMax;
+    for (std::uint32_t p = leaf.index; p < leaf.index + leaf.count; ++p) {
+        const BvhPack& pack = tree.packs[p];
+        PackHits hits;
+        for (int bits = intersectPack(*q.sheared, pack, q.tMin, limit, weights, hits); bits;
+             bits &= bits - 1) {
+            const int i = lowestBit(bits);
+            const float t = hits.t[i];
+            const std::uint32_t triangle = pack.triangle[i];
+            const RawHit& best = nearest.best;
+            if (nearest.found && (t > best.t || (t == best.t && triangle > best.triangle)))
+                continue;
+            if (q.cutOuts && isHole(*q.cutOuts, tree.meshStart, tree.meshCount, triangle, hits.u[i],
+                                    hits.v[i], hits.w[i]))
+                continue;
+            if (anyHit)
+                return true; // without cut-outs, hits.u, v and w were never written
+            nearest.found = true;
+            nearest.best = {t, hits.u[i], hits.v[i], hits.w[i], triangle};
+            nearest.tMax = t;
+        }
+    }
+    return false;
+}
+
+// The nearest hit (anyHit: any hit) in (tMin, tMax), depth first: at a node, the nearest child
+// entered next and the others onto the stack, farthest first (anyHit: in no particular order).
+template <int W, bool anyHit>
+bool traverse(const BvhArrays<W>& tree, const BvhQuery& q, RawHit& best) {
+    if (tree.packCount == 0)
+        return false;
+    const SlabRay<W> slab(q);
+    NearestSoFar nearest{false, q.tMax, best};
 
     Entry stack[kStackSize<W>];
     int top = 0;
-    Entry current{0, 0, tMin};
+    Entry current{0, 0, q.tMin};
     for (;;) {
         if (current.count == 0) {
-            const BvhNode<W>& node = tree.nodes[current.index];
             Floats<W> near;
-            int entered = enteredChildren(node, slab, tMin, tMax, near);
+            const int entered =
+                enteredChildren(tree.nodes[current.index], slab, q.tMin, nearest.tMax, near);
             if (entered) {
-                alignas(32) float nears[W];
-                near.copy_to(nears, stdx::vector_aligned);
-                auto entry = [&](int i) { return Entry{node.child[i], node.count[i], nears[i]}; };
-                current = entry(lowestBit(entered));
-                entered &= entered - 1;
-                if (!entered)
-                    continue; // one child: no stack, no ordering
-                if (anyHit) { // the rest in stored order, no ordering work
-                    for (; entered; entered &= entered - 1)
-                        stack[top++] = entry(lowestBit(entered));
-                    continue;
-                }
-                // Nearest hit: visit the nearest child next and push the others farthest first,
-                // ordering only the children entered.
-                Entry more[W];
-                int n = 0;
-                more[n++] = current;
-                for (; entered; entered &= entered - 1)
-                    more[n++] = entry(lowestBit(entered));
-                for (int a = 1; a < n; ++a)
-                    for (int b = a; b > 0 && more[b - 1].tEnter < more[b].tEnter; --b) {
-                        const Entry swap = more[b - 1];
-                        more[b - 1] = more[b];
-                        more[b] = swap;
-                    }
-                for (int a = 0; a < n - 1; ++a)
-                    stack[top++] = more[a];
-                current = more[n - 1];
+                current =
+                    visitChildren<W, anyHit>(tree.nodes[current.index], entered, near, stack, top);
                 continue;
             }
-        } else {
-            // Past the first hit, an equally near one is still looked at, for the tie rule.
-            const float limit =
-                found ? __builtin_nextafterf(tMax, std::numeric_limits<float>::infinity()) : tMax;
-            for (std::uint32_t p = current.index; p < current.index + current.count; ++p) {
-                const BvhPack& pack = tree.packs[p];
-                PackHits hits;
-                for (int bits = intersectPack(sheared, pack, tMin, limit, weights, hits); bits;
-                     bits &= bits - 1) {
-                    const int i = lowestBit(bits);
-                    const float t = hits.t[i];
-                    const std::uint32_t triangle = pack.triangle[i];
-                    if (found && (t > best.t || (t == best.t && triangle > best.triangle)))
-                        continue;
-                    if (q.cutOuts &&
-                        isHole(*q.cutOuts, tree.meshStart.data(), tree.meshStart.size(), triangle,
-                               hits.u[i], hits.v[i], hits.w[i]))
-                        continue;
-                    found = true;
-                    best = {t, hits.u[i], hits.v[i], hits.w[i], triangle};
-                    if (anyHit)
-                        return true;
-                    tMax = t;
-                }
-            }
+        } else if (testLeaf<W, anyHit>(tree, q, current, nearest)) {
+            return true;
         }
         // The next entry that a nearer hit has not ruled out since it was pushed.
         do {
             if (top == 0)
-                return found;
+                return nearest.found;
             current = stack[--top];
-        } while (current.tEnter > tMax);
+        } while (current.tEnter > nearest.tMax);
     }
 }
 
-template <int W> bool intersect(const BvhTree<W>& tree, const BvhQuery& query, RawHit& hit) {
+template <int W> bool intersect(const BvhArrays<W>& tree, const BvhQuery& query, RawHit& hit) {
     return traverse<W, false>(tree, query, hit);
 }
 
-template <int W> bool occluded(const BvhTree<W>& tree, const BvhQuery& query) {
+template <int W> bool occluded(const BvhArrays<W>& tree, const BvhQuery& query) {
     RawHit hit;
     return traverse<W, true>(tree, query, hit);
 }

@@ -4,6 +4,7 @@
 // In: a tree, a prepared ray and its interval. Out: the nearest (or any) hit's raw numbers.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "ray/bvh_nodes.h"
@@ -35,12 +36,28 @@ bool scalarTriangleTest(const ShearedRay& ray, const float* a, const float* b, c
 bool isHole(const CutOuts& cutOuts, const std::uint32_t* meshStart, std::size_t meshes,
             std::uint32_t triangle, float u, float v, float w);
 
+/// A tree as the kernels see it: its arrays as raw pointers and counts, so that a variant calls
+/// none of std::vector's inline functions, which baseline code instantiates too (core/isa.h).
+template <int W> struct BvhArrays {
+    const BvhNode<W>* nodes;
+    const BvhPack* packs;
+    std::size_t packCount;          // 0: an empty scene, no node to walk
+    const std::uint32_t* meshStart; // BvhTree::meshStart
+    std::size_t meshCount;
+};
+
+/// The arrays of `tree`. For baseline code only: it calls std::vector's functions.
+template <int W> BvhArrays<W> arraysOf(const BvhTree<W>& tree) {
+    return {tree.nodes.data(), tree.packs.data(), tree.packs.size(), tree.meshStart.data(),
+            tree.meshStart.size()};
+}
+
 /// One instruction set's walks, for both widths.
 struct BvhKernels {
-    bool (*intersect4)(const BvhTree<4>& tree, const BvhQuery& query, RawHit& hit);
-    bool (*occluded4)(const BvhTree<4>& tree, const BvhQuery& query);
-    bool (*intersect8)(const BvhTree<8>& tree, const BvhQuery& query, RawHit& hit);
-    bool (*occluded8)(const BvhTree<8>& tree, const BvhQuery& query);
+    bool (*intersect4)(const BvhArrays<4>& tree, const BvhQuery& query, RawHit& hit);
+    bool (*occluded4)(const BvhArrays<4>& tree, const BvhQuery& query);
+    bool (*intersect8)(const BvhArrays<8>& tree, const BvhQuery& query, RawHit& hit);
+    bool (*occluded8)(const BvhArrays<8>& tree, const BvhQuery& query);
 };
 
 namespace baseline {
