@@ -25,6 +25,7 @@ void freeLarge(void* p) noexcept;
 
 /// An allocator for std::vector whose blocks come from allocateLarge.
 template <class T> struct HugePageAllocator {
+    static_assert(alignof(T) <= 64, "allocateLarge aligns to a cache line only");
     using value_type = T;
     HugePageAllocator() = default;
     template <class U> HugePageAllocator(const HugePageAllocator<U>&) {}
