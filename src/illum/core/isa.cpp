@@ -1,5 +1,6 @@
 #include "core/isa.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -23,12 +24,26 @@ const char* isaName(Isa isa) {
     return isa == Isa::Avx2 ? "avx2" : "baseline";
 }
 
+std::optional<Isa> cappedIsa(Isa best, const char* cap) {
+    if (!cap)
+        return best;
+    for (Isa isa : {Isa::Baseline, Isa::Avx2})
+        if (std::strcmp(cap, isaName(isa)) == 0)
+            return int(isa) < int(best) ? isa : best;
+    return std::nullopt;
+}
+
 Isa hostIsa() {
     static const Isa chosen = [] {
-        Isa best = cpuRuns(Isa::Avx2) ? Isa::Avx2 : Isa::Baseline;
-        if (const char* cap = std::getenv("ILLUM_ISA"); cap && std::strcmp(cap, "baseline") == 0)
-            best = Isa::Baseline;
-        return best;
+        const Isa best = cpuRuns(Isa::Avx2) ? Isa::Avx2 : Isa::Baseline;
+        const char* cap = std::getenv("ILLUM_ISA");
+        const std::optional<Isa> capped = cappedIsa(best, cap);
+        if (!capped)
+            std::fprintf(stderr,
+                         "illum: ILLUM_ISA=%s names no instruction set (baseline, avx2): "
+                         "ignored, using %s\n",
+                         cap, isaName(best));
+        return capped.value_or(best);
     }();
     return chosen;
 }

@@ -11,6 +11,8 @@
 // implementation types carry the instruction set in their names, so they never collide.
 #pragma once
 
+#include <optional>
+
 namespace illum {
 
 enum class Isa {
@@ -20,8 +22,12 @@ enum class Isa {
 
 /// The best set this process may use: the best the CPU and OS run (cpuid, through
 /// __builtin_cpu_supports), capped by the environment variable ILLUM_ISA ("baseline" or "avx2"),
-/// which lets the baseline be tested on a machine that has more. Decided once.
+/// which lets the baseline be tested on a machine that has more. Decided once; a value of
+/// ILLUM_ISA that names no set is ignored, with a warning on stderr.
 Isa hostIsa();
+/// The set `best` capped by `cap` (ILLUM_ISA's value, or null where it is not set): the lower of
+/// the two; nothing where `cap` names no set.
+std::optional<Isa> cappedIsa(Isa best, const char* cap);
 /// Whether this CPU and OS run code compiled for `isa`.
 bool cpuRuns(Isa isa);
 /// "baseline" or "avx2".
