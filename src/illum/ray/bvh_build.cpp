@@ -169,11 +169,140 @@ LargeVector<BinaryNode> buildBinary(LargeVector<Reference>& refs, int threads) {
     return nodes;
 }
 
+// Each triangle's box, centroid and scene-wide number (meshes in order, then their triangles;
+// meshStart[m] is mesh m's first).
+LargeVector<Reference> referencesOf(const Scene& scene, const std::vector<std::uint32_t>& meshStart,
+                                    std::uint32_t count) {
+    LargeVector<Reference> refs(count);
+    for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+        const Mesh& mesh = scene.meshes[m];
+        for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+            const auto& t = mesh.triangles[f];
+            const Point3 a = mesh.positions[t[0]], b = mesh.positions[t[1]],
+                         c = mesh.positions[t[2]];
+            Reference& r = refs[meshStart[m] + f];
+            r.box.grow(a);
+            r.box.grow(b);
+            r.box.grow(c);
+            r.centroid = (a + b + c) / 3.0f;
+            r.triangle = meshStart[m] + std::uint32_t(f);
+        }
+    }
+    return refs;
+}
+
+// The binary nodes that become a W-wide node's children, for binary node `index`: its two
+// children, then the largest inner one among them opened until there are W (Wald, Benthin &
+// Boulos 2008). A root that is a leaf is its own only child. Answers how many.
+template <int W>
+int childrenOf(const LargeVector<BinaryNode>& binary, std::uint32_t index,
+               std::array<std::uint32_t, W>& slots) {
+    if (binary[index].count > 0) {
+        slots[0] = index;
+        return 1;
+    }
+    int n = 0;
+    slots[n++] = binary[index].first;
+    slots[n++] = binary[index].right;
+    while (n < W) {
+        int widest = -1;
+        float area = -1;
+        for (int i = 0; i < n; ++i)
+            if (binary[slots[i]].count == 0 && binary[slots[i]].bounds.area() > area) {
+                widest = i;
+                area = binary[slots[i]].bounds.area();
+            }
+        if (widest < 0)
+            break;
+        const BinaryNode& open = binary[slots[widest]];
+        slots[widest] = open.first;
+        slots[n++] = open.right;
+    }
+    return n;
+}
+
+// Collapses binary node `index` and its descendants into W-wide nodes appended to `nodes`, and
+// answers the first one's index. A leaf's slot holds its binary node until packLeaves.
+template <int W>
+std::uint32_t collapse(const LargeVector<BinaryNode>& binary, std::uint32_t index,
+                       LargeVector<BvhNode<W>>& nodes) {
+    const auto at = std::uint32_t(nodes.size());
+    nodes.emplace_back();
+    std::array<std::uint32_t, W> slots{};
+    const int n = childrenOf<W>(binary, index, slots);
+    BvhNode<W> node{};
+    node.children = std::uint32_t(n);
+    for (int i = 0; i < W; ++i) {
+        for (int axis = 0; axis < 3; ++axis) {
+            node.box[0][axis][i] = std::numeric_limits<float>::infinity();
+            node.box[1][axis][i] = -std::numeric_limits<float>::infinity();
+        }
+    }
+    for (int i = 0; i < n; ++i) {
+        const BinaryNode& child = binary[slots[i]];
+        for (int axis = 0; axis < 3; ++axis) {
+            node.box[0][axis][i] = child.bounds.lo[axis];
+            node.box[1][axis][i] = child.bounds.hi[axis];
+        }
+        node.count[i] = child.count > 0 ? 1 : 0;
+        node.child[i] = child.count > 0 ? slots[i] : collapse<W>(binary, slots[i], nodes);
+    }
+    nodes[at] = node;
+    return at;
+}
+
+// A pack of `count` (1 to 4) triangles, scene-wide numbers triangles[0, count); its unused lanes
+// have NaN corners.
+BvhPack packOf(const Scene& scene, const std::vector<std::uint32_t>& meshStart,
+               const std::uint32_t* triangles, std::uint32_t count) {
+    BvhPack pack{};
+    for (auto& vertex : pack.corner)
+        for (auto& axis : vertex)
+            for (float& lane : axis)
+                lane = std::numeric_limits<float>::quiet_NaN();
+    for (std::uint32_t lane = 0; lane < count; ++lane) {
+        const std::uint32_t triangle = triangles[lane];
+        const auto m = std::uint32_t(
+            std::upper_bound(meshStart.begin(), meshStart.end(), triangle) - meshStart.begin() - 1);
+        const Mesh& mesh = scene.meshes[m];
+        const auto& t = mesh.triangles[triangle - meshStart[m]];
+        for (int v = 0; v < 3; ++v)
+            for (int axis = 0; axis < 3; ++axis)
+                pack.corner[v][axis][lane] = mesh.positions[t[v]][axis];
+        pack.triangle[lane] = triangle;
+    }
+    return pack;
+}
+
+// Each leaf's triangles (`order`: the triangles in the leaves' order) into packs of four, in the
+// nodes' order; each leaf slot then names its first pack and counts its packs.
+template <int W>
+void packLeaves(const Scene& scene, const LargeVector<BinaryNode>& binary,
+                const LargeVector<std::uint32_t>& order, BvhTree<W>& tree) {
+    std::size_t packs = 0;
+    for (const BvhNode<W>& node : tree.nodes)
+        for (std::uint32_t slot = 0; slot < node.children; ++slot)
+            if (node.count[slot] > 0)
+                packs += (binary[node.child[slot]].count + 3u) / 4;
+    tree.packs.reserve(packs);
+    for (BvhNode<W>& node : tree.nodes) {
+        for (std::uint32_t slot = 0; slot < node.children; ++slot) {
+            if (node.count[slot] == 0)
+                continue;
+            const BinaryNode& leaf = binary[node.child[slot]];
+            node.child[slot] = std::uint32_t(tree.packs.size());
+            node.count[slot] = std::uint16_t((leaf.count + 3) / 4);
+            for (std::uint32_t i = 0; i < leaf.count; i += 4)
+                tree.packs.push_back(packOf(scene, tree.meshStart, &order[leaf.first + i],
+                                            std::min(4u, leaf.count - i)));
+        }
+    }
+}
+
 } // namespace
 
 template <int W> BvhTree<W> buildBvh(const Scene& scene, int threads) {
     BvhTree<W> tree;
-    // Triangles are numbered through the meshes in order; meshStart[m] is mesh m's first.
     std::uint32_t count = 0;
     for (const Mesh& mesh : scene.meshes) {
         tree.meshStart.push_back(count);
@@ -181,117 +310,16 @@ template <int W> BvhTree<W> buildBvh(const Scene& scene, int threads) {
     }
     if (count == 0)
         return tree;
-    const std::vector<std::uint32_t>& meshStart = tree.meshStart;
     LargeVector<BinaryNode> binary;
     LargeVector<std::uint32_t> order(count); // the triangles in the leaves' order
     {
-        LargeVector<Reference> refs(count);
-        for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
-            const Mesh& mesh = scene.meshes[m];
-            for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-                const auto& t = mesh.triangles[f];
-                const Point3 a = mesh.positions[t[0]], b = mesh.positions[t[1]],
-                             c = mesh.positions[t[2]];
-                Reference& r = refs[meshStart[m] + f];
-                r.box.grow(a);
-                r.box.grow(b);
-                r.box.grow(c);
-                r.centroid = (a + b + c) / 3.0f;
-                r.triangle = meshStart[m] + std::uint32_t(f);
-            }
-        }
+        LargeVector<Reference> refs = referencesOf(scene, tree.meshStart, count);
         binary = buildBinary(refs, threads);
         for (std::uint32_t i = 0; i < count; ++i)
             order[i] = refs[i].triangle;
     }
-
-    // Collapse: each W-wide node takes a binary node's children, then opens the largest inner
-    // one among them until it holds W.
-    auto& nodes = tree.nodes;
-    auto collapse = [&](auto& self, std::uint32_t index) -> std::uint32_t {
-        const auto at = std::uint32_t(nodes.size());
-        nodes.emplace_back();
-        std::array<std::uint32_t, W> slots{};
-        int n = 0;
-        if (binary[index].count > 0) {
-            slots[n++] = index; // a root that is a leaf
-        } else {
-            slots[n++] = binary[index].first;
-            slots[n++] = binary[index].right;
-            while (n < W) {
-                int widest = -1;
-                float area = -1;
-                for (int i = 0; i < n; ++i)
-                    if (binary[slots[i]].count == 0 && binary[slots[i]].bounds.area() > area) {
-                        widest = i;
-                        area = binary[slots[i]].bounds.area();
-                    }
-                if (widest < 0)
-                    break;
-                const BinaryNode& open = binary[slots[widest]];
-                slots[widest] = open.first;
-                slots[n++] = open.right;
-            }
-        }
-        BvhNode<W> node{};
-        node.children = std::uint32_t(n);
-        for (int i = 0; i < W; ++i) {
-            for (int axis = 0; axis < 3; ++axis) {
-                node.box[0][axis][i] = std::numeric_limits<float>::infinity();
-                node.box[1][axis][i] = -std::numeric_limits<float>::infinity();
-            }
-        }
-        for (int i = 0; i < n; ++i) {
-            const BinaryNode& child = binary[slots[i]];
-            for (int axis = 0; axis < 3; ++axis) {
-                node.box[0][axis][i] = child.bounds.lo[axis];
-                node.box[1][axis][i] = child.bounds.hi[axis];
-            }
-            // A leaf keeps its binary node until its triangles are packed below.
-            node.count[i] = child.count > 0 ? 1 : 0;
-            node.child[i] = child.count > 0 ? slots[i] : self(self, slots[i]);
-        }
-        nodes[at] = node;
-        return at;
-    };
-    collapse(collapse, 0);
-
-    // Each leaf's triangles into packs of four, in the nodes' order.
-    std::size_t packs = 0;
-    for (const BvhNode<W>& node : nodes)
-        for (std::uint32_t slot = 0; slot < node.children; ++slot)
-            if (node.count[slot] > 0)
-                packs += (binary[node.child[slot]].count + 3u) / 4;
-    tree.packs.reserve(packs);
-    for (BvhNode<W>& node : nodes) {
-        for (std::uint32_t slot = 0; slot < node.children; ++slot) {
-            if (node.count[slot] == 0)
-                continue;
-            const BinaryNode& leaf = binary[node.child[slot]];
-            const std::uint32_t first = leaf.first, end = first + leaf.count;
-            node.child[slot] = std::uint32_t(tree.packs.size());
-            node.count[slot] = std::uint16_t((end - first + 3) / 4);
-            for (std::uint32_t i = first; i < end; i += 4) {
-                BvhPack& pack = tree.packs.emplace_back();
-                for (auto& vertex : pack.corner)
-                    for (auto& axis : vertex)
-                        for (float& lane : axis)
-                            lane = std::numeric_limits<float>::quiet_NaN();
-                for (std::uint32_t lane = 0; lane < 4 && i + lane < end; ++lane) {
-                    const std::uint32_t triangle = order[i + lane];
-                    const auto m = std::uint32_t(
-                        std::upper_bound(meshStart.begin(), meshStart.end(), triangle) -
-                        meshStart.begin() - 1);
-                    const Mesh& mesh = scene.meshes[m];
-                    const auto& t = mesh.triangles[triangle - meshStart[m]];
-                    for (int v = 0; v < 3; ++v)
-                        for (int axis = 0; axis < 3; ++axis)
-                            pack.corner[v][axis][lane] = mesh.positions[t[v]][axis];
-                    pack.triangle[lane] = triangle;
-                }
-            }
-        }
-    }
+    collapse<W>(binary, 0, tree.nodes);
+    packLeaves(scene, binary, order, tree);
     return tree;
 }
 
