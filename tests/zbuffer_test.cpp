@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "raster/sample_pattern.h"
+#include "raster/tile_renderer.h"
 #include "shade/lighting.h"
 #include "test_util.h"
 
@@ -125,6 +126,30 @@ TEST(ZBuffer, NothingBehindTheEyeAppears) {
     Image image = renderScene(scene);
     for (const Colour& c : image.pixels)
         ASSERT_EQ(c, Colour(0));
+}
+
+// The tile renderer does not fill the image before drawing (Image::unset), since each pixel is
+// written by the one tile that holds it: over an image whose sides are no multiple of the tile's,
+// every pixel lies in exactly one tile that rasterizeTiles resolves, a tile's samples one per
+// pixel of its box.
+TEST(ZBuffer, TilesCoverEveryPixelExactlyOnce) {
+    RenderOptions options;
+    options.width = 150;
+    options.height = 70;
+    options.threads = 1;
+    const TileGrid grid({options.width, options.height}, kTileSize);
+    std::vector<int> writes(std::size_t(options.width) * options.height);
+    Stats stats;
+    rasterizeTiles(BinnedTriangles{}, grid, samplePattern(1), nullptr, options, stats,
+                   [&](const TileBuffer& tile, int) {
+                       EXPECT_EQ(tile.samples.size(),
+                                 std::size_t(tile.width()) * (tile.y1 - tile.y0));
+                       for (int y = tile.y0; y < tile.y1; ++y)
+                           for (int x = tile.x0; x < tile.x1; ++x)
+                               ++writes[std::size_t(y) * options.width + x];
+                   });
+    for (int w : writes)
+        ASSERT_EQ(w, 1);
 }
 
 // Ray against triangle (Moller-Trumbore), for the exact coverage of a clipped triangle.

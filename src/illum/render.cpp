@@ -159,6 +159,14 @@ Image renderLocal(const Scene& scene, const RenderOptions& options, Stats& stats
 Image renderThroughEye(const Scene& scene, const RenderOptions& options, Stats& stats,
                        const Limits& limits, bool tone) {
     checkOptions(scene, options, limits, false);
+    // A clamped z-buffer image is finished in its tiles, each pixel as it is written: no pass
+    // over the image follows. (Normalize needs the whole image's largest value first.)
+    if (options.gi == Gi::None && options.hsr == Hsr::ZBuffer && tone &&
+        options.tone == Tone::Clamp) {
+        warnOfMissedSpots(scene, options, stats);
+        const ClampedThroughEye finish{options.eye.filter, VisionSimulation(options.eye)};
+        return renderZBuffer(scene, options, stats, &finish);
+    }
     Image image;
     switch (options.gi) {
     case Gi::None:

@@ -280,7 +280,7 @@ PassRender renderPasses(const Scene& scene, const RenderOptions& options, Stats&
 
 Image passPicture(const PassImage& pass, const RenderOptions& options, float scale) {
     Image picture = pass.image;
-    std::vector<Colour>& pixels = picture.pixels;
+    auto& pixels = picture.pixels;
     switch (pass.pass.kind) {
     case PassKind::Depth: {
         float nearest = INFINITY, farthest = 0;

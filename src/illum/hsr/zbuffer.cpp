@@ -5,7 +5,8 @@
 
 namespace illum {
 
-Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats) {
+Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats,
+                    const ClampedThroughEye* finish) {
     StageTimer timer;
     const RenderShading shading(scene, options);
     stats.addStage("shading setup", timer.ms());
@@ -22,7 +23,7 @@ Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& sta
 
     const CutOuts cutOuts(scene);
     return renderTiles(binned, grid, CameraRays(scene.camera, options.width, options.height),
-                       shading.shader(), &cutOuts, options, stats);
+                       shading.shader(), &cutOuts, options, stats, finish);
 }
 
 } // namespace illum

@@ -4,12 +4,15 @@
 #pragma once
 
 #include "core/stats.h"
+#include "image/eye.h"
 #include "image/image.h"
 #include "render_options.h"
 #include "scene/scene.h"
 
 namespace illum {
 
-Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats);
+/// The linear image; or, given `finish`, each pixel already through the eye and clamped.
+Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats,
+                    const ClampedThroughEye* finish = nullptr);
 
 } // namespace illum

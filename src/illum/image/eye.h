@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/types.h"
+#include "image/tone.h"
 
 namespace illum {
 
@@ -87,6 +88,19 @@ private:
     Kind m_kind = Kind::Identity;
     RgbMatrix m_matrix{};
     const BrettelProjection* m_planes = nullptr;
+};
+
+/// A pixel through the eye under clamp tone: the filter and the tone (filterAndTone()'s
+/// arithmetic), then the vision; each pixel's bits what those passes over a clamped image give,
+/// so that a renderer may finish each pixel as it writes it (raster/tile_renderer.h).
+struct ClampedThroughEye {
+    Colour filter;
+    VisionSimulation vision;
+
+    Colour operator()(Colour linear) const {
+        const Colour toned = filteredAndToned(linear, filter, 1.0f);
+        return vision.identity() ? toned : vision(toned);
+    }
 };
 
 /// The filter: each pixel times `filter`, channel by channel (before tone).

@@ -36,14 +36,8 @@ void filterAndTone(Image& image, Colour filter, Tone tone) {
         }
         scale = normalizeScale(largest);
     }
-    // glm::clamp's max then min, written out per channel so that the loop vectorises.
-    auto toned = [scale](float x, float f) {
-        const float v = x * f * scale;
-        const float low = v < 0.0f ? 0.0f : v;
-        return 1.0f < low ? 1.0f : low;
-    };
     for (Colour& c : image.pixels)
-        c = Colour(toned(c.r, filter.r), toned(c.g, filter.g), toned(c.b, filter.b));
+        c = filteredAndToned(c, filter, scale);
 }
 
 // IEC 61966-2-1 sRGB transfer function: 12.92 x below 0.0031308, else 1.055 x^(1/2.4) - 0.055.

@@ -23,6 +23,18 @@ void applyTone(Image& image, Tone tone);
 /// applyEyeFilter() followed by applyTone() give.
 void filterAndTone(Image& image, Colour filter, Tone tone);
 
+/// clamp(x * filter * scale, 0, 1), channel by channel: filterAndTone()'s arithmetic for one
+/// pixel (glm::clamp's max then min, written out per channel so that a loop over pixels
+/// vectorises).
+inline Colour filteredAndToned(Colour c, Colour filter, float scale) {
+    auto toned = [scale](float x, float f) {
+        const float v = x * f * scale;
+        const float low = v < 0.0f ? 0.0f : v;
+        return 1.0f < low ? 1.0f : low;
+    };
+    return Colour(toned(c.r, filter.r), toned(c.g, filter.g), toned(c.b, filter.b));
+}
+
 /// The factor normalize divides by: 1 / largest, or 1 if nothing is positive.
 float normalizeScale(float largest);
 /// x -> clamp(x * scale, 0, 1) for `count` pixels: tone for a row that streams out.

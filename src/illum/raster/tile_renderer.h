@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "core/stats.h"
+#include "image/eye.h"
 #include "image/image.h"
 #include "raster/assemble.h"
 #include "raster/rasterize.h"
@@ -47,16 +48,18 @@ void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid,
 
 /// The image: each visible sample shaded (a shader template, so no call per sample is
 /// indirect), each pixel the box filter of its samples; the holes of `cutOuts` (null: none) show
-/// what is behind them.
+/// what is behind them. Each pixel is written once, by the one tile that holds it, and, where
+/// `finish` is given, already through the eye and toned (so no pass over the image follows).
 template <SampleShader Shader>
 Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const CameraRays& camera,
                   const Shader& shader, const CutOuts* cutOuts, const RenderOptions& options,
-                  Stats& stats) {
+                  Stats& stats, const ClampedThroughEye* finish = nullptr) {
     StageTimer timer;
     const std::vector<SampleOffset> pattern = samplePattern(options.samples);
     const int n = int(pattern.size());
     const float weight = 1.0f / float(n);
-    Image image(options.width, options.height, options.background);
+    Image image = Image::unset(options.width, options.height);
+    auto finished = [finish](Colour linear) { return finish ? (*finish)(linear) : linear; };
     std::vector<RayCounts> rays(grid.count()); // each tile its own
     rasterizeTiles(
         binned, grid, pattern, cutOuts, options, stats, [&](const TileBuffer& tile, int index) {
@@ -70,8 +73,11 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Cam
                 return direct ? &image.at(x, y) : &colours[slot];
             };
             auto store = [&](Colour* into, Colour c) {
-                *into = direct ? (Colour(0) + c) * weight : c;
+                *into = direct ? finished((Colour(0) + c) * weight) : c;
             };
+            // What store() makes of the background, made once.
+            const Colour background =
+                direct ? finished((Colour(0) + options.background) * weight) : options.background;
             SampleLanes lanes;
             Colour* targets[kLanes];
             auto flush = [&] {
@@ -92,7 +98,7 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Cam
                     for (int s = 0; s < n; ++s, ++slot) {
                         const VisibilitySample& sample = tile.samples[slot];
                         if (sample.triangle == kNoTriangle) {
-                            store(target(slot, x, y), options.background);
+                            *target(slot, x, y) = background;
                             continue;
                         }
                         if (sample.triangle != seen) {
@@ -144,7 +150,7 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Cam
                     Colour sum(0);
                     for (int s = 0; s < n; ++s)
                         sum += colours[slot++];
-                    image.at(x, y) = sum * weight;
+                    image.at(x, y) = finished(sum * weight);
                 }
             }
         });
