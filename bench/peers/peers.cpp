@@ -3,7 +3,9 @@
 // function for Gouraud + Blinn), and the ray caster's BVH against Intel Embree 3 (rtcIntersect1
 // primary rays, rtcOccluded1 shadow rays, and the build). Each figure is the median of --frames
 // timed runs after --warmup untimed ones; no file is read or written while the clock runs. The
-// peers' images are checked against illum's by PSNR, so that both did the same work.
+// peers' images are checked against illum's by PSNR, so that both did the same work. With
+// --cpu-time (one thread, rays only) each figure is the calling thread's CPU time instead of the
+// wall's, which other processes on a loaded machine do not inflate.
 // Run: ./build/bench/peers/illum_peers bench/scenes/peers-bunny.json --threads 1
 #include <algorithm>
 #include <chrono>
@@ -11,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -39,6 +42,7 @@ struct Args {
     std::string only; // "raster" or "rays": that half alone
     int threads = 1, warmup = 2, frames = 7;
     int width = 1920, height = 1080;
+    bool cpuTime = false; // time this thread's CPU, not the wall
 };
 
 Args parseArgs(int argc, char** argv) {
@@ -62,12 +66,18 @@ Args parseArgs(int argc, char** argv) {
             a.height = number();
         else if (arg == "--only" && i + 1 < argc)
             a.only = argv[++i];
+        else if (arg == "--cpu-time")
+            a.cpuTime = true;
         else if (arg[0] != '-' && a.scene.empty())
             a.scene = arg;
         else
             throw std::runtime_error("usage: illum_peers SCENE.json [--threads N] [--frames N] "
-                                     "[--warmup N] [--width N] [--height N] [--only raster|rays]");
+                                     "[--warmup N] [--width N] [--height N] [--only raster|rays] "
+                                     "[--cpu-time]");
     }
+    // llvmpipe and a many-thread walk work on other threads, whose CPU time this one's misses.
+    if (a.cpuTime && (a.threads != 1 || a.only != "rays"))
+        throw std::runtime_error("--cpu-time needs --threads 1 --only rays");
     if (a.scene.empty() || a.threads < 1 || a.frames < 1 || a.warmup < 0)
         throw std::runtime_error("usage: illum_peers SCENE.json [--threads N] [--frames N] ...");
     return a;
@@ -79,15 +89,24 @@ double nowMs() {
         .count();
 }
 
-// The median wall time of `frames` calls of `work`, after `warmup` untimed ones.
+// The CPU time this thread has used, in ms.
+double threadCpuMs() {
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
+}
+
+// The median wall time (--cpu-time: this thread's CPU time) of `frames` calls of `work`, after
+// `warmup` untimed ones.
 double medianMs(const Args& args, const std::function<void()>& work) {
     for (int i = 0; i < args.warmup; ++i)
         work();
+    const auto clock = args.cpuTime ? threadCpuMs : nowMs;
     std::vector<double> times;
     for (int i = 0; i < args.frames; ++i) {
-        const double start = nowMs();
+        const double start = clock();
         work();
-        times.push_back(nowMs() - start);
+        times.push_back(clock() - start);
     }
     std::sort(times.begin(), times.end());
     return times[times.size() / 2];
