@@ -318,6 +318,51 @@ TEST(GltfLoader, ASquareShowsEachTexelInItsQuarter) {
     }
 }
 
+// KHR_texture_transform on the four-texel square (TEXCOORD_0 as texturedSquare's): the spec's
+// quarter turn with offset (0, 1) shows the image turned clockwise, its example scale (1, -1)
+// with offset (0, 1) turns it upside down, and (-1, 1) with offset (1, 0) mirrors it.
+TEST(GltfLoader, ATextureTransformTurnsFlipsAndMirrorsTheImage) {
+    test::TempDir dir;
+    dir.write("four.png", kFourTexels);
+    const Colour red(1, 0, 0), green(0, 1, 0), blue(0, 0, 1), white(1);
+    struct Case {
+        const char* transform;
+        Colour topLeft, topRight, bottomLeft, bottomRight;
+    };
+    const Case cases[] = {
+        {R"({"offset": [0, 1], "rotation": 1.5707963267948966})", blue, red, white, green},
+        {R"({"offset": [0, 1], "scale": [1, -1]})", blue, white, red, green},
+        {R"({"offset": [1, 0], "scale": [-1, 1]})", green, red, white, blue},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.transform);
+        dir.write("t.gltf",
+                  test::gltfSquare(R"({"emissiveFactor": [1, 1, 1], "emissiveTexture": {"index": 0,
+                                       "extensions": {"KHR_texture_transform": )" +
+                                       std::string(c.transform) + "}}}",
+                                   "four.png",
+                                   R"({"wrapS": 33071, "wrapT": 33071, "minFilter": 9728,
+                                       "magFilter": 9728})"));
+        const SceneFile scene = test::sceneFileFromJson(
+            R"({"image": {"width": 66, "height": 66}, "render": {"shading": "phong"},
+                "camera": {"eye": [0, 0, 1], "target": [0, 0, 0], "fov": 90},
+                "lights": [], "objects": [{"mesh": "t.gltf"}]})",
+            dir.path().string());
+        const Image image = test::renderScene(scene);
+        test::expectNear(image.at(16, 16), c.topLeft);
+        test::expectNear(image.at(49, 16), c.topRight);
+        test::expectNear(image.at(16, 49), c.bottomLeft);
+        test::expectNear(image.at(49, 49), c.bottomRight);
+    }
+    std::string bad = test::gltfSquare(R"({"emissiveTexture": {"index": 0,
+        "extensions": {"KHR_texture_transform": {"offset": [0, "1"]}}}})",
+                                       "four.png");
+    const std::string path = (dir / "bad.gltf").string();
+    EXPECT_EQ(gltfError(bad, path),
+              path + ": materials[0].emissiveTexture.extensions.KHR_texture_transform.offset "
+                     "must be numbers within -10^6 .. 10^6");
+}
+
 TEST(GltfLoader, AnImageThatCannotBeDrawnIsAnError) {
     test::TempDir dir;
     const std::string path = (dir / "square.gltf").string();

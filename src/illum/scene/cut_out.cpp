@@ -28,8 +28,8 @@ bool CutOuts::hole(std::int32_t mesh, std::uint32_t triangle, glm::vec3 bary) co
         TextureSampling sampling = cut.map->sampling;
         if (sampling.filter != TextureFilter::Nearest)
             sampling.filter = TextureFilter::Bilinear;
-        const glm::vec4 texel = sampleTexture(
-            texture, sampling, uvAt(m, triangle, bary) * cut.map->scale + cut.map->offset, {});
+        const glm::vec4 texel =
+            sampleTexture(texture, sampling, cut.map->place(uvAt(m, triangle, bary)), {});
         alpha = texture.hasAlpha() ? texel.a : texel.r;
     }
     if (cut.rule->mask)

@@ -330,6 +330,8 @@ private:
                 const std::string name = extension.is_string() ? extension.get<std::string>() : "";
                 if (name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression")
                     fail("its meshes are compressed (" + name + "), which illum does not read");
+                if (name == "KHR_texture_transform")
+                    continue;
                 warn("it requires the extension " + excerpt(name) +
                      ", which illum does not read; drawn without it");
             }
@@ -402,7 +404,47 @@ private:
         const std::string image = "images[" + std::to_string(texture.source) + "]";
         map.texture = textures.held(image, imageBytes(texture.source, image), {m_file, 0, 0, ""},
                                     what, values);
+        textureTransform(info.extensions, what, map);
         return map;
+    }
+
+    // KHR_texture_transform on a texture reference: glTF's coordinates scaled, turned by
+    // `rotation` (u' = cos u + sin v, v' = -sin u + cos v: counter-clockwise with glTF's v
+    // running down) and offset, carried into illum's, whose v = 1 - v_glTF runs up: there the
+    // same rotation turns counter-clockwise, after the same scale, and the offset is
+    // (o_u + s_v sin r, 1 - o_v - s_v cos r).
+    void textureTransform(const tinygltf::ExtensionMap& extensions, const std::string& what,
+                          TextureMap& map) {
+        const auto found = extensions.find("KHR_texture_transform");
+        if (found == extensions.end())
+            return;
+        const std::string at = what + ".extensions.KHR_texture_transform";
+        const tinygltf::Value& t = found->second;
+        if (!t.IsObject())
+            fail(at + " is not an object");
+        auto number = [&](const tinygltf::Value& v, const std::string& key) {
+            if (!v.IsNumber() || !(std::abs(v.GetNumberAsDouble()) <= 1e6))
+                fail(at + "." + key + " must be numbers within -10^6 .. 10^6");
+            return float(v.GetNumberAsDouble());
+        };
+        auto pair = [&](const char* key, TexCoord absent) {
+            if (!t.Has(key))
+                return absent;
+            const tinygltf::Value& v = t.Get(key);
+            if (!v.IsArray() || v.ArrayLen() != 2)
+                fail(at + "." + key + " must be an array of 2 numbers");
+            return TexCoord(number(v.Get(0), key), number(v.Get(1), key));
+        };
+        const TexCoord offset = pair("offset", TexCoord(0)), scale = pair("scale", TexCoord(1));
+        const float rotation = t.Has("rotation") ? number(t.Get("rotation"), "rotation") : 0;
+        if (t.Has("texCoord") &&
+            !(t.Get("texCoord").IsInt() && t.Get("texCoord").GetNumberAsInt() == 0))
+            warn(at + " names another TEXCOORD set; illum reads only TEXCOORD_0, which it is "
+                      "drawn with");
+        map.scale = scale;
+        map.rotation = rotation;
+        map.offset = {offset.x + scale.y * std::sin(rotation),
+                      1 - offset.y - scale.y * std::cos(rotation)};
     }
 
     // An image's bytes: an image file's or data URI's as tinygltf read them, or a buffer view's,
@@ -474,6 +516,7 @@ private:
                 tinygltf::TextureInfo normal;
                 normal.index = material.normalTexture.index;
                 normal.texCoord = material.normalTexture.texCoord;
+                normal.extensions = material.normalTexture.extensions;
                 m.maps.normal =
                     textureMap(normal, at + ".normalTexture", textures, TextureValues::AsStored);
                 if (std::isfinite(material.normalTexture.scale))

@@ -2,6 +2,7 @@
 // In: the scene's "materials" or an OBJ's MTL. Out: what shade/ multiplies light by.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,13 +15,36 @@ namespace illum {
 enum class SpecularModel { Phong, Blinn, Fast };
 
 /// A material's texture slot: which texture, how it is filtered and wrapped, and where on the
-/// mesh's texture coordinates it lies: it is looked up at uv * scale + offset (MTL -s, -o).
+/// mesh's texture coordinates it lies: it is looked up at R(rotation) (scale * uv) + offset, R
+/// turning counter-clockwise by `rotation` radians (MTL -s and -o; glTF's KHR_texture_transform
+/// also rotates).
 struct TextureMap {
     std::shared_ptr<const Texture> texture; // none where null
     TextureSampling sampling;
     TexCoord scale{1}, offset{0};
+    float rotation = 0;
 
     explicit operator bool() const { return texture != nullptr; }
+    /// R(rotation) diag(scale): how the texture's coordinates move with the mesh's.
+    glm::mat2 linear() const {
+        const float c = std::cos(rotation), s = std::sin(rotation);
+        return {c * scale.x, s * scale.x, -s * scale.y, c * scale.y};
+    }
+    /// Where the texture is looked up for the mesh's coordinate uv.
+    TexCoord place(TexCoord uv) const {
+        return rotation == 0 ? uv * scale + offset : linear() * uv + offset;
+    }
+    /// A footprint on the mesh's coordinates carried onto the texture's.
+    UvFootprint footprint(UvFootprint f) const {
+        if (rotation == 0)
+            return {f.dx * scale, f.dy * scale};
+        const glm::mat2 l = linear();
+        return {l * f.dx, l * f.dy};
+    }
+    /// The texture's value at the mesh's coordinate uv, filtered over the mesh's footprint.
+    glm::vec4 sample(TexCoord uv, UvFootprint f) const {
+        return sampleTexture(*texture, sampling, place(uv), footprint(f));
+    }
 };
 
 /// What textures may drive: each multiplies its coefficient per channel (shininess by the first

@@ -45,16 +45,6 @@ SurfaceDerivatives interpolatedDerivatives(const std::vector<SurfaceDerivatives>
             bary[0] * d0.dpdv + bary[1] * d1.dpdv + bary[2] * d2.dpdv};
 }
 
-namespace {
-
-// A map's value at uv, placed by its offset and scale.
-glm::vec4 at(const TextureMap& map, TexCoord uv, UvFootprint footprint) {
-    const UvFootprint scaled{footprint.dx * map.scale, footprint.dy * map.scale};
-    return sampleTexture(*map.texture, map.sampling, uv * map.scale + map.offset, scaled);
-}
-
-} // namespace
-
 Normal3 bumpedNormal(const MaterialMaps& maps, Normal3 normal, const SurfaceDerivatives& d,
                      TexCoord uv, UvFootprint footprint) {
     const float length = glm::length(normal);
@@ -72,7 +62,7 @@ Normal3 bumpedNormal(const MaterialMaps& maps, Normal3 normal, const SurfaceDeri
         const float tangentLength = glm::length(tangent);
         if (tangentLength > 0) {
             const Vector3 t = tangent / tangentLength, b = sigma * glm::cross(n, t);
-            const Vector3 texel(at(maps.normal, uv, footprint));
+            const Vector3 texel(maps.normal.sample(uv, footprint));
             const Vector3 m =
                 (2.0f * texel - 1.0f) * Vector3(maps.normalScale, maps.normalScale, 1);
             bumped = m.z * bumped + length * (m.x * t + m.y * b);
@@ -83,18 +73,23 @@ Normal3 bumpedNormal(const MaterialMaps& maps, Normal3 normal, const SurfaceDeri
         }
     }
     if (maps.bump) {
-        // F_u and F_v by central differences one texel of the finest level apart, in the map's
-        // own coordinates (uv * scale + offset), then by the chain rule in the mesh's.
+        // F_x and F_y by central differences one texel of the finest level apart, in the map's
+        // own coordinates (place(uv)), then F_u and F_v by the chain rule in the mesh's:
+        // (F_u, F_v) = L^T (F_x, F_y), L = map.linear() (diag(scale) where it does not rotate).
         const TextureMap& map = maps.bump;
-        const UvFootprint scaled{footprint.dx * map.scale, footprint.dy * map.scale};
-        const TexCoord q = uv * map.scale + map.offset;
+        const TexCoord q = map.place(uv);
+        const UvFootprint scaled = map.footprint(footprint);
         auto height = [&](float x, float y) {
             return sampleTexture(*map.texture, map.sampling, q + TexCoord(x, y), scaled).r;
         };
         const float du = 1.0f / float(map.texture->width()),
                     dv = 1.0f / float(map.texture->height());
-        const float fu = maps.bumpScale * map.scale.x * (height(du, 0) - height(-du, 0)) / (2 * du);
-        const float fv = maps.bumpScale * map.scale.y * (height(0, dv) - height(0, -dv)) / (2 * dv);
+        const float hx = height(du, 0) - height(-du, 0), hy = height(0, dv) - height(0, -dv);
+        const glm::mat2 l = map.linear();
+        const float fu =
+            maps.bumpScale * l[0][0] * hx / (2 * du) + maps.bumpScale * l[0][1] * hy / (2 * dv);
+        const float fv =
+            maps.bumpScale * l[1][0] * hx / (2 * du) + maps.bumpScale * l[1][1] * hy / (2 * dv);
         const float area = std::abs(glm::dot(glm::cross(d.dpdu, d.dpdv), n));
         if (area > 0 && std::isfinite(fu) && std::isfinite(fv))
             bumped += glm::length(bumped) * sigma *

@@ -3,11 +3,7 @@
 namespace illum {
 
 MapValues lookUp(const MaterialMaps& maps, TexCoord uv, UvFootprint footprint) {
-    auto at = [&](const TextureMap& map) {
-        const UvFootprint scaled{footprint.dx * map.scale, footprint.dy * map.scale};
-        return glm::vec4(
-            sampleTexture(*map.texture, map.sampling, uv * map.scale + map.offset, scaled));
-    };
+    auto at = [&](const TextureMap& map) { return map.sample(uv, footprint); };
     MapValues v;
     if (maps.colour)
         v.colour = Colour(at(maps.colour));
