@@ -669,35 +669,42 @@ void SurfaceShader::shadeLanes(const SampleLanes& lanes, Colour* out) const {
 
 void SurfaceShader::phongLanes(const SampleLanes& lanes, Colour* out) const {
     const Mesh& m = m_scene.meshes[std::size_t(lanes.mesh)];
-    // The corners' positions and normals and the barycentrics, one lane per sample (an unused
-    // lane is a sample with no normal, so unlit).
-    alignas(32) LaneCorners corner = {};
-    alignas(32) LaneBary bary = {};
-    alignas(32) float front[kLanes] = {};
-    for (int i = 0; i < lanes.count; ++i) {
-        const auto& t = m.triangles[lanes.triangle[i]];
+    // The corners' positions and normals and the barycentrics, one lane per sample, up to whole
+    // registers (an unused lane is a sample with no normal, so unlit); lanes past those are
+    // never read.
+    alignas(32) LaneCorners corner;
+    alignas(32) LaneBary bary;
+    alignas(32) float front[kLanes];
+    const int width = int(Floats::size()), used = (lanes.count + width - 1) / width * width;
+    for (int i = 0; i < used; ++i) {
+        const bool sample = i < lanes.count;
+        const auto& t = m.triangles[lanes.triangle[sample ? i : 0]];
         for (int k = 0; k < 3; ++k) {
-            const Point3 p = m.positions[t[k]];
-            const Normal3 n = m.normals[t[k]];
+            const Point3 p = sample ? m.positions[t[k]] : Point3(0);
+            const Normal3 n = sample ? m.normals[t[k]] : Normal3(0);
             for (int c = 0; c < 3; ++c) {
                 corner[0][k][c][i] = p[c];
                 corner[1][k][c][i] = n[c];
             }
-            bary[k][i] = lanes.bary[i][k];
+            bary[k][i] = sample ? lanes.bary[i][k] : 0.0f;
         }
-        front[i] = lanes.frontFacing[i] ? 1.0f : 0.0f;
+        front[i] = sample && lanes.frontFacing[i] ? 1.0f : 0.0f;
     }
-    for (int g = 0; g < lanes.count; g += int(Floats::size()))
+    for (int g = 0; g < lanes.count; g += width)
         phongGroup(lanes, g, corner, bary, front, out);
 }
 
-void SurfaceShader::illuminateLanes(const Vec3<Floats>& position, const Vec3<Floats>& normal,
-                                    const FloatMask& lit, const Material& material,
-                                    SpecularModel model, Point3 viewer, Floats* intensity) const {
+// Flattened: the equation's small templates inlined into the one loop over the lights (GCC
+// left incidenceOf, specularFactorOf and select as calls that pass registers through memory).
+[[gnu::flatten]] void SurfaceShader::illuminateLanes(const Vec3<Floats>& position,
+                                                     const Vec3<Floats>& normal,
+                                                     const FloatMask& lit, const Material& material,
+                                                     SpecularModel model, Point3 viewer,
+                                                     Colour unlit, Floats* intensity) const {
     using V = Vec3<Floats>;
     // illuminateInto() with the BeautySink, by the same functions of the equation at F = Floats:
-    // ke and the ambient terms, then each light's share where detail::lightShare() gives one.
-    const Colour unlit = emissiveAndAmbient(material, m_scene.lights);
+    // ke and the ambient terms (`unlit`), then each light's share where detail::lightShare()
+    // gives one.
     V sum(Floats(unlit.r), Floats(unlit.g), Floats(unlit.b));
     if (stdx::any_of(lit)) {
         const V toViewer = normalize(V(viewer) - position);
@@ -731,6 +738,7 @@ void SurfaceShader::vertexColourLanes(int mesh, std::size_t first, std::size_t e
                                       const Material& material, Colour* out) const {
     const Mesh& m = m_scene.meshes[std::size_t(mesh)];
     const std::size_t width = Floats::size();
+    const Colour unlit = emissiveAndAmbient(material, m_scene.lights);
     for (std::size_t v = first; v < end; v += width) {
         alignas(32) float p[3][kLanes] = {}, n[3][kLanes] = {}, front[kLanes] = {};
         const std::size_t count = std::min(width, end - v);
@@ -745,7 +753,7 @@ void SurfaceShader::vertexColourLanes(int mesh, std::size_t first, std::size_t e
         Floats intensity[3];
         illuminateLanes({load(p[0]), load(p[1]), load(p[2])}, {load(n[0]), load(n[1]), load(n[2])},
                         load(front) != Floats(0), material, m_meshes[std::size_t(mesh)].specular,
-                        m_scene.camera.eye, intensity);
+                        m_scene.camera.eye, unlit, intensity);
         for (std::size_t i = 0; i < count; ++i)
             out[v - first + i] = Colour(intensity[0][i], intensity[1][i], intensity[2][i]);
     }
@@ -773,7 +781,8 @@ void SurfaceShader::phongGroup(const SampleLanes& lanes, int g, const LaneCorner
     const V normal = n / size;
     const FloatMask lit = load(front) != Floats(0) && size != Floats(0);
     Floats intensity[3];
-    illuminateLanes(position, normal, lit, material, s.specular, m_scene.camera.eye, intensity);
+    illuminateLanes(position, normal, lit, material, s.specular, m_scene.camera.eye, s.unlit,
+                    intensity);
     for (int i = 0; i < int(Floats::size()) && g + i < lanes.count; ++i)
         out[g + i] = Colour(intensity[0][i], intensity[1][i], intensity[2][i]);
 }

@@ -148,10 +148,11 @@ private:
     using LaneCorners = float[2][3][3][kLanes];
     using LaneBary = float[3][kLanes];
     // illuminateInto() with the BeautySink at Floats::size() points side by side, one-sided,
-    // unshadowed, no area light; `lit` the lanes lit (the others get ke + ka Ia Od).
+    // unshadowed, no area light; `lit` the lanes lit (the others get only `unlit`, the
+    // material's ke + ka Ia Od: emissiveAndAmbient()).
     void illuminateLanes(const Vec3<Floats>& position, const Vec3<Floats>& normal,
                          const FloatMask& lit, const Material& material, SpecularModel model,
-                         Point3 viewer, Floats* intensity) const;
+                         Point3 viewer, Colour unlit, Floats* intensity) const;
     // vertexColour<Colour>() of vertices [first, end) of `mesh` seen from the eye, front side.
     void vertexColourLanes(int mesh, std::size_t first, std::size_t end, const Material& material,
                            Colour* out) const;
