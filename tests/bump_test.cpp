@@ -136,6 +136,25 @@ TEST(Bump, ANormalMapTiltsTowardTheTangentsWithHandednessKept) {
     }
 }
 
+// A normal map is drawn in its own coordinates' frame: placed turned a quarter (u' = -v, v' = u:
+// dP/du' = -dP/dv), its tilt toward +u' leans toward -dP/dv; mirrored in u (dP/du' = -dP/du,
+// the frame's handedness turned), toward -dP/du. The texel (0.8, 0.5, 0.9) is n = (0.6, 0, 0.8).
+TEST(Bump, ANormalMapTiltsInTheFrameOfItsPlacement) {
+    MaterialMaps maps;
+    maps.normal.texture = std::make_shared<const Texture>(
+        1, 1, std::vector<glm::vec4>{{0.8f, 0.5f, 0.9f, 1}}, 3, "tilted");
+    const SurfaceDerivatives d{{1, 0, 0}, {0, 1, 0}};
+    auto tilted = [&] {
+        return glm::normalize(bumpedNormal(maps, {0, 0, 1}, d, {0.3f, 0.6f}, {}));
+    };
+    test::expectNear(tilted(), Normal3(0.6f, 0, 0.8f), 1e-5f);
+    maps.normal.rotation = glm::half_pi<float>();
+    test::expectNear(tilted(), Normal3(0, -0.6f, 0.8f), 1e-5f);
+    maps.normal.rotation = 0;
+    maps.normal.scale = {-1, 1};
+    test::expectNear(tilted(), Normal3(-0.6f, 0, 0.8f), 1e-5f);
+}
+
 TEST(Bump, FlatAndGouraudShadingWarnThatTheyCannotShowABump) {
     for (const auto& [shading, mode] : kShadingNames) {
         SceneFile file = floorUnder("[0, -1, 0]", R"(, "normal_map": "tilted")");

@@ -333,6 +333,9 @@ TEST(GltfLoader, ATextureTransformTurnsFlipsAndMirrorsTheImage) {
         {R"({"offset": [0, 1], "rotation": 1.5707963267948966})", blue, red, white, green},
         {R"({"offset": [0, 1], "scale": [1, -1]})", blue, white, red, green},
         {R"({"offset": [1, 0], "scale": [-1, 1]})", green, red, white, blue},
+        // Scaled, then turned: (u, v) -> (0.5 v, 1 - u), the image's left column stretched.
+        {R"({"offset": [0, 1], "rotation": 1.5707963267948966, "scale": [1, 0.5]})", blue, red,
+         blue, red},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.transform);

@@ -4,7 +4,6 @@
 
 #include "core/colour.h"
 #include "gi/sampling.h"
-#include "shade/mapped_material.h"
 
 namespace illum {
 
@@ -52,8 +51,9 @@ EmitterPoint Emitters::sampleTriangle(double pick, glm::vec2 u) const {
     const glm::vec3 w = uniformTriangle(u);
     const Material& material = m_scene.materials[std::size_t(mesh.material)];
     const Colour radiance =
-        material.maps.ke ? material.ke * lookUp(material.maps, uvAt(mesh, e.triangle, w), {}).ke
-                         : material.ke;
+        material.maps.ke
+            ? material.ke * Colour(material.maps.ke.sample(uvAt(mesh, e.triangle, w), {}))
+            : material.ke;
     return {w[0] * a + w[1] * b + w[2] * d, glm::normalize(glm::cross(b - a, d - a)), radiance,
             m_meshPdf[std::size_t(e.mesh)]};
 }

@@ -57,11 +57,8 @@ public:
         }
         for (const Mesh& mesh : scene.meshes)
             m_surfaces.push_back(surfaceOf(mesh, options));
-        for (Material plain : scene.materials) {
-            plain.name.clear();
-            plain.maps = {};
-            m_plain.push_back(std::move(plain));
-        }
+        for (const Material& material : scene.materials)
+            m_plain.push_back(plainOf(material));
     }
 
     // The radiance arriving at the eye along `ray` (t in (tMin, tMax), in its own units) for
@@ -214,10 +211,8 @@ private:
     // model takes them).
     Material mappedAt(const Mesh& mesh, const MeshSurface& s, const Hit& hit, TexCoord uv) const {
         const std::size_t material = std::size_t(mesh.material);
-        MapValues map = lookUp(m_scene.materials[material].maps, uv, {});
-        const glm::vec3 b = s.flat ? glm::vec3(1.0f / 3) : hit.bary;
-        map.colour *= Colour(vertexColourAt(mesh, hit.triangle, b));
-        return mapped(m_plain[material], map);
+        return mapped(m_plain[material], mapsAt(mesh, m_scene.materials[material], hit.triangle,
+                                                hit.bary, s.flat, uv, {}));
     }
 
     // The unit shading normal tilted by the mesh's bump or normal map at `uv`, as the local

@@ -392,8 +392,8 @@ private:
                  "(source " + std::to_string(texture.source) +
                  "; an extension's image, such as "
                  "KTX2 or WebP, is not read)");
-        if (info.texCoord != 0)
-            warn(what + " uses TEXCOORD_" + std::to_string(info.texCoord) +
+        if (const int set = texCoordOf(info); set != 0)
+            warn(what + " uses TEXCOORD_" + std::to_string(set) +
                  "; illum reads only TEXCOORD_0, which it is drawn with");
         TextureMap map;
         if (texture.sampler >= 0) {
@@ -406,6 +406,16 @@ private:
                                     what, values);
         textureTransform(info.extensions, what, map);
         return map;
+    }
+
+    // The texture coordinate set a reference reads: its KHR_texture_transform's texCoord, where
+    // that has one, overrides its own.
+    static int texCoordOf(const tinygltf::TextureInfo& info) {
+        const auto found = info.extensions.find("KHR_texture_transform");
+        if (found != info.extensions.end() && found->second.IsObject() &&
+            found->second.Has("texCoord") && found->second.Get("texCoord").IsNumber())
+            return int(std::clamp(found->second.Get("texCoord").GetNumberAsDouble(), -1.0, 1e6));
+        return info.texCoord;
     }
 
     // KHR_texture_transform on a texture reference: glTF's coordinates scaled, turned by
@@ -422,9 +432,9 @@ private:
         const tinygltf::Value& t = found->second;
         if (!t.IsObject())
             fail(at + " is not an object");
-        auto number = [&](const tinygltf::Value& v, const std::string& key) {
+        auto number = [&](const tinygltf::Value& v, const std::string& key, const char* kind) {
             if (!v.IsNumber() || !(std::abs(v.GetNumberAsDouble()) <= 1e6))
-                fail(at + "." + key + " must be numbers within -10^6 .. 10^6");
+                fail(at + "." + key + " must be " + kind + " within -10^6 .. 10^6");
             return float(v.GetNumberAsDouble());
         };
         auto pair = [&](const char* key, TexCoord absent) {
@@ -433,14 +443,11 @@ private:
             const tinygltf::Value& v = t.Get(key);
             if (!v.IsArray() || v.ArrayLen() != 2)
                 fail(at + "." + key + " must be an array of 2 numbers");
-            return TexCoord(number(v.Get(0), key), number(v.Get(1), key));
+            return TexCoord(number(v.Get(0), key, "numbers"), number(v.Get(1), key, "numbers"));
         };
         const TexCoord offset = pair("offset", TexCoord(0)), scale = pair("scale", TexCoord(1));
-        const float rotation = t.Has("rotation") ? number(t.Get("rotation"), "rotation") : 0;
-        if (t.Has("texCoord") &&
-            !(t.Get("texCoord").IsInt() && t.Get("texCoord").GetNumberAsInt() == 0))
-            warn(at + " names another TEXCOORD set; illum reads only TEXCOORD_0, which it is "
-                      "drawn with");
+        const float rotation =
+            t.Has("rotation") ? number(t.Get("rotation"), "rotation", "a number") : 0;
         map.scale = scale;
         map.rotation = rotation;
         map.offset = {offset.x + scale.y * std::sin(rotation),

@@ -49,7 +49,7 @@ std::uint64_t objLoadBytes(std::uint64_t textBytes, const ObjCounts& counts) {
     return textBytes + counts.vertices * 12 + counts.textures * 8 + counts.normals * 12 +
            counts.faces * 24 + counts.corners * 12 + meshVertices * (2 * 32 + 56 + 24 + 12) +
            2 * counts.triangles * 12 + counts.largestFace * 64 +
-           (counts.colours ? counts.vertices * 12 + meshVertices * 2 * 16 : 0);
+           (counts.colours ? (counts.vertices + meshVertices * 2) * sizeof(glm::vec4) : 0);
 }
 
 // One face corner: a position, a texture coordinate and a normal (-1 for none), 0-based.
@@ -228,8 +228,8 @@ private:
         for (int i = 0; i < 3; ++i) {
             const double value = c.values[std::size_t(3 + i)];
             if (!(value >= 0 && value <= 1))
-                fail(c.at[std::size_t(3 + i)], std::string("the vertex colour's ") +
-                                                   kChannels[i] + " is outside [0, 1]");
+                fail(c.at[std::size_t(3 + i)],
+                     std::string("the vertex colour's ") + kChannels[i] + " is outside [0, 1]");
             colour[i] = srgbToLinear(float(value));
         }
         return colour;

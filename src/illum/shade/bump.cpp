@@ -45,6 +45,21 @@ SurfaceDerivatives interpolatedDerivatives(const std::vector<SurfaceDerivatives>
             bary[0] * d0.dpdv + bary[1] * d1.dpdv + bary[2] * d2.dpdv};
 }
 
+namespace {
+
+// The surface's derivatives along a map's own coordinates: [dP/du' dP/dv'] = [dP/du dP/dv] L^-1
+// (L = map.linear()), the frame a normal map is drawn in; the mesh's own, bit for bit, where the
+// map only scales by positive factors, which turns no direction.
+SurfaceDerivatives alongMap(const TextureMap& map, const SurfaceDerivatives& d) {
+    if (map.rotation == 0 && map.scale.x > 0 && map.scale.y > 0)
+        return d;
+    const glm::mat2 inverse = glm::inverse(map.linear());
+    return {inverse[0][0] * d.dpdu + inverse[0][1] * d.dpdv,
+            inverse[1][0] * d.dpdu + inverse[1][1] * d.dpdv};
+}
+
+} // namespace
+
 Normal3 bumpedNormal(const MaterialMaps& maps, Normal3 normal, const SurfaceDerivatives& d,
                      TexCoord uv, UvFootprint footprint) {
     const float length = glm::length(normal);
@@ -58,10 +73,12 @@ Normal3 bumpedNormal(const MaterialMaps& maps, Normal3 normal, const SurfaceDeri
     const float sigma = spanned > 0 ? 1.0f : -1.0f;
     Normal3 bumped = normal;
     if (maps.normal) {
-        const Vector3 tangent = d.dpdu - glm::dot(d.dpdu, n) * n;
+        const SurfaceDerivatives frame = alongMap(maps.normal, d);
+        const float handedness = glm::dot(glm::cross(frame.dpdu, frame.dpdv), n) > 0 ? 1.0f : -1.0f;
+        const Vector3 tangent = frame.dpdu - glm::dot(frame.dpdu, n) * n;
         const float tangentLength = glm::length(tangent);
         if (tangentLength > 0) {
-            const Vector3 t = tangent / tangentLength, b = sigma * glm::cross(n, t);
+            const Vector3 t = tangent / tangentLength, b = handedness * glm::cross(n, t);
             const Vector3 texel(maps.normal.sample(uv, footprint));
             const Vector3 m =
                 (2.0f * texel - 1.0f) * Vector3(maps.normalScale, maps.normalScale, 1);

@@ -38,11 +38,13 @@ SurfaceDerivatives interpolatedDerivatives(const std::vector<SurfaceDerivatives>
 /// nothing (a flat normal map (0.5, 0.5, 1), a constant height) or `d` spans no frame. With N
 /// the unit normal, sigma = sign((dP/du x dP/dv) . N) the frame's handedness:
 ///  - a normal map's texel t gives n = (2 t - 1) (normalScale, normalScale, 1) in the frame
-///    (T, B, N), T = dP/du made orthogonal to N and unit, B = sigma N x T:
+///    (T, B, N) of the map's own coordinates u' v' (TextureMap::place: dP/du' and dP/dv' are
+///    [dP/du dP/dv] L^-1), T = dP/du' made orthogonal to N and unit, B = sigma' N x T:
 ///        N' = n.z N + n.x T + n.y B;
 ///  - then a height F = bumpScale h (h the bump map's first channel), Blinn 1978:
 ///        N' = N + sigma (F_u (N x dP/dv) + F_v (dP/du x N)) / |(dP/du x dP/dv) . N|
-///    with F_u, F_v central differences one texel apart.
+///    with (F_u, F_v) = L^T (F_x, F_y), F_x and F_y central differences one texel apart in the
+///    map's own coordinates.
 Normal3 bumpedNormal(const MaterialMaps& maps, Normal3 normal, const SurfaceDerivatives& d,
                      TexCoord uv, UvFootprint footprint);
 

@@ -30,4 +30,18 @@ Material mapped(Material surface, const MapValues& map) {
     return surface;
 }
 
+Material plainOf(Material material) {
+    material.name.clear();
+    material.maps = {};
+    return material;
+}
+
+MapValues mapsAt(const Mesh& mesh, const Material& material, std::uint32_t triangle, glm::vec3 bary,
+                 bool flat, TexCoord uv, UvFootprint footprint) {
+    MapValues map = lookUp(material.maps, uv, footprint);
+    if (!mesh.colours.empty())
+        map.colour *= Colour(vertexColourAt(mesh, triangle, flat ? glm::vec3(1.0f / 3) : bary));
+    return map;
+}
+
 } // namespace illum

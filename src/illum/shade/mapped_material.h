@@ -5,6 +5,7 @@
 
 #include "core/types.h"
 #include "scene/material.h"
+#include "scene/mesh.h"
 
 namespace illum {
 
@@ -21,5 +22,15 @@ MapValues lookUp(const MaterialMaps& maps, TexCoord uv, UvFootprint footprint);
 /// A material's coefficients times the maps' values: Od, ka, kd, ks, ke per channel, n by the
 /// shininess map's first channel.
 Material mapped(Material surface, const MapValues& map);
+
+/// A material's coefficients without its name and maps, which a mapped hit copies at no cost and
+/// modulates.
+Material plainOf(Material material);
+
+/// `material`'s maps at `uv` (lookUp()), with the vertex colours of `mesh` multiplying the colour
+/// map as a colour map does (glTF COLOR_0): interpolated at barycentrics `bary` of `triangle`
+/// as the texture coordinates are, a `flat` face's the mean of its corners'.
+MapValues mapsAt(const Mesh& mesh, const Material& material, std::uint32_t triangle, glm::vec3 bary,
+                 bool flat, TexCoord uv, UvFootprint footprint);
 
 } // namespace illum

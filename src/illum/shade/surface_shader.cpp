@@ -95,10 +95,7 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
     const int threads = threadCount(options);
     m_plain.resize(scene.materials.size());
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
-        Material& plain = m_plain[i].plain;
-        plain = scene.materials[i];
-        plain.name.clear();
-        plain.maps = {};
+        const Material& plain = m_plain[i].plain = plainOf(scene.materials[i]);
         m_plain[i].unshiny = plain;
         m_plain[i].unshiny.ks = Colour(0);
     }
@@ -327,16 +324,9 @@ std::optional<SurfacePoint> SurfaceShader::phongPoint(const SurfaceHit& hit, Tex
 }
 
 MapValues SurfaceShader::mapsAt(const SurfaceHit& hit, TexCoord uv, UvFootprint footprint) const {
-    const MeshShading& s = m_meshes[hit.mesh];
     const Mesh& m = m_scene.meshes[hit.mesh];
-    MapValues map = lookUp(m_scene.materials[m.material].maps, uv, footprint);
-    if (s.coloured) {
-        // Vertex colours multiply Od as a colour map does (glTF COLOR_0): interpolated as the
-        // texture coordinates are, a flat face's the mean of its corners'.
-        const glm::vec3 b = s.shading == Shading::Flat ? glm::vec3(1.0f / 3) : hit.bary;
-        map.colour *= Colour(vertexColourAt(m, hit.triangle, b));
-    }
-    return map;
+    return illum::mapsAt(m, m_scene.materials[m.material], hit.triangle, hit.bary,
+                         m_meshes[hit.mesh].shading == Shading::Flat, uv, footprint);
 }
 
 template <class V> V SurfaceShader::texturedLocal(const SurfaceHit& hit, RayCounts& rays) const {
