@@ -150,6 +150,18 @@ TEST_F(Cli, CompareGiRendersEachMethod) {
     EXPECT_TRUE(fs::exists(m_output));
 }
 
+// The library ignores an ILLUM_ISA naming no instruction set; the CLI says so, and renders.
+TEST_F(Cli, AnIllumIsaThatNamesNoSetIsAWarning) {
+    setenv("ILLUM_ISA", "avx512", 1);
+    CliResult r = render(m_scene);
+    unsetenv("ILLUM_ISA");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "illum: warning: ILLUM_ISA=avx512 names no instruction set "
+                                "(baseline, avx2): ignored\n"))
+        << r.err;
+    EXPECT_TRUE(fs::exists(m_output));
+}
+
 TEST_F(Cli, NoSubcommandIsAUsageError) {
     CliResult r = run("");
     EXPECT_EQ(r.status, 2);

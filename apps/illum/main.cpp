@@ -10,6 +10,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "core/error.h"
+#include "core/isa.h"
 #include "core/measure.h"
 #include "illum.h"
 #include "render_passes.h"
@@ -523,6 +525,10 @@ std::string usageMessage(const CLI::ParseError& e, int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
+    // The library ignores an ILLUM_ISA that names no instruction set (core/isa.h); say so.
+    if (const char* cap = std::getenv("ILLUM_ISA"); cap && !cappedIsa(Isa::Baseline, cap))
+        printWarnings(
+            {"ILLUM_ISA=" + excerpt(cap) + " names no instruction set (baseline, avx2): ignored"});
     CLI::App app{"illum: a software renderer of the classic local illumination model and "
                  "hidden-surface algorithms.",
                  "illum"};

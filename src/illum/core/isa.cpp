@@ -1,6 +1,5 @@
 #include "core/isa.h"
 
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -36,14 +35,7 @@ std::optional<Isa> cappedIsa(Isa best, const char* cap) {
 Isa hostIsa() {
     static const Isa chosen = [] {
         const Isa best = cpuRuns(Isa::Avx2) ? Isa::Avx2 : Isa::Baseline;
-        const char* cap = std::getenv("ILLUM_ISA");
-        const std::optional<Isa> capped = cappedIsa(best, cap);
-        if (!capped)
-            std::fprintf(stderr,
-                         "illum: ILLUM_ISA=%s names no instruction set (baseline, avx2): "
-                         "ignored, using %s\n",
-                         cap, isaName(best));
-        return capped.value_or(best);
+        return cappedIsa(best, std::getenv("ILLUM_ISA")).value_or(best);
     }();
     return chosen;
 }

@@ -23,7 +23,7 @@ enum class Isa {
 /// The best set this process may use: the best the CPU and OS run (cpuid, through
 /// __builtin_cpu_supports), capped by the environment variable ILLUM_ISA ("baseline" or "avx2"),
 /// which lets the baseline be tested on a machine that has more. Decided once; a value of
-/// ILLUM_ISA that names no set is ignored, with a warning on stderr.
+/// ILLUM_ISA that names no set is ignored (the CLI warns of it).
 Isa hostIsa();
 /// The set `best` capped by `cap` (ILLUM_ISA's value, or null where it is not set): the lower of
 /// the two; nothing where `cap` names no set.
