@@ -131,7 +131,7 @@ TEST(ZBuffer, NothingBehindTheEyeAppears) {
 // The tile renderer does not fill the image before drawing (Image::unset), since each pixel is
 // written by the one tile that holds it: over an image whose sides are no multiple of the tile's,
 // every pixel lies in exactly one tile that rasterizeTiles resolves, a tile's samples one per
-// pixel of its box.
+// pixel of its box; and what it renders is every pixel drawn.
 TEST(ZBuffer, TilesCoverEveryPixelExactlyOnce) {
     RenderOptions options;
     options.width = 150;
@@ -150,6 +150,21 @@ TEST(ZBuffer, TilesCoverEveryPixelExactlyOnce) {
                    });
     for (int w : writes)
         ASSERT_EQ(w, 1);
+    // And end to end: an empty scene's every pixel is the background, at 1 and 4 samples, with
+    // the clamp tone (done in the tile's pass) and with normalize (a pass of its own).
+    for (const char* render :
+         {R"("samples": 1)", R"("samples": 4)", R"("samples": 4, "tone": "normalize")"}) {
+        SCOPED_TRACE(render);
+        const Image image = renderScene(sceneFileFromJson(
+            R"({"image": {"width": 150, "height": 70, "background": [0.25, 0.5, 0.75]},
+                "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+                "render": {)" +
+            std::string(render) + R"(}, "objects": []})"));
+        const Colour background = image.at(0, 0);
+        ASSERT_GT(background.b, 0);
+        for (const Colour& c : image.pixels)
+            ASSERT_EQ(c, background);
+    }
 }
 
 // Ray against triangle (Moller-Trumbore), for the exact coverage of a clipped triangle.
