@@ -386,6 +386,42 @@ TEST(Radiosity, RedWallBleedsOntoTheFloor) {
     EXPECT_GT(nearRatio / nearCount, farRatio / farCount + 0.03);
 }
 
+// Maps and vertex colours enter the solution as each patch's mean: a uniform colour map c and
+// ke map k on the white walls make their rho kd Od c and E ke k; vertex colours varying
+// linearly across the floor (x, 1 - x, 1) multiply each floor patch's rho by the colour at its
+// centroid, which is their mean over it. The red wall keeps its own.
+TEST(Radiosity, MapsAndVertexColoursTintEachPatch) {
+    Scene plain = redWallBox();
+    plain.materials[0].ke = Colour(0.5f);
+    Scene mapped = plain;
+    auto uniform = [](Colour c) {
+        TextureMap map;
+        map.texture = std::make_shared<const Texture>(1, 1, std::vector<glm::vec4>{glm::vec4(c, 1)},
+                                                      3, "uniform");
+        return map;
+    };
+    const Colour c(0.5f, 1, 0.25f), k(0.2f, 0.4f, 0.6f);
+    mapped.materials[0].maps.colour = uniform(c);
+    mapped.materials[0].maps.ke = uniform(k);
+    Mesh& floor = mapped.meshes[0];
+    for (const Point3& q : floor.positions)
+        floor.colours.push_back({q.x, 1 - q.x, 1, 1});
+    const Patches a = makePatches(plain, 0.25f), b = makePatches(mapped, 0.25f);
+    ASSERT_EQ(a.count(), b.count());
+    for (std::size_t m = 0; m < b.scene.meshes.size(); ++m) {
+        const std::uint32_t end =
+            m + 1 < b.firstPatch.size() ? b.firstPatch[m + 1] : std::uint32_t(b.count());
+        const bool white = b.scene.meshes[m].material == 0;
+        for (std::uint32_t i = b.firstPatch[m]; i < end; ++i) {
+            SCOPED_TRACE(i);
+            const float x = b.centre[i].x;
+            const Colour tint = !white ? Colour(1) : m == 0 ? c * Colour(x, 1 - x, 1) : c;
+            test::expectNear(b.reflectance[i], a.reflectance[i] * tint, 1e-5f);
+            test::expectNear(b.emission[i], white ? Colour(0.5f) * k : a.emission[i], 1e-5f);
+        }
+    }
+}
+
 TEST(Radiosity, SameBytesAtAnyThreadCount) {
     const Patches p = makePatches(redWallBox(), 0.3f);
     RadiositySettings settings;
@@ -556,7 +592,9 @@ TEST(Radiosity, PatchLimitIsAUsageError) {
 // The memory estimate counts the patch meshes as well as the rows of form factors: it bounds
 // what makePatches() makes, and a limit that holds the rows alone refuses the render.
 TEST(Radiosity, MemoryEstimateCountsThePatchMeshes) {
-    const Scene scene = redWallBox();
+    Scene scene = redWallBox();
+    for (const Point3& q : scene.meshes[0].positions) // a floor with vertex colours, subdivided
+        scene.meshes[0].colours.push_back({q.x, q.y, q.z, 1});
     const float size = 0.25f;
     const Patches p = makePatches(scene, size);
     std::uint64_t made = 0;

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "shade/mapped_material.h"
+
 namespace illum {
 
 namespace {
@@ -33,19 +35,21 @@ Mesh subdivide(const Mesh& mesh, const std::vector<std::uint32_t>& cuts) {
     out.material = mesh.material;
     out.shading = mesh.shading;
     out.object = mesh.object;
-    const bool uvs = !mesh.uvs.empty();
+    const bool uvs = !mesh.uvs.empty(), colours = !mesh.colours.empty();
     // The source vertices keep their indices, so corners are shared as the mesh shares them.
     out.positions = mesh.positions;
     out.normals = mesh.normals;
-    if (uvs)
-        out.uvs = mesh.uvs;
+    out.uvs = mesh.uvs;
+    out.colours = mesh.colours;
     std::unordered_map<EdgeKey, std::uint32_t, EdgeKeyHash> onEdges;
-    auto add = [&](Point3 p, Normal3 normal, TexCoord uv) {
+    auto add = [&](Point3 p, Normal3 normal, TexCoord uv, glm::vec4 colour) {
         out.positions.push_back(p);
         const float length = glm::length(normal);
         out.normals.push_back(length > 0 ? normal / length : Normal3(0, 1, 0));
         if (uvs)
             out.uvs.push_back(uv);
+        if (colours)
+            out.colours.push_back(colour);
         return std::uint32_t(out.positions.size() - 1);
     };
     std::uint32_t n = 1; // the current triangle's cuts
@@ -63,7 +67,8 @@ Mesh subdivide(const Mesh& mesh, const std::vector<std::uint32_t>& cuts) {
         const std::uint32_t index =
             add(lerp(mesh.positions[key.lo], mesh.positions[key.hi], t),
                 lerp(mesh.normals[key.lo], mesh.normals[key.hi], t),
-                uvs ? lerp(mesh.uvs[key.lo], mesh.uvs[key.hi], t) : TexCoord(0));
+                uvs ? lerp(mesh.uvs[key.lo], mesh.uvs[key.hi], t) : TexCoord(0),
+                colours ? lerp(mesh.colours[key.lo], mesh.colours[key.hi], t) : glm::vec4(1));
         onEdges.emplace(key, index);
         return index;
     };
@@ -91,7 +96,8 @@ Mesh subdivide(const Mesh& mesh, const std::vector<std::uint32_t>& cuts) {
                         return b[0] * values[t[0]] + b[1] * values[t[1]] + b[2] * values[t[2]];
                     };
                     at(i, j) = add(mix(mesh.positions), mix(mesh.normals),
-                                   uvs ? mix(mesh.uvs) : TexCoord(0));
+                                   uvs ? mix(mesh.uvs) : TexCoord(0),
+                                   colours ? mix(mesh.colours) : glm::vec4(1));
                 }
             }
         for (std::uint32_t j = 0; j < n; ++j)
@@ -102,6 +108,20 @@ Mesh subdivide(const Mesh& mesh, const std::vector<std::uint32_t>& cuts) {
             }
     }
     return out;
+}
+
+// The mean of `material`'s maps and vertex colours over patch `triangle` of `patches`: looked
+// up at its centroid, filtered over its extent in texture space (its edges from corner 0 as the
+// footprint), so that a patch takes the mean colour of the texels it covers.
+MapValues meanOverPatch(const Mesh& patches, const Material& material, std::uint32_t triangle) {
+    const glm::vec3 centroid(1.0f / 3);
+    UvFootprint extent{};
+    if (!patches.uvs.empty()) {
+        const auto& t = patches.triangles[triangle];
+        extent = {patches.uvs[t[1]] - patches.uvs[t[0]], patches.uvs[t[2]] - patches.uvs[t[0]]};
+    }
+    return mapsAt(patches, material, triangle, centroid, false, uvAt(patches, triangle, centroid),
+                  extent);
 }
 
 } // namespace
@@ -150,7 +170,7 @@ std::uint64_t patchCount(const Scene& scene, float patchSize) {
 std::uint64_t patchMeshBytes(const Scene& scene, float patchSize) {
     std::uint64_t bytes = 0;
     for (const Mesh& mesh : scene.meshes) {
-        MeshSize size{mesh.positions.size(), 0, !mesh.uvs.empty(), false, true};
+        MeshSize size{mesh.positions.size(), 0, !mesh.uvs.empty(), !mesh.colours.empty(), true};
         for (const std::uint64_t n : subdivisions(mesh, patchSize)) {
             size.vertices += (n + 1) * (n + 2) / 2;
             size.triangles += n * n;
@@ -175,9 +195,9 @@ Patches makePatches(const Scene& scene, float patchSize) {
         p.firstPatch.push_back(std::uint32_t(p.count()));
         Mesh& patches = p.scene.meshes.emplace_back(subdivide(mesh, subdivisions(mesh, patchSize)));
         const Material& material = scene.materials[std::size_t(mesh.material)];
-        const Colour rho = material.kd * material.colour;
-        clamped = clamped || glm::any(glm::greaterThan(rho, Colour(1)));
-        for (const auto& t : patches.triangles) {
+        const bool mapped = material.maps.any() || !mesh.colours.empty();
+        for (std::uint32_t triangle = 0; triangle < patches.triangles.size(); ++triangle) {
+            const auto& t = patches.triangles[triangle];
             const Point3 a = patches.positions[t[0]], b = patches.positions[t[1]],
                          c = patches.positions[t[2]];
             const glm::dvec3 cross = glm::cross(glm::dvec3(b - a), glm::dvec3(c - a));
@@ -185,8 +205,11 @@ Patches makePatches(const Scene& scene, float patchSize) {
             p.area.push_back(float(twiceArea / 2));
             p.centre.push_back((a + b + c) / 3.0f);
             p.normal.push_back(twiceArea > 0 ? Normal3(cross / twiceArea) : Normal3(0));
+            const MapValues map = mapped ? meanOverPatch(patches, material, triangle) : MapValues{};
+            const Colour rho = material.kd * material.colour * map.colour * map.kd;
+            clamped = clamped || glm::any(glm::greaterThan(rho, Colour(1)));
             p.reflectance.push_back(glm::clamp(rho, Colour(0), Colour(1)));
-            p.emission.push_back(material.ke);
+            p.emission.push_back(material.ke * map.ke);
         }
     }
     if (clamped)

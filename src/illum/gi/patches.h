@@ -22,8 +22,9 @@ struct Patches {
     std::vector<float> area;               // per patch, world units squared
     std::vector<Point3> centre;            // the centroid
     std::vector<Normal3> normal;           // unit, from the winding (front: counter-clockwise)
-    std::vector<Colour> reflectance;       // rho = kd Od, each channel at most 1
-    std::vector<Colour> emission;          // E = ke
+    std::vector<Colour> reflectance; // rho = kd Od times its maps' and vertex colours' mean over
+                                     // the patch, each channel at most 1
+    std::vector<Colour> emission;    // E = ke times its ke map's mean
 
     std::size_t count() const { return area.size(); }
     /// The patch of triangle `triangle` of patch mesh `mesh`.
