@@ -94,7 +94,7 @@ public:
         e.hit = true;
         e.mesh = hit.mesh;
         const Mesh& mesh = m_scene.meshes[std::size_t(hit.mesh)];
-        e.object = m_scene.materials[std::size_t(mesh.material)].name; // its material's
+        e.material = m_scene.materials[std::size_t(mesh.material)].name;
         e.triangle = hit.triangle;
         e.bary = hit.bary;
         e.frontFacing = hit.frontFacing;
@@ -229,7 +229,7 @@ std::string explanationText(const Scene& scene, const Explanation& e) {
                 buffer, sizeof buffer,
                 "  sample %d: object %d (material %s), triangle %u, barycentrics (%.6g, %.6g, "
                 "%.6g), %s face",
-                s.sample, s.mesh, s.object.c_str(), s.triangle, double(s.bary[0]),
+                s.sample, s.mesh, s.material.c_str(), s.triangle, double(s.bary[0]),
                 double(s.bary[1]), double(s.bary[2]), s.frontFacing ? "front" : "back");
             line(buffer);
             line("    point " + triple(s.point) + ", z_eye " + std::to_string(s.zEye));
@@ -333,7 +333,7 @@ std::string explanationJson(const Scene& scene, const Explanation& e) {
             sample["colour"] = array(s.colour);
             if (s.hit) {
                 sample["object"] = s.mesh;
-                sample["material"] = s.object;
+                sample["material"] = s.material;
                 sample["triangle"] = s.triangle;
                 sample["barycentrics"] = array(s.bary);
                 sample["front_facing"] = s.frontFacing;

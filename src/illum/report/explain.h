@@ -43,9 +43,9 @@ struct LitPointExplanation {
 
 struct SampleExplanation {
     int sample = 0;
-    bool hit = false; // else the background
-    int mesh = -1;
-    std::string object; // the mesh's material's name
+    bool hit = false;     // else the background
+    int mesh = -1;        // "object" in the text and the JSON: the scene's mesh
+    std::string material; // the mesh's material's name
     std::uint32_t triangle = 0;
     glm::vec3 bary{0};
     bool frontFacing = true;
