@@ -152,9 +152,14 @@ TEST_F(Cli, CompareGiRendersEachMethod) {
 
 // The library ignores an ILLUM_ISA naming no instruction set; the CLI says so, and renders.
 TEST_F(Cli, AnIllumIsaThatNamesNoSetIsAWarning) {
+    const char* was = std::getenv("ILLUM_ISA");
+    const std::string kept = was ? was : "";
     setenv("ILLUM_ISA", "avx512", 1);
     CliResult r = render(m_scene);
-    unsetenv("ILLUM_ISA");
+    if (was)
+        setenv("ILLUM_ISA", kept.c_str(), 1);
+    else
+        unsetenv("ILLUM_ISA");
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(contains(r.err, "illum: warning: ILLUM_ISA=avx512 names no instruction set "
                                 "(baseline, avx2): ignored\n"))

@@ -27,7 +27,7 @@ std::vector<std::string> galleryScenes() {
 class Gallery : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Gallery, EverySceneRendersUnderEveryAlgorithm) {
-    // Scenes 32 to 34 draw Debian's assimp-testmodels, outside the scenes' folder.
+    // Scenes 32 to 34 and 40 draw Debian's assimp-testmodels, outside the scenes' folder.
     const std::string assimp = "/usr/share/assimp/models";
     const std::string path = std::string(ILLUM_SOURCE_DIR) + "/scenes/" + GetParam();
     if (test::readFile(path).find(assimp) != std::string::npos && !std::filesystem::exists(assimp))

@@ -422,6 +422,27 @@ TEST(Radiosity, MapsAndVertexColoursTintEachPatch) {
     }
 }
 
+// A patch takes the mean of the texels it spans, whatever its map's filter: one quad spanning a
+// 2 x 2 map (red, green; blue, white) cut into its two triangles, each spanning the whole map,
+// has rho = kd times the map's mean (1/2, 1/2, 1/2), read bilinearly at the centroid it would
+// not be.
+TEST(Radiosity, APatchTakesTheMeanOfTheTexelsItSpans) {
+    Scene scene;
+    scene.materials = {diffuse(Colour(0.5f))};
+    TextureMap& map = scene.materials[0].maps.colour;
+    map.texture = std::make_shared<const Texture>(
+        2, 2, std::vector<glm::vec4>{{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}}, 3,
+        "four");
+    map.sampling.filter = TextureFilter::Bilinear;
+    Mesh square = quad({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0);
+    square.uvs = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    scene.meshes = {square};
+    const Patches p = makePatches(scene, 10);
+    ASSERT_EQ(p.count(), 2u);
+    for (std::uint32_t i = 0; i < p.count(); ++i)
+        test::expectNear(p.reflectance[i], Colour(0.25f), 1e-4f);
+}
+
 TEST(Radiosity, SameBytesAtAnyThreadCount) {
     const Patches p = makePatches(redWallBox(), 0.3f);
     RadiositySettings settings;

@@ -110,9 +110,20 @@ Mesh subdivide(const Mesh& mesh, const std::vector<std::uint32_t>& cuts) {
     return out;
 }
 
-// The mean of `material`'s maps and vertex colours over patch `triangle` of `patches`: looked
-// up at its centroid, filtered over its extent in texture space (its edges from corner 0 as the
-// footprint), so that a patch takes the mean colour of the texels it covers.
+// `material` with its nearest and bilinear maps read trilinearly, the filters that follow a
+// footprint (every texture has its pyramid), so that a lookup over a patch's extent is a mean.
+Material averaging(Material material) {
+    MaterialMaps& maps = material.maps;
+    for (TextureMap* map : {&maps.colour, &maps.ka, &maps.kd, &maps.ks, &maps.ke, &maps.shininess})
+        if (map->sampling.filter == TextureFilter::Nearest ||
+            map->sampling.filter == TextureFilter::Bilinear)
+            map->sampling.filter = TextureFilter::Trilinear;
+    return material;
+}
+
+// The mean of `material`'s maps (averaging()) and vertex colours over patch `triangle` of
+// `patches`: looked up at its centroid, filtered over its extent in texture space (its edges
+// from corner 0 as the footprint), so that a patch takes the mean colour of the texels it covers.
 MapValues meanOverPatch(const Mesh& patches, const Material& material, std::uint32_t triangle) {
     const glm::vec3 centroid(1.0f / 3);
     UvFootprint extent{};
@@ -196,6 +207,7 @@ Patches makePatches(const Scene& scene, float patchSize) {
         Mesh& patches = p.scene.meshes.emplace_back(subdivide(mesh, subdivisions(mesh, patchSize)));
         const Material& material = scene.materials[std::size_t(mesh.material)];
         const bool mapped = material.maps.any() || !mesh.colours.empty();
+        const Material averaged = mapped ? averaging(material) : Material{};
         for (std::uint32_t triangle = 0; triangle < patches.triangles.size(); ++triangle) {
             const auto& t = patches.triangles[triangle];
             const Point3 a = patches.positions[t[0]], b = patches.positions[t[1]],
@@ -205,7 +217,7 @@ Patches makePatches(const Scene& scene, float patchSize) {
             p.area.push_back(float(twiceArea / 2));
             p.centre.push_back((a + b + c) / 3.0f);
             p.normal.push_back(twiceArea > 0 ? Normal3(cross / twiceArea) : Normal3(0));
-            const MapValues map = mapped ? meanOverPatch(patches, material, triangle) : MapValues{};
+            const MapValues map = mapped ? meanOverPatch(patches, averaged, triangle) : MapValues{};
             const Colour rho = material.kd * material.colour * map.colour * map.kd;
             clamped = clamped || glm::any(glm::greaterThan(rho, Colour(1)));
             p.reflectance.push_back(glm::clamp(rho, Colour(0), Colour(1)));

@@ -393,7 +393,9 @@ private:
                  "; an extension's image, such as "
                  "KTX2 or WebP, is not read)");
         if (const int set = texCoordOf(info); set != 0)
-            warn(what + " uses TEXCOORD_" + std::to_string(set) +
+            warn(what +
+                 (set < 0 ? std::string(" names no texture coordinate set")
+                          : " uses TEXCOORD_" + std::to_string(set)) +
                  "; illum reads only TEXCOORD_0, which it is drawn with");
         TextureMap map;
         if (texture.sampler >= 0) {
@@ -409,13 +411,15 @@ private:
     }
 
     // The texture coordinate set a reference reads: its KHR_texture_transform's texCoord, where
-    // that has one, overrides its own.
+    // that has one, overrides its own; -1 where that is not a whole number from 0 to 10^6.
     static int texCoordOf(const tinygltf::TextureInfo& info) {
         const auto found = info.extensions.find("KHR_texture_transform");
-        if (found != info.extensions.end() && found->second.IsObject() &&
-            found->second.Has("texCoord") && found->second.Get("texCoord").IsNumber())
-            return int(std::clamp(found->second.Get("texCoord").GetNumberAsDouble(), -1.0, 1e6));
-        return info.texCoord;
+        if (found == info.extensions.end() || !found->second.IsObject() ||
+            !found->second.Has("texCoord"))
+            return info.texCoord;
+        const tinygltf::Value& set = found->second.Get("texCoord");
+        const double value = set.IsNumber() ? set.GetNumberAsDouble() : -1;
+        return value >= 0 && value <= 1e6 && value == std::floor(value) ? int(value) : -1;
     }
 
     // KHR_texture_transform on a texture reference: glTF's coordinates scaled, turned by
