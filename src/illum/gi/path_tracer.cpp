@@ -201,7 +201,9 @@ private:
             mapped = mappedAt(mesh, s, hit, uv);
             v.material = &mapped;
             if (!s.derivatives.empty())
-                v.shading = bumpedAt(mesh, s, surface, uv, at->normal);
+                v.shading =
+                    bumpedUnitNormal(mesh, m_scene.materials[std::size_t(mesh.material)].maps,
+                                     s.derivatives, surface, uv, {}, at->normal);
         }
         return v;
     }
@@ -213,18 +215,6 @@ private:
         const std::size_t material = std::size_t(mesh.material);
         return mapped(m_plain[material], mapsAt(mesh, m_scene.materials[material], hit.triangle,
                                                 hit.bary, s.flat, uv, {}));
-    }
-
-    // The unit shading normal tilted by the mesh's bump or normal map at `uv`, as the local
-    // model's Phong shading tilts it; `unit`, the untilted one, where the tilt leaves no length.
-    Normal3 bumpedAt(const Mesh& mesh, const MeshSurface& s, const SurfaceHit& hit, TexCoord uv,
-                     Normal3 unit) const {
-        const SurfaceDerivatives d =
-            interpolatedDerivatives(s.derivatives, mesh.triangles[hit.triangle], hit.bary);
-        const Normal3 bumped = bumpedNormal(m_scene.materials[std::size_t(mesh.material)].maps,
-                                            interpolatedNormal(mesh, hit), d, uv, {});
-        const float length = glm::length(bumped);
-        return length > 0 ? bumped / length : unit;
     }
 
     // What the emissive surface at `at` sends back along the ray.

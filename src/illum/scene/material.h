@@ -27,6 +27,8 @@ struct TextureMap {
     explicit operator bool() const { return texture != nullptr; }
     /// R(rotation) diag(scale): how the texture's coordinates move with the mesh's.
     glm::mat2 linear() const {
+        if (rotation == 0)
+            return {scale.x, 0, 0, scale.y};
         const float c = std::cos(rotation), s = std::sin(rotation);
         return {c * scale.x, s * scale.x, -s * scale.y, c * scale.y};
     }

@@ -47,12 +47,15 @@ SurfaceDerivatives interpolatedDerivatives(const std::vector<SurfaceDerivatives>
 
 namespace {
 
+// Whether a map's placement turns or mirrors the texture (not only scales it by positive
+// factors), so that the frame it is drawn in is not the mesh's own.
+bool turnsOrMirrors(const TextureMap& map) {
+    return map.rotation != 0 || !(map.scale.x > 0) || !(map.scale.y > 0);
+}
+
 // The surface's derivatives along a map's own coordinates: [dP/du' dP/dv'] = [dP/du dP/dv] L^-1
-// (L = map.linear()), the frame a normal map is drawn in; the mesh's own, bit for bit, where the
-// map only scales by positive factors, which turns no direction.
+// (L = map.linear()), the frame a normal map is drawn in where turnsOrMirrors().
 SurfaceDerivatives alongMap(const TextureMap& map, const SurfaceDerivatives& d) {
-    if (map.rotation == 0 && map.scale.x > 0 && map.scale.y > 0)
-        return d;
     const glm::mat2 inverse = glm::inverse(map.linear());
     return {inverse[0][0] * d.dpdu + inverse[0][1] * d.dpdv,
             inverse[1][0] * d.dpdu + inverse[1][1] * d.dpdv};
@@ -73,8 +76,11 @@ Normal3 bumpedNormal(const MaterialMaps& maps, Normal3 normal, const SurfaceDeri
     const float sigma = spanned > 0 ? 1.0f : -1.0f;
     Normal3 bumped = normal;
     if (maps.normal) {
-        const SurfaceDerivatives frame = alongMap(maps.normal, d);
-        const float handedness = glm::dot(glm::cross(frame.dpdu, frame.dpdv), n) > 0 ? 1.0f : -1.0f;
+        const bool placed = turnsOrMirrors(maps.normal);
+        const SurfaceDerivatives frame = placed ? alongMap(maps.normal, d) : d;
+        const float handedness = !placed                                               ? sigma
+                                 : glm::dot(glm::cross(frame.dpdu, frame.dpdv), n) > 0 ? 1.0f
+                                                                                       : -1.0f;
         const Vector3 tangent = frame.dpdu - glm::dot(frame.dpdu, n) * n;
         const float tangentLength = glm::length(tangent);
         if (tangentLength > 0) {

@@ -72,6 +72,16 @@ TexCoord interpolatedUv(const Mesh& mesh, const SurfaceHit& hit) {
     return uvAt(mesh, hit.triangle, hit.bary);
 }
 
+Normal3 bumpedUnitNormal(const Mesh& mesh, const MaterialMaps& maps,
+                         const std::vector<SurfaceDerivatives>& derivatives, const SurfaceHit& hit,
+                         TexCoord uv, UvFootprint footprint, Normal3 unit) {
+    const SurfaceDerivatives d =
+        interpolatedDerivatives(derivatives, mesh.triangles[hit.triangle], hit.bary);
+    const Normal3 bumped = bumpedNormal(maps, interpolatedNormal(mesh, hit), d, uv, footprint);
+    const float length = glm::length(bumped);
+    return length > 0 ? bumped / length : unit;
+}
+
 UvFootprint uvFootprint(const Mesh& mesh, const SurfaceHit& hit, int samples) {
     if (mesh.uvs.empty())
         return {};
@@ -307,17 +317,9 @@ std::optional<SurfacePoint> SurfaceShader::phongPoint(const SurfaceHit& hit, Tex
     std::optional<SurfacePoint> point = interpolatedPoint(m, hit);
     if (!point)
         return point;
-    if (!s.derivatives.empty()) {
-        // Tilted before it is made unit length, as interpolatedPoint() does: a map that tilts
-        // nothing leaves the normal bit for bit.
-        const SurfaceDerivatives d =
-            interpolatedDerivatives(s.derivatives, m.triangles[hit.triangle], hit.bary);
-        const Normal3 bumped = bumpedNormal(m_scene.materials[m.material].maps,
-                                            interpolatedNormal(m, hit), d, uv, footprint);
-        const float length = glm::length(bumped);
-        if (length > 0)
-            point->normal = bumped / length;
-    }
+    if (!s.derivatives.empty())
+        point->normal = bumpedUnitNormal(m, m_scene.materials[m.material].maps, s.derivatives, hit,
+                                         uv, footprint, point->normal);
     point->normal *= hit.frontFacing ? 1.0f : -1.0f;
     point->seed = hashMix(hit.pixel * 0x9e3779b9u ^ hashMix(hit.sample)); // area lights' points
     return point;

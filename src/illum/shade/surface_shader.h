@@ -188,6 +188,14 @@ Normal3 interpolatedNormal(const Mesh& mesh, const SurfaceHit& hit);
 /// triangle's own space); (0, 0) where the mesh has none.
 TexCoord interpolatedUv(const Mesh& mesh, const SurfaceHit& hit);
 
+/// The unit shading normal of a hit on `mesh` tilted by `maps` at `uv` (bumpedNormal()) over the
+/// frame interpolated from its vertices' `derivatives` (vertexDerivatives()): made unit after
+/// the tilt, as interpolatedPoint() makes the plain one, so a map that tilts nothing leaves it
+/// bit for bit; `unit` where the tilted normal has no length.
+Normal3 bumpedUnitNormal(const Mesh& mesh, const MaterialMaps& maps,
+                         const std::vector<SurfaceDerivatives>& derivatives, const SurfaceHit& hit,
+                         TexCoord uv, UvFootprint footprint, Normal3 unit);
+
 /// The texture coordinate's screen derivatives at a hit on `mesh`: its pixel footprint's
 /// barycentric derivatives carried to the corners' coordinates, duv/dx = sum (db_i/dx) uv_i (the
 /// same for y), shrunk by 1/sqrt(samples) so that a pixel's samples share its footprint and the
