@@ -55,10 +55,7 @@ double parallelRectangles(double a, double b, double c) {
 double meshFormFactor(const Patches& p, const Hemicube& hemicube, int from, int to) {
     const std::size_t n = p.count();
     const auto begin = [&](int m) { return p.firstPatch[std::size_t(m)]; };
-    const auto end = [&](int m) {
-        return std::size_t(m) + 1 < p.firstPatch.size() ? p.firstPatch[std::size_t(m) + 1]
-                                                        : std::uint32_t(n);
-    };
+    const auto end = [&](int m) { return p.endOf(std::size_t(m)); };
     double weighted = 0, area = 0;
     std::vector<float> row(n);
     for (std::uint32_t i = begin(from); i < end(from); ++i) {
@@ -409,8 +406,7 @@ TEST(Radiosity, MapsAndVertexColoursTintEachPatch) {
     const Patches a = makePatches(plain, 0.25f), b = makePatches(mapped, 0.25f);
     ASSERT_EQ(a.count(), b.count());
     for (std::size_t m = 0; m < b.scene.meshes.size(); ++m) {
-        const std::uint32_t end =
-            m + 1 < b.firstPatch.size() ? b.firstPatch[m + 1] : std::uint32_t(b.count());
+        const std::uint32_t end = b.endOf(m);
         const bool white = b.scene.meshes[m].material == 0;
         for (std::uint32_t i = b.firstPatch[m]; i < end; ++i) {
             SCOPED_TRACE(i);
@@ -539,6 +535,56 @@ RenderOptions smallRender() {
     options.patchSize = 0.25f;
     options.shading = Shading::Gouraud;
     return options;
+}
+
+// Texture detail finer than a patch shows: one quad facing a point light, in two patches, its
+// colour map a 4 x 4 checker of white and a tint, read nearest. A planar quad reflects no light
+// onto itself, so the light arriving at it is the same whatever its colour: each texel's pixels are
+// those of the same quad coloured all white or all tint, not the checker's mean.
+TEST(Radiosity, TextureDetailFinerThanAPatchShows) {
+    const Colour white(1), tint(0.2f, 0.5f, 0.8f);
+    auto quadScene = [](Colour od) {
+        Scene scene;
+        scene.materials = {diffuse(Colour(0.8f))};
+        scene.materials[0].colour = od;
+        Mesh square = quad({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0);
+        square.uvs = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+        scene.meshes = {square};
+        Light light;
+        light.type = LightType::Point;
+        light.position = {0.3f, 0.6f, 0.8f};
+        light.colour = Colour(0.5f);
+        scene.lights = {light};
+        scene.camera.eye = {0.5f, 0.5f, 1};
+        scene.camera.target = {0.5f, 0.5f, 0};
+        scene.camera.fov = 90;
+        return scene;
+    };
+    Scene checker = quadScene(white);
+    std::vector<glm::vec4> texels;
+    for (int i = 0; i < 16; ++i)
+        texels.emplace_back((i / 4 + i) % 2 ? tint : white, 1);
+    checker.materials[0].maps.colour.texture =
+        std::make_shared<const Texture>(4, 4, std::move(texels), 3, "checker");
+    checker.materials[0].maps.colour.sampling.filter = TextureFilter::Nearest;
+    RenderOptions options = smallRender();
+    options.patchSize = 10;
+    options.gi = Gi::Radiosity;
+    const Image mapped = test::renderScene(checker, options);
+    const Image allWhite = test::renderScene(quadScene(white), options),
+                allTint = test::renderScene(quadScene(tint), options);
+    int whites = 0, tints = 0;
+    for (int texel = 0; texel < 16; ++texel) { // the quad spans pixels 12 to 36, 6 a texel
+        const int x = 15 + 6 * (texel % 4), y = 15 + 6 * (texel / 4);
+        SCOPED_TRACE(testing::Message() << x << ", " << y);
+        const Colour c = mapped.at(x, y), w = allWhite.at(x, y), t = allTint.at(x, y);
+        ASSERT_GT(w.g, 0.05f);
+        const bool isWhite = glm::length(c - w) < glm::length(c - t);
+        test::expectNear(c, isWhite ? w : t, 1e-4f);
+        (isWhite ? whites : tints) += 1;
+    }
+    EXPECT_EQ(whites, 8);
+    EXPECT_EQ(tints, 8);
 }
 
 TEST(Radiosity, ShownAlikeByEveryAlgorithmWithTheBleeding) {

@@ -137,6 +137,10 @@ MapValues meanOverPatch(const Mesh& patches, const Material& material, std::uint
 
 } // namespace
 
+bool variesWithinPatches(const Mesh& mesh, const Material& material) {
+    return material.maps.colour || material.maps.kd || material.maps.ke || !mesh.colours.empty();
+}
+
 float automaticPatchSize(const Scene& scene) {
     const Bounds b = scene.bounds();
     const float diagonal = b.empty() ? 0.0f : glm::length(b.hi - b.lo);
@@ -206,7 +210,7 @@ Patches makePatches(const Scene& scene, float patchSize) {
         p.firstPatch.push_back(std::uint32_t(p.count()));
         Mesh& patches = p.scene.meshes.emplace_back(subdivide(mesh, subdivisions(mesh, patchSize)));
         const Material& material = scene.materials[std::size_t(mesh.material)];
-        const bool mapped = material.maps.any() || !mesh.colours.empty();
+        const bool mapped = variesWithinPatches(mesh, material);
         const Material averaged = mapped ? averaging(material) : Material{};
         for (std::uint32_t triangle = 0; triangle < patches.triangles.size(); ++triangle) {
             const auto& t = patches.triangles[triangle];

@@ -27,11 +27,19 @@ struct Patches {
     std::vector<Colour> emission;    // E = ke times its ke map's mean
 
     std::size_t count() const { return area.size(); }
+    /// One past the last patch of patch mesh `mesh` (its first is firstPatch[mesh]).
+    std::uint32_t endOf(std::size_t mesh) const {
+        return mesh + 1 < firstPatch.size() ? firstPatch[mesh + 1] : std::uint32_t(count());
+    }
     /// The patch of triangle `triangle` of patch mesh `mesh`.
     std::uint32_t of(std::int32_t mesh, std::uint32_t triangle) const {
         return firstPatch[std::size_t(mesh)] + triangle;
     }
 };
+
+/// Whether `mesh`'s reflectance or emission may vary within a patch: its material has a colour,
+/// kd or ke map, or it has vertex colours.
+bool variesWithinPatches(const Mesh& mesh, const Material& material);
 
 /// The automatic patch size (render.patch_size 0): a sixteenth of the scene's bounding-box
 /// diagonal.

@@ -14,6 +14,7 @@
 #include "gi/hemicube.h"
 #include "scene/cut_out.h"
 #include "shade/lighting.h"
+#include "shade/mapped_material.h"
 
 namespace illum {
 
@@ -65,6 +66,47 @@ std::vector<Colour> receivedFromLights(const Patches& patches, const CutOuts& cu
         }
     }
     return power;
+}
+
+// What each patch shows at its vertices: its radiosity B, or where its mesh's reflectance or
+// emission varies within a patch (variesWithinPatches), the light arriving at it,
+// H = (B - E) / rho channel by channel (0 where rho is), which the surface's own reflectance and
+// emission at each point turn back into B = E + rho H (SurfaceShader::shade), so that texture
+// detail finer than a patch shows.
+std::vector<Colour> shownValues(const Patches& patches, const std::vector<Colour>& radiosity) {
+    std::vector<Colour> out = radiosity;
+    for (std::size_t m = 0; m < patches.scene.meshes.size(); ++m) {
+        const Mesh& mesh = patches.scene.meshes[m];
+        if (!variesWithinPatches(mesh, patches.scene.materials[std::size_t(mesh.material)]))
+            continue;
+        for (std::uint32_t i = patches.firstPatch[m]; i < patches.endOf(m); ++i) {
+            const Colour rho = patches.reflectance[i], reflected = out[i] - patches.emission[i];
+            for (int c = 0; c < 3; ++c)
+                out[i][c] = rho[c] > 0 ? reflected[c] / rho[c] : 0.0f;
+        }
+    }
+    return out;
+}
+
+// Where shownValues() gave a mesh the arriving light, the mesh's surface: its material of
+// `sources` (the display scene's before they were cleared) with just what makes E and rho, ke,
+// kd, Od and their maps, added to the display scene once per material.
+void addSurfaces(Scene& shown, const std::vector<Material>& sources) {
+    std::vector<int> surfaceOf(sources.size(), -1);
+    for (Mesh& mesh : shown.meshes) {
+        const Material& source = sources[std::size_t(mesh.material)];
+        if (!variesWithinPatches(mesh, source))
+            continue;
+        int& surface = surfaceOf[std::size_t(mesh.material)];
+        if (surface < 0) {
+            surface = int(shown.materials.size());
+            Material& added = shown.materials.emplace_back(plainOf(source));
+            added.maps.colour = source.maps.colour;
+            added.maps.kd = source.maps.kd;
+            added.maps.ke = source.maps.ke;
+        }
+        mesh.radiositySurface = surface;
+    }
 }
 
 } // namespace
@@ -202,8 +244,10 @@ Scene radiosityScene(const Scene& scene, const RenderOptions& options, Stats& st
                       double(options.radiosityTolerance));
         stats.warnings.emplace_back(line);
     }
-    std::vector<std::vector<Colour>> atVertices = vertexValues(patches, solution.radiosity);
+    std::vector<std::vector<Colour>> atVertices =
+        vertexValues(patches, shownValues(patches, solution.radiosity));
     Scene shown = std::move(patches.scene);
+    const std::vector<Material> sources = shown.materials;
     for (std::size_t m = 0; m < shown.meshes.size(); ++m)
         shown.meshes[m].radiosity = std::move(atVertices[m]);
     for (Material& material : shown.materials) {
@@ -214,6 +258,7 @@ Scene radiosityScene(const Scene& scene, const RenderOptions& options, Stats& st
         material.maps = {};
         material.maps.alpha = holes;
     }
+    addSurfaces(shown, sources);
     stats.addStage("radiosity", timer.ms());
     return shown;
 }

@@ -22,6 +22,9 @@ struct Mesh {
     std::vector<glm::vec4> colours; // per vertex, linear RGBA, or empty: the mesh has none
     std::vector<Colour> radiosity;  // per vertex, the light a radiosity solution gives it
                                     // (gi/radiosity.h), or empty: lit by the local model alone
+    int radiositySurface = -1;      // >= 0: `radiosity` is the light arriving, H, and this
+                                    // material's reflectance and emission at each point make
+                                    // the light leaving it, B = E + rho H
     std::vector<std::array<std::uint32_t, 3>> triangles;
     int material = 0;               // index into Scene::materials
     std::optional<Shading> shading; // overrides render.shading where set

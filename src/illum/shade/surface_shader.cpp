@@ -113,7 +113,8 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
     for (const Light& light : scene.lights)
         anyArea = anyArea || light.type == LightType::Area;
     for (const Mesh& mesh : scene.meshes)
-        anyTextured = anyTextured || scene.materials[std::size_t(mesh.material)].maps.any();
+        anyTextured = anyTextured || scene.materials[std::size_t(mesh.material)].maps.any() ||
+                      mesh.radiositySurface >= 0;
     for (std::size_t index = 0; index < scene.meshes.size(); ++index) {
         const Mesh& mesh = scene.meshes[index];
         const Material& material = scene.materials[mesh.material];
@@ -124,7 +125,8 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
         s.twoSided = material.tracesRays();
         s.textured = material.maps.any();
         s.coloured = !mesh.colours.empty();
-        s.footprint = s.textured || (anyTextured && material.tracesRays());
+        s.footprint =
+            s.textured || (anyTextured && material.tracesRays()) || mesh.radiositySurface >= 0;
         const bool modulated = s.textured || s.coloured;
         if (material.maps.bumpy() && s.shading == Shading::Phong)
             s.derivatives = vertexDerivatives(mesh);
@@ -243,10 +245,8 @@ V SurfaceShader::shade(const SurfaceHit& hit, int depth, float weight, RayCounts
     // A radiosity solution's light (gi/radiosity.h), on the front it was solved for: Gouraud's
     // interpolation of the vertex radiosities, whatever the shading mode (which the highlights
     // the local model adds follow); the per-term images count it as emitted.
-    if (const Mesh& mesh = m_scene.meshes[hit.mesh]; !mesh.radiosity.empty() && hit.frontFacing) {
-        const auto& t = mesh.triangles[hit.triangle];
-        const Colour b = hit.bary[0] * mesh.radiosity[t[0]] + hit.bary[1] * mesh.radiosity[t[1]] +
-                         hit.bary[2] * mesh.radiosity[t[2]];
+    if (!m_scene.meshes[hit.mesh].radiosity.empty() && hit.frontFacing) {
+        const Colour b = radiosityAt(hit);
         if constexpr (std::is_same_v<V, Colour>)
             colour += b;
         else
@@ -261,6 +261,25 @@ V SurfaceShader::shade(const SurfaceHit& hit, int depth, float weight, RayCounts
                 (reflected ? colour.reflection : colour.refraction) += c;
         });
     return colour;
+}
+
+// Radiosity at a point, B = E + rho H: the vertices' values interpolated as Gouraud's are, or
+// where they are the light arriving, H, times the surface's diffuse reflectance rho = kd Od
+// (each channel at most 1, as a patch's is) plus its emission E = ke, each as its maps and
+// (interpolated, whatever the shading) vertex colours make it at the point.
+Colour SurfaceShader::radiosityAt(const SurfaceHit& hit) const {
+    const Mesh& m = m_scene.meshes[hit.mesh];
+    const auto& t = m.triangles[hit.triangle];
+    const Colour b = hit.bary[0] * m.radiosity[t[0]] + hit.bary[1] * m.radiosity[t[1]] +
+                     hit.bary[2] * m.radiosity[t[2]];
+    if (m.radiositySurface < 0)
+        return b;
+    const Material& surface = m_scene.materials[std::size_t(m.radiositySurface)];
+    const TexCoord uv = interpolatedUv(m, hit);
+    const Material at = mapped(m_plain[std::size_t(m.radiositySurface)].plain,
+                               illum::mapsAt(m, surface, hit.triangle, hit.bary, false, uv,
+                                             uvFootprint(m, hit, m_samples)));
+    return at.ke + glm::clamp(at.kd * at.colour, Colour(0), Colour(1)) * b;
 }
 
 template <class V> V SurfaceShader::local(const SurfaceHit& hit, RayCounts& rays) const {

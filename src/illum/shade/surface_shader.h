@@ -129,6 +129,8 @@ private:
     template <class V> V texturedLocal(const SurfaceHit& hit, RayCounts& rays) const;
     // The material's maps at a hit, vertex colours in the colour map's place.
     MapValues mapsAt(const SurfaceHit& hit, TexCoord uv, UvFootprint footprint) const;
+    // The light a radiosity solution shows at a front-facing hit (gi/radiosity.h).
+    Colour radiosityAt(const SurfaceHit& hit) const;
     // The Phong shading point of a hit: interpolated, bumped where the mesh has derivatives, its
     // normal turned toward the viewer on a two-sided back face; nothing where it has no normal.
     std::optional<SurfacePoint> phongPoint(const SurfaceHit& hit, TexCoord uv,
