@@ -1,6 +1,7 @@
 // What the tile loop hands a shader at once: up to kLanes camera samples of one mesh, side by
 // side, so that the shader may light them in SIMD lanes (shade/lanes.h).
-// In: visible samples' triangles, barycentrics and depths. Out: nothing; a plain record.
+// In: visible samples' triangles, edge functions and facing. Out: the record, its barycentrics and
+// depths interpolated kLanes at a time.
 #pragma once
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <experimental/simd>
 
 #include "core/types.h"
+#include "raster/setup.h"
 
 namespace illum {
 
@@ -25,5 +27,29 @@ struct SampleLanes {
     float zEye[kLanes];     // eye-space depth
     bool frontFacing[kLanes];
 };
+
+/// The edge functions of a SampleLanes' samples, edge k of lane i at [k][i], as doubles.
+using EdgeLanes = double[3][kLanes];
+
+/// Interpolator::at() for lanes [first, lanes.count) of `lanes`, whose samples are all of the
+/// interpolator's triangle, kLanes at a time: each lane's barycentrics and depth the bits at()
+/// gives it (the same arithmetic, Interpolator::atOf). Lanes past those are computed and dropped.
+inline void interpolateLanes(const Interpolator& interpolator, const EdgeLanes& edges, int first,
+                             SampleLanes& lanes) {
+    namespace stdx = std::experimental;
+    using Doubles = stdx::fixed_size_simd<double, kLanes>;
+    using Floats = stdx::fixed_size_simd<float, kLanes>;
+    auto load = [](const double* lane) { return Doubles(lane, stdx::element_aligned); };
+    Doubles bary[3], w;
+    interpolator.atOf(load(edges[0]), load(edges[1]), load(edges[2]), bary, w);
+    float b[3][kLanes], z[kLanes];
+    for (int c = 0; c < 3; ++c)
+        stdx::static_simd_cast<Floats>(bary[c]).copy_to(b[c], stdx::element_aligned);
+    stdx::static_simd_cast<Floats>(w).copy_to(z, stdx::element_aligned);
+    for (int i = first; i < lanes.count; ++i) {
+        lanes.bary[i] = glm::vec3(b[0][i], b[1][i], b[2][i]);
+        lanes.zEye[i] = z[i];
+    }
+}
 
 } // namespace illum

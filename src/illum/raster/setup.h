@@ -98,15 +98,23 @@ public:
 
     /// interpolate(t, e0, e1, e2).
     Interpolated at(std::int64_t e0, std::int64_t e1, std::int64_t e2) const {
+        double bary[3], w;
+        atOf(double(e0), double(e1), double(e2), bary, w);
+        return {glm::vec3(float(bary[0]), float(bary[1]), float(bary[2])), float(w)};
+    }
+
+    /// at()'s arithmetic over D, double or SIMD lanes of doubles (the edge functions of several
+    /// samples of this triangle), the same lane for lane: the barycentrics and w, in double.
+    template <class D> void atOf(const D& e0, const D& e1, const D& e2, D (&bary)[3], D& w) const {
         // Screen-space weights l_i = e_i / area2; perspective-correct weights l_i / w_i,
         // renormalised.
-        const double q0 = double(e0) * m_inverseArea * m_invW[0];
-        const double q1 = double(e1) * m_inverseArea * m_invW[1];
-        const double q2 = double(e2) * m_inverseArea * m_invW[2];
-        const double invW = q0 + q1 + q2;
-        const double w = 1 / invW;
-        const glm::dvec3 bary = (q0 * m_bary[0] + q1 * m_bary[1] + q2 * m_bary[2]) * w;
-        return {glm::vec3(bary), float(w)};
+        const D q0 = e0 * m_inverseArea * double(m_invW[0]);
+        const D q1 = e1 * m_inverseArea * double(m_invW[1]);
+        const D q2 = e2 * m_inverseArea * double(m_invW[2]);
+        const D invW = q0 + q1 + q2;
+        w = D(1) / invW;
+        for (int c = 0; c < 3; ++c)
+            bary[c] = (q0 * m_bary[0][c] + q1 * m_bary[1][c] + q2 * m_bary[2][c]) * w;
     }
 
 private:

@@ -78,19 +78,29 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Cam
             // What store() makes of the background, made once.
             const Colour background =
                 direct ? finished((Colour(0) + options.background) * weight) : options.background;
-            SampleLanes lanes;
-            Colour* targets[kLanes];
-            auto flush = [&] {
-                Colour out[kLanes];
-                shader.shadeLanes(lanes, out);
-                for (int i = 0; i < lanes.count; ++i)
-                    store(targets[i], out[i]);
-                lanes.count = 0;
-            };
             // Neighbouring samples mostly see one triangle: its terms are looked up once a run.
             std::uint32_t seen = kNoTriangle;
             const ScreenTriangle* triangle = nullptr;
             std::optional<Interpolator> interpolator;
+            SampleLanes lanes;
+            Colour* targets[kLanes];
+            // The edge functions of lanes [run, lanes.count), samples of `triangle` all,
+            // interpolated together when the triangle changes or the lanes are shaded.
+            EdgeLanes edges{};
+            int run = 0;
+            auto interpolateRun = [&] {
+                if (run < lanes.count)
+                    interpolateLanes(*interpolator, edges, run, lanes);
+                run = lanes.count;
+            };
+            auto flush = [&] {
+                interpolateRun();
+                Colour out[kLanes];
+                shader.shadeLanes(lanes, out);
+                for (int i = 0; i < lanes.count; ++i)
+                    store(targets[i], out[i]);
+                lanes.count = run = 0;
+            };
             bool inLanes = false;
             std::size_t slot = 0;
             for (int y = tile.y0; y < tile.y1; ++y) {
@@ -102,6 +112,7 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Cam
                             continue;
                         }
                         if (sample.triangle != seen) {
+                            interpolateRun();
                             seen = sample.triangle;
                             triangle = &binned[seen];
                             interpolator.emplace(*triangle);
@@ -110,21 +121,21 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Cam
                         const ScreenTriangle& t = *triangle;
                         std::int64_t e[3];
                         edgesAt(t, x, y, pattern[s], e);
-                        const Interpolated at = interpolator->at(e[0], e[1], e[2]);
                         if (inLanes) {
                             if (lanes.count > 0 && lanes.mesh != t.mesh)
                                 flush();
                             const int i = lanes.count++;
                             lanes.mesh = t.mesh;
                             lanes.triangle[i] = t.triangle;
-                            lanes.bary[i] = at.bary;
-                            lanes.zEye[i] = at.w;
+                            for (int k = 0; k < 3; ++k)
+                                edges[k][i] = double(e[k]);
                             lanes.frontFacing[i] = t.frontFacing;
                             targets[i] = target(slot, x, y);
                             if (lanes.count == kLanes)
                                 flush();
                             continue;
                         }
+                        const Interpolated at = interpolator->at(e[0], e[1], e[2]);
                         const Ray ray = camera
                                             .at(float(x) + float(pattern[s].x) / kSubpixel,
                                                 float(y) + float(pattern[s].y) / kSubpixel)
