@@ -52,13 +52,14 @@ std::vector<ScreenTriangle> tilingMesh(Viewport viewport, int cells, unsigned se
 }
 
 // All triangles in one chunk, all binned to one tile (tile 0) that is the whole viewport.
-BinnedTriangles oneTile(std::vector<ScreenTriangle> triangles) {
+BinnedTriangles oneTile(const std::vector<ScreenTriangle>& triangles) {
     BinnedTriangles binned;
     BinnedTriangles::Chunk& chunk = binned.chunks.emplace_back();
     chunk.tiles.resize(1);
-    for (std::size_t i = 0; i < triangles.size(); ++i)
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
         chunk.tiles[0].push_back(std::uint16_t(i));
-    chunk.triangles = std::move(triangles);
+        chunk.triangles.push_back(triangles[i]);
+    }
     return binned;
 }
 

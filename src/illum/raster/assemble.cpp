@@ -76,11 +76,12 @@ BinnedTriangles assemble(std::size_t count, Draw draw, const TileGrid& grid, int
                          Stats& stats) {
     BinnedTriangles out;
     out.chunks.resize((count + kChunk - 1) / kChunk);
+    const auto pool = std::make_shared<TrianglePool>(count);
     parallelFor(int(out.chunks.size()), threads, [&](int c) {
         Chunk& chunk = out.chunks[c];
         chunk.tiles.resize(grid.count());
         const std::size_t first = std::size_t(c) * kChunk, end = std::min(count, first + kChunk);
-        chunk.triangles.reserve(end - first);
+        chunk.triangles = ChunkTriangles(pool, pool->slots + first, end - first);
         for (std::size_t i = first; i < end; ++i)
             draw(chunk, i);
     });

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/stats.h"
+#include "raster/chunk_triangles.h"
 #include "raster/clip.h"
 #include "raster/setup.h"
 #include "scene/scene.h"
@@ -32,7 +33,7 @@ enum class DepthTest { Nearer, Always };
 /// concatenated, so no triangle is copied after setup.
 struct BinnedTriangles {
     struct Chunk {
-        std::vector<ScreenTriangle> triangles;
+        ChunkTriangles triangles;
         std::vector<std::vector<std::uint16_t>> tiles; // per tile, indices into triangles
         std::int64_t clipped = 0, culled = 0;
         DepthTest test = DepthTest::Nearer; // how its triangles take samples

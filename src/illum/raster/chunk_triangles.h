@@ -1,0 +1,57 @@
+// A chunk's screen triangles, where assembly writes them: first into the chunk's slice of one
+// block that holds a slot for every input triangle of the assembly (in huge pages, so that setup's
+// first store into fresh memory faults once per 2 MiB rather than once per 4 KiB), then, past the
+// slice (clipping made more triangles than the chunk had), into a vector of the chunk's own.
+// In: screen triangles in draw order. Out: the same, by index.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "core/huge_pages.h"
+#include "raster/setup.h"
+
+namespace illum {
+
+/// Slots for a whole assembly's triangles, in huge pages, written in place (never zero-filled).
+/// Shared by its chunks, each of which keeps it alive wherever it is moved.
+struct TrianglePool {
+    explicit TrianglePool(std::size_t count)
+        : slots(static_cast<ScreenTriangle*>(allocateLarge(count * sizeof(ScreenTriangle)))) {}
+    TrianglePool(const TrianglePool&) = delete;
+    TrianglePool& operator=(const TrianglePool&) = delete;
+    ~TrianglePool() { freeLarge(slots); }
+    ScreenTriangle* slots;
+};
+
+class ChunkTriangles {
+public:
+    ChunkTriangles() = default;
+    /// The chunk's first `capacity` triangles go to `first`, slots of `pool`.
+    ChunkTriangles(std::shared_ptr<TrianglePool> pool, ScreenTriangle* first, std::size_t capacity)
+        : m_pool(std::move(pool)), m_slice(first), m_capacity(capacity) {}
+    // Moved, never copied: a copy would write into the same slots.
+    ChunkTriangles(ChunkTriangles&&) = default;
+    ChunkTriangles& operator=(ChunkTriangles&&) = default;
+
+    void push_back(const ScreenTriangle& t) {
+        if (m_size < m_capacity)
+            std::construct_at(m_slice + m_size, t);
+        else
+            m_rest.push_back(t);
+        ++m_size;
+    }
+    const ScreenTriangle& operator[](std::size_t i) const {
+        return i < m_capacity ? m_slice[i] : m_rest[i - m_capacity];
+    }
+    std::size_t size() const { return m_size; }
+
+private:
+    std::shared_ptr<TrianglePool> m_pool; // null where the chunk has no slice
+    ScreenTriangle* m_slice = nullptr;
+    std::size_t m_capacity = 0, m_size = 0;
+    std::vector<ScreenTriangle> m_rest;
+};
+
+} // namespace illum
