@@ -158,24 +158,32 @@ template <int W>
 }
 
 // The next entry to visit among the children of `node` whose bits `entered` holds (not 0), the
-// others pushed onto the stack: for a nearest hit the nearest next and the others farthest
-// first, prefetched; for any hit the first next and the rest in stored order, no ordering work.
+// others pushed onto the stack. For a nearest hit: the nearest next and the others farthest
+// first, prefetched. For any hit, no sorting: the children the ray enters past tMin before those
+// it starts in (entered at tMin), each group in stored order. A shadow ray leaves a surface, and
+// the boxes around its origin hold that surface, which tMin's offset excludes; what occludes it
+// lies farther along.
 template <int W, bool anyHit>
 [[gnu::always_inline]] inline Entry visitChildren(const BvhArrays<W>& tree, const BvhNode<W>& node,
-                                                  int entered, const Floats<W>& near, Entry* stack,
-                                                  int& top) {
+                                                  int entered, const Floats<W>& near, float tMin,
+                                                  Entry* stack, int& top) {
     alignas(32) float nears[W];
     near.copy_to(nears, stdx::vector_aligned);
     auto entry = [&](int i) { return Entry{node.child[i], node.count[i], nears[i]}; };
+    if (anyHit) {
+        const int later = entered & bitsOf(near > Floats<W>(tMin));
+        const int next = lowestBit(later ? later : entered);
+        const int others = entered & ~(1 << next);
+        for (int start = others & ~later; start; start &= start - 1)
+            stack[top++] = entry(lowestBit(start));
+        for (int rest = others & later; rest; rest &= rest - 1)
+            stack[top++] = entry(lowestBit(rest));
+        return entry(next);
+    }
     const Entry first = entry(lowestBit(entered));
     entered &= entered - 1;
     if (!entered)
         return first; // one child: no stack, no ordering
-    if (anyHit) {
-        for (; entered; entered &= entered - 1)
-            stack[top++] = entry(lowestBit(entered));
-        return first;
-    }
     Entry more[W];
     int n = 0;
     more[n++] = first;
@@ -248,7 +256,7 @@ bool traverse(const BvhArrays<W>& tree, const BvhQuery& q, RawHit& best) {
                 enteredChildren(tree.nodes[current.index], slab, q.tMin, nearest.tMax, near);
             if (entered) {
                 current = visitChildren<W, anyHit>(tree, tree.nodes[current.index], entered, near,
-                                                   stack, top);
+                                                   q.tMin, stack, top);
                 continue;
             }
         } else if (testLeaf<W, anyHit>(tree, q, current, nearest)) {
