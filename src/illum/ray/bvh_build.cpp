@@ -191,45 +191,95 @@ LargeVector<Reference> referencesOf(const Scene& scene, const std::vector<std::u
     return refs;
 }
 
-// The binary nodes that become a W-wide node's children, for binary node `index`: its two
-// children, then the largest inner one among them opened until there are W (Wald, Benthin &
-// Boulos 2008). A root that is a leaf is its own only child. Answers how many.
+// How each binary subtree is best cut into the slots of the W-wide node above it (Ylitie,
+// Karras & Laine 2017, with the binary tree's leaves kept as they are): by the surface area
+// heuristic a W-wide node costs its box's area (the chance that a ray enters it), and the
+// cheapest tree is the one whose nodes' areas sum least. For binary node n and j = 1 to W,
+// cost(n, j) is the least that n's subtree costs as at most j slots: a leaf, 0; an inner node as
+// one slot, the node of its own, area(n) + cut(n, W); as j > 1 slots, the cheaper of that and
+// cut(n, j) = min over k of cost(left, k) + cost(right, j - k). The greedy collapse (open the
+// widest inner child until there are W) left many nodes of two leaves at the bottom.
+template <int W> struct CollapsePlan {
+    // slots[n][j - 1]: the slots that the cheapest cut of node n into at most j gives its left
+    // and right children; {0, 0} where n is one slot itself. slots[n][W - 1] is the cut of n as
+    // a node of its own.
+    LargeVector<std::array<std::array<std::uint8_t, 2>, W>> slots;
+};
+
+template <int W> CollapsePlan<W> planCollapse(const LargeVector<BinaryNode>& binary) {
+    CollapsePlan<W> plan;
+    plan.slots.resize(binary.size());
+    LargeVector<std::array<float, W>> cost(binary.size());
+    // A node's children come after it: each is planned before its parent.
+    for (std::size_t n = binary.size(); n-- > 0;) {
+        const BinaryNode& node = binary[n];
+        if (node.count > 0) {
+            cost[n].fill(0);
+            plan.slots[n].fill({0, 0});
+            continue;
+        }
+        const std::array<float, W>& left = cost[node.first];
+        const std::array<float, W>& right = cost[node.right];
+        std::array<float, W + 1> cut{};
+        std::array<std::uint8_t, W + 1> leftSlots{};
+        for (int j = 2; j <= W; ++j) {
+            cut[j] = std::numeric_limits<float>::infinity();
+            for (int k = 1; k < j; ++k)
+                if (left[k - 1] + right[j - k - 1] < cut[j]) {
+                    cut[j] = left[k - 1] + right[j - k - 1];
+                    leftSlots[j] = std::uint8_t(k);
+                }
+        }
+        const float own = node.bounds.area() + cut[W];
+        cost[n][0] = own;
+        plan.slots[n][0] = {0, 0};
+        for (int j = 2; j <= W; ++j) {
+            const bool split = cut[j] < own || j == W;
+            cost[n][j - 1] = split ? cut[j] : own;
+            plan.slots[n][j - 1] =
+                split ? std::array<std::uint8_t, 2>{leftSlots[j], std::uint8_t(j - leftSlots[j])}
+                      : std::array<std::uint8_t, 2>{0, 0};
+        }
+    }
+    return plan;
+}
+
+// Appends to `out` the slots that `plan` cuts binary node `index` into, given at most `j`.
 template <int W>
-int childrenOf(const LargeVector<BinaryNode>& binary, std::uint32_t index,
-               std::array<std::uint32_t, W>& slots) {
-    if (binary[index].count > 0) {
-        slots[0] = index;
-        return 1;
+void slotsOf(const LargeVector<BinaryNode>& binary, const CollapsePlan<W>& plan,
+             std::uint32_t index, int j, std::array<std::uint32_t, W>& out, int& n) {
+    const auto [left, right] = plan.slots[index][j - 1];
+    if (left == 0) {
+        out[n++] = index;
+        return;
     }
+    slotsOf<W>(binary, plan, binary[index].first, left, out, n);
+    slotsOf<W>(binary, plan, binary[index].right, right, out, n);
+}
+
+// The binary nodes that become a W-wide node's children, for binary node `index`, as `plan`
+// cuts it. A root that is a leaf is its own only child. Answers how many.
+template <int W>
+int childrenOf(const LargeVector<BinaryNode>& binary, const CollapsePlan<W>& plan,
+               std::uint32_t index, std::array<std::uint32_t, W>& slots) {
     int n = 0;
-    slots[n++] = binary[index].first;
-    slots[n++] = binary[index].right;
-    while (n < W) {
-        int widest = -1;
-        float area = -1;
-        for (int i = 0; i < n; ++i)
-            if (binary[slots[i]].count == 0 && binary[slots[i]].bounds.area() > area) {
-                widest = i;
-                area = binary[slots[i]].bounds.area();
-            }
-        if (widest < 0)
-            break;
-        const BinaryNode& open = binary[slots[widest]];
-        slots[widest] = open.first;
-        slots[n++] = open.right;
-    }
+    if (binary[index].count > 0)
+        slots[n++] = index;
+    else
+        slotsOf<W>(binary, plan, index, W, slots, n);
     return n;
 }
 
-// Collapses binary node `index` and its descendants into W-wide nodes appended to `nodes`, and
-// answers the first one's index. A leaf's slot holds its binary node until packLeaves.
+// Collapses binary node `index` and its descendants into W-wide nodes appended to `nodes`, as
+// `plan` cuts them, and answers the first one's index. A leaf's slot holds its binary node until
+// packLeaves.
 template <int W>
-std::uint32_t collapse(const LargeVector<BinaryNode>& binary, std::uint32_t index,
-                       LargeVector<BvhNode<W>>& nodes) {
+std::uint32_t collapse(const LargeVector<BinaryNode>& binary, const CollapsePlan<W>& plan,
+                       std::uint32_t index, LargeVector<BvhNode<W>>& nodes) {
     const auto at = std::uint32_t(nodes.size());
     nodes.emplace_back();
     std::array<std::uint32_t, W> slots{};
-    const int n = childrenOf<W>(binary, index, slots);
+    const int n = childrenOf<W>(binary, plan, index, slots);
     BvhNode<W> node{};
     node.children = std::uint32_t(n);
     for (int i = 0; i < W; ++i) {
@@ -245,7 +295,7 @@ std::uint32_t collapse(const LargeVector<BinaryNode>& binary, std::uint32_t inde
             node.box[1][axis][i] = child.bounds.hi[axis];
         }
         node.count[i] = child.count > 0 ? 1 : 0;
-        node.child[i] = child.count > 0 ? slots[i] : collapse<W>(binary, slots[i], nodes);
+        node.child[i] = child.count > 0 ? slots[i] : collapse<W>(binary, plan, slots[i], nodes);
     }
     nodes[at] = node;
     return at;
@@ -318,7 +368,7 @@ template <int W> BvhTree<W> buildBvh(const Scene& scene, int threads) {
         for (std::uint32_t i = 0; i < count; ++i)
             order[i] = refs[i].triangle;
     }
-    collapse<W>(binary, 0, tree.nodes);
+    collapse<W>(binary, planCollapse<W>(binary), 0, tree.nodes);
     packLeaves(scene, binary, order, tree);
     return tree;
 }
