@@ -1,13 +1,15 @@
-// glTF loading: node transforms (TRS, matrices, the hierarchy), strips and fans, the material
-// rule, what tinygltf does not check (accessors and buffer views against their buffers, indices,
-// finite positions, cycles, files outside the model's folder, nesting), texture coordinates and
-// textures (a square whose texels are checked by hand), and BoxTextured, the Khronos sample,
-// giving one image from each of its three encodings.
+// glTF loading: node transforms (TRS, matrices, the hierarchy), strips and fans, flat normals
+// where a primitive has none, the material rule, what tinygltf does not check (accessors and
+// buffer views against their buffers, indices, finite positions, cycles, files outside the
+// model's folder, nesting), texture coordinates and textures (a square whose texels are checked
+// by hand), and BoxTextured, the Khronos sample, giving one image from each of its three
+// encodings.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -101,12 +103,49 @@ TEST(GltfLoader, NodeTransformsComposeDownTheHierarchy) {
     EXPECT_EQ(mesh.material, 0);
 }
 
+// Triangle t's corners, as points.
+std::array<Point3, 3> corners(const Mesh& mesh, std::size_t t) {
+    const auto& v = mesh.triangles.at(t);
+    return {mesh.positions.at(v[0]), mesh.positions.at(v[1]), mesh.positions.at(v[2])};
+}
+
 TEST(GltfLoader, AMirroringNodeKeepsFrontsFront) {
     Gltf gltf;
     gltf.nodes = R"([{"scale": [-1, 1, 1], "mesh": 0}])";
     const Mesh mesh = load(gltf).meshes.at(0);
-    EXPECT_EQ(mesh.triangles[0], (std::array<std::uint32_t, 3>{0, 2, 1}));
+    // (0, 0, 0), (1, 0, 0), (0, 1, 0) mirrored in x, taken in the order 0, 2, 1.
+    EXPECT_EQ(corners(mesh, 0), (std::array{Point3(0), Point3(0, 1, 0), Point3(-1, 0, 0)}));
     test::expectNear(mesh.normals[0], Normal3(0, 0, 1), 1e-6f);
+}
+
+// glTF 2.0, 3.7.2.1: a primitive without NORMAL has flat normals. A cube of 8 shared corners
+// keeps its six flat faces: each triangle's corners are vertices of their own, each with the
+// face's outward normal (smoothed ones would lean along the cube's diagonals).
+TEST(GltfLoader, APrimitiveWithoutNormalsHasFlatOnes) {
+    Gltf cube;
+    // Corner i at (i & 1, i >> 1 & 1, i >> 2 & 1); two triangles a face, wound outward.
+    cube.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1, 1, 1, 1};
+    cube.indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 5, 0, 5, 4,
+                    2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+    const Normal3 faces[] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {0, 1, 0}, {-1, 0, 0}, {1, 0, 0}};
+    const Mesh mesh = load(cube).meshes.at(0);
+    ASSERT_EQ(mesh.triangles.size(), 12u);
+    ASSERT_EQ(mesh.positions.size(), 36u);
+    ASSERT_EQ(mesh.normals.size(), 36u);
+    auto point = [&](std::size_t corner) {
+        const std::size_t v = 3 * std::size_t(cube.indices[corner]);
+        return Point3(cube.positions[v], cube.positions[v + 1], cube.positions[v + 2]);
+    };
+    std::set<std::uint32_t> vertices;
+    for (std::size_t t = 0; t < 12; ++t) {
+        EXPECT_EQ(corners(mesh, t), (std::array{point(3 * t), point(3 * t + 1), point(3 * t + 2)}))
+            << "triangle " << t;
+        for (std::uint32_t v : mesh.triangles[t]) {
+            vertices.insert(v);
+            test::expectNear(mesh.normals[v], faces[t / 2], 1e-6f);
+        }
+    }
+    EXPECT_EQ(vertices.size(), 36u); // no two corners share one
 }
 
 TEST(GltfLoader, StripsAndFansMakeTrianglesWoundAsTheFirst) {
@@ -114,18 +153,19 @@ TEST(GltfLoader, StripsAndFansMakeTrianglesWoundAsTheFirst) {
     strip.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
     strip.indices = {0, 1, 2, 3};
     strip.mode = 5;
-    using T = std::array<std::uint32_t, 3>;
+    const Point3 p[] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+    using T = std::array<Point3, 3>;
     const Mesh s = load(strip).meshes.at(0);
     ASSERT_EQ(s.triangles.size(), 2u);
-    EXPECT_EQ(s.triangles[0], (T{0, 1, 2}));
-    EXPECT_EQ(s.triangles[1], (T{2, 1, 3})); // every second one turned back
+    EXPECT_EQ(corners(s, 0), (T{p[0], p[1], p[2]}));
+    EXPECT_EQ(corners(s, 1), (T{p[2], p[1], p[3]})); // every second one turned back
     Gltf fan = strip;
     fan.indices = {0, 1, 3, 2};
     fan.mode = 6;
     const Mesh f = load(fan).meshes.at(0);
     ASSERT_EQ(f.triangles.size(), 2u);
-    EXPECT_EQ(f.triangles[0], (T{0, 1, 3}));
-    EXPECT_EQ(f.triangles[1], (T{0, 3, 2}));
+    EXPECT_EQ(corners(f, 0), (T{p[0], p[1], p[3]}));
+    EXPECT_EQ(corners(f, 1), (T{p[0], p[3], p[2]}));
     for (const Normal3& n : f.normals)
         test::expectNear(n, Normal3(0, 0, 1), 1e-6f);
 }
@@ -281,10 +321,12 @@ TEST(GltfLoader, TexCoordsTurnToABottomLeftOriginAndTexturesToMaps) {
     const ObjModel model = parseGltf(texturedSquare("four.png"), (dir / "square.gltf").string());
     ASSERT_EQ(model.meshes.size(), 1u);
     const Mesh& mesh = model.meshes[0];
-    // glTF's v runs down the image, illum's up: v becomes 1 - v.
-    ASSERT_EQ(mesh.uvs.size(), 4u);
+    // glTF's v runs down the image, illum's up: v becomes 1 - v. Without NORMAL each corner of
+    // the triangles (0, 1, 2) and (0, 2, 3) is a vertex of its own, with its own coordinate.
+    ASSERT_EQ(mesh.uvs.size(), 6u);
     EXPECT_EQ(mesh.uvs[0], TexCoord(0, 0)); // (-1, -1), the bottom-left corner
     EXPECT_EQ(mesh.uvs[2], TexCoord(1, 1)); // (1, 1), the top-right
+    EXPECT_EQ(mesh.uvs[5], TexCoord(0, 1)); // (-1, 1), the top-left
     ASSERT_EQ(model.materials.size(), 1u);
     const MaterialMaps& maps = model.materials[0].maps;
     ASSERT_TRUE(maps.colour);

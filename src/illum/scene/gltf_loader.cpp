@@ -705,7 +705,8 @@ private:
         return found->second;
     }
 
-    // Vertices and triangles an instance makes; its accessors checked on the way.
+    // Vertices and triangles an instance makes (without NORMAL, its vertices and then a vertex
+    // for each corner, which flat normals give their own); its accessors checked on the way.
     std::pair<std::uint64_t, std::uint64_t> size(const Instance& instance) {
         const tinygltf::Primitive& p = *instance.primitive;
         const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
@@ -726,7 +727,8 @@ private:
         const std::uint64_t triangles = mode == TINYGLTF_MODE_TRIANGLES ? corners / 3
                                         : corners >= 3                  ? corners - 2
                                                                         : 0;
-        return {positions.count, triangles};
+        const bool flat = p.attributes.count("NORMAL") == 0;
+        return {positions.count + (flat ? 3 * triangles : 0), triangles};
     }
 
     void build(const Instance& instance) {
@@ -802,23 +804,6 @@ private:
         if (mesh.triangles.empty())
             return;
 
-        // Normals: the file's, by the inverse transpose, where they have a direction; the
-        // rest computed from the faces around each vertex.
-        const auto normal = p.attributes.find("NORMAL");
-        if (normal != p.attributes.end()) {
-            const View normals = view(normal->second, instance.name + ".NORMAL", TINYGLTF_TYPE_VEC3,
-                                      {TINYGLTF_COMPONENT_TYPE_FLOAT});
-            if (normals.count != positions.count)
-                fail(instance.name + ".NORMAL has " + std::to_string(normals.count) +
-                     " elements, POSITION " + std::to_string(positions.count));
-            const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(m)));
-            mesh.normals.reserve(normals.count);
-            for (std::size_t i = 0; i < normals.count; ++i) {
-                const glm::dvec3 n(normals.get(i, 0), normals.get(i, 1), normals.get(i, 2));
-                mesh.normals.push_back(unitNormal(normalMatrix * n).value_or(Normal3(0)));
-            }
-        }
-        mesh.normals = givenOrComputedNormals(mesh.positions, mesh.triangles, mesh.normals);
         // Texture coordinates: glTF's origin is the image's top-left corner, v growing down
         // (glTF 2.0, 3.7.2.1), illum's (OBJ's) the bottom-left, v growing up: v becomes 1 - v.
         const auto texcoord = p.attributes.find("TEXCOORD_0");
@@ -872,7 +857,41 @@ private:
                 mesh.colours.push_back(c);
             }
         }
+        // Normals: the file's where they have a direction, the rest computed from the faces
+        // around each vertex; without NORMAL, flat (glTF 2.0, 3.7.2.1: "client implementations
+        // MUST calculate flat normals"), each corner its own vertex.
+        const auto normal = p.attributes.find("NORMAL");
+        if (normal != p.attributes.end()) {
+            mesh.normals =
+                givenOrComputedNormals(mesh.positions, mesh.triangles,
+                                       fileNormals(normal->second, instance, positions.count));
+        } else {
+            if (3 * mesh.triangles.size() > UINT32_MAX)
+                fail(instance.name + " has more than " + std::to_string(UINT32_MAX / 3) +
+                     " triangles, too many for flat normals (a vertex for each corner)");
+            unweldWithFaceNormals(mesh);
+        }
         m_model.meshes.push_back(std::move(mesh));
+    }
+
+    // The NORMAL accessor's normals, turned as the node turns its surface (by the inverse
+    // transpose of its matrix); zero where one has no direction.
+    std::vector<Normal3> fileNormals(int accessor, const Instance& instance,
+                                     std::size_t vertices) const {
+        const View normals = view(accessor, instance.name + ".NORMAL", TINYGLTF_TYPE_VEC3,
+                                  {TINYGLTF_COMPONENT_TYPE_FLOAT});
+        if (normals.count != vertices)
+            fail(instance.name + ".NORMAL has " + std::to_string(normals.count) +
+                 " elements, POSITION " + std::to_string(vertices));
+        const glm::dmat3 normalMatrix =
+            glm::transpose(glm::inverse(glm::dmat3(instance.modelFromNode)));
+        std::vector<Normal3> out;
+        out.reserve(normals.count);
+        for (std::size_t i = 0; i < normals.count; ++i) {
+            const glm::dvec3 n(normals.get(i, 0), normals.get(i, 1), normals.get(i, 2));
+            out.push_back(unitNormal(normalMatrix * n).value_or(Normal3(0)));
+        }
+        return out;
     }
 
     const std::string& m_file;

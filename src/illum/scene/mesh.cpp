@@ -43,6 +43,43 @@ givenOrComputedNormals(const std::vector<Point3>& positions,
     return normals;
 }
 
+namespace {
+
+// What each vertex holds, once for each corner that names it; empty where it holds nothing.
+template <class T>
+std::vector<T> perCorner(const std::vector<T>& perVertex,
+                         const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+    std::vector<T> corners;
+    if (perVertex.empty())
+        return corners;
+    corners.reserve(3 * triangles.size());
+    for (const auto& t : triangles)
+        for (std::uint32_t v : t)
+            corners.push_back(perVertex[v]);
+    return corners;
+}
+
+} // namespace
+
+void unweldWithFaceNormals(Mesh& mesh) {
+    mesh.normals.clear();
+    mesh.normals.reserve(3 * mesh.triangles.size());
+    for (const auto& t : mesh.triangles) {
+        // In double, as vertexNormals does: a float cross product may overflow.
+        const glm::dvec3 a(mesh.positions[t[0]]), b(mesh.positions[t[1]]), c(mesh.positions[t[2]]);
+        const Normal3 n = unitNormal(glm::cross(b - a, c - a)).value_or(Normal3(0, 1, 0));
+        mesh.normals.insert(mesh.normals.end(), 3, n);
+    }
+    mesh.positions = perCorner(mesh.positions, mesh.triangles);
+    mesh.uvs = perCorner(mesh.uvs, mesh.triangles);
+    mesh.colours = perCorner(mesh.colours, mesh.triangles);
+    mesh.radiosity = perCorner(mesh.radiosity, mesh.triangles);
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        const auto first = std::uint32_t(3 * i);
+        mesh.triangles[i] = {first, first + 1, first + 2};
+    }
+}
+
 Bounds Scene::bounds() const {
     Bounds b;
     for (const Mesh& mesh : meshes)

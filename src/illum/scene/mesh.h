@@ -90,4 +90,10 @@ givenOrComputedNormals(const std::vector<Point3>& positions,
                        const std::vector<std::array<std::uint32_t, 3>>& triangles,
                        const std::vector<Normal3>& given);
 
+/// Flat normals, as a glTF primitive without NORMAL must have (glTF 2.0, 3.7.2.1): each
+/// triangle's corners become vertices of their own (their texture coordinates, colours and
+/// radiosity with them), all three with the face's normal n = (p1 - p0) x (p2 - p0) at unit
+/// length (+y where the face has no area).
+void unweldWithFaceNormals(Mesh& mesh);
+
 } // namespace illum
