@@ -173,10 +173,40 @@ void rasterizeSampleBySample(const ScreenTriangle& t, std::uint32_t id, BoxInTil
     }
 }
 
+// A triangle whose box is one pixel (x, y), as most of a fine mesh's are once setup has shrunk
+// their boxes to the pixels they cover: its samples tested directly, each edge value and the
+// depth as rasterizeSampleBySample computes them (the edge functions are linear, so the value at
+// a sample is the value at the pixel's corner plus the sample's offset, exactly).
+template <DepthTest test, bool cutOut>
+void rasterizePixel(const ScreenTriangle& t, std::uint32_t id,
+                    const std::vector<SampleOffset>& pattern, TileBuffer& tile,
+                    RasterCounters& counters, const CutOuts* cutOuts) {
+    const int x = t.minX, y = t.minY;
+    if (x < tile.x0 || x >= tile.x1 || y < tile.y0 || y >= tile.y1)
+        return;
+    const double inverseArea = 1.0 / double(t.area2);
+    const float weight[3] = {float(t.depth[0] * inverseArea), float(t.depth[1] * inverseArea),
+                             float(t.depth[2] * inverseArea)};
+    VisibilitySample* out = &tile.samples[tile.index(x, y, 0)];
+    for (std::size_t s = 0; s < pattern.size(); ++s) {
+        const std::int64_t px = std::int64_t(x) * kSubpixel + pattern[s].x,
+                           py = std::int64_t(y) * kSubpixel + pattern[s].y;
+        const std::int64_t e0 = t.edge(0, px, py) - t.bias[0], e1 = t.edge(1, px, py) - t.bias[1],
+                           e2 = t.edge(2, px, py) - t.bias[2];
+        if ((e0 | e1 | e2) < 0)
+            continue;
+        const float depth = float(e0 + t.bias[0]) * weight[0] + float(e1 + t.bias[1]) * weight[1] +
+                            float(e2 + t.bias[2]) * weight[2];
+        coverSample<test, cutOut>(t, id, depth, e0, e1, e2, out[s], counters, cutOuts);
+    }
+}
+
 template <DepthTest test, bool cutOut>
 void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id,
                        const std::vector<SampleOffset>& pattern, std::vector<std::int64_t>& offsets,
                        TileBuffer& tile, RasterCounters& counters, const CutOuts* cutOuts) {
+    if (t.minX == t.maxX && t.minY == t.maxY)
+        return rasterizePixel<test, cutOut>(t, id, pattern, tile, counters, cutOuts);
     BoxInTile box;
     if (!boxInTile(t, tile, pattern, offsets, box))
         return;

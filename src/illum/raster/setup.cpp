@@ -18,6 +18,45 @@ std::int32_t roundToFixed(double v) {
     return std::int32_t(whole + (rest >= 0.5) - (rest <= -0.5));
 }
 
+// One sample a pixel, at `sample`: where the triangle's pixel box is at most 2 x 2 pixels (as
+// most of a fine mesh's are), the box shrunk to the columns and rows of the pixels whose sample
+// the triangle covers (edge i at least its bias, as the rasteriser tests it); false if it covers
+// none, so that a triangle between the samples is never binned or rasterised. A larger box is
+// left as it is. Edge values step exactly: e(x + 1 pixel) = e(x) + stepX * kSubpixel.
+bool coverSampleOfSmallBox(ScreenTriangle& t, SampleBox sample) {
+    const int columns = t.maxX - t.minX + 1, rows = t.maxY - t.minY + 1;
+    if (columns > 2 || rows > 2)
+        return true;
+    const std::int64_t px = std::int64_t(t.minX) * kSubpixel + sample.minX,
+                       py = std::int64_t(t.minY) * kSubpixel + sample.minY;
+    std::int64_t first[3], right[3], down[3];
+    for (int i = 0; i < 3; ++i) {
+        first[i] = t.edge(i, px, py) - t.bias[i];
+        right[i] = t.stepX(i) * kSubpixel;
+        down[i] = t.stepY(i) * kSubpixel;
+    }
+    unsigned covered = 0; // bit row * 2 + column
+    for (int row = 0; row < rows; ++row)
+        for (int column = 0; column < columns; ++column) {
+            const std::int64_t e0 = first[0] + column * right[0] + row * down[0],
+                               e1 = first[1] + column * right[1] + row * down[1],
+                               e2 = first[2] + column * right[2] + row * down[2];
+            if ((e0 | e1 | e2) >= 0)
+                covered |= 1u << (row * 2 + column);
+        }
+    if (covered == 0)
+        return false;
+    if (!(covered & 0b0101)) // nothing in the first column: the box is the second
+        ++t.minX;
+    else if (!(covered & 0b1010))
+        t.maxX = t.minX;
+    if (!(covered & 0b0011))
+        ++t.minY;
+    else if (!(covered & 0b1100))
+        t.maxY = t.minY;
+    return true;
+}
+
 } // namespace
 
 ScreenVertex projectVertex(const Point4& p, Viewport viewport, DepthKey key) {
@@ -84,6 +123,9 @@ std::optional<ScreenTriangle> setupTriangle(const ScreenVertex (&corners)[3],
     t.maxX = std::min(viewport.width - 1, lastPixel(maxX, samples.minX));
     t.maxY = std::min(viewport.height - 1, lastPixel(maxY, samples.minY));
     if (t.minX > t.maxX || t.minY > t.maxY)
+        return std::nullopt;
+    if (samples.minX == samples.maxX && samples.minY == samples.maxY &&
+        !coverSampleOfSmallBox(t, samples))
         return std::nullopt;
     t.mesh = mesh;
     t.triangle = triangle;
