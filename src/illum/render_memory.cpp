@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/parallel.h"
 #include "hsr/depth_sort.h"
 #include "hsr/render_shading.h"
 #include "raster/assemble.h"
@@ -98,47 +99,62 @@ std::uint64_t tilesTouched(const ClipTriangle& triangle, Viewport viewport,
 
 // The bin entries of a view (the camera's, a shadow map's): each triangle projected as assembly
 // will, without setting it up or keeping anything. Each vertex is projected once; a triangle
-// that needs clipping is clipped as assembly would.
+// that needs clipping is clipped as assembly would. Vertices and triangles are taken in chunks
+// over `threads` threads, each chunk counting its own; their sum does not depend on the count.
 std::uint64_t binEntries(const Scene& scene, const Matrix4& clipFromWorld, Viewport viewport,
-                         const DepthPlanes& depth) {
+                         const DepthPlanes& depth, int threads) {
+    constexpr std::size_t kChunk = 16384;
+    auto chunksOf = [](std::size_t n) { return int((n + kChunk - 1) / kChunk); };
     const float guard = guardBand(viewport);
-    std::vector<ClipTriangle> pieces;
     std::vector<Point4> clip;
     std::vector<unsigned> codes;
     std::vector<ScreenBox> boxes;
-    std::uint64_t entries = 0;
+    std::vector<std::uint64_t> entries; // per chunk of triangles
+    std::uint64_t total = 0;
     for (const Mesh& mesh : scene.meshes) {
         const std::size_t n = mesh.positions.size();
         clip.resize(n), codes.resize(n), boxes.assign(n, ScreenBox{});
-        for (std::size_t v = 0; v < n; ++v) {
-            clip[v] = clipFromWorld * Point4(mesh.positions[v], 1);
-            codes[v] = clipCode(clip[v], guard, depth);
-            if (!needsClipping(codes[v], codes[v], codes[v]))
-                boxes[v].add(clip[v], viewport);
-        }
-        for (const auto& t : mesh.triangles) {
-            const unsigned a = codes[t[0]], b = codes[t[1]], c = codes[t[2]];
-            if (outsideView(a, b, c))
-                continue;
-            if (!needsClipping(a, b, c)) {
-                ScreenBox box = boxes[t[0]];
-                box.add(boxes[t[1]]);
-                box.add(boxes[t[2]]);
-                entries += box.tiles(viewport);
-                continue;
+        parallelFor(chunksOf(n), threads, [&](int c) {
+            const std::size_t end = std::min(n, (c + 1) * kChunk);
+            for (std::size_t v = c * kChunk; v < end; ++v) {
+                clip[v] = clipFromWorld * Point4(mesh.positions[v], 1);
+                codes[v] = clipCode(clip[v], guard, depth);
+                if (!needsClipping(codes[v], codes[v], codes[v]))
+                    boxes[v].add(clip[v], viewport);
             }
-            ClipTriangle triangle{};
-            for (int i = 0; i < 3; ++i)
-                triangle.corners[i].position = clip[t[i]];
-            entries += tilesTouched(triangle, viewport, depth, pieces);
-        }
+        });
+        const std::size_t count = mesh.triangles.size();
+        entries.assign(std::size_t(chunksOf(count)), 0);
+        parallelFor(chunksOf(count), threads, [&](int c) {
+            std::vector<ClipTriangle> pieces;
+            const std::size_t end = std::min(count, (c + 1) * kChunk);
+            for (std::size_t f = c * kChunk; f < end; ++f) {
+                const auto& t = mesh.triangles[f];
+                const unsigned a = codes[t[0]], b = codes[t[1]], d = codes[t[2]];
+                if (outsideView(a, b, d))
+                    continue;
+                if (!needsClipping(a, b, d)) {
+                    ScreenBox box = boxes[t[0]];
+                    box.add(boxes[t[1]]);
+                    box.add(boxes[t[2]]);
+                    entries[c] += box.tiles(viewport);
+                    continue;
+                }
+                ClipTriangle triangle{};
+                for (int i = 0; i < 3; ++i)
+                    triangle.corners[i].position = clip[t[i]];
+                entries[c] += tilesTouched(triangle, viewport, depth, pieces);
+            }
+        });
+        for (std::uint64_t e : entries)
+            total += e;
     }
-    return entries;
+    return total;
 }
 
 std::uint64_t cameraBinEntries(const Scene& scene, const RenderOptions& options) {
     return binEntries(scene, clipFromWorld(scene, options), {options.width, options.height},
-                      cameraPlanes(scene));
+                      cameraPlanes(scene), threadCount(options));
 }
 
 // raster/vertex + raster/assemble + raster/tile_renderer: clip-space vertices and, per vertex,
@@ -169,10 +185,11 @@ std::uint64_t shadowMapBytes(const Scene& scene, const RenderOptions& options, c
             if (light.type == LightType::Area) // percentage-closer soft shadows' pyramid
                 maps += SoftShadowMap::pyramidBytes(view.resolution);
             const Viewport viewport{view.resolution, view.resolution};
-            largestPass = std::max(
-                largestPass,
-                rasterBytes(c, binEntries(scene, view.clipFromWorld(), viewport, view.depth), side,
-                            side, 1, threads));
+            largestPass =
+                std::max(largestPass, rasterBytes(c,
+                                                  binEntries(scene, view.clipFromWorld(), viewport,
+                                                             view.depth, int(threads)),
+                                                  side, side, 1, threads));
         }
     }
     return maps + largestPass;
