@@ -3,7 +3,9 @@
 // broken JPEG is one too (libjpeg's own error handler would exit the process).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
+#include <jpeglib.h>
 #include <png.h>
 
 #include "core/error.h"
@@ -25,6 +27,33 @@ std::uint32_t crc32(const std::string& bytes) {
             c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
     }
     return c ^ 0xffffffffu;
+}
+
+// A baseline JPEG of `width` x `height` RGB pixels, by libjpeg, at quality 90.
+std::string jpegOf(int width, int height, const std::vector<unsigned char>& rgb) {
+    jpeg_compress_struct info;
+    jpeg_error_mgr error;
+    info.err = jpeg_std_error(&error);
+    jpeg_create_compress(&info);
+    unsigned char* bytes = nullptr;
+    unsigned long size = 0;
+    jpeg_mem_dest(&info, &bytes, &size);
+    info.image_width = JDIMENSION(width);
+    info.image_height = JDIMENSION(height);
+    info.input_components = 3;
+    info.in_color_space = JCS_RGB;
+    jpeg_set_defaults(&info);
+    jpeg_set_quality(&info, 90, TRUE);
+    jpeg_start_compress(&info, TRUE);
+    for (int y = 0; y < height; ++y) {
+        JSAMPROW row = const_cast<unsigned char*>(rgb.data()) + std::size_t(y) * width * 3;
+        jpeg_write_scanlines(&info, &row, 1);
+    }
+    jpeg_finish_compress(&info);
+    jpeg_destroy_compress(&info);
+    std::string out(reinterpret_cast<const char*>(bytes), size);
+    std::free(bytes);
+    return out;
 }
 
 std::string errorOf(const std::string& bytes, std::uint64_t maxBytes = 64 * kMiB) {
@@ -84,6 +113,22 @@ TEST(ImageFile, BadFilesAreInputErrors) {
     EXPECT_NE(errorOf(png, 100).find("more than the memory left"), std::string::npos);
     // A JPEG that breaks off after its signature: an error, not libjpeg's exit().
     EXPECT_EQ(errorOf("\xff\xd8\xff\xe0 broken").rfind("not a readable JPEG: ", 0), 0u);
+}
+
+// A JPEG whose data breaks off or is corrupt is an error, not an image libjpeg fills with grey
+// (it only warns of it); a whole one decodes.
+TEST(ImageFile, TruncatedOrCorruptJpegIsAnError) {
+    std::vector<unsigned char> rgb(64 * 64 * 3);
+    for (std::size_t i = 0; i < rgb.size(); ++i)
+        rgb[i] = (unsigned char)(i * 7 % 251);
+    const std::string jpeg = jpegOf(64, 64, rgb);
+    EXPECT_EQ(errorOf(jpeg), "(decoded)");
+    EXPECT_EQ(errorOf(jpeg.substr(0, jpeg.size() / 2)), "not a readable JPEG: the file ends early");
+    std::string corrupt = jpeg;
+    for (std::size_t i = corrupt.size() / 2; i < corrupt.size() / 2 + 16; ++i)
+        corrupt[i] = '\xff'; // markers where entropy-coded data should be
+    EXPECT_EQ(errorOf(corrupt).rfind("not a readable JPEG: Corrupt JPEG data", 0), 0u)
+        << errorOf(corrupt);
 }
 
 } // namespace

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <vector>
 
+#include <jerror.h>
 #include <jpeglib.h>
 #include <png.h>
 
@@ -113,13 +114,30 @@ struct JpegError {
     char message[JMSG_LENGTH_MAX] = "";
 };
 
-void jpegError(j_common_ptr info) {
+[[noreturn]] void jpegError(j_common_ptr info) {
     auto* error = reinterpret_cast<JpegError*>(info->err);
     info->err->format_message(info, error->message);
     std::longjmp(error->jump, 1);
 }
 
-void jpegMessage(j_common_ptr, int) {} // warnings and traces: none printed
+// Warnings and traces: none printed; but a warning of missing or corrupt data is an error, for
+// libjpeg would go on and fill the rest of the image with grey.
+void jpegMessage(j_common_ptr info, int level) {
+    if (level != -1)
+        return;
+    auto* error = reinterpret_cast<JpegError*>(info->err);
+    switch (error->manager.msg_code) {
+    case JWRN_JPEG_EOF:
+        std::snprintf(error->message, sizeof error->message, "the file ends early");
+        std::longjmp(error->jump, 1);
+    case JWRN_HIT_MARKER:
+    case JWRN_HUFF_BAD_CODE:
+    case JWRN_MUST_RESYNC:
+    case JWRN_BOGUS_PROGRESSION:
+    case JWRN_NOT_SEQUENTIAL: jpegError(info);
+    default: return; // an unknown JFIF revision, extraneous bytes: the image is whole
+    }
+}
 
 void decodeJpeg(const std::string& bytes, std::uint64_t maxBytes, Decoded& out) {
     jpeg_decompress_struct info;
