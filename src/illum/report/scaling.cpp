@@ -13,6 +13,19 @@
 
 namespace illum {
 
+namespace {
+
+// A run's time in whole milliseconds and its peak memory in whole MiB, rounded alike in the
+// progress lines and the table.
+std::string timeOf(const ScalingRun& run) {
+    return std::to_string(std::lround(run.ms));
+}
+std::string memoryOf(const ScalingRun& run) {
+    return std::to_string(std::lround(run.peakBytes / (1 << 20)));
+}
+
+} // namespace
+
 Scene sphereField(std::size_t triangles) {
     const int k = int(std::clamp(std::sqrt(double(triangles) / 2000), 1.0, 10.0)); // k x k spheres
     // A UV sphere of s slices has s (s/2) * 2 - 2 s = s^2 - 2 s triangles.
@@ -78,16 +91,14 @@ ScalingStudy runScalingStudy(const ScalingOptions& options,
             char line[160];
             std::snprintf(line, sizeof line, "%-13s %9zu triangles %5d^2 pixels: %s",
                           nameOf(kHsrNames, hsr).c_str(), run.triangles, side,
-                          m.ok ? (std::to_string(int(m.ms)) + " ms, " +
-                                  std::to_string(int(m.peakBytes / (1 << 20))) + " MiB")
-                                     .c_str()
+                          m.ok ? (timeOf(run) + " ms, " + memoryOf(run) + " MiB").c_str()
                                : m.result.c_str());
             progress(line);
             study.runs.push_back(run);
         }
     };
     for (std::size_t t = 1000; t <= std::size_t(options.maxTriangles); t *= 10)
-        measure(true, t, options.fixedSide);
+        measure(true, t, std::min(options.fixedSide, options.maxSide));
     for (int side = 256; side <= options.maxSide; side *= 2)
         measure(false, std::size_t(std::min(options.fixedTriangles, options.maxTriangles)), side);
     return study;
@@ -98,9 +109,8 @@ std::string scalingTable(const ScalingStudy& study) {
                       "|---|---|---:|---:|---:|---:|\n";
     for (const ScalingRun& r : study.runs) {
         char line[200];
-        std::string time =
-            r.ok ? std::to_string(int(std::lround(r.ms))) : (r.timedOut ? "timeout" : "failed");
-        std::string memory = r.ok ? std::to_string(int(std::lround(r.peakBytes / (1 << 20)))) : "";
+        const std::string time = r.ok ? timeOf(r) : (r.timedOut ? "timeout" : "failed");
+        const std::string memory = r.ok ? memoryOf(r) : "";
         std::snprintf(line, sizeof line, "| %s | %s | %zu | %dx%d | %s | %s |\n",
                       r.triangleSweep ? "triangles" : "resolution",
                       nameOf(kHsrNames, r.hsr).c_str(), r.triangles, r.side, r.side, time.c_str(),
