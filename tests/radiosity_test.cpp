@@ -654,6 +654,17 @@ TEST(Radiosity, PatchLimitIsAUsageError) {
         EXPECT_NE(std::string(e.what()).find("more than the limit of 1000"), std::string::npos)
             << e.what();
     }
+    // With more triangles than the limit, a larger patch size would not help: not advised.
+    limits.maxPatches = 10; // the box has 12
+    options.patchSize = 100;
+    try {
+        (void)radiosityScene(redWallBox(), options, stats, limits);
+        FAIL() << "no error";
+    } catch (const UsageError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "radiosity: the scene's 12 triangles are a patch each at least, more than the "
+                  "limit of 10; raise --max-patches");
+    }
 }
 
 // The memory estimate counts the patch meshes as well as the rows of form factors: it bounds

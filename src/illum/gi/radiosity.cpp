@@ -207,6 +207,11 @@ Scene radiosityScene(const Scene& scene, const RenderOptions& options, Stats& st
     const std::uint64_t count = patchCount(scene, patchSize);
     char size[32];
     std::snprintf(size, sizeof size, "%g", double(patchSize));
+    // Each triangle is a patch at least: a larger patch size cannot bring those under the limit.
+    if (const std::uint64_t triangles = scene.triangleCount(); triangles > limits.maxPatches)
+        throw UsageError("radiosity: the scene's " + std::to_string(triangles) +
+                         " triangles are a patch each at least, more than the limit of " +
+                         std::to_string(limits.maxPatches) + "; raise --max-patches");
     if (count > limits.maxPatches)
         throw UsageError("radiosity: patches of size " + std::string(size) + " would be " +
                          std::to_string(count) + ", more than the limit of " +
