@@ -298,7 +298,7 @@ std::vector<BadInput> badInputs() {
          "of input; expected '[', '{', or a literal"},
         {"NotUtf8InsideTheScene", "scenes/not-utf-8.json",
          "scenes/not-utf-8.json:2:21: invalid JSON: syntax error while parsing object key - "
-         "invalid string: ill-formed UTF-8 byte; last read: '\"caf\xE9\"'; expected string "
+         "invalid string: ill-formed UTF-8 byte; last read: '\"caf\\xe9\"'; expected string "
          "literal"},
         {"NestingTooDeep", "scenes/nesting-65-deep.json",
          "scenes/nesting-65-deep.json:1:70: nesting deeper than 64 levels; raise the limit with "
@@ -593,7 +593,7 @@ std::vector<BadInput> badInputs() {
          true},
         // A path is bytes: the message gives them back as they were, for the user to match.
         {"NotUtf8Path", "{tmp}/" + kNotUtf8Name,
-         "{tmp}/" + kNotUtf8Name + R"(:3:27: unknown key "materal" (objects[0].materal))",
+         R"({tmp}/sc\xe8ne-\xff.json:3:27: unknown key "materal" (objects[0].materal))",
          [](const fs::path& tmp) {
              fs::copy_file(kInputs / "scenes" / "unknown-key.json", tmp / kNotUtf8Name);
          }},
@@ -671,8 +671,8 @@ std::vector<BadInput> badInputs() {
         // A sphere's 3968 triangles at the automatic patch size (a sixteenth of its box's
         // diagonal) are cut 1 x 1.
         {"TooManyPatchesForTheFlag", "scenes/sphere.json --gi radiosity --max-patches 100",
-         "radiosity: patches of size 0.216506 would be 3968, more than the limit of 100; raise "
-         "render.patch_size or --max-patches"},
+         "radiosity: the scene's 3968 triangles are a patch each at least, more than the limit "
+         "of 100; raise --max-patches"},
         {"TooDeepForTheFlag", "scenes/sphere.json --max-json-depth 3",
          "scenes/sphere.json:2:25: nesting deeper than 3 levels; raise the limit with "
          "--max-json-depth"},

@@ -17,13 +17,43 @@ static std::string format(const SourceLocation& where, const std::string& messag
     return printable(out.str());
 }
 
+namespace {
+
+// The length of the well-formed UTF-8 character at text[i] (RFC 3629: no overlong form, no
+// surrogate, nothing past U+10FFFF), or 0 where none starts there.
+std::size_t utf8Length(std::string_view text, std::size_t i) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[i + k]); };
+    const unsigned char lead = byte(0);
+    const std::size_t n = lead < 0x80                    ? 1
+                          : lead >= 0xC2 && lead <= 0xDF ? 2
+                          : lead >= 0xE0 && lead <= 0xEF ? 3
+                          : lead >= 0xF0 && lead <= 0xF4 ? 4
+                                                         : 0;
+    if (n == 0 || i + n > text.size())
+        return 0;
+    for (std::size_t k = 1; k < n; ++k)
+        if ((byte(k) & 0xC0) != 0x80)
+            return 0;
+    const unsigned char second = n > 1 ? byte(1) : 0;
+    if ((lead == 0xE0 && second < 0xA0) || (lead == 0xED && second >= 0xA0) ||
+        (lead == 0xF0 && second < 0x90) || (lead == 0xF4 && second >= 0x90))
+        return 0;
+    return n;
+}
+
+} // namespace
+
 std::string printable(std::string_view text) {
     static constexpr char kHex[] = "0123456789abcdef";
     std::string line;
     line.reserve(text.size());
-    for (char c : text) {
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
         const auto byte = static_cast<unsigned char>(c);
-        if (byte >= 0x20 && byte != 0x7f)
+        if (const std::size_t n = byte >= 0x80 ? utf8Length(text, i) : 0; n > 0) {
+            line += text.substr(i, n);
+            i += n - 1;
+        } else if (byte >= 0x20 && byte != 0x7f && byte < 0x80)
             line += c;
         else if (c == '\n')
             line += "\\n";

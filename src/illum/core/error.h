@@ -37,7 +37,9 @@ public:
 };
 
 /// `text` as one printable line: control characters (a NUL or a newline in a JSON key, an escape
-/// sequence in an OBJ token) are written as \n, \r, \t or \xHH; other bytes stay as they are.
+/// sequence in an OBJ token) are written as \n, \r, \t or \xHH, and so is each byte that is not
+/// part of a well-formed UTF-8 character (Latin-1 text, a binary file read as a scene); UTF-8
+/// characters stay as they are.
 std::string printable(std::string_view text);
 
 /// The most characters of a token (a key, a number, a word, a name) that a message quotes.
