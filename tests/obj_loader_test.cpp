@@ -147,6 +147,64 @@ TEST(ObjLoader, ComputesMissingNormalsWeightedByArea) {
     expectNear(mesh.normals[3], Normal3(1, 0, 0));
 }
 
+// A cube of 8 shared vertices and no normals: smoothing groups decide which faces a computed
+// normal is smoothed over. No s statement at all: every face (the cube a blob, as scanned models
+// want it); s off or s 0: none, each face flat; faces before the first s statement: none; s 1 and
+// s 2: each group on its own, a hard edge between them.
+TEST(ObjLoader, SmoothingGroupsDecideWhichFacesComputedNormalsJoin) {
+    const std::string cube = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                             "v 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+    const char* sides[6] = {"f 1 4 3 2\n", "f 5 6 7 8\n", "f 1 2 6 5\n",
+                            "f 4 8 7 3\n", "f 1 5 8 4\n", "f 2 3 7 6\n"};
+    auto load = [&](const std::string& faces) {
+        test::TempDir dir;
+        ObjModel model = loadObj(dir.write("cube.obj", cube + faces));
+        EXPECT_EQ(model.meshes.size(), 1u);
+        return model.meshes.at(0);
+    };
+    auto all = [&](const char* before, const char* between) {
+        std::string faces = before;
+        for (const char* side : sides)
+            faces += side + std::string(between);
+        return faces;
+    };
+    // Flat: 24 vertices, each normal along an axis; smooth: 8, each leaning out along all three
+    // (by the faces' areas around it: a quad's diagonal gives a corner one or two triangles).
+    auto isFlat = [](const Mesh& mesh) {
+        for (const Normal3& n : mesh.normals)
+            if (std::abs(std::abs(n.x) + std::abs(n.y) + std::abs(n.z) - 1) > 1e-6f)
+                return false;
+        return mesh.positions.size() == 24;
+    };
+    const Mesh smooth = load(all("", ""));
+    EXPECT_EQ(smooth.positions.size(), 8u);
+    for (std::size_t v = 0; v < 8; ++v)
+        for (int i = 0; i < 3; ++i)
+            EXPECT_GT(smooth.normals[v][i] * (smooth.positions[v][i] - 0.5f), 0.15f) << v;
+    EXPECT_TRUE(isFlat(load(all("s off\n", ""))));
+    EXPECT_TRUE(isFlat(load(all("s 0\n", ""))));
+    EXPECT_TRUE(isFlat(load(all("", "") + "s 1\n"))); // s comes after every face
+    // Top (z = 1) in group 1, the rest in group 2: the top's 4 corners split off.
+    std::string two = "s 2\n";
+    for (int i = 0; i < 6; ++i)
+        two += (i == 1 ? "s 1\n" : "s 2\n") + std::string(sides[i]);
+    const Mesh grouped = load(two);
+    EXPECT_EQ(grouped.positions.size(), 12u);
+    for (std::size_t v = 0; v < grouped.positions.size(); ++v)
+        if (grouped.positions[v].z == 1 && grouped.normals[v].z > 0.99f)
+            expectNear(grouped.normals[v], Normal3(0, 0, 1));
+    // A corner with its own normal keeps it, whatever the group.
+    const Mesh given = load("vn 0 0 1\ns off\nf 5//1 6//1 7//1 8//1\n" + all("", ""));
+    expectNear(given.normals[0], Normal3(0, 0, 1));
+}
+
+TEST(ObjLoader, AFileWithoutFacesSaysThereIsNothingToDraw) {
+    test::TempDir dir;
+    const ObjModel model = loadObj(dir.write("points.obj", "v 0 0 0\nv 1 0 0\np 1 2\nl 1 2\n"));
+    EXPECT_TRUE(model.meshes.empty());
+    EXPECT_TRUE(hasWarningContaining(model.warnings, "points.obj:1: the file has no faces"));
+}
+
 TEST(ObjLoader, KeepsGivenNormalsAndNormalisesThem) {
     // The given normal disagrees with the winding (+z) on purpose: the file's normal wins.
     test::TempDir dir;
@@ -666,6 +724,14 @@ std::ostream& operator<<(std::ostream& out, const BadObj& row) {
 }
 
 const BadObj kBadObjs[] = {
+    {"SmoothingGroupNotANumber", "v 0 0 0\nv 1 0 0\nv 0 1 0\ns on\nf 1 2 3\n",
+     "4:3: expected one smoothing group, a whole number or off, not \"on\""},
+    {"SmoothingGroupNegative", "v 0 0 0\nv 1 0 0\nv 0 1 0\ns -1\nf 1 2 3\n",
+     "4:3: expected one smoothing group, a whole number or off, not \"-1\""},
+    {"SmoothingGroupTwice", "v 0 0 0\nv 1 0 0\nv 0 1 0\ns 1 2 # two\nf 1 2 3\n",
+     "4:5: expected one smoothing group, a whole number or off, not \"2\""},
+    {"SmoothingGroupMissing", "v 0 0 0\nv 1 0 0\nv 0 1 0\ns # none\nf 1 2 3\n",
+     "4:1: expected a smoothing group, a whole number or off"},
     {"VertexColourAboveOne", "v 0 0 0 1 1.5 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
      "1:11: the vertex colour's green is outside [0, 1]"},
     {"VertexColourNegative", "v 0 0 0\nv 1 0 0 -0.25 0 0\nv 0 1 0\nf 1 2 3\n",

@@ -31,6 +31,7 @@ struct ObjCounts {
     bool colours = false; // some vertex has a colour (v x y z r g b)
     std::uint64_t faces = 0, corners = 0, triangles = 0, largestFace = 0;
     std::uint64_t materials = 0; // usemtl statements, which bound the meshes
+    std::uint64_t smoothing = 0; // s statements, which may split a mesh's vertices
 };
 
 // What loading a checked OBJ allocates at its peak, from its counts: the text, the positions,
@@ -38,14 +39,16 @@ struct ObjCounts {
 // its position, normal and texture coordinate (twice: vectors grow by doubling), its vertex-map
 // entry and its computed normal's sum, the triangles (twice), and ear clipping's scratch for the
 // largest face; with vertex colours, a colour per vertex and per mesh vertex (twice). A mesh vertex
-// is one (position, texture coordinate, normal) triple of one material's mesh: at most one per
-// corner, and at most one per such triple and material.
+// is one (position, texture coordinate, normal) triple of one material's mesh and smoothing
+// group: at most one per corner, and where no s statement splits them, at most one per such
+// triple and material.
 std::uint64_t objLoadBytes(std::uint64_t textBytes, const ObjCounts& counts) {
     const double triples = double(counts.vertices) * double(counts.textures + 1) *
                            double(counts.normals + 1) *
                            double(counts.materials + 1); // in double: the product may pass 2^64
-    const std::uint64_t meshVertices =
-        triples < double(counts.corners) ? std::uint64_t(triples) : counts.corners;
+    const std::uint64_t meshVertices = triples < double(counts.corners) && counts.smoothing == 0
+                                           ? std::uint64_t(triples)
+                                           : counts.corners;
     return textBytes + counts.vertices * 12 + counts.textures * 8 + counts.normals * 12 +
            counts.faces * 24 + counts.corners * 12 + meshVertices * (2 * 32 + 56 + 24 + 12) +
            2 * counts.triangles * 12 + counts.largestFace * 64 +
@@ -58,15 +61,20 @@ struct Corner {
     std::int32_t texture, normal;
 };
 
+// The smoothing group a face is in: that of the s statement in force (s off and s 0: none), or
+// where none has come yet, kUnstated.
+inline constexpr std::int64_t kUnstated = -1;
+
 struct Face {
     std::uint32_t first, count; // its corners in ObjReader::m_corners
     std::int32_t material;      // the usemtl in force (ObjReader::m_usedNames), or -1
     std::int32_t line;
-    std::size_t offset; // of the "f"
+    std::size_t offset;     // of the "f"
+    std::int64_t smoothing; // 0: none; kUnstated: before any s statement
 };
 
-// Reads an OBJ file statement by statement. What it does not use (groups, objects, smoothing
-// groups, lines, points, vertex weights, free-form geometry) is passed over unread.
+// Reads an OBJ file statement by statement. What it does not use (groups, objects, lines,
+// points, vertex weights, free-form geometry) is passed over unread.
 class ObjReader {
 public:
     ObjReader(const std::string& file, const std::string& text, const Limits& limits,
@@ -83,6 +91,7 @@ public:
         m_counts[0] = counts.vertices;
         m_counts[1] = counts.textures;
         m_counts[2] = counts.normals;
+        m_anySmoothing = counts.smoothing > 0;
         const std::uint64_t loadBytes = objLoadBytes(m_text.size(), counts);
         checkLoadMemory(m_file, loadBytes, m_bytesBefore, m_limits, "about ");
         m_images.emplace(m_folder, m_limits, m_bytesBefore + loadBytes);
@@ -96,6 +105,8 @@ public:
         m_model.files.push_back(m_file);
         forEachStatement(m_text, [&](const ObjStatement& s) { statement(s); });
         buildMeshes();
+        if (m_faces.empty()) // as a PLY or glTF without triangles says
+            warn(1, "the file has no faces (points or lines only?); nothing to draw");
         m_model.textureBytes = m_images->bytes();
         m_model.files.insert(m_model.files.end(), m_images->files().begin(),
                              m_images->files().end());
@@ -132,6 +143,8 @@ private:
                 ++counts.normals;
             } else if (s.keyword == "usemtl") {
                 ++counts.materials;
+            } else if (s.keyword == "s") {
+                ++counts.smoothing;
             } else if (s.keyword == "f") {
                 std::uint64_t corners = 0;
                 forEachToken(m_text, s.rest, s.end,
@@ -176,7 +189,29 @@ private:
             m_material = found->second;
         } else if (s.keyword == "mtllib") {
             materialLibraries(s);
+        } else if (s.keyword == "s") {
+            m_smoothing = smoothingGroup(s);
         }
+    }
+
+    // `s N` (a whole number; 0 is none) or `s off`.
+    std::int64_t smoothingGroup(const ObjStatement& s) const {
+        std::int64_t group = -1;
+        int tokens = 0;
+        forEachToken(m_text, s.rest, s.end, [&](std::size_t at, std::string_view token) {
+            const auto [stop, error] =
+                std::from_chars(token.data(), token.data() + token.size(), group);
+            if (++tokens > 1 ||
+                (token != "off" &&
+                 (error != std::errc() || stop != token.data() + token.size() || group < 0)))
+                fail(at, "expected one smoothing group, a whole number or off, not \"" +
+                             excerpt(token) + "\"");
+            if (token == "off")
+                group = 0;
+        });
+        if (tokens == 0)
+            fail(s.start, "expected a smoothing group, a whole number or off");
+        return group;
     }
 
     // A statement's numbers: the first six (x y z and a vertex's r g b), how many there are
@@ -238,7 +273,7 @@ private:
     // A face: three or more corners, each v, v/t, v//n or v/t/n, every index naming an
     // element that exists (1-based; negative counts back from the last one so far).
     void face(const ObjStatement& s) {
-        Face f{std::uint32_t(m_corners.size()), 0, m_material, s.line, s.start};
+        Face f{std::uint32_t(m_corners.size()), 0, m_material, s.line, s.start, m_smoothing};
         forEachToken(m_text, s.rest, s.end, [&](std::size_t at, std::string_view token) {
             const std::size_t end = at + token.size();
             auto slash = [&] { // steps over a '/' if one is next
@@ -357,7 +392,8 @@ private:
 
     // One mesh per material; a vertex is one (position, texture coordinate, normal) triple,
     // numbered in order of first use. A mesh whose corners name no texture coordinate has none;
-    // in one that has them, a corner without one gets (0, 0).
+    // in one that has them, a corner without one gets (0, 0). A corner without a normal gets
+    // vertexNormals()' from the faces that share its vertex (joinOf()).
     void buildMeshes() {
         // usemtl names, resolved once every mtllib is read (wherever in the file it stands).
         std::vector<int> materialOf(m_usedNames.size(), -1);
@@ -372,29 +408,39 @@ private:
         }
         m_model.materials = std::move(m_library.materials);
 
+        // A mesh vertex: a corner, and for one without a normal, the faces it is shared by.
+        struct MeshCorner {
+            Corner corner;
+            std::int64_t join;
+        };
         struct CornerHash {
-            std::size_t operator()(const Corner& c) const {
+            std::size_t operator()(const MeshCorner& m) const {
+                const Corner& c = m.corner;
                 return std::hash<std::uint64_t>()((std::uint64_t(c.vertex) << 32) ^
                                                   (std::uint64_t(std::uint32_t(c.texture)) << 16) ^
-                                                  std::uint32_t(c.normal));
+                                                  std::uint32_t(c.normal) ^
+                                                  (std::uint64_t(m.join) << 40));
             }
         };
         struct CornerEqual {
-            bool operator()(const Corner& a, const Corner& b) const {
-                return a.vertex == b.vertex && a.texture == b.texture && a.normal == b.normal;
+            bool operator()(const MeshCorner& a, const MeshCorner& b) const {
+                return a.corner.vertex == b.corner.vertex && a.corner.texture == b.corner.texture &&
+                       a.corner.normal == b.corner.normal && a.join == b.join;
             }
         };
         struct Part {
             Mesh mesh;
-            std::unordered_map<Corner, std::uint32_t, CornerHash, CornerEqual> vertexOf;
+            std::unordered_map<MeshCorner, std::uint32_t, CornerHash, CornerEqual> vertexOf;
             bool textured = false;
         };
         std::map<int, Part> parts;
         FaceSplitter splitter;
         std::vector<Point3> polygon;
         std::vector<std::array<std::uint32_t, 3>> triangles;
-        for (const Face& face : m_faces) {
+        for (std::size_t f = 0; f < m_faces.size(); ++f) {
+            const Face& face = m_faces[f];
             const Corner* corners = m_corners.data() + face.first;
+            const std::int64_t join = joinOf(face, f);
             polygon.clear();
             for (std::uint32_t c = 0; c < face.count; ++c)
                 polygon.push_back(m_positions[corners[c].vertex]);
@@ -405,7 +451,8 @@ private:
             Part& part = parts[material];
             auto vertex = [&](const Corner& corner) {
                 auto [found, inserted] =
-                    part.vertexOf.try_emplace(corner, std::uint32_t(part.mesh.positions.size()));
+                    part.vertexOf.try_emplace({corner, corner.normal < 0 ? join : 0},
+                                              std::uint32_t(part.mesh.positions.size()));
                 if (inserted) {
                     part.mesh.positions.push_back(m_positions[corner.vertex]);
                     if (m_coloured)
@@ -438,6 +485,17 @@ private:
         }
     }
 
+    // Which faces a corner without a normal shares its vertex with, so that its normal is theirs
+    // smoothed: those of its smoothing group (s N), or none (s off, s 0: the face flat, as it is
+    // before the first s statement of a file that has them), or in a file without any s
+    // statement, all (as most scanned models come, the bunny among them: no normals, no
+    // groups). Positive: a group; negative: face `index` alone.
+    std::int64_t joinOf(const Face& face, std::size_t index) const {
+        const std::int64_t group =
+            face.smoothing == kUnstated ? (m_anySmoothing ? 0 : 1) : face.smoothing;
+        return group > 0 ? group : -std::int64_t(index) - 1;
+    }
+
     const std::string& m_file;
     const std::string& m_text;
     const Limits& m_limits;
@@ -452,6 +510,7 @@ private:
     std::vector<Corner> m_corners;
     std::vector<Face> m_faces;
     std::uint64_t m_counts[3] = {0, 0, 0}; // of v, vt and vn in the whole file
+    bool m_anySmoothing = false;           // whether the file has an s statement
 
     struct UsedName {
         std::string name;
@@ -460,6 +519,7 @@ private:
     std::vector<UsedName> m_usedNames;
     std::map<std::string, int> m_usedIndex;
     int m_material = -1;
+    std::int64_t m_smoothing = kUnstated; // the s statement in force
     std::set<std::string> m_mtlNames;
     MtlLibrary m_library;
     std::optional<ModelTextures> m_images; // the MTL maps' textures, once the counts are known
