@@ -221,6 +221,21 @@ TEST_F(Cli, RendersAGoodSceneToAPng) {
     EXPECT_EQ(bigEndian(png, 20), 6u);
 }
 
+// An empty --passes is a mistake, not "all"; an output named for another format than PNG or EXR
+// is written as a PNG, and said so.
+TEST_F(Cli, EmptyPassesIsAUsageErrorAndAForeignExtensionAWarning) {
+    CliResult r = render(m_scene, "--passes ''");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(contains(r.err, "--passes")) << r.err;
+    EXPECT_FALSE(fs::exists(m_output));
+    const std::string jpg = (m_dir / "out.jpg").string();
+    r = run("render " + quote(m_scene) + " -o " + quote(jpg));
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "illum: warning: ")) << r.err;
+    EXPECT_TRUE(contains(r.err, "out.jpg is written as a PNG")) << r.err;
+    EXPECT_EQ(readFile(jpg).substr(0, 8), kPngSignature);
+}
+
 TEST_F(Cli, SizeFlagsOverrideTheScene) {
     CliResult r = render(m_scene, "--width 5 --height 3");
     ASSERT_EQ(r.status, 0) << r.err;

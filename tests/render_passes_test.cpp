@@ -194,6 +194,8 @@ TEST(RenderPasses, PassListsParseAndNameBadEntries) {
     EXPECT_THROW(parsePassList("difuse", all), UsageError);
     EXPECT_THROW(parsePassList("depth:1", all), UsageError);
     EXPECT_THROW(parsePassList("diffuse:x", all), UsageError);
+    for (const char* empty : {"", "diffuse,", ",diffuse", "diffuse,,normal"})
+        EXPECT_THROW(parsePassList(empty, all), UsageError) << empty;
     EXPECT_EQ(passLightProblem({PassKind::Diffuse, 2}, 2),
               "the pass diffuse:2 names light 2, but the scene has 2 lights (0 to 1)");
     EXPECT_EQ(passLightProblem({PassKind::Diffuse, 1}, 2), "");

@@ -1,6 +1,7 @@
 // The illum command line: flags -> library call -> exit code; nothing else.
 // Exit 0 on success, 2 on bad usage or bad input, 1 on any other failure.
 #include <CLI/CLI.hpp>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -71,9 +72,13 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr, bool with
                          "Output image: PNG, or OpenEXR (linear, untoned) for a name ending .exr")
             ->required();
     const Limits defaults;
-    command->add_option("--width", flags.width, "Image width in pixels")
+    // The range checked here is the scan-line's; the others' smaller one is checked on the scene.
+    const std::string sides = " (up to " + std::to_string(defaults.maxImageSide) + ", or " +
+                              std::to_string(defaults.maxStreamedImageSide) +
+                              " with --hsr scanline)";
+    command->add_option("--width", flags.width, "Image width in pixels" + sides)
         ->check(CLI::Range(1, defaults.maxStreamedImageSide));
-    command->add_option("--height", flags.height, "Image height in pixels")
+    command->add_option("--height", flags.height, "Image height in pixels" + sides)
         ->check(CLI::Range(1, defaults.maxStreamedImageSide));
     if (withHsr)
         command->add_option("--hsr", flags.hsr, "Hidden-surface algorithm")
@@ -117,7 +122,10 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr, bool with
                          "EXR): all, or a list of emissive, ambient, diffuse[:LIGHT], "
                          "specular[:LIGHT], reflection, refraction, background, fog_light, "
                          "shadow[:LIGHT], fog, depth, normal, albedo, object")
-            ->type_name("all|LIST");
+            ->type_name("all|LIST")
+            ->check([](const std::string& list) {
+                return list.empty() ? std::string("expected all, or a list of passes") : "";
+            });
     else if (!withHsr)
         command
             ->add_option("--passes", flags.passes,
@@ -129,10 +137,13 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr, bool with
     if (withHsr)
         command
             ->add_option("--gi", flags.gi,
-                         "Global illumination: none (the local model), radiosity (progressive "
-                         "refinement over patches, hemicubes drawn by the z-buffer, the solution "
-                         "shown through --hsr), or path (Monte Carlo path tracing through the ray "
-                         "caster's BVH, whatever --hsr says)")
+                         withOutput
+                             ? "Global illumination: none (the local model), radiosity "
+                               "(progressive refinement over patches, hemicubes drawn by the "
+                               "z-buffer, the solution shown through --hsr), or path (Monte Carlo "
+                               "path tracing through the ray caster's BVH, whatever --hsr says)"
+                             : "Global illumination: explain shows the local model's equation, so "
+                               "none only (over a scene's radiosity or path)")
             ->check(CLI::IsMember(keys(kGiNames)));
     if (withHsr && withOutput)
         command
@@ -248,6 +259,17 @@ Limits limitsOf(const SceneFlags& flags) {
     return limits;
 }
 
+// An output whose name ends in neither .png nor .exr is written as a PNG (formatOf): said where
+// the name has some other extension, which a reader would take for the file's format.
+std::vector<std::string> outputNameWarnings(const std::string& output) {
+    std::string extension = std::filesystem::path(output).extension().string();
+    for (char& c : extension)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (extension.empty() || extension == ".png" || extension == ".exr")
+        return {};
+    return {excerpt(output, kQuotedPath) + " is written as a PNG (illum writes .png and .exr)"};
+}
+
 // The scene and its render settings, the flags overriding the file (--vision too, unless it is
 // compare's list of visions).
 SceneFile loadFor(const SceneFlags& flags, bool oneVision = true) {
@@ -272,6 +294,8 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision = true) {
             throw UsageError("the output " + excerpt(flags.output, kQuotedPath) +
                              " is one of the scene's inputs (" + excerpt(input, kQuotedPath) + ")");
     printWarnings(file.scene.warnings);
+    if (output)
+        printWarnings(outputNameWarnings(flags.output));
     RenderOptions& options = file.options;
     if (flags.width) {
         options.width = *flags.width;

@@ -162,8 +162,13 @@ std::vector<Pass> parsePassList(const std::string& list, bool& all) {
         all = true;
         return passes;
     }
-    std::stringstream in(list);
-    for (std::string entry; std::getline(in, entry, ',');) {
+    for (std::size_t start = 0, end; start <= list.size(); start = end + 1) {
+        end = std::min(list.find(',', start), list.size());
+        const std::string entry = list.substr(start, end - start);
+        if (entry.empty())
+            throw UsageError("--passes: \"" + excerpt(list) +
+                             "\" has an empty entry; expected all, or a comma-separated list of "
+                             "passes");
         std::string why;
         const std::optional<Pass> pass = parsePass(entry, why);
         if (!pass)
