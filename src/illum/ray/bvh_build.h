@@ -9,8 +9,9 @@
 namespace illum {
 
 /// Wald 2007 binned SAH (16 bins, a leaf's cost counted in packs of four), then collapsed into
-/// W-wide nodes, W = 4 or 8 (Wald, Benthin & Boulos 2008); subtrees below the top levels are
-/// built on `threads` threads, the same tree for any count.
+/// W-wide nodes, W = 4 or 8 (Wald, Benthin & Boulos 2008), cut where the nodes' summed area is
+/// least (Ylitie, Karras & Laine 2017); subtrees below the top levels are built on `threads`
+/// threads, the same tree for any count.
 template <int W> BvhTree<W> buildBvh(const Scene& scene, int threads);
 
 } // namespace illum
