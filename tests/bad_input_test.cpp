@@ -465,6 +465,16 @@ std::vector<BadInput> badInputs() {
              writeFile(tmp / "mesh.gltf", json);
              meshScene(tmp, "mesh.gltf");
          }},
+        {"GltfValueOfTheWrongType", "{tmp}/scene.json",
+         "{tmp}/mesh.gltf:1:11: expected an integer, found a string (scene)",
+         [](const fs::path& tmp) {
+             std::string json =
+                 gltfTriangle(R"("byteLength": 36, "uri": "data:application/octet-stream;base64,)"
+                              R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA")");
+             json.insert(1, R"("scene": "hello", )"); // tinygltf would draw scene 0
+             writeFile(tmp / "mesh.gltf", json);
+             meshScene(tmp, "mesh.gltf");
+         }},
         {"GltfBufferOutsideTheModelsFolder", "{tmp}/scene.json",
          "{tmp}/scene.json:2:23: mesh {tmp}/model/mesh.gltf: file {tmp}/model/../secret.bin "
          "is outside the model's folder (objects[0].mesh)",

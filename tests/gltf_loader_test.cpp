@@ -237,11 +237,44 @@ TEST(GltfLoader, WhatTinygltfDoesNotCheckIsCheckedHere) {
                            {"attributes": {"POSITION": "nowhere"}}]}}})"),
               "m.gltf: glTF 1.0: accessors \"nowhere\" is not defined");
     EXPECT_EQ(gltfError("{\"asset\": " + std::string(100, '[') + std::string(100, ']') + "}"),
-              "m.gltf: nesting deeper than 64 levels; raise the limit with --max-json-depth");
+              "m.gltf:1:74: nesting deeper than 64 levels; raise the limit with --max-json-depth");
     EXPECT_EQ(gltfError(std::string("glTF\x01\0\0\0\x20\0\0\0", 12) + std::string(20, '\0')),
               "m.gltf: GLB: version 1 is not supported (only 2)");
     EXPECT_EQ(gltfError(std::string("glTF\x02\0\0\0\xff\0\0\0", 12) + std::string(20, '\0')),
               "m.gltf: GLB: the header says 255 bytes, the file has 32");
+}
+
+// tinygltf takes a value of the wrong type for no value at all, and a negative byteOffset for 0
+// (the triangle's indices read from its positions): each is an error at the value's line and
+// column, naming its JSON path, as glTF 2.0's schema gives its type and minimum.
+TEST(GltfLoader, ValuesTheSchemaForbidsAreErrorsAtTheirPlace) {
+    struct Row {
+        std::string from, to; // the good triangle's JSON text, and what it becomes
+        std::string at;       // the value the error points at, in `to`
+        std::string message, path;
+    };
+    const std::vector<Row> rows = {
+        {R"("byteOffset": 36,)", R"("byteOffset": -4,)", "-4",
+         "value -4 is out of range [0, 9007199254740991]", "bufferViews[1].byteOffset"},
+        {R"("type": "VEC3", "count": 3})", R"("type": "VEC3", "count": 3, "byteOffset": -12})",
+         "-12", "value -12 is out of range [0, 9007199254740991]", "accessors[0].byteOffset"},
+        {R"("scene": 0,)", R"("scene": "hello",)", R"("hello")",
+         "expected an integer, found a string", "scene"},
+        {R"("metallicFactor": 0,)", R"("baseColorTexture": {"index": -1}, "metallicFactor": 0,)",
+         "-1", "value -1 is out of range [0, 2147483647]",
+         "materials[0].pbrMetallicRoughness.baseColorTexture.index"},
+        {R"({"pbrMetallicRoughness": {)", R"({"pbrMetallicRoughness": ["not an object"], "x": {)",
+         R"(["not an object"])", "expected an object, found an array",
+         "materials[0].pbrMetallicRoughness"},
+    };
+    for (const Row& row : rows) {
+        std::string json = Gltf{}.json();
+        ASSERT_NE(json.find(row.from), std::string::npos) << row.from;
+        json.replace(json.find(row.from), row.from.size(), row.to);
+        SourceLocation where = locate("m.gltf", json, json.find(row.at, json.find(row.to)));
+        where.path = row.path;
+        EXPECT_EQ(gltfError(json), InputError(where, row.message).what());
+    }
 }
 
 TEST(GltfLoader, FilesItNamesAreReadOnlyFromItsFolder) {
@@ -337,6 +370,14 @@ TEST(GltfLoader, TexCoordsTurnToABottomLeftOriginAndTexturesToMaps) {
     EXPECT_EQ(maps.colour.sampling.filter, TextureFilter::Nearest);
     EXPECT_EQ(model.textureBytes, Texture::bytes(2, 2));
     EXPECT_EQ(model.files.back(), (dir / "square.gltf").string()); // images come by tinygltf
+    // Integers not normalized (0 .. 65535) are no texture coordinates: an error.
+    std::string integers = texturedSquare("four.png");
+    const std::string floats = R"("componentType": 5126, "type": "VEC2")";
+    integers.replace(integers.find(floats), floats.size(),
+                     R"("componentType": 5123, "type": "VEC2")");
+    const std::string path = (dir / "square.gltf").string();
+    EXPECT_EQ(gltfError(integers, path), path + ": meshes[0].primitives[0].TEXCOORD_0: integer "
+                                                "texture coordinates must be normalized");
 }
 
 // Unlit but for its emission, the square fills a 66 x 66 image (at the distance

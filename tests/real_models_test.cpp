@@ -81,6 +81,11 @@ const std::vector<std::string> kRefused = {
     "glTF2/RecursiveNodes/RecursiveNodes.gltf",
     "glTF2/SchemaFailures/sceneWrongType.gltf",
     "glTF2/draco/2CylinderEngine.gltf",
+    "glTF2/wrongTypes/badArray.gltf",
+    "glTF2/wrongTypes/badExtension.gltf",
+    "glTF2/wrongTypes/badNumber.gltf",
+    "glTF2/wrongTypes/badObject.gltf",
+    "glTF2/wrongTypes/badUint.gltf",
     "invalid/empty.ply",
     "invalid/malformed.obj",
     "invalid/malformed2.obj",
@@ -116,7 +121,7 @@ TEST(RealModels, EveryAssimpTestModelRendersOrSaysWhy) {
     std::sort(refused.begin(), refused.end());
     EXPECT_EQ(refused, expected);
     EXPECT_EQ(rendered + refused.size(), models.size());
-    EXPECT_GE(rendered, 70);
+    EXPECT_GE(rendered, 66);
 }
 
 TEST(RealModels, TheNamedModelsLoadWhole) {

@@ -19,6 +19,7 @@ add_library(illum
     scene/camera.cpp
     scene/input_file.cpp
     scene/gltf1_upgrade.cpp
+    scene/gltf_schema.cpp
     scene/gltf_loader.cpp
     scene/json_reader.cpp
     scene/load_budget.cpp

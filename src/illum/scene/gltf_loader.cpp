@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "scene/gltf1_upgrade.h"
+#include "scene/gltf_schema.h"
 #include "scene/input_file.h"
 #include "scene/load_budget.h"
 #include "scene/model_textures.h"
@@ -139,30 +140,6 @@ TextureSampling sampling(const tinygltf::Sampler& sampler) {
     return s;
 }
 
-// A JSON text's nesting, which tinygltf copies recursively (its extras), held to the limit.
-void checkNesting(const std::string& path, std::string_view json, int maxDepth) {
-    int depth = 0;
-    bool inString = false;
-    for (std::size_t i = 0; i < json.size(); ++i) {
-        const char c = json[i];
-        if (inString) {
-            if (c == '\\')
-                ++i;
-            else if (c == '"')
-                inString = false;
-        } else if (c == '"') {
-            inString = true;
-        } else if (c == '[' || c == '{') {
-            if (++depth > maxDepth)
-                throw InputError({path, 0, 0, ""},
-                                 "nesting deeper than " + std::to_string(maxDepth) +
-                                     " levels; raise the limit with --max-json-depth");
-        } else if (c == ']' || c == '}') {
-            --depth;
-        }
-    }
-}
-
 std::uint32_t le32(const std::string& bytes, std::size_t at) {
     std::uint32_t v = 0;
     for (int i = 3; i >= 0; --i)
@@ -284,20 +261,21 @@ private:
     }
 
     void parse() {
-        // The text, nlohmann's tree of it, tinygltf's, and the buffers it decodes (about as
-        // large as the file, or three quarters of an embedded one's base64).
-        checkLoadMemory(m_file, 4 * std::uint64_t(m_bytes.size()), m_bytesBefore, m_limits,
+        // The text, a copy of it to locate errors in, nlohmann's tree of it, tinygltf's, and the
+        // buffers it decodes (about as large as the file, or three quarters of an embedded
+        // one's base64).
+        checkLoadMemory(m_file, 5 * std::uint64_t(m_bytes.size()), m_bytesBefore, m_limits,
                         "about ");
         if (m_bytes.size() > UINT32_MAX)
             fail("a glTF file may have at most " + std::to_string(UINT32_MAX) + " bytes");
         const bool binary = m_bytes.size() >= 4 && m_bytes.compare(0, 4, "glTF") == 0;
         const std::string_view json = binary ? glbJson(m_file, m_bytes) : std::string_view(m_bytes);
-        checkNesting(m_file, json, m_limits.maxJsonDepth);
+        // Nesting (which tinygltf copies recursively, its extras), syntax and duplicate keys,
+        // each an error at its line and column (in a .glb, of its JSON chunk).
+        const JsonDocument parsed(m_file, std::string(json), m_limits.maxJsonDepth);
+        const nlohmann::json& document = parsed.root();
         // The version first: tinygltf reads a glTF 1.0 file (objects where 2.0 has arrays) as
         // an empty model, without a word.
-        const nlohmann::json document = nlohmann::json::parse(json, nullptr, false);
-        if (document.is_discarded())
-            fail("not valid JSON");
         const nlohmann::json* version = nullptr;
         if (document.is_object() && document.contains("asset") && document["asset"].is_object() &&
             document["asset"].contains("version"))
@@ -321,6 +299,8 @@ private:
                  "not used)");
         } else if (named.rfind("2.", 0) != 0) {
             fail("glTF " + excerpt(named) + " is not supported (only 1.0 and 2.0)");
+        } else {
+            checkGltfSchema(parsed); // where tinygltf would take a wrong value for no value
         }
         // An extension the file requires and illum does not read: without a geometry one
         // (compressed meshes) there is nothing to draw; without another, the look is not the
@@ -698,6 +678,14 @@ private:
         return v;
     }
 
+    // An attribute of integers must map them onto [0, 1] (glTF 2.0, 3.7.2.1: TEXCOORD_n and
+    // COLOR_n are floats or normalized unsigned bytes or shorts); unnormalized, 0 .. 65535
+    // would be read as coordinates or colours far outside the unit square.
+    void requireNormalized(const View& v, const std::string& what, const char* values) const {
+        if (v.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !v.normalized)
+            fail(what + ": integer " + values + " must be normalized");
+    }
+
     int positionAccessor(const Instance& instance) const {
         const auto found = instance.primitive->attributes.find("POSITION");
         if (found == instance.primitive->attributes.end())
@@ -815,6 +803,7 @@ private:
             if (uvs.count != positions.count)
                 fail(instance.name + ".TEXCOORD_0 has " + std::to_string(uvs.count) +
                      " elements, POSITION " + std::to_string(positions.count));
+            requireNormalized(uvs, instance.name + ".TEXCOORD_0", "texture coordinates");
             mesh.uvs.reserve(uvs.count);
             for (std::size_t i = 0; i < uvs.count; ++i) {
                 const double u = uvs.get(i, 0), v = uvs.get(i, 1);
@@ -842,8 +831,7 @@ private:
             if (colours.count != positions.count)
                 fail(what + " has " + std::to_string(colours.count) + " elements, POSITION " +
                      std::to_string(positions.count));
-            if (colours.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !colours.normalized)
-                fail(what + ": integer colours must be normalized");
+            requireNormalized(colours, what, "colours");
             mesh.colours.reserve(colours.count);
             for (std::size_t i = 0; i < colours.count; ++i) {
                 glm::vec4 c(1);

@@ -1,6 +1,7 @@
 // glTF 2.0 models (.gltf with external or embedded buffers, .glb), parsed by Debian's tinygltf
-// and checked by illum where tinygltf does not check: nesting depth, buffer views and accessors
-// against their buffers, indices against their vertices, finite positions, the node hierarchy.
+// and checked by illum where tinygltf does not check: nesting depth, the schema's types and
+// minimums (scene/gltf_schema.h), buffer views and accessors against their buffers, indices
+// against their vertices, finite positions, the node hierarchy.
 // Files it names are read only from the model's folder and below, size-capped; images are
 // decoded by illum's image reader (PNG, JPEG; sized before decoding), never by tinygltf's
 // stb_image. TEXCOORD_0 is read with v turned to illum's bottom-left origin; base colour and
