@@ -114,10 +114,12 @@ std::uint64_t binEntries(const Scene& scene, const Matrix4& clipFromWorld, Viewp
     for (const Mesh& mesh : scene.meshes) {
         const std::size_t n = mesh.positions.size();
         clip.resize(n), codes.resize(n), boxes.assign(n, ScreenBox{});
-        parallelFor(chunksOf(n), threads, [&](int c) {
+        parallelFor(chunksOf(n), threads, [&, viewport, guard](int c) {
+            // A copy: the stores below are floats too, so the reference's would be reloaded.
+            const Matrix4 clipFromMesh = clipFromWorld;
             const std::size_t end = std::min(n, (c + 1) * kChunk);
             for (std::size_t v = c * kChunk; v < end; ++v) {
-                clip[v] = clipFromWorld * Point4(mesh.positions[v], 1);
+                clip[v] = clipFromMesh * Point4(mesh.positions[v], 1);
                 codes[v] = clipCode(clip[v], guard, depth);
                 if (!needsClipping(codes[v], codes[v], codes[v]))
                     boxes[v].add(clip[v], viewport);
@@ -125,8 +127,9 @@ std::uint64_t binEntries(const Scene& scene, const Matrix4& clipFromWorld, Viewp
         });
         const std::size_t count = mesh.triangles.size();
         entries.assign(std::size_t(chunksOf(count)), 0);
-        parallelFor(chunksOf(count), threads, [&](int c) {
+        parallelFor(chunksOf(count), threads, [&, viewport](int c) {
             std::vector<ClipTriangle> pieces;
+            std::uint64_t sum = 0;
             const std::size_t end = std::min(count, (c + 1) * kChunk);
             for (std::size_t f = c * kChunk; f < end; ++f) {
                 const auto& t = mesh.triangles[f];
@@ -137,14 +140,15 @@ std::uint64_t binEntries(const Scene& scene, const Matrix4& clipFromWorld, Viewp
                     ScreenBox box = boxes[t[0]];
                     box.add(boxes[t[1]]);
                     box.add(boxes[t[2]]);
-                    entries[c] += box.tiles(viewport);
+                    sum += box.tiles(viewport);
                     continue;
                 }
                 ClipTriangle triangle{};
                 for (int i = 0; i < 3; ++i)
                     triangle.corners[i].position = clip[t[i]];
-                entries[c] += tilesTouched(triangle, viewport, depth, pieces);
+                sum += tilesTouched(triangle, viewport, depth, pieces);
             }
+            entries[c] = sum;
         });
         for (std::uint64_t e : entries)
             total += e;
