@@ -619,6 +619,26 @@ TEST(Radiosity, ShownAlikeByEveryAlgorithmWithTheBleeding) {
     EXPECT_NEAR(localLeft.r, localLeft.g, 1e-4f);
 }
 
+// A light nearer to a patch than the patches are long is lit unevenly over it, and a patch holds
+// the mean: said, with a size that would show it. The red-wall box's light is 0.1 under its
+// ceiling; at the box's centre it is half a side from every wall.
+TEST(Radiosity, ALightNearerThanThePatchesAreLongIsWarnedOf) {
+    RenderOptions options = smallRender();
+    options.patchSize = 0.4f;
+    Scene scene = redWallBox();
+    Stats near;
+    (void)radiosityScene(scene, options, near, {});
+    ASSERT_EQ(near.warnings.size(), 1u);
+    EXPECT_NE(near.warnings[0].find("radiosity: light 0 is 0."), std::string::npos)
+        << near.warnings[0];
+    EXPECT_NE(near.warnings[0].find("nearer than the patches are long (0.4)"), std::string::npos)
+        << near.warnings[0];
+    scene.lights[0].position = {0.5f, 0.5f, 0.5f};
+    Stats centred;
+    (void)radiosityScene(scene, options, centred, {});
+    EXPECT_TRUE(centred.warnings.empty()) << centred.warnings[0];
+}
+
 TEST(Radiosity, HighlightsOnlyWhereAsked) {
     Scene scene = redWallBox();
     for (Material& m : scene.materials) {

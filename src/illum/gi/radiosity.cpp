@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 
 #include <glm/gtc/constants.hpp>
@@ -84,6 +85,33 @@ std::vector<Colour> shownValues(const Patches& patches, const std::vector<Colour
             for (int c = 0; c < 3; ++c)
                 out[i][c] = rho[c] > 0 ? reflected[c] / rho[c] : 0.0f;
         }
+    }
+    return out;
+}
+
+// A point, spot or area light nearer to a patch's centre than the patches are long lights that
+// patch unevenly (the inverse square varies across it), and a patch holds only the mean: the pool
+// of light beneath is spread over the patch and shown too dim. Said, with the patch size that
+// would show it.
+std::vector<std::string> nearLightWarnings(const std::vector<Light>& lights, const Patches& patches,
+                                           float patchSize) {
+    std::vector<std::string> out;
+    for (std::size_t l = 0; l < lights.size(); ++l) {
+        if (lights[l].type == LightType::Ambient || lights[l].type == LightType::Directional ||
+            lights[l].localOnly)
+            continue;
+        float nearest = std::numeric_limits<float>::infinity();
+        for (const Point3& centre : patches.centre)
+            nearest = std::min(nearest, glm::length(centre - lights[l].position));
+        if (!(nearest < patchSize))
+            continue;
+        char line[320];
+        std::snprintf(line, sizeof line,
+                      "radiosity: light %zu is %.3g from the nearest patch's centre, nearer than "
+                      "the patches are long (%.3g): the light it casts there is averaged over "
+                      "each patch, too dim beneath it; render.patch_size %.2g or less shows it",
+                      l, double(nearest), double(patchSize), double(nearest / 2));
+        out.emplace_back(line);
     }
     return out;
 }
@@ -227,6 +255,8 @@ Scene radiosityScene(const Scene& scene, const RenderOptions& options, Stats& st
     settings.tolerance = options.radiosityTolerance;
     settings.threads = options.threads;
     const RadiositySolution solution = solveRadiosity(patches, settings);
+    for (std::string& warning : nearLightWarnings(scene.lights, patches, patchSize))
+        stats.warnings.push_back(std::move(warning));
     for (const Light& light : scene.lights)
         if (light.type == LightType::Ambient) {
             stats.warnings.push_back("radiosity: ambient lights are ignored; the interreflected "
