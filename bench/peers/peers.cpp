@@ -112,13 +112,13 @@ double medianMs(const Args& args, const std::function<void()>& work) {
     return times[times.size() / 2];
 }
 
-// Toned linear values as the PNG writer stores them, back in [0, 1]: both sides of a PSNR are
-// 8-bit images.
-Image quantised(const Image& image, illum::Display display) {
-    Image out(image.width, image.height);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i)
-        for (int c = 0; c < 3; ++c)
-            out.pixels[i][c] = float(illum::encode(image.pixels[i][c], display)) / 255;
+// A picture's codes back in [0, 1]: both sides of a PSNR are 8-bit images.
+Image fromCodes(const illum::Picture& picture) {
+    Image out(picture.width, picture.height);
+    for (std::size_t i = 0; i < picture.pixels.size(); ++i) {
+        const illum::Rgb8 p = picture.pixels[i];
+        out.pixels[i] = illum::Colour(p.r, p.g, p.b) / 255.0f;
+    }
     return out;
 }
 
@@ -665,10 +665,11 @@ void compareRaster(const Args& args, const illum::Scene& scene, illum::RenderOpt
     for (const Case& c : cases) {
         options.shading = c.shading;
         options.specular = c.specular;
-        illum::Image image;
+        // illum's 8-bit picture, kept from one frame to the next as llvmpipe's frame is.
+        illum::Picture picture;
         const double illumMs = medianMs(args, [&] {
             illum::Stats stats;
-            image = illum::render(scene, options, stats);
+            illum::renderPicture(scene, options, picture, stats);
         });
         const double peerMs = medianMs(args, [&] {
             if (c.glsl)
@@ -676,7 +677,7 @@ void compareRaster(const Args& args, const illum::Scene& scene, illum::RenderOpt
             else
                 gl.drawFixedFunction();
         });
-        const double psnr = illum::psnr(quantised(image, options.display), gl.image());
+        const double psnr = illum::psnr(fromCodes(picture), gl.image());
         report(c.name, illumMs, peerMs, c.peer, psnr);
     }
 }

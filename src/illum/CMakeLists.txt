@@ -11,6 +11,7 @@ add_library(illum
     image/image.cpp
     image/image_writer.cpp
     image/output_file.cpp
+    image/picture.cpp
     image/png_writer.cpp
     image/text.cpp
     image/contact_sheet.cpp

@@ -9,6 +9,7 @@
 #include "image/image.h"
 #include "image/image_writer.h"
 #include "image/output_file.h"
+#include "image/picture.h"
 #include "image/png_writer.h"
 #include "image/tone.h"
 #include "render_options.h"
@@ -26,6 +27,13 @@ inline constexpr const char* kVersion = "0.1.0";
 /// `image.height` where the side too large for the algorithm is the scene file's.
 Image render(const Scene& scene, const RenderOptions& options, Stats& stats,
              const Limits& limits = {});
+
+/// render()'s image as 8-bit codes for `options.display`, the bytes a PNG of it holds, into
+/// `picture`, reshaped to the options' size: a caller who renders frame after frame into one
+/// picture keeps its memory. A clamped z-buffer render writes the codes from its tiles, with no
+/// float image between (a third of the memory to write); any other encodes render()'s image.
+void renderPicture(const Scene& scene, const RenderOptions& options, Picture& picture, Stats& stats,
+                   const Limits& limits = {});
 
 /// As render, but without the tone: the light arriving at the eye, through its filter and its
 /// vision, linear and unclamped (what an EXR output holds).

@@ -4,6 +4,7 @@
 // light as it arrives), then the eye's vision.
 #include "illum.h"
 
+#include <type_traits>
 #include <vector>
 
 #include "gi/path_tracer.h"
@@ -154,17 +155,26 @@ Image renderLocal(const Scene& scene, const RenderOptions& options, Stats& stats
     return {};
 }
 
+// Whether the image is finished in the z-buffer's tiles, each pixel as it is written, so that no
+// pass over the image follows: a clamped one (normalize needs the whole image's largest value
+// first; an EXR, untoned, keeps the light as it arrives).
+bool finishedInTiles(const RenderOptions& options, bool tone) {
+    return options.gi == Gi::None && options.hsr == Hsr::ZBuffer && tone &&
+           options.tone == Tone::Clamp;
+}
+
+ClampedThroughEye clampedThroughEye(const RenderOptions& options) {
+    return {options.eye.filter, VisionSimulation(options.eye)};
+}
+
 // The image `options.gi` renders (the local model through `options.hsr`, or a global method),
 // through the eye: its filter, then (where `tone`) the tone, then its vision.
 Image renderThroughEye(const Scene& scene, const RenderOptions& options, Stats& stats,
                        const Limits& limits, bool tone) {
     checkOptions(scene, options, limits, false);
-    // A clamped z-buffer image is finished in its tiles, each pixel as it is written: no pass
-    // over the image follows. (Normalize needs the whole image's largest value first.)
-    if (options.gi == Gi::None && options.hsr == Hsr::ZBuffer && tone &&
-        options.tone == Tone::Clamp) {
+    if (finishedInTiles(options, tone)) {
         warnOfMissedSpots(scene, options, stats);
-        const ClampedThroughEye finish{options.eye.filter, VisionSimulation(options.eye)};
+        const ClampedThroughEye finish = clampedThroughEye(options);
         return renderZBuffer(scene, options, stats, &finish);
     }
     Image image;
@@ -189,6 +199,22 @@ Image renderThroughEye(const Scene& scene, const RenderOptions& options, Stats& 
     return image;
 }
 
+// renderPicture() for options already resolved().
+void renderResolvedPicture(const Scene& scene, const RenderOptions& options, Picture& picture,
+                           Stats& stats, const Limits& limits) {
+    if (finishedInTiles(options, true)) {
+        checkOptions(scene, options, limits, false);
+        warnOfMissedSpots(scene, options, stats);
+        picture.reshape(options.width, options.height, options.display);
+        renderZBuffer(scene, options, stats, clampedThroughEye(options), picture);
+        return;
+    }
+    const Image image = renderThroughEye(scene, options, stats, limits, true);
+    StageTimer timer;
+    encodeInto(image, options.display, picture);
+    stats.addStage("encode", timer.ms());
+}
+
 template <class Writer>
 void renderInto(Writer& writer, const Scene& scene, const RenderOptions& options, bool toned,
                 Stats& stats, const Limits& limits) {
@@ -196,6 +222,18 @@ void renderInto(Writer& writer, const Scene& scene, const RenderOptions& options
         warnOfMissedSpots(scene, options, stats);
         streamScanline(scene, options, writer, toned, stats);
         return;
+    }
+    // A PNG holds the picture: where the tiles write its codes, no float image is made.
+    if constexpr (std::is_same_v<Writer, PngWriter>) {
+        if (finishedInTiles(options, toned)) {
+            Picture picture;
+            renderResolvedPicture(scene, options, picture, stats, limits);
+            StageTimer timer;
+            writer.writeRows(picture);
+            writer.commit();
+            stats.addStage("png", timer.ms());
+            return;
+        }
     }
     const Image image = renderThroughEye(scene, options, stats, limits, toned);
     StageTimer timer;
@@ -227,6 +265,18 @@ Image render(const Scene& scene, const RenderOptions& options, Stats& stats, con
                                     return render(shown, local, stats, limits);
                                 });
     return renderThroughEye(scene, resolved(options), stats, limits, true);
+}
+
+void renderPicture(const Scene& scene, const RenderOptions& options, Picture& picture, Stats& stats,
+                   const Limits& limits) {
+    if (options.gi == Gi::Radiosity) {
+        throughRadiosity(scene, options, stats, limits,
+                         [&](const Scene& shown, const RenderOptions& local) {
+                             renderPicture(shown, local, picture, stats, limits);
+                         });
+        return;
+    }
+    renderResolvedPicture(scene, resolved(options), picture, stats, limits);
 }
 
 Image renderLight(const Scene& scene, const RenderOptions& options, Stats& stats,

@@ -1,12 +1,16 @@
 #include "hsr/zbuffer.h"
 
+#include "core/error.h"
 #include "hsr/render_shading.h"
 #include "raster/tile_renderer.h"
 
 namespace illum {
 
-Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats,
-                    const ClampedThroughEye* finish) {
+namespace {
+
+// The z-buffer into `frame` (raster/tile_renderer.h's TileFrame).
+template <class Frame>
+void drawZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats, Frame& frame) {
     StageTimer timer;
     const RenderShading shading(scene, options);
     stats.addStage("shading setup", timer.ms());
@@ -22,8 +26,25 @@ Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& sta
     stats.addStage("clip, setup, bin", timer.ms());
 
     const CutOuts cutOuts(scene);
-    return renderTiles(binned, grid, CameraRays(scene.camera, options.width, options.height),
-                       shading.shader(), &cutOuts, options, stats, finish);
+    renderTiles(binned, grid, CameraRays(scene.camera, options.width, options.height),
+                shading.shader(), &cutOuts, options, stats, frame);
+}
+
+} // namespace
+
+Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats,
+                    const ClampedThroughEye* finish) {
+    Image image = Image::unset(options.width, options.height);
+    ImageFrame frame{image, finish};
+    drawZBuffer(scene, options, stats, frame);
+    return image;
+}
+
+void renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats,
+                   const ClampedThroughEye& finish, Picture& picture) {
+    ILLUM_CHECK(picture.width == options.width && picture.height == options.height);
+    PictureFrame frame{picture, finish};
+    drawZBuffer(scene, options, stats, frame);
 }
 
 } // namespace illum

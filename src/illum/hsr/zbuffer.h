@@ -1,11 +1,13 @@
 // Hidden-surface removal by the z-buffer (Catmull 1974), as a tiled rasteriser: vertex stage,
 // clip, setup, bin, then per tile rasterise into a visibility buffer, shade, resolve.
-// In: a Scene and RenderOptions. Out: the linear image, before tone.
+// In: a Scene and RenderOptions. Out: the linear image, before tone; or the finished one, as
+// floats or as an 8-bit picture.
 #pragma once
 
 #include "core/stats.h"
 #include "image/eye.h"
 #include "image/image.h"
+#include "image/picture.h"
 #include "render_options.h"
 #include "scene/scene.h"
 
@@ -14,5 +16,10 @@ namespace illum {
 /// The linear image; or, given `finish`, each pixel already through the eye and clamped.
 Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats,
                     const ClampedThroughEye* finish = nullptr);
+
+/// The picture, each pixel through the eye, clamped and encoded for picture.display, written
+/// from the tiles into `picture` as it stands (reshape() it to the options' size first).
+void renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats,
+                   const ClampedThroughEye& finish, Picture& picture);
 
 } // namespace illum

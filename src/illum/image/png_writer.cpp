@@ -68,6 +68,16 @@ void PngWriter::writeRow(const Colour* row) {
     ++m_rowsWritten;
 }
 
+void PngWriter::writeRows(const Picture& picture) {
+    ILLUM_CHECK(picture.width == m_width && picture.height == m_height &&
+                picture.display == m_display && m_rowsWritten == 0);
+    if (setjmp(png_jmpbuf(m_png->write)))
+        fail();
+    for (int y = 0; y < m_height; ++y)
+        png_write_row(m_png->write, picture.row(y));
+    m_rowsWritten = m_height;
+}
+
 void PngWriter::commit() {
     if (m_rowsWritten != m_height)
         throw std::logic_error("PngWriter::commit before every row was written");
@@ -82,6 +92,12 @@ void writePng(const Image& image, const std::string& path, Display display) {
     PngWriter writer(path, image.width, image.height, display);
     for (int y = 0; y < image.height; ++y)
         writer.writeRow(&image.at(0, y));
+    writer.commit();
+}
+
+void writePng(const Picture& picture, const std::string& path) {
+    PngWriter writer(path, picture.width, picture.height, picture.display);
+    writer.writeRows(picture);
     writer.commit();
 }
 

@@ -1,5 +1,6 @@
 // PNG encoding with libpng, row by row, into a file that has no name until it is complete.
-// In: toned rows of colour. Out: OUT.png, complete, or no change to whatever OUT was before.
+// In: toned rows of colour, or a picture's codes. Out: OUT.png, complete, or no change to
+// whatever OUT was before.
 #pragma once
 
 #include <string>
@@ -7,6 +8,7 @@
 
 #include "image/image.h"
 #include "image/output_file.h"
+#include "image/picture.h"
 #include "image/tone.h"
 
 namespace illum {
@@ -21,7 +23,10 @@ public:
     PngWriter(const PngWriter&) = delete;
     PngWriter& operator=(const PngWriter&) = delete;
 
+    /// The next row, toned colours, encoded for the writer's display.
     void writeRow(const Colour* row);
+    /// Every row of `picture`, whose codes are for the writer's size and display.
+    void writeRows(const Picture& picture);
     void commit();
 
 private:
@@ -37,5 +42,7 @@ private:
 
 /// Writes a whole toned image to `path` (as PngWriter does: nothing in place until complete).
 void writePng(const Image& image, const std::string& path, Display display = Display::Linear);
+/// Writes a picture to `path`, for its display (as PngWriter does).
+void writePng(const Picture& picture, const std::string& path);
 
 } // namespace illum

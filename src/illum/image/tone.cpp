@@ -40,16 +40,8 @@ void filterAndTone(Image& image, Colour filter, Tone tone) {
         c = filteredAndToned(c, filter, scale);
 }
 
-// IEC 61966-2-1 sRGB transfer function: 12.92 x below 0.0031308, else 1.055 x^(1/2.4) - 0.055.
-static float srgbFromLinear(float x) {
+float srgbFromLinear(float x) {
     return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1 / 2.4f) - 0.055f;
-}
-
-std::uint8_t encode(float value, Display display) {
-    float x = std::clamp(value, 0.0f, 1.0f);
-    if (display == Display::Srgb)
-        x = srgbFromLinear(x);
-    return static_cast<std::uint8_t>(std::lround(255 * x));
 }
 
 } // namespace illum

@@ -40,7 +40,19 @@ float normalizeScale(float largest);
 /// x -> clamp(x * scale, 0, 1) for `count` pixels: tone for a row that streams out.
 void scaleAndClamp(Colour* pixels, std::size_t count, float scale);
 
-/// The 8-bit code of a toned value: round(255 x), after the sRGB curve where display is Srgb.
-std::uint8_t encode(float value, Display display);
+/// IEC 61966-2-1 sRGB transfer function: 12.92 x below 0.0031308, else 1.055 x^(1/2.4) - 0.055.
+float srgbFromLinear(float x);
+
+/// The 8-bit code of a toned value: round(255 x), after the sRGB curve where display is Srgb;
+/// NaN is 0. (Inline: a picture's every channel is one.)
+inline std::uint8_t encode(float value, Display display) {
+    float x = value > 0.0f ? value : 0.0f; // NaN too
+    x = x < 1.0f ? x : 1.0f;
+    if (display == Display::Srgb)
+        x = srgbFromLinear(x);
+    // std::lround's half away from zero: 255 x has 24 significant bits and is below 256, so
+    // 255 x + 0.5 is exact in double, and truncating it rounds.
+    return std::uint8_t(double(255 * x) + 0.5);
+}
 
 } // namespace illum

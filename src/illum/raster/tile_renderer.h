@@ -1,7 +1,8 @@
 // The rasteriser's back end, shared by the z-buffer and the painter's algorithm: per screen
 // tile, in parallel, rasterise into a visibility buffer, hand each visible sample to the shader
 // as a surface hit seen along the camera's ray, resolve.
-// In: binned screen triangles, the camera's rays and a shader. Out: the linear image, before tone.
+// In: binned screen triangles, the camera's rays and a shader. Out: the frame: the linear image,
+// or each pixel finished (through the eye and toned; as 8-bit codes for a Picture).
 #pragma once
 
 #include <concepts>
@@ -11,6 +12,7 @@
 #include "core/stats.h"
 #include "image/eye.h"
 #include "image/image.h"
+#include "image/picture.h"
 #include "raster/assemble.h"
 #include "raster/rasterize.h"
 #include "raster/sample_lanes.h"
@@ -46,44 +48,80 @@ void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid,
                     const RenderOptions& options, Stats& stats,
                     const std::function<void(const TileBuffer&, int)>& resolve);
 
-/// The image: each visible sample shaded (a shader template, so no call per sample is
-/// indirect), each pixel the box filter of its samples; the holes of `cutOuts` (null: none) show
-/// what is behind them. Each pixel is written once, by the one tile that holds it, and, where
-/// `finish` is given, already through the eye and toned (so no pass over the image follows).
-template <SampleShader Shader>
-Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const CameraRays& camera,
-                  const Shader& shader, const CutOuts* cutOuts, const RenderOptions& options,
-                  Stats& stats, const ClampedThroughEye* finish = nullptr) {
+/// Where the tile loop writes each pixel: what a pixel holds (`Pixel`), the pixel a linear colour
+/// (the box filter of its samples) becomes, and the place of pixel (x, y).
+template <class F>
+concept TileFrame = requires(F& frame, const F& constFrame, Colour linear, int x, int y) {
+    typename F::Pixel;
+    { constFrame.pixel(linear) } -> std::convertible_to<typename F::Pixel>;
+    { constFrame.index(x, y) } -> std::convertible_to<std::size_t>;
+    { frame[std::size_t(0)] } -> std::same_as<typename F::Pixel&>;
+};
+
+/// The float image: each pixel linear, or, where `finish` is given, through the eye and clamped.
+struct ImageFrame {
+    using Pixel = Colour;
+    Image& image;
+    const ClampedThroughEye* finish = nullptr;
+
+    Colour pixel(Colour linear) const { return finish ? (*finish)(linear) : linear; }
+    std::size_t index(int x, int y) const { return std::size_t(y) * image.width + x; }
+    Colour& operator[](std::size_t i) { return image.pixels[i]; }
+};
+
+/// The 8-bit picture: each pixel through the eye, clamped and encoded for the picture's display,
+/// the bytes writePng(image) would have written.
+struct PictureFrame {
+    using Pixel = Rgb8;
+    Picture& picture;
+    const ClampedThroughEye& finish;
+
+    Rgb8 pixel(Colour linear) const { return encoded(finish(linear), picture.display); }
+    std::size_t index(int x, int y) const { return std::size_t(y) * picture.width + x; }
+    Rgb8& operator[](std::size_t i) { return picture.pixels[i]; }
+};
+
+/// Draws into `frame`, options.width x options.height: each visible sample shaded (a shader
+/// template, so no call per sample is indirect), each pixel the box filter of its samples made
+/// into the frame's pixel; the holes of `cutOuts` (null: none) show what is behind them. Each
+/// pixel is written once, by the one tile that holds it (so the frame may start unset, and no
+/// pass over it follows).
+template <SampleShader Shader, TileFrame Frame>
+void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const CameraRays& camera,
+                 const Shader& shader, const CutOuts* cutOuts, const RenderOptions& options,
+                 Stats& stats, Frame& frame) {
     StageTimer timer;
     const std::vector<SampleOffset> pattern = samplePattern(options.samples);
     const int n = int(pattern.size());
     const float weight = 1.0f / float(n);
-    Image image = Image::unset(options.width, options.height);
-    auto finished = [finish](Colour linear) { return finish ? (*finish)(linear) : linear; };
     std::vector<RayCounts> rays(grid.count()); // each tile its own
     rasterizeTiles(
         binned, grid, pattern, cutOuts, options, stats, [&](const TileBuffer& tile, int index) {
             // Each sample's colour, in the visibility buffer's order; samples of one mesh that
             // the shader takes side by side are gathered kLanes at a time. With one sample a
             // pixel, a colour goes straight into its pixel, as the box filter of one sample,
-            // (0 + c) * 1; with more, into `colours`, resolved after.
+            // (0 + c) * 1; with more, into `colours`, resolved after. A target is the pixel's
+            // index in the frame (one sample a pixel) or the sample's slot in `colours`.
             const bool direct = n == 1;
             std::vector<Colour> colours(direct ? 0 : tile.samples.size());
             auto target = [&](std::size_t slot, int x, int y) {
-                return direct ? &image.at(x, y) : &colours[slot];
+                return direct ? frame.index(x, y) : slot;
             };
-            auto store = [&](Colour* into, Colour c) {
-                *into = direct ? finished((Colour(0) + c) * weight) : c;
+            auto store = [&](std::size_t into, Colour c) {
+                if (direct)
+                    frame[into] = frame.pixel((Colour(0) + c) * weight);
+                else
+                    colours[into] = c;
             };
-            // What store() makes of the background, made once.
-            const Colour background =
-                direct ? finished((Colour(0) + options.background) * weight) : options.background;
+            // The background, as store() makes it, made once.
+            const typename Frame::Pixel background =
+                frame.pixel((Colour(0) + options.background) * weight);
             // Neighbouring samples mostly see one triangle: its terms are looked up once a run.
             std::uint32_t seen = kNoTriangle;
             const ScreenTriangle* triangle = nullptr;
             std::optional<Interpolator> interpolator;
             SampleLanes lanes;
-            Colour* targets[kLanes];
+            std::size_t targets[kLanes];
             // The edge functions of lanes [run, lanes.count), samples of `triangle` all,
             // interpolated together when the triangle changes or the lanes are shaded.
             EdgeLanes edges{};
@@ -108,7 +146,10 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Cam
                     for (int s = 0; s < n; ++s, ++slot) {
                         const VisibilitySample& sample = tile.samples[slot];
                         if (sample.triangle == kNoTriangle) {
-                            *target(slot, x, y) = background;
+                            if (direct)
+                                frame[frame.index(x, y)] = background;
+                            else
+                                colours[slot] = options.background;
                             continue;
                         }
                         if (sample.triangle != seen) {
@@ -161,7 +202,7 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Cam
                     Colour sum(0);
                     for (int s = 0; s < n; ++s)
                         sum += colours[slot++];
-                    image.at(x, y) = finished(sum * weight);
+                    frame[frame.index(x, y)] = frame.pixel(sum * weight);
                 }
             }
         });
@@ -170,6 +211,16 @@ Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Cam
     for (const RayCounts& r : rays)
         stats.rays += r;
     stats.addStage("rasterize, shade", timer.ms());
+}
+
+/// renderTiles() into a new float image (ImageFrame: linear, or through `finish`).
+template <SampleShader Shader>
+Image renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const CameraRays& camera,
+                  const Shader& shader, const CutOuts* cutOuts, const RenderOptions& options,
+                  Stats& stats, const ClampedThroughEye* finish = nullptr) {
+    Image image = Image::unset(options.width, options.height);
+    ImageFrame frame{image, finish};
+    renderTiles(binned, grid, camera, shader, cutOuts, options, stats, frame);
     return image;
 }
 
