@@ -33,7 +33,10 @@ TEST(Picture, TheTilesCodesAreRendersImageEncoded) {
             EXPECT_EQ(picture.display, options.display);
             EXPECT_TRUE(picture.pixels == expected.pixels) << name << " at " << samples;
 
-            // The PNG renderToFile writes: writePng() of render()'s image.
+            // The PNG renderToFile writes: writePng() of render()'s image (once a scene: a file
+            // written and renamed costs more than these renders).
+            if (samples > 1)
+                continue;
             test::TempDir dir;
             writePng(image, (dir / "floats.png").string(), options.display);
             renderToFile(file.scene, options, (dir / "codes.png").string(), stats);

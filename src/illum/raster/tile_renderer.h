@@ -5,6 +5,7 @@
 // or each pixel finished (through the eye and toned; as 8-bit codes for a Picture).
 #pragma once
 
+#include <algorithm>
 #include <concepts>
 #include <functional>
 #include <optional>
@@ -56,6 +57,7 @@ concept TileFrame = requires(F& frame, const F& constFrame, Colour linear, int x
     { constFrame.pixel(linear) } -> std::convertible_to<typename F::Pixel>;
     { constFrame.index(x, y) } -> std::convertible_to<std::size_t>;
     { frame[std::size_t(0)] } -> std::same_as<typename F::Pixel&>;
+    frame.fill(std::size_t(0), std::size_t(1), constFrame.pixel(linear));
 };
 
 /// The float image: each pixel linear, or, where `finish` is given, through the eye and clamped.
@@ -67,6 +69,10 @@ struct ImageFrame {
     Colour pixel(Colour linear) const { return finish ? (*finish)(linear) : linear; }
     std::size_t index(int x, int y) const { return std::size_t(y) * image.width + x; }
     Colour& operator[](std::size_t i) { return image.pixels[i]; }
+    /// `count` pixels from index `first` on, all `value`.
+    void fill(std::size_t first, std::size_t count, Colour value) {
+        std::fill_n(image.pixels.begin() + std::ptrdiff_t(first), count, value);
+    }
 };
 
 /// The 8-bit picture: each pixel through the eye, clamped and encoded for the picture's display,
@@ -79,6 +85,9 @@ struct PictureFrame {
     Rgb8 pixel(Colour linear) const { return encoded(finish(linear), picture.display); }
     std::size_t index(int x, int y) const { return std::size_t(y) * picture.width + x; }
     Rgb8& operator[](std::size_t i) { return picture.pixels[i]; }
+    void fill(std::size_t first, std::size_t count, Rgb8 value) {
+        std::fill_n(picture.pixels.begin() + std::ptrdiff_t(first), count, value);
+    }
 };
 
 /// Draws into `frame`, options.width x options.height: each visible sample shaded (a shader
@@ -143,13 +152,21 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
             std::size_t slot = 0;
             for (int y = tile.y0; y < tile.y1; ++y) {
                 for (int x = tile.x0; x < tile.x1; ++x) {
+                    if (direct && tile.samples[slot].triangle == kNoTriangle) {
+                        // A run of background pixels, written at once.
+                        int end = x + 1;
+                        while (end < tile.x1 &&
+                               tile.samples[slot + std::size_t(end - x)].triangle == kNoTriangle)
+                            ++end;
+                        frame.fill(frame.index(x, y), std::size_t(end - x), background);
+                        slot += std::size_t(end - x);
+                        x = end - 1;
+                        continue;
+                    }
                     for (int s = 0; s < n; ++s, ++slot) {
                         const VisibilitySample& sample = tile.samples[slot];
                         if (sample.triangle == kNoTriangle) {
-                            if (direct)
-                                frame[frame.index(x, y)] = background;
-                            else
-                                colours[slot] = options.background;
+                            colours[slot] = options.background; // (direct: a run, above)
                             continue;
                         }
                         if (sample.triangle != seen) {
