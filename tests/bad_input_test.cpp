@@ -476,8 +476,8 @@ std::vector<BadInput> badInputs() {
              meshScene(tmp, "mesh.gltf");
          }},
         {"GltfBufferOutsideTheModelsFolder", "{tmp}/scene.json",
-         "{tmp}/scene.json:2:23: mesh {tmp}/model/mesh.gltf: file {tmp}/model/../secret.bin "
-         "is outside the model's folder (objects[0].mesh)",
+         "{tmp}/scene.json:2:23: mesh {tmp}/model/mesh.gltf: file {tmp}/secret.bin is outside "
+         "the model's folder (objects[0].mesh)",
          [](const fs::path& tmp) {
              fs::create_directory(tmp / "model");
              writeFile(tmp / "secret.bin", std::string(36, '\0'));

@@ -287,10 +287,14 @@ TEST(GltfLoader, FilesItNamesAreReadOnlyFromItsFolder) {
     const std::string path = dir.write("model/m.gltf", json);
     const std::string error = gltfError(json, path);
     EXPECT_NE(error.find("outside.bin is outside the model's folder"), std::string::npos) << error;
-    // An absolute name is looked for beside the model (tinygltf joins it to the folder), and
-    // not found there.
+    // An absolute name is the file it names (tinygltf would join it to the folder): refused
+    // where it is outside, as a ../ name is, and read where it is inside.
     json.replace(json.find("../outside.bin"), 14, "/etc/passwd");
-    EXPECT_EQ(gltfError(json, path), path + ": tinygltf: File not found : /etc/passwd");
+    EXPECT_EQ(gltfError(json, path), path + ": file /etc/passwd is outside the model's folder");
+    const Gltf inside;
+    dir.write("model/inside.bin", bytesOf(inside.positions) + bytesOf(inside.indices));
+    json.replace(json.find("/etc/passwd"), 11, (dir / "model" / "inside.bin").string());
+    EXPECT_EQ(parseGltf(json, path).meshes.size(), 1u);
 }
 
 TEST(GltfLoader, AGltf1FileIsReadAsTheModelItDescribes) {

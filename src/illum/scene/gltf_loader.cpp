@@ -65,16 +65,23 @@ struct FileAccess {
     std::string refused;  // why the last file was refused, for the error
 };
 
-bool fileExists(const std::string& path, void* user) {
+// A name as the file gives it (tinygltf's base folder is left empty), as a URI reference is
+// resolved against the model's: a relative one from its folder, an absolute one as it is.
+fs::path resolved(const std::string& name, const FileAccess& access) {
+    return (access.folder / name).lexically_normal();
+}
+
+bool fileExists(const std::string& name, void* user) {
     auto& access = *static_cast<FileAccess*>(user);
+    const fs::path path = resolved(name, access);
     std::error_code error;
     const bool exists = fs::is_regular_file(path, error);
     if (isInside(path, access.folder))
         return exists;
-    // tinygltf also tries the name as it is (against the working folder) when it is not beside
-    // the model: refused, but only a file that is there is worth a word of its own.
+    // Refused, but only a file that is there is worth a word of its own.
     if (exists)
-        access.refused = "file " + excerpt(path, kQuotedPath) + " is outside the model's folder";
+        access.refused =
+            "file " + excerpt(path.string(), kQuotedPath) + " is outside the model's folder";
     return false;
 }
 
@@ -82,9 +89,10 @@ std::string expandFilePath(const std::string& path, void*) {
     return path; // no shell expansion, no home folder: the path as the file gives it
 }
 
-bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& name,
                    void* user) {
     auto& access = *static_cast<FileAccess*>(user);
+    const std::string path = resolved(name, access).string();
     try {
         if (!isInside(path, access.folder))
             throw InputError({path, 0, 0, ""}, "is outside the model's folder");
@@ -329,7 +337,10 @@ private:
             {&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &access});
         loader.SetImageLoader(&keepImageBytes, &m_imageBytes);
         std::string error, warning;
-        const std::string base = access.folder.string();
+        // No base folder: the callbacks resolve each name against the model's (an absolute
+        // one, which tinygltf would join to the folder, stays absolute and is refused where
+        // it leads outside).
+        const std::string base;
         bool loaded = false;
         try {
             loaded = binary
