@@ -169,6 +169,41 @@ TEST(Bvh, EquallyNearHitsGoToTheFirstTriangleInTheScene) {
     EXPECT_GT(ties, rays / 2); // the test must exercise ties
 }
 
+// Boxes whose surface areas overflow a float (sides past 1e19; positions may be as large as a
+// float goes): the collapse's costs are all infinite, and the tree is still built and walked.
+TEST(Bvh, BoxesTooLargeForTheirAreaStillBuild) {
+    // A flat field 1.65e19 across: its box's area 2 dx dy overflows, so the top nodes' costs are
+    // infinite. Triangles 4e12 across: large beside a float's step there (2e12), small enough
+    // for the ray test's products of coordinates.
+    Scene scene;
+    scene.materials.emplace_back();
+    Mesh& mesh = scene.meshes.emplace_back();
+    auto corner = [](int i, int j) { return Point3(float(i) * 1.5e18f, float(j) * 1.5e18f, 0); };
+    for (int i = 0; i < 12; ++i)
+        for (int j = 0; j < 12; ++j) {
+            const Point3 o = corner(i, j);
+            const auto v = std::uint32_t(mesh.positions.size());
+            mesh.positions.insert(mesh.positions.end(),
+                                  {o, o + Vector3(4e12f, 0, 0), o + Vector3(0, 4e12f, 0)});
+            mesh.normals.insert(mesh.normals.end(), 3, Normal3(0, 0, 1));
+            mesh.triangles.push_back({v, v + 1, v + 2});
+        }
+    for (BvhLayout layout : runnableLayouts()) {
+        SCOPED_TRACE(std::to_string(layout.width) + " wide");
+        const Bvh bvh(scene, 1, layout);
+        for (int i = 0; i < 12; ++i)
+            for (int j = 0; j < 12; ++j) {
+                const Ray ray{corner(i, j) + Vector3(1.5e12f, 1.5e12f, 1e12f), {0, 0, -1}};
+                const auto expected = bruteForce(scene, ray, 0, 1e30f),
+                           got = bvh.intersect(ray, 0, 1e30f);
+                ASSERT_TRUE(expected.has_value()) << i << " " << j;
+                ASSERT_TRUE(got.has_value()) << i << " " << j;
+                EXPECT_EQ(got->triangle, expected->triangle);
+                EXPECT_EQ(got->t, expected->t);
+            }
+    }
+}
+
 TEST(Bvh, TheSameTreeForAnyThreadCount) {
     Scene scene = bunnyAndFriends();
     for (int width : {4, 8}) {

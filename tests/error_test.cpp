@@ -40,6 +40,7 @@ TEST(Printable, EscapesWhatIsNotUtf8) {
     EXPECT_EQ(printable("\xC0\xAF"), "\\xc0\\xaf");          // an overlong '/'
     EXPECT_EQ(printable("\xED\xA0\x80"), "\\xed\\xa0\\x80"); // a surrogate
     EXPECT_EQ(printable("a\x1b"), "a\\x1b");
+    EXPECT_EQ(printable("\xC2\x9B"), "\\xc2\\x9b"); // U+009B, a C1 control: CSI
 }
 
 TEST(Excerpt, ControlCharactersAreEscaped) {

@@ -587,6 +587,34 @@ TEST(Radiosity, TextureDetailFinerThanAPatchShows) {
     EXPECT_EQ(tints, 8);
 }
 
+// A black patch reflects nothing, but light still arrives at it: its vertices' arriving light is
+// what arrives, not pulled toward 0 by it. One quad under a point light, two patches, one black
+// by its vertex colours: the light at each vertex is the all-white quad's B / rho there.
+TEST(Radiosity, ABlackPatchStillShowsTheLightArrivingAtItsVertices) {
+    Scene white;
+    white.materials = {diffuse(Colour(0.8f))};
+    white.meshes = {quad({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0)};
+    Light light;
+    light.type = LightType::Point;
+    light.position = {0.3f, 0.6f, 0.8f};
+    light.colour = Colour(0.5f);
+    white.lights = {light};
+    Scene blackPatch = white;
+    blackPatch.meshes[0].colours = {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {1, 1, 1, 1}};
+    RenderOptions options = smallRender();
+    options.patchSize = 10;
+    Stats stats;
+    const Scene a = radiosityScene(white, options, stats, {}),
+                b = radiosityScene(blackPatch, options, stats, {});
+    ASSERT_EQ(b.meshes[0].radiositySurface, 1); // the arriving light, shown through its surface
+    ASSERT_EQ(a.meshes[0].radiosity.size(), 4u);
+    for (std::size_t v = 0; v < 4; ++v) {
+        SCOPED_TRACE(v);
+        EXPECT_GT(a.meshes[0].radiosity[v].g, 0.01f);
+        test::expectNear(b.meshes[0].radiosity[v], a.meshes[0].radiosity[v] / 0.8f, 1e-5f);
+    }
+}
+
 TEST(Radiosity, ShownAlikeByEveryAlgorithmWithTheBleeding) {
     const Scene scene = redWallBox();
     RenderOptions options = smallRender();

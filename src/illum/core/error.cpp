@@ -20,7 +20,8 @@ static std::string format(const SourceLocation& where, const std::string& messag
 namespace {
 
 // The length of the well-formed UTF-8 character at text[i] (RFC 3629: no overlong form, no
-// surrogate, nothing past U+10FFFF), or 0 where none starts there.
+// surrogate, nothing past U+10FFFF) that is no C1 control (U+0080 to U+009F: U+009B is a
+// terminal's CSI), or 0 where none starts there.
 std::size_t utf8Length(std::string_view text, std::size_t i) {
     const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[i + k]); };
     const unsigned char lead = byte(0);
@@ -35,8 +36,9 @@ std::size_t utf8Length(std::string_view text, std::size_t i) {
         if ((byte(k) & 0xC0) != 0x80)
             return 0;
     const unsigned char second = n > 1 ? byte(1) : 0;
-    if ((lead == 0xE0 && second < 0xA0) || (lead == 0xED && second >= 0xA0) ||
-        (lead == 0xF0 && second < 0x90) || (lead == 0xF4 && second >= 0x90))
+    if ((lead == 0xC2 && second < 0xA0) || (lead == 0xE0 && second < 0xA0) ||
+        (lead == 0xED && second >= 0xA0) || (lead == 0xF0 && second < 0x90) ||
+        (lead == 0xF4 && second >= 0x90))
         return 0;
     return n;
 }

@@ -70,21 +70,17 @@ std::vector<Colour> receivedFromLights(const Patches& patches, const CutOuts& cu
 }
 
 // What each patch shows at its vertices: its radiosity B, or where its mesh's reflectance or
-// emission varies within a patch (variesWithinPatches), the light arriving at it,
-// H = (B - E) / rho channel by channel (0 where rho is), which the surface's own reflectance and
-// emission at each point turn back into B = E + rho H (SurfaceShader::shade), so that texture
-// detail finer than a patch shows.
-std::vector<Colour> shownValues(const Patches& patches, const std::vector<Colour>& radiosity) {
-    std::vector<Colour> out = radiosity;
+// emission varies within a patch (variesWithinPatches), the light arriving at it, H, which the
+// surface's own reflectance and emission at each point turn into B = E + rho H
+// (SurfaceShader::radiosityAt), so that texture detail finer than a patch shows.
+std::vector<Colour> shownValues(const Patches& patches, const RadiositySolution& solution) {
+    std::vector<Colour> out = solution.radiosity;
     for (std::size_t m = 0; m < patches.scene.meshes.size(); ++m) {
         const Mesh& mesh = patches.scene.meshes[m];
-        if (!variesWithinPatches(mesh, patches.scene.materials[std::size_t(mesh.material)]))
-            continue;
-        for (std::uint32_t i = patches.firstPatch[m]; i < patches.endOf(m); ++i) {
-            const Colour rho = patches.reflectance[i], reflected = out[i] - patches.emission[i];
-            for (int c = 0; c < 3; ++c)
-                out[i][c] = rho[c] > 0 ? reflected[c] / rho[c] : 0.0f;
-        }
+        if (variesWithinPatches(mesh, patches.scene.materials[std::size_t(mesh.material)]))
+            std::copy(solution.arriving.begin() + patches.firstPatch[m],
+                      solution.arriving.begin() + patches.endOf(m),
+                      out.begin() + patches.firstPatch[m]);
     }
     return out;
 }
@@ -141,7 +137,7 @@ void addSurfaces(Scene& shown, const std::vector<Material>& sources) {
 
 std::uint64_t radiosityBytes(std::uint64_t patches) {
     return patches * patches * sizeof(float) +
-           patches * (sizeof(std::vector<float>) + 4 * sizeof(Colour) + 1);
+           patches * (sizeof(std::vector<float>) + 6 * sizeof(Colour) + 1);
 }
 
 RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings& settings) {
@@ -154,6 +150,7 @@ RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings
     const CutOuts cutOuts(patches.scene);
     RadiositySolution out;
     out.radiosity.assign(n, Colour(0));
+    out.arriving.assign(n, Colour(0));
     std::vector<Colour> unshot(n, Colour(0));
     const std::vector<Colour> power = receivedFromLights(patches, cutOuts, hemicube, sized);
     double putIn = 0;
@@ -163,6 +160,7 @@ RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings
             continue;
         unshot[i] = patches.emission[i] + patches.reflectance[i] * power[i] / area;
         out.radiosity[i] = unshot[i];
+        out.arriving[i] = power[i] / area;
         putIn += double(area) * channelSum(unshot[i]);
     }
     // Each patch's row of form factors, drawn the first time it is to shoot, together with the
@@ -222,6 +220,7 @@ RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings
             const Colour gained = patches.reflectance[j] * shot * (row[j] / patches.area[j]);
             unshot[j] += gained;
             out.radiosity[j] += gained;
+            out.arriving[j] += shot * (row[j] / patches.area[j]);
         }
         ++out.iterations;
     }
@@ -280,7 +279,7 @@ Scene radiosityScene(const Scene& scene, const RenderOptions& options, Stats& st
         stats.warnings.emplace_back(line);
     }
     std::vector<std::vector<Colour>> atVertices =
-        vertexValues(patches, shownValues(patches, solution.radiosity));
+        vertexValues(patches, shownValues(patches, solution));
     Scene shown = std::move(patches.scene);
     const std::vector<Material> sources = shown.materials;
     for (std::size_t m = 0; m < shown.meshes.size(); ++m)

@@ -27,6 +27,7 @@ struct RadiositySettings {
 
 struct RadiositySolution {
     std::vector<Colour> radiosity; // B per patch: emitted plus reflected (exitance)
+    std::vector<Colour> arriving;  // H per patch: the light arriving, so that B = E + rho H
     std::int64_t iterations = 0;   // shots from patches (the lights' own shots come first)
     double residual = 0;           // unshot energy / the energy the emitters and lights put in
     bool converged = true;         // residual <= tolerance (else maxIterations stopped it)
@@ -44,8 +45,8 @@ struct RadiositySolution {
 /// thread, so the result is the same bytes at any thread count.
 RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings& settings);
 
-/// The bytes solveRadiosity() may hold at most for `patches` patches: a row of form factors per
-/// patch (4 bytes each) and its vectors.
+/// The bytes solveRadiosity() and the display may hold at most for `patches` patches: a row of
+/// form factors per patch (4 bytes each) and its vectors.
 std::uint64_t radiosityBytes(std::uint64_t patches);
 
 /// The scene as `--gi radiosity` shows it: the patch meshes, each vertex carrying the

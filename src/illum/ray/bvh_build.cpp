@@ -222,9 +222,12 @@ template <int W> CollapsePlan<W> planCollapse(const LargeVector<BinaryNode>& bin
         const std::array<float, W>& right = cost[node.right];
         std::array<float, W + 1> cut{};
         std::array<std::uint8_t, W + 1> leftSlots{};
+        // Seeded with k = 1, so that there is a cut however the costs compare: boxes so large
+        // that their areas overflow to infinity (or make a NaN) still split.
         for (int j = 2; j <= W; ++j) {
-            cut[j] = std::numeric_limits<float>::infinity();
-            for (int k = 1; k < j; ++k)
+            cut[j] = left[0] + right[j - 2];
+            leftSlots[j] = 1;
+            for (int k = 2; k < j; ++k)
                 if (left[k - 1] + right[j - k - 1] < cut[j]) {
                     cut[j] = left[k - 1] + right[j - k - 1];
                     leftSlots[j] = std::uint8_t(k);

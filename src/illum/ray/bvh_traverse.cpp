@@ -160,8 +160,9 @@ template <int W>
 // The next entry to visit among the children of `node` whose bits `entered` holds (not 0), the
 // others pushed onto the stack. For a nearest hit: the nearest next and the others farthest
 // first, prefetched. For any hit, no sorting: the children the ray enters past tMin before those
-// it starts in (entered at tMin), each group in stored order. A shadow ray leaves a surface, and
-// the boxes around its origin hold that surface, which tMin's offset excludes; what occludes it
+// it starts in (entered at tMin): next the first of the former in stored order, the rest pushed
+// so that they pop the former first, each group last stored first. A shadow ray leaves a surface,
+// and the boxes around its origin hold that surface, which tMin's offset excludes; what occludes it
 // lies farther along.
 template <int W, bool anyHit>
 [[gnu::always_inline]] inline Entry visitChildren(const BvhArrays<W>& tree, const BvhNode<W>& node,
