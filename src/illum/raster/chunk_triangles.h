@@ -5,6 +5,7 @@
 // In: screen triangles in draw order. Out: the same, by index.
 #pragma once
 
+#include <cassert>
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -42,7 +43,10 @@ public:
             m_rest.push_back(t);
         ++m_size;
     }
+    /// Triangle i < size(); past it, the slice's slots were never written (asserted where
+    /// NDEBUG is not defined: Debug builds; Release and the sanitizer build define it).
     const ScreenTriangle& operator[](std::size_t i) const {
+        assert(i < m_size);
         return i < m_capacity ? m_slice[i] : m_rest[i - m_capacity];
     }
     std::size_t size() const { return m_size; }
