@@ -1,9 +1,13 @@
 // Primitive assembly's promises: a scene's triangles, each vertex projected once, set up exactly
 // as the same triangles handed over one by one are; and a triangle that holds no sample between
-// its corners is culled without changing a sample of the visibility buffer.
+// its corners is culled without changing a sample of the visibility buffer; and small triangles,
+// whose boxes setup shrinks to the pixels they cover, take the samples their edge functions say.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <random>
 
 #include "raster/assemble.h"
 #include "raster/rasterize.h"
@@ -101,6 +105,118 @@ TEST(Assemble, TrianglesBetweenSamplesAreCulledAndTheSamplesUnchanged) {
                     sameTriangle(a[ta.samples[s].triangle], b[tb.samples[s].triangle], false));
             }
         }
+    }
+}
+
+// Every sample as the edge functions say, one triangle at a time in draw order: the triangle
+// `triangle` (an input triangle's number) that covers it (edge i at least its bias) nearest,
+// the first drawn of equal ones, at depth sum float(e_i) * float(depth_i / area2) left to right.
+struct Expected {
+    float depth = 0;
+    std::uint32_t triangle = kNoTriangle;
+};
+std::vector<Expected> bruteForce(const std::vector<ClipTriangle>& triangles, Viewport viewport,
+                                 const std::vector<SampleOffset>& pattern) {
+    const int n = int(pattern.size());
+    std::vector<Expected> samples(std::size_t(viewport.width) * viewport.height * n);
+    for (const ClipTriangle& c : triangles) {
+        const auto& v = c.corners;
+        const auto t = setupTriangle(v[0], v[1], v[2], viewport, c.mesh, c.triangle);
+        if (!t)
+            continue;
+        const double inverseArea = 1.0 / double(t->area2);
+        const float weight[3] = {float(t->depth[0] * inverseArea), float(t->depth[1] * inverseArea),
+                                 float(t->depth[2] * inverseArea)};
+        // Every pixel the snapped corners' box touches.
+        const auto [minX, maxX] = std::minmax({t->x[0], t->x[1], t->x[2]});
+        const auto [minY, maxY] = std::minmax({t->y[0], t->y[1], t->y[2]});
+        for (int y = std::max(0, minY >> kSubpixelBits);
+             y <= std::min(viewport.height - 1, maxY >> kSubpixelBits); ++y)
+            for (int x = std::max(0, minX >> kSubpixelBits);
+                 x <= std::min(viewport.width - 1, maxX >> kSubpixelBits); ++x)
+                for (int s = 0; s < n; ++s) {
+                    std::int64_t e[3];
+                    edgesAt(*t, x, y, pattern[s], e);
+                    if (e[0] < t->bias[0] || e[1] < t->bias[1] || e[2] < t->bias[2])
+                        continue;
+                    const float depth =
+                        float(e[0]) * weight[0] + float(e[1]) * weight[1] + float(e[2]) * weight[2];
+                    Expected& out = samples[(std::size_t(y) * viewport.width + x) * n + s];
+                    if (depth > out.depth)
+                        out = {depth, c.triangle};
+                }
+    }
+    return samples;
+}
+
+// Six hundred triangles from a fifth of a pixel to three pixels across, their corners at
+// random depths, overlapping, over several tiles and past the screen's sides: assembled (at one
+// sample a pixel setup shrinks a box of up to 2 x 2 pixels to the pixels whose sample it covers,
+// or culls it) and rasterised (a one-pixel box takes the pixel's samples directly), every sample
+// holds what the edge functions say.
+TEST(Assemble, SmallTrianglesTakeTheSamplesTheirEdgeFunctionsCover) {
+    const Viewport viewport{24, 16};
+    const TileGrid grid(viewport, 8);
+    const DepthPlanes planes = DepthPlanes::perspective(0.5f, 10);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<float> unit(0, 1);
+    std::vector<ClipTriangle> triangles;
+    for (std::uint32_t n = 0; n < 600; ++n) {
+        const float cx = unit(random) * viewport.width, cy = unit(random) * viewport.height;
+        const float size = 0.2f + 2.8f * unit(random); // pixels across
+        const float turn = 6.2831853f * unit(random);
+        ClipTriangle& t = triangles.emplace_back();
+        for (int k = 0; k < 3; ++k) { // a third of a turn apart, give or take a sixth
+            const float angle = turn + 2.0943951f * (float(k) + unit(random) - 0.5f);
+            const float x = cx + 0.5f * size * std::cos(angle),
+                        y = cy + 0.5f * size * std::sin(angle);
+            const float w = 1 + 3 * unit(random);
+            // Pixel (x, y) is NDC (2x / width - 1, 1 - 2y / height).
+            t.corners[k] = {Point4((2 * x / viewport.width - 1) * w,
+                                   (1 - 2 * y / viewport.height) * w, 0.5f * w, w),
+                            glm::vec3(k == 0, k == 1, k == 2)};
+        }
+        t.mesh = 0, t.triangle = n;
+    }
+    for (int samples : {1, 4}) {
+        const auto pattern = samplePattern(samples);
+        Stats stats;
+        const BinnedTriangles binned =
+            assembleTriangles(triangles, viewport, planes, grid, 1, stats, SampleBox::of(pattern));
+        const std::vector<Expected> expected = bruteForce(triangles, viewport, pattern);
+        int onePixel = 0; // boxes of one pixel, which the rasteriser takes sample by sample
+        for (const BinnedTriangles::Chunk& chunk : binned.chunks)
+            for (std::size_t i = 0; i < chunk.triangles.size(); ++i)
+                onePixel += chunk.triangles[i].minX == chunk.triangles[i].maxX &&
+                            chunk.triangles[i].minY == chunk.triangles[i].maxY;
+        EXPECT_GT(onePixel, 50) << samples << " samples";
+        std::int64_t fragments = 0, covered = 0;
+        for (int index = 0; index < grid.count(); ++index) {
+            TileBuffer tile = TileBuffer::of(grid, index, viewport, samples);
+            RasterCounters counters;
+            rasterizeTile(binned, index, pattern, tile, counters);
+            fragments += counters.fragments;
+            for (int y = tile.y0; y < tile.y1; ++y)
+                for (int x = tile.x0; x < tile.x1; ++x)
+                    for (int s = 0; s < samples; ++s) {
+                        const VisibilitySample& got = tile.samples[tile.index(x, y, s)];
+                        const Expected& want =
+                            expected[(std::size_t(y) * viewport.width + x) * samples + s];
+                        const auto where = ::testing::Message()
+                                           << samples << " samples, pixel " << x << ", " << y
+                                           << ", sample " << s;
+                        if (want.triangle == kNoTriangle) {
+                            ASSERT_EQ(got.triangle, kNoTriangle) << where;
+                            continue;
+                        }
+                        ++covered;
+                        ASSERT_NE(got.triangle, kNoTriangle) << where;
+                        ASSERT_EQ(binned[got.triangle].triangle, want.triangle) << where;
+                        ASSERT_EQ(got.depth, want.depth) << where;
+                    }
+        }
+        EXPECT_GT(covered, std::int64_t(viewport.width) * viewport.height * samples / 2);
+        EXPECT_GT(fragments, covered); // triangles overlap
     }
 }
 
