@@ -256,6 +256,11 @@ TEST(GltfLoader, ValuesTheSchemaForbidsAreErrorsAtTheirPlace) {
     const std::vector<Row> rows = {
         {R"("byteOffset": 36,)", R"("byteOffset": -4,)", "-4",
          "value -4 is out of range [0, 9007199254740991]", "bufferViews[1].byteOffset"},
+        // tinygltf reads 36.0 as no byte offset at all: 0.
+        {R"("byteOffset": 36,)", R"("byteOffset": 36.0,)", "36.0",
+         "write the integer 36 without a fraction or exponent (the glTF reader would take it for "
+         "no value)",
+         "bufferViews[1].byteOffset"},
         {R"("type": "VEC3", "count": 3})", R"("type": "VEC3", "count": 3, "byteOffset": -12})",
          "-12", "value -12 is out of range [0, 9007199254740991]", "accessors[0].byteOffset"},
         {R"("scene": 0,)", R"("scene": "hello",)", R"("hello")",

@@ -23,20 +23,30 @@ void member(JsonValue& object, const std::string& key, const Check& check, bool 
     check(value);
 }
 
+// An integer in [min, max], written as one: JSON Schema counts 12.0 as the integer 12, but
+// tinygltf reads such a member as absent (a byte offset of 12.0 as 0), so it is an error here.
+std::int64_t wholeNumber(JsonValue& v, std::int64_t min, std::int64_t max) {
+    const std::int64_t value = v.integer(min, max);
+    if (!v.isIntegerToken())
+        v.fail("write the integer " + std::to_string(value) +
+               " without a fraction or exponent (the glTF reader would take it for no value)");
+    return value;
+}
+
 Check integer(std::int64_t min, std::int64_t max = kLargestInteger) {
-    return [=](JsonValue& v) { v.integer(min, max); };
+    return [=](JsonValue& v) { wholeNumber(v, min, max); };
 }
 
 // glTF's glTFid: an index into one of the file's arrays (an int, as tinygltf holds it). Whether
 // the element exists is the loader's to say, where it is used.
 void index(JsonValue& v) {
-    v.integer(0, INT_MAX);
+    wholeNumber(v, 0, INT_MAX);
 }
 
 // An integer from glTF's list of GL constants `values`.
 Check oneOf(std::vector<std::int64_t> values) {
     return [values = std::move(values)](JsonValue& v) {
-        const std::int64_t value = v.integer(INT_MIN, INT_MAX);
+        const std::int64_t value = wholeNumber(v, INT_MIN, INT_MAX);
         if (std::find(values.begin(), values.end(), value) != values.end())
             return;
         std::string list;

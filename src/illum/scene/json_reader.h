@@ -54,6 +54,8 @@ public:
 
     bool isString() const { return m_value->is_string(); }
     bool isNumber() const { return m_value->is_number(); }
+    /// A number written without a fraction or exponent (12, not 12.0).
+    bool isIntegerToken() const { return m_value->is_number_integer(); }
     bool isObject() const { return m_value->is_object(); }
     bool isArray() const { return m_value->is_array(); }
 
