@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include <glm/gtc/constants.hpp>
 
 #include "core/colour.h"
 #include "core/parallel.h"
@@ -24,7 +23,6 @@ namespace illum {
 
 namespace {
 
-constexpr float kPi = glm::pi<float>();
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 // What each of a bounce's random numbers is for (PathRng's dimensions).
