@@ -70,19 +70,10 @@ std::string printable(std::string_view text) {
 }
 
 std::string excerpt(std::string_view token, std::size_t limit) {
-    // A continuation byte belongs to the character before it only as one of the bytes its lead
-    // byte announces; otherwise (not UTF-8) it counts as a character itself.
-    std::size_t end = 0, characters = 0, awaited = 0;
-    for (; end < token.size(); ++end) {
-        const auto byte = static_cast<unsigned char>(token[end]);
-        if ((byte & 0xC0) == 0x80 && awaited > 0) {
-            --awaited;
-            continue;
-        }
-        if (characters++ == limit)
-            break; // at the first byte of the character after the limit
-        awaited = byte >= 0xF0 ? 3 : byte >= 0xE0 ? 2 : byte >= 0xC0 ? 1 : 0;
-    }
+    // Characters as printable() sees them: a well-formed UTF-8 one, or a byte that is none.
+    std::size_t end = 0;
+    for (std::size_t characters = 0; end < token.size() && characters < limit; ++characters)
+        end += std::max<std::size_t>(1, utf8Length(token, end));
     if (end == token.size())
         return printable(token);
     return printable(token.substr(0, end)) + "...";

@@ -49,7 +49,7 @@ inline constexpr std::size_t kQuotedToken = 60;
 inline constexpr std::size_t kQuotedPath = 4096;
 
 /// What every message quotes of its input, so that no input can make a message long: the
-/// first `limit` characters (UTF-8 code points; a byte that is not UTF-8 counts as one) of
+/// first `limit` characters (UTF-8 code points; a byte that is not part of one counts as one) of
 /// `token`, printable(), and "..." where it was cut.
 std::string excerpt(std::string_view token, std::size_t limit = kQuotedToken);
 
