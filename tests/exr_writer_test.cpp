@@ -72,6 +72,9 @@ TEST(ImageWriter, TheNameSaysTheFormat) {
     EXPECT_EQ(formatOf("a.exr.png"), ImageFormat::Png);
     EXPECT_EQ(formatOf("exr"), ImageFormat::Png);
     EXPECT_EQ(formatOf("out"), ImageFormat::Png);
+    EXPECT_EQ(formatNamedBy("a.PNG"), ImageFormat::Png);
+    EXPECT_EQ(formatNamedBy("a.jpg"), std::nullopt);
+    EXPECT_EQ(formatNamedBy("out"), std::nullopt);
 }
 
 // A light of intensity 4 on a white quad: its light is far above 1, which the PNG clamps and

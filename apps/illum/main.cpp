@@ -1,7 +1,6 @@
 // The illum command line: flags -> library call -> exit code; nothing else.
 // Exit 0 on success, 2 on bad usage or bad input, 1 on any other failure.
 #include <CLI/CLI.hpp>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +14,7 @@
 #include "core/isa.h"
 #include "core/measure.h"
 #include "illum.h"
+#include "image/image_writer.h"
 #include "render_passes.h"
 #include "report/compare.h"
 #include "report/explain.h"
@@ -262,10 +262,7 @@ Limits limitsOf(const SceneFlags& flags) {
 // An output whose name ends in neither .png nor .exr is written as a PNG (formatOf): said where
 // the name has some other extension, which a reader would take for the file's format.
 std::vector<std::string> outputNameWarnings(const std::string& output) {
-    std::string extension = std::filesystem::path(output).extension().string();
-    for (char& c : extension)
-        c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (extension.empty() || extension == ".png" || extension == ".exr")
+    if (formatNamedBy(output) || std::filesystem::path(output).extension().empty())
         return {};
     return {excerpt(output, kQuotedPath) + " is written as a PNG (illum writes .png and .exr)"};
 }

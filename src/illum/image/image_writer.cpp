@@ -2,19 +2,28 @@
 
 #include <algorithm>
 #include <cctype>
+#include <string_view>
 
 #include "image/exr_writer.h"
 #include "image/png_writer.h"
 
 namespace illum {
 
-ImageFormat formatOf(const std::string& path) {
-    const std::string suffix = ".exr";
-    if (path.size() < suffix.size())
+std::optional<ImageFormat> formatNamedBy(const std::string& path) {
+    auto endsWith = [&](std::string_view suffix) {
+        return path.size() >= suffix.size() &&
+               std::equal(suffix.begin(), suffix.end(), path.end() - long(suffix.size()),
+                          [](char a, char b) { return a == std::tolower((unsigned char)b); });
+    };
+    if (endsWith(".exr"))
+        return ImageFormat::Exr;
+    if (endsWith(".png"))
         return ImageFormat::Png;
-    const bool exr = std::equal(suffix.begin(), suffix.end(), path.end() - long(suffix.size()),
-                                [](char a, char b) { return a == std::tolower((unsigned char)b); });
-    return exr ? ImageFormat::Exr : ImageFormat::Png;
+    return std::nullopt;
+}
+
+ImageFormat formatOf(const std::string& path) {
+    return formatNamedBy(path).value_or(ImageFormat::Png);
 }
 
 void writeImage(const Image& image, const std::string& path, Display display) {

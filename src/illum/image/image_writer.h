@@ -2,6 +2,7 @@
 // In: a path and an image. Out: the file, complete, or no change to what was there.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "image/image.h"
@@ -10,6 +11,9 @@
 namespace illum {
 
 enum class ImageFormat { Png, Exr };
+
+/// The format a path's name ends in: ".exr" or ".png", in any case; nothing for another.
+std::optional<ImageFormat> formatNamedBy(const std::string& path);
 
 /// OpenEXR where the path ends in ".exr" (in any case), else PNG.
 ImageFormat formatOf(const std::string& path);
