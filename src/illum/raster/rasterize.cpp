@@ -30,6 +30,22 @@ void coverSample(const ScreenTriangle& t, std::uint32_t id, float depth, std::in
     }
 }
 
+// The depth key = sum e_i * depth_i / area2 is linear in the edge functions: its weights.
+void depthWeights(const ScreenTriangle& t, float weight[3]) {
+    const double inverseArea = 1.0 / double(t.area2);
+    for (int i = 0; i < 3; ++i)
+        weight[i] = float(t.depth[i] * inverseArea);
+}
+
+// The depth at a sample from its edge values, each less its bias (the bias moved the edge by one
+// unit for the fill rule; depth uses the true values), summed left to right: every scalar path
+// computes it so, and the lanes lane for lane.
+float depthAt(const ScreenTriangle& t, const float weight[3], std::int64_t e0, std::int64_t e1,
+              std::int64_t e2) {
+    return float(e0 + t.bias[0]) * weight[0] + float(e1 + t.bias[1]) * weight[1] +
+           float(e2 + t.bias[2]) * weight[2];
+}
+
 // A triangle's terms over its box within one tile: the box, the edge functions' steps per pixel,
 // their values at the box's first pixel's corner and at each sample relative to a pixel's corner
 // (bias included), and the depth's weights.
@@ -65,10 +81,7 @@ bool boxInTile(const ScreenTriangle& t, const TileBuffer& tile,
             t.edge(i, std::int64_t(box.x0) * kSubpixel, std::int64_t(box.y0) * kSubpixel);
     }
     box.offsets = offsets.data();
-    // The depth key = sum e_i * depth_i / area2 is linear in the edge functions.
-    const double inverseArea = 1.0 / double(t.area2);
-    for (int i = 0; i < 3; ++i)
-        box.depthWeight[i] = float(t.depth[i] * inverseArea);
+    depthWeights(t, box.depthWeight);
     return true;
 }
 
@@ -159,11 +172,8 @@ void rasterizeSampleBySample(const ScreenTriangle& t, std::uint32_t id, BoxInTil
                              e2 = e[2] + offsets[s * 3 + 2];
                 if ((e0 | e1 | e2) < 0)
                     continue;
-                // The bias moved the edge by one unit for the rule; depth uses true values.
-                const float depth = float(e0 + t.bias[0]) * box.depthWeight[0] +
-                                    float(e1 + t.bias[1]) * box.depthWeight[1] +
-                                    float(e2 + t.bias[2]) * box.depthWeight[2];
-                coverSample<test, cutOut>(t, id, depth, e0, e1, e2, out[s], counters, cutOuts);
+                coverSample<test, cutOut>(t, id, depthAt(t, box.depthWeight, e0, e1, e2), e0, e1,
+                                          e2, out[s], counters, cutOuts);
             }
             for (int i = 0; i < 3; ++i)
                 e[i] += box.stepX[i];
@@ -184,9 +194,8 @@ void rasterizePixel(const ScreenTriangle& t, std::uint32_t id,
     const int x = t.minX, y = t.minY;
     if (x < tile.x0 || x >= tile.x1 || y < tile.y0 || y >= tile.y1)
         return;
-    const double inverseArea = 1.0 / double(t.area2);
-    const float weight[3] = {float(t.depth[0] * inverseArea), float(t.depth[1] * inverseArea),
-                             float(t.depth[2] * inverseArea)};
+    float weight[3];
+    depthWeights(t, weight);
     VisibilitySample* out = &tile.samples[tile.index(x, y, 0)];
     for (std::size_t s = 0; s < pattern.size(); ++s) {
         const std::int64_t px = std::int64_t(x) * kSubpixel + pattern[s].x,
@@ -195,9 +204,8 @@ void rasterizePixel(const ScreenTriangle& t, std::uint32_t id,
                            e2 = t.edge(2, px, py) - t.bias[2];
         if ((e0 | e1 | e2) < 0)
             continue;
-        const float depth = float(e0 + t.bias[0]) * weight[0] + float(e1 + t.bias[1]) * weight[1] +
-                            float(e2 + t.bias[2]) * weight[2];
-        coverSample<test, cutOut>(t, id, depth, e0, e1, e2, out[s], counters, cutOuts);
+        coverSample<test, cutOut>(t, id, depthAt(t, weight, e0, e1, e2), e0, e1, e2, out[s],
+                                  counters, cutOuts);
     }
 }
 
