@@ -266,9 +266,9 @@ Scene radiosityScene(const Scene& scene, const RenderOptions& options, Stats& st
         stats.warnings.push_back(std::move(warning));
     patches.scene.warnings.clear();
     char line[160];
-    std::snprintf(line, sizeof line, "radiosity: %zu patches of %s, %lld iterations, residual %.3g",
-                  patches.count(), size, static_cast<long long>(solution.iterations),
-                  solution.residual);
+    std::snprintf(
+        line, sizeof line, "radiosity: %zu patches of size %s, %lld iterations, residual %.3g",
+        patches.count(), size, static_cast<long long>(solution.iterations), solution.residual);
     stats.notes.emplace_back(line);
     if (!solution.converged) {
         std::snprintf(line, sizeof line,
