@@ -197,7 +197,8 @@ TEST_F(Cli, UsageErrorsTakeOneShortLine) {
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
         EXPECT_EQ(r.err.back(), '\n');
         EXPECT_LT(r.err.size(), 400u) << r.err.substr(0, 400);
-        EXPECT_TRUE(contains(r.err, "run 'illum --help' for usage\n")) << r.err;
+        const std::string help = args.empty() ? "illum --help" : "illum render --help";
+        EXPECT_TRUE(contains(r.err, "run '" + help + "' for usage\n")) << r.err;
     }
 }
 

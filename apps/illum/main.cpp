@@ -529,8 +529,9 @@ int benchCommand(const ScalingOptions& options, const std::string& hsrList, cons
 }
 
 // A usage error from CLI11 as one line: each argument it quotes shortened as every message
-// quotes a token (an argument may be 128 KiB), and where to read the usage.
-std::string usageMessage(const CLI::ParseError& e, int argc, char** argv) {
+// quotes a token (an argument may be 128 KiB), and where to read the usage: the named
+// subcommand's help, or the program's.
+std::string usageMessage(const CLI::ParseError& e, const CLI::App& app, int argc, char** argv) {
     std::string message = e.what();
     for (int i = 1; i < argc; ++i) {
         const std::string argument = argv[i], shown = excerpt(argument);
@@ -540,7 +541,9 @@ std::string usageMessage(const CLI::ParseError& e, int argc, char** argv) {
              at = message.find(argument, at + shown.size()))
             message.replace(at, argument.size(), shown);
     }
-    return printable(message) + "; run 'illum --help' for usage";
+    const CLI::App* sub = app.get_subcommands().empty() ? nullptr : app.get_subcommands().front();
+    const std::string help = sub ? "illum " + sub->get_name() + " --help" : "illum --help";
+    return printable(message) + "; run '" + help + "' for usage";
 }
 
 } // namespace
@@ -619,7 +622,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         if (e.get_exit_code() == 0)
             return app.exit(e);
-        std::fprintf(stderr, "illum: error: %s\n", usageMessage(e, argc, argv).c_str());
+        std::fprintf(stderr, "illum: error: %s\n", usageMessage(e, app, argc, argv).c_str());
         return 2;
     }
     try {
