@@ -1,0 +1,111 @@
+#include "commands.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "render_passes.h"
+#include "report/compare.h"
+#include "report/passes_sheet.h"
+#include "report/vision_sheet.h"
+
+namespace illum::cli {
+
+namespace {
+
+// compare --vision: one render (the scene's algorithm), as each vision in the list sees it.
+int compareVisions(const SceneFlags& flags, double timeout) {
+    const auto [scene, options] = loadFor(flags, false);
+    std::vector<Eye> eyes;
+    if (*flags.vision == "all") {
+        eyes = everyVision(options.eye);
+    } else {
+        std::stringstream list(*flags.vision);
+        for (std::string entry; std::getline(list, entry, ',');) {
+            Eye eye = parseVision(entry, options.eye);
+            if (!brettelSimulates(eye.vision))
+                eye.model = VisionModel::Machado; // --vision-model is for the dichromacies
+            checkEye(eye);
+            eyes.push_back(eye);
+        }
+        if (eyes.empty())
+            throw UsageError("--vision: expected all, or a comma-separated list of visions");
+    }
+    RenderOptions normal = options;
+    normal.eye = Eye();
+    normal.eye.filter = options.eye.filter;
+    const AlgorithmRun run =
+        runAlgorithms(scene, normal, {normal.hsr}, timeout, limitsOf(flags)).front();
+    if (!run.ok && run.usersMistake)
+        throw UsageError(run.error);
+    if (!run.ok)
+        throw std::runtime_error(run.error);
+    printWarnings(run.warnings);
+    std::printf("%-14s %10.1f ms, seen by %zu visions\n", nameOf(kHsrNames, run.hsr).c_str(),
+                run.ms, eyes.size());
+    writeImage(visionSheet(run.image, eyes), flags.output, options.display);
+    return 0;
+}
+
+// compare --passes: one render (the scene's algorithm) beside each of its terms, labelled.
+int comparePasses(const SceneFlags& flags) {
+    const auto [scene, options] = loadFor(flags);
+    Stats stats;
+    const PassRender render = renderPasses(scene, options, stats, limitsOf(flags));
+    printWarnings(stats.warnings);
+    std::printf("%-14s %zu passes\n", nameOf(kHsrNames, options.hsr).c_str(), render.passes.size());
+    writeImage(passesSheet(render, options), flags.output, options.display);
+    return 0;
+}
+
+// compare --gi: the local model and each global illumination method, side by side, labelled.
+int compareIllumination(const SceneFlags& flags, double timeout) {
+    const auto [scene, options] = loadFor(flags);
+    std::vector<Gi> methods;
+    std::vector<AlgorithmRun> runs;
+    for (const auto& [name, gi] : kGiNames) {
+        RenderOptions o = options;
+        o.gi = gi;
+        methods.push_back(gi);
+        const AlgorithmRun& run = runs.emplace_back(runOnce(scene, o, timeout, limitsOf(flags)));
+        if (run.ok)
+            std::printf("%-14s %10.1f ms %10.1f MiB peak\n", name.c_str(), run.ms,
+                        run.peakBytes / (1 << 20));
+        else
+            std::printf("%-14s failed: %s\n", name.c_str(), run.error.c_str());
+    }
+    printWarnings(warningsOf(runs));
+    writeImage(giSheet(runs, methods), flags.output, options.display);
+    return 0;
+}
+
+} // namespace
+
+int compareCommand(const SceneFlags& flags, double timeout) {
+    if (int(bool(flags.vision)) + int(bool(flags.passes)) + int(flags.giSheet) > 1)
+        throw UsageError("compare takes one of --vision, --passes and --gi");
+    if (flags.giSheet)
+        return compareIllumination(flags, timeout);
+    if (flags.vision)
+        return compareVisions(flags, timeout);
+    if (flags.passes)
+        return comparePasses(flags);
+    const auto [scene, options] = loadFor(flags);
+    std::vector<Hsr> all;
+    for (const auto& [name, hsr] : kHsrNames)
+        all.push_back(hsr);
+    std::vector<AlgorithmRun> runs = runAlgorithms(scene, options, all, timeout, limitsOf(flags));
+    for (const AlgorithmRun& run : runs) {
+        if (run.ok)
+            std::printf("%-14s %10.1f ms %10.1f MiB peak %8ld pixels differ from zbuffer\n",
+                        nameOf(kHsrNames, run.hsr).c_str(), run.ms, run.peakBytes / (1 << 20),
+                        run.fromZBuffer.differingPixels);
+        else
+            std::printf("%-14s failed: %s\n", nameOf(kHsrNames, run.hsr).c_str(),
+                        run.error.c_str());
+    }
+    printWarnings(warningsOf(runs));
+    writeImage(compareSheet(runs), flags.output, options.display);
+    return 0;
+}
+
+} // namespace illum::cli

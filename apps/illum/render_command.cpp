@@ -1,0 +1,54 @@
+#include "commands.h"
+
+#include <cstdio>
+#include <unistd.h>
+
+#include "core/measure.h"
+#include "core/progress.h"
+
+namespace illum::cli {
+
+namespace {
+
+// Loads and renders; returns what --stats prints.
+std::string renderNow(const SceneFlags& flags) {
+    auto [scene, options] = loadFor(flags);
+    // The line is for a person watching: on a terminal only, and not with --quiet.
+    std::optional<ProgressLine> progress;
+    if (!flags.quiet && ::isatty(STDERR_FILENO))
+        options.progress = &progress.emplace(stderr);
+    Stats stats;
+    renderToFile(scene, options, flags.output, stats, limitsOf(flags));
+    if (progress)
+        progress->finish();
+    printWarnings(stats.warnings);
+    for (const std::string& note : stats.notes)
+        std::fprintf(stderr, "illum: %s\n", note.c_str());
+    return flags.stats ? stats.report() : "";
+}
+
+} // namespace
+
+int renderCommand(const SceneFlags& flags, std::optional<double> timeout) {
+    if (!timeout) {
+        std::printf("%s", renderNow(flags).c_str());
+        return 0;
+    }
+    // Loading and rendering run in a child process that is killed on time, as compare runs each
+    // algorithm; a killed render leaves the output as it was (the PNG has no name until whole).
+    Measured run = measureInChild([&] { return renderNow(flags); }, *timeout);
+    if (run.timedOut) {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%g", *timeout);
+        throw std::runtime_error("the render took more than --timeout " + std::string(seconds) +
+                                 " seconds and was stopped; " + flags.output + " was not written");
+    }
+    if (run.inputError)
+        throw UsageError(run.result); // the child's message, location and all
+    if (!run.ok)
+        throw std::runtime_error(run.result);
+    std::printf("%s", run.result.c_str());
+    return 0;
+}
+
+} // namespace illum::cli
