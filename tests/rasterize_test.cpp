@@ -66,8 +66,7 @@ BinnedTriangles oneTile(const std::vector<ScreenTriangle>& triangles) {
 void expectCoveredExactlyOnce(Viewport viewport, int cells, int samples, unsigned seed) {
     std::vector<ScreenTriangle> triangles = tilingMesh(viewport, cells, seed);
     auto pattern = samplePattern(samples);
-    TileBuffer tile{0, 0, viewport.width, viewport.height, samples, {}};
-    tile.samples.resize(std::size_t(viewport.width) * viewport.height * samples);
+    TileBuffer tile(0, 0, viewport.width, viewport.height, samples);
     for (const ScreenTriangle& t : triangles)
         ASSERT_EQ(t.frontFacing, triangles[0].frontFacing) << "the test mesh folded over";
     RasterCounters counters;
@@ -110,7 +109,7 @@ TEST(Rasterize, EdgesThroughSampleCentresGoToOneSideOnly) {
                     triangles.push_back(*t);
         }
     }
-    TileBuffer tile{0, 0, 33, 33, 1, std::vector<VisibilitySample>(33 * 33)};
+    TileBuffer tile(0, 0, 33, 33, 1);
     RasterCounters counters;
     rasterizeTile(oneTile(triangles), 0, samplePattern(1), tile, counters);
     // The grid spans centres 0.5 .. 32.5: pixels 0..31 in each axis have their centre inside
@@ -143,8 +142,7 @@ TEST(Rasterize, GuardBandFanAndSmallTrianglesCoverEverySampleExactlyOnce) {
         }
         add(inner[0], inner[1], inner[2]);
         add(inner[0], inner[2], inner[3]);
-        TileBuffer tile{0, 0, viewport.width, viewport.height, samples, {}};
-        tile.samples.resize(std::size_t(viewport.width) * viewport.height * samples);
+        TileBuffer tile(0, 0, viewport.width, viewport.height, samples);
         RasterCounters counters;
         rasterizeTile(oneTile(triangles), 0, samplePattern(samples), tile, counters);
         EXPECT_EQ(counters.fragments, std::int64_t(tile.samples.size())) << samples;
@@ -171,8 +169,7 @@ TEST(Rasterize, LanesAndScalarPathAgreeAtTheThirtyTwoBitBound) {
                                              {16684, 8192 + 1075, 0.125f, 0.125f}};
             const std::optional<ScreenTriangle> t = setupTriangle(corners, bary, viewport, 0, 0);
             ASSERT_TRUE(t);
-            TileBuffer tile{0, 0, 64, 64, samples, {}};
-            tile.samples.resize(std::size_t(64) * 64 * samples);
+            TileBuffer tile(0, 0, 64, 64, samples);
             RasterCounters counters;
             rasterizeTile(oneTile({*t}), 0, pattern, tile, counters);
             const float weight[3] = {float(t->depth[0] * (1.0 / double(t->area2))),
@@ -210,6 +207,53 @@ TEST(Rasterize, LanesAndScalarPathAgreeAtTheThirtyTwoBitBound) {
     }
     EXPECT_LT(smallest, 0.9 * 2147483648.0); // both sides of the bound are tested
     EXPECT_GT(largest, 1.1 * 2147483648.0);
+}
+
+// A tile drawn unopened keeps only its rows' spans, unset memory elsewhere: inside the spans its
+// samples are those of a tile cleared whole; outside them the cleared tile's are all empty. Small
+// triangles (one-pixel boxes among them) and larger ones over the tile's middle rows only, at 1
+// and 4 samples, into an unopened tile whose memory holds junk.
+TEST(Rasterize, AnUnopenedTileKeepsWhatATileClearedWholeKeepsInsideItsSpans) {
+    const Viewport viewport{64, 64};
+    std::mt19937 random(11);
+    std::uniform_real_distribution<float> x(-0.9f, 0.9f), y(-0.5f, 0.3f), size(0.005f, 0.3f);
+    std::vector<ScreenTriangle> triangles;
+    for (int i = 0; i < 40; ++i) {
+        const float cx = x(random), cy = y(random), r = size(random);
+        auto at = [&](float dx, float dy) {
+            return ClipVertex{Point4(cx + dx * r, cy + dy * r, 0, 1 + 0.1f * float(i)), {1, 0, 0}};
+        };
+        if (auto t =
+                setupTriangle(at(0, 0), at(1, 0.2f), at(0.3f, 1), viewport, 0, std::uint32_t(i)))
+            triangles.push_back(*t);
+    }
+    ASSERT_GT(triangles.size(), 30u);
+    for (int samples : {1, 4}) {
+        const std::vector<SampleOffset> pattern = samplePattern(samples);
+        const TileGrid grid(viewport, 64);
+        TileBuffer whole = TileBuffer::of(grid, 0, viewport, samples);
+        TileBuffer spans = TileBuffer::unopened(grid, 0, viewport, samples);
+        std::fill(spans.samples.begin(), spans.samples.end(), VisibilitySample{1e30f, 12345});
+        RasterCounters a, b;
+        rasterizeTile(oneTile(triangles), 0, pattern, whole, a);
+        rasterizeTile(oneTile(triangles), 0, pattern, spans, b);
+        EXPECT_EQ(a.fragments, b.fragments);
+        int outside = 0;
+        for (int py = 0; py < 64; ++py)
+            for (int px = 0; px < 64; ++px)
+                for (int s = 0; s < samples; ++s) {
+                    const VisibilitySample& w = whole.samples[whole.index(px, py, s)];
+                    if (!spans.span(py).holds(px)) {
+                        ASSERT_EQ(w.triangle, kNoTriangle) << px << " " << py;
+                        ++outside;
+                        continue;
+                    }
+                    const VisibilitySample& got = spans.samples[spans.index(px, py, s)];
+                    ASSERT_EQ(got.triangle, w.triangle) << px << " " << py << " " << s;
+                    ASSERT_EQ(got.depth, w.depth) << px << " " << py << " " << s;
+                }
+        EXPECT_GT(outside, 64 * 8 * samples); // rows above and below the triangles, at least
+    }
 }
 
 TEST(Rasterize, SetupRejectsZeroAreaAndOffscreen) {

@@ -1,6 +1,7 @@
 #include "raster/rasterize.h"
 
 #include <algorithm>
+#include <array>
 #include <experimental/simd>
 
 namespace illum {
@@ -194,6 +195,7 @@ void rasterizePixel(const ScreenTriangle& t, std::uint32_t id,
     const int x = t.minX, y = t.minY;
     if (x < tile.x0 || x >= tile.x1 || y < tile.y0 || y >= tile.y1)
         return;
+    tile.open(x, x, y, y);
     float weight[3];
     depthWeights(t, weight);
     VisibilitySample* out = &tile.samples[tile.index(x, y, 0)];
@@ -218,6 +220,7 @@ void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id,
     BoxInTile box;
     if (!boxInTile(t, tile, pattern, offsets, box))
         return;
+    tile.open(box.x0, box.x1, box.y0, box.y1);
     const int n = int(pattern.size());
     if (fitsInLanes(box))
         rasterizeInLanes<test, cutOut>(t, id, box, n, tile, counters, cutOuts);
@@ -227,16 +230,54 @@ void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id,
 
 } // namespace
 
-TileBuffer TileBuffer::of(const TileGrid& grid, int index, Viewport viewport, int samplesPerPixel) {
+TileBuffer::TileBuffer(int left, int top, int right, int bottom, int perPixel, bool kept)
+    : x0(left), y0(top), x1(right), y1(bottom), samplesPerPixel(perPixel) {
+    samples.resize(std::size_t(width()) * (y1 - y0) * samplesPerPixel); // unset
+    m_spans.assign(std::size_t(y1 - y0), kept ? RowSpan{x0, x1} : RowSpan{x0, x0});
+    if (kept)
+        std::fill(samples.begin(), samples.end(), kEmptySample);
+}
+
+TileBuffer::TileBuffer(int left, int top, int right, int bottom, int perPixel)
+    : TileBuffer(left, top, right, bottom, perPixel, true) {}
+
+namespace {
+
+// Tile `index` of `grid`'s pixels, clipped to `viewport`: x0, y0, x1, y1.
+std::array<int, 4> tileRect(const TileGrid& grid, int index, Viewport viewport) {
     const int tx = index % grid.columns, ty = index / grid.columns;
-    TileBuffer tile{tx * grid.tileSize,
-                    ty * grid.tileSize,
-                    std::min(viewport.width, (tx + 1) * grid.tileSize),
-                    std::min(viewport.height, (ty + 1) * grid.tileSize),
-                    samplesPerPixel,
-                    {}};
-    tile.samples.resize(std::size_t(tile.width()) * (tile.y1 - tile.y0) * samplesPerPixel);
-    return tile;
+    return {tx * grid.tileSize, ty * grid.tileSize,
+            std::min(viewport.width, (tx + 1) * grid.tileSize),
+            std::min(viewport.height, (ty + 1) * grid.tileSize)};
+}
+
+} // namespace
+
+TileBuffer TileBuffer::of(const TileGrid& grid, int index, Viewport viewport, int samplesPerPixel) {
+    const auto [left, top, right, bottom] = tileRect(grid, index, viewport);
+    return {left, top, right, bottom, samplesPerPixel, true};
+}
+
+TileBuffer TileBuffer::unopened(const TileGrid& grid, int index, Viewport viewport,
+                                int samplesPerPixel) {
+    const auto [left, top, right, bottom] = tileRect(grid, index, viewport);
+    return {left, top, right, bottom, samplesPerPixel, false};
+}
+
+void TileBuffer::widen(RowSpan& row, int y, int first, int end) {
+    auto clear = [&](int from, int to) {
+        std::fill(samples.begin() + std::ptrdiff_t(index(from, y, 0)),
+                  samples.begin() + std::ptrdiff_t(index(to, y, 0)), kEmptySample);
+    };
+    if (row.first >= row.end) { // empty
+        clear(first, end);
+        row = {first, end};
+        return;
+    }
+    if (first < row.first)
+        clear(first, row.first), row.first = first;
+    if (end > row.end)
+        clear(row.end, end), row.end = end;
 }
 
 void rasterizeTile(const BinnedTriangles& binned, int tileIndex,

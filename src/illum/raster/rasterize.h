@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/unset_allocator.h"
 #include "raster/assemble.h"
 #include "raster/sample_pattern.h"
 #include "scene/cut_out.h"
@@ -18,24 +19,59 @@ inline constexpr std::uint32_t kNoTriangle = std::numeric_limits<std::uint32_t>:
 
 /// One sample of the visibility buffer. depth is 1/w: larger is nearer, 0 is the far end.
 struct VisibilitySample {
-    float depth = 0;
-    std::uint32_t triangle = kNoTriangle;
+    float depth;
+    std::uint32_t triangle;
+};
+
+/// A sample no triangle covers.
+inline constexpr VisibilitySample kEmptySample{0, kNoTriangle};
+
+/// Pixels [first, end) of one row.
+struct RowSpan {
+    int first, end;
+    bool holds(int x) const { return x >= first && x < end; }
 };
 
 /// A tile's pixels [x0, x1) x [y0, y1) and their samples, sample s of pixel (x, y) at
-/// ((y - y0) * width + (x - x0)) * samplesPerPixel + s.
-struct TileBuffer {
+/// ((y - y0) * width + (x - x0)) * samplesPerPixel + s. Only the samples of a row's span (`span`)
+/// are kept in `samples`: every sample outside it is empty, kEmptySample, and its memory unset.
+/// The rasteriser widens a row's span, clearing the samples it takes in, before it draws there,
+/// so a tile's untouched pixels are never cleared and a reader may skip them.
+class TileBuffer {
+public:
     int x0, y0, x1, y1;
     int samplesPerPixel;
-    std::vector<VisibilitySample> samples;
+    std::vector<VisibilitySample, UnsetAllocator<VisibilitySample>> samples;
 
-    /// Tile `index` of `grid` over `viewport`, every sample empty (no triangle, depth 0).
+    /// Pixels [x0, x1) x [y0, y1), every sample kEmptySample and kept (each span its whole row).
+    TileBuffer(int x0, int y0, int x1, int y1, int samplesPerPixel);
+    /// Tile `index` of `grid` over `viewport`, every sample kEmptySample and kept.
     static TileBuffer of(const TileGrid& grid, int index, Viewport viewport, int samplesPerPixel);
+    /// Tile `index` of `grid` over `viewport`, every span empty: nothing written yet.
+    static TileBuffer unopened(const TileGrid& grid, int index, Viewport viewport,
+                               int samplesPerPixel);
 
     int width() const { return x1 - x0; }
     std::size_t index(int x, int y, int s) const {
         return (std::size_t(y - y0) * width() + (x - x0)) * samplesPerPixel + s;
     }
+    /// The pixels of row y whose samples `samples` keeps.
+    RowSpan span(int y) const { return m_spans[std::size_t(y - y0)]; }
+    /// Widens the spans of rows [top, bottom] to take in pixels [left, right] (inclusive, inside
+    /// the tile), each sample newly taken in set to kEmptySample.
+    void open(int left, int right, int top, int bottom) {
+        for (int y = top; y <= bottom; ++y) {
+            RowSpan& row = m_spans[std::size_t(y - y0)];
+            if (row.first <= left && right < row.end)
+                continue;
+            widen(row, y, left, right + 1);
+        }
+    }
+
+private:
+    std::vector<RowSpan> m_spans;
+    TileBuffer(int x0, int y0, int x1, int y1, int samplesPerPixel, bool kept);
+    void widen(RowSpan& row, int y, int first, int end);
 };
 
 struct RasterCounters {

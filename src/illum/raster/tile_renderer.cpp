@@ -32,7 +32,7 @@ void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid,
         options.progress->expect(grid.count());
     parallelFor(grid.count(), threadCount(options), [&](int index) {
         TileBuffer tile =
-            TileBuffer::of(grid, index, {options.width, options.height}, int(pattern.size()));
+            TileBuffer::unopened(grid, index, {options.width, options.height}, int(pattern.size()));
         rasterizeTile(binned, index, pattern, tile, counters[index], cutOuts);
         resolve(tile, index);
         if (options.progress)

@@ -41,8 +41,8 @@ concept SampleShader = requires(const S& shader, const SurfaceHit& hit, float zE
 };
 
 /// Rasterises every tile of `grid` in parallel, the holes of `cutOuts` (null: none) left open,
-/// and calls
-/// `resolve` on each finished tile's visibility buffer with the tile's index, on the thread that
+/// and calls `resolve` on each finished tile's visibility buffer (its samples kept only in its
+/// rows' spans, the pixels triangles' boxes reached) with the tile's index, on the thread that
 /// drew it; counts fragments into `stats`.
 void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid,
                     const std::vector<SampleOffset>& pattern, const CutOuts* cutOuts,
@@ -151,20 +151,29 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
             bool inLanes = false;
             std::size_t slot = 0;
             for (int y = tile.y0; y < tile.y1; ++y) {
+                // Outside the row's span no triangle was drawn: its samples are empty, unread.
+                const RowSpan span = tile.span(y);
                 for (int x = tile.x0; x < tile.x1; ++x) {
-                    if (direct && tile.samples[slot].triangle == kNoTriangle) {
+                    if (direct && (!span.holds(x) || tile.samples[slot].triangle == kNoTriangle)) {
                         // A run of background pixels, written at once.
                         int end = x + 1;
-                        while (end < tile.x1 &&
-                               tile.samples[slot + std::size_t(end - x)].triangle == kNoTriangle)
-                            ++end;
+                        while (end < tile.x1) {
+                            if (!span.holds(end))
+                                end = end < span.first ? span.first : tile.x1;
+                            else if (tile.samples[slot + std::size_t(end - x)].triangle ==
+                                     kNoTriangle)
+                                ++end;
+                            else
+                                break;
+                        }
                         frame.fill(frame.index(x, y), std::size_t(end - x), background);
                         slot += std::size_t(end - x);
                         x = end - 1;
                         continue;
                     }
+                    const bool drawn = span.holds(x);
                     for (int s = 0; s < n; ++s, ++slot) {
-                        const VisibilitySample& sample = tile.samples[slot];
+                        const VisibilitySample& sample = drawn ? tile.samples[slot] : kEmptySample;
                         if (sample.triangle == kNoTriangle) {
                             colours[slot] = options.background; // (direct: a run, above)
                             continue;
