@@ -105,6 +105,11 @@ TEST_P(RenderMemory, EstimateBoundsWhatEveryAlgorithmAllocates) {
             EXPECT_GE(estimate, peak) << figures;
             // Measured: 1.0 to 2.7 times the peak; 4 leaves room for the algorithms to change.
             EXPECT_LE(estimate, 4 * peak + double(1 << 20)) << figures;
+            // render() checks the limit against the bound from the meshes' boxes first, and
+            // counts the bin entries only where the bound does not fit: the bound must never be
+            // below the count, or a render the limit refused would pass.
+            EXPECT_GE(double(estimateRenderBytes(scene, options, false, BinEntries::Bounded)),
+                      estimate);
         }
     }
 }

@@ -82,14 +82,19 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
     if (scene.triangleCount() > limits.maxTriangles)
         throw UsageError("the scene has more than " + std::to_string(limits.maxTriangles) +
                          " triangles; raise the limit with --max-triangles");
-    // The scene's meshes stay while it renders: the limit is on both together.
-    std::uint64_t bytes = estimateRenderBytes(scene, options, streamed);
+    // The scene's meshes stay while it renders: the limit is on both together. The bound first,
+    // from the meshes' boxes: where it fits, so does the estimate, which projects every vertex.
+    std::uint64_t meshes = 0;
     for (const Mesh& mesh : scene.meshes)
-        bytes += sizeOf(mesh).bytes();
-    if (bytes > limits.maxMemoryBytes)
-        throw UsageError("the render would take about " + std::to_string(bytes / kMiB + 1) +
-                         " MiB, more than the limit of " + formatBytes(limits.maxMemoryBytes) +
-                         "; raise it with --max-memory");
+        meshes += sizeOf(mesh).bytes();
+    if (estimateRenderBytes(scene, options, streamed, BinEntries::Bounded) + meshes >
+        limits.maxMemoryBytes) {
+        const std::uint64_t bytes = estimateRenderBytes(scene, options, streamed) + meshes;
+        if (bytes > limits.maxMemoryBytes)
+            throw UsageError("the render would take about " + std::to_string(bytes / kMiB + 1) +
+                             " MiB, more than the limit of " + formatBytes(limits.maxMemoryBytes) +
+                             "; raise it with --max-memory");
+    }
 }
 
 // The scan-line algorithm streams rows into the file. Into a PNG, toned: normalize needs the

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "core/parallel.h"
@@ -97,12 +98,63 @@ std::uint64_t tilesTouched(const ClipTriangle& triangle, Viewport viewport,
     return tiles;
 }
 
+// An upper bound on binEntries() for one mesh, from its box alone, or nullopt where the box does
+// not lie inside the near and far planes and the guard band (by a margin). Each vertex's clip
+// position c~ = M p, computed in float, is within s_i = 1e-5 sum_j |M_ij| max|p_j| of the exact
+// M p (float's rounding of a 4-term sum is below 4 x 2^-24 of that), which lies in the hull of
+// the box corners' exact clip positions. So where every corner is inside by s, every vertex's
+// clip code is inside (no triangle is clipped), and its x~ / w~ is within (s_x + guard s_w) /
+// (w - s_w) of the corners' range of x / w (perspective maps a hull onto the hull of the
+// corners' projections): each triangle's tiles are at most those of that widened range.
+std::optional<std::uint64_t> boundedBinEntries(const Mesh& mesh, const Matrix4& clipFromWorld,
+                                               Viewport viewport, const DepthPlanes& depth) {
+    Bounds box;
+    for (const Point3& p : mesh.positions)
+        box.grow(p);
+    if (box.empty())
+        return 0;
+    const glm::dmat4 m(clipFromWorld);
+    const glm::dvec4 largest(glm::max(glm::abs(glm::dvec3(box.lo)), glm::abs(glm::dvec3(box.hi))),
+                             1);
+    glm::dvec4 slack;
+    for (int i = 0; i < 4; ++i)
+        slack[i] = 1e-5 * (std::abs(m[0][i]) * largest.x + std::abs(m[1][i]) * largest.y +
+                           std::abs(m[2][i]) * largest.z + std::abs(m[3][i]) * largest.w);
+    // fl(guard w~ + x~) rounds guard w~ down by at most a relative 2^-24.
+    const double guard = guardBand(viewport) * (1 - 1e-6);
+    double lowX = 1e300, highX = -1e300, lowY = 1e300, highY = -1e300, nearestW = 1e300;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 p(corner & 1 ? box.hi.x : box.lo.x, corner & 2 ? box.hi.y : box.lo.y,
+                           corner & 4 ? box.hi.z : box.lo.z);
+        const glm::dvec4 c = m * glm::dvec4(p, 1);
+        const double w = c.w - slack.w; // the least w~ of a vertex near this corner
+        const bool inDepth = depth.onW ? w >= depth.near && c.w + slack.w <= depth.far
+                                       : std::abs(c.z) + slack.z <= w;
+        if (!inDepth || w <= 0 || std::abs(c.x) + slack.x > guard * w ||
+            std::abs(c.y) + slack.y > guard * w)
+            return std::nullopt;
+        lowX = std::min(lowX, c.x / c.w), highX = std::max(highX, c.x / c.w);
+        lowY = std::min(lowY, c.y / c.w), highY = std::max(highY, c.y / c.w);
+        nearestW = std::min(nearestW, w);
+    }
+    // NDC to pixels as ScreenBox::add, one pixel wider for its rounding in double.
+    const double widenX = (slack.x + guard * slack.w) / nearestW * 0.5 * viewport.width + 1;
+    const double widenY = (slack.y + guard * slack.w) / nearestW * 0.5 * viewport.height + 1;
+    ScreenBox bound;
+    bound.minX = (lowX * 0.5 + 0.5) * viewport.width - widenX;
+    bound.maxX = (highX * 0.5 + 0.5) * viewport.width + widenX;
+    bound.minY = (0.5 - highY * 0.5) * viewport.height - widenY;
+    bound.maxY = (0.5 - lowY * 0.5) * viewport.height + widenY;
+    return mesh.triangles.size() * bound.tiles(viewport);
+}
+
 // The bin entries of a view (the camera's, a shadow map's): each triangle projected as assembly
 // will, without setting it up or keeping anything. Each vertex is projected once; a triangle
 // that needs clipping is clipped as assembly would. Vertices and triangles are taken in chunks
 // over `threads` threads, each chunk counting its own; their sum does not depend on the count.
+// Bounded: a mesh whose box boundedBinEntries() bounds counts that bound instead.
 std::uint64_t binEntries(const Scene& scene, const Matrix4& clipFromWorld, Viewport viewport,
-                         const DepthPlanes& depth, int threads) {
+                         const DepthPlanes& depth, int threads, BinEntries counting) {
     constexpr std::size_t kChunk = 16384;
     auto chunksOf = [](std::size_t n) { return int((n + kChunk - 1) / kChunk); };
     const float guard = guardBand(viewport);
@@ -112,6 +164,11 @@ std::uint64_t binEntries(const Scene& scene, const Matrix4& clipFromWorld, Viewp
     std::vector<std::uint64_t> entries; // per chunk of triangles
     std::uint64_t total = 0;
     for (const Mesh& mesh : scene.meshes) {
+        if (counting == BinEntries::Bounded)
+            if (const auto bound = boundedBinEntries(mesh, clipFromWorld, viewport, depth)) {
+                total += *bound;
+                continue;
+            }
         const std::size_t n = mesh.positions.size();
         clip.resize(n), codes.resize(n), boxes.assign(n, ScreenBox{});
         parallelFor(chunksOf(n), threads, [&, viewport, guard](int c) {
@@ -156,9 +213,10 @@ std::uint64_t binEntries(const Scene& scene, const Matrix4& clipFromWorld, Viewp
     return total;
 }
 
-std::uint64_t cameraBinEntries(const Scene& scene, const RenderOptions& options) {
+std::uint64_t cameraBinEntries(const Scene& scene, const RenderOptions& options,
+                               BinEntries counting) {
     return binEntries(scene, clipFromWorld(scene, options), {options.width, options.height},
-                      cameraPlanes(scene), threadCount(options));
+                      cameraPlanes(scene), threadCount(options), counting);
 }
 
 // raster/vertex + raster/assemble + raster/tile_renderer: clip-space vertices and, per vertex,
@@ -178,7 +236,7 @@ std::uint64_t rasterBytes(const Counts& c, std::uint64_t binEntries, std::uint64
 // with the rasteriser, at one sample per texel, from the views the maps will be drawn from
 // (each triangle binned as that pass will bin it: a floor under a point light covers a face).
 std::uint64_t shadowMapBytes(const Scene& scene, const RenderOptions& options, const Counts& c,
-                             std::uint64_t threads) {
+                             std::uint64_t threads, BinEntries counting) {
     const Bounds bounds = scene.bounds();
     const float aspect = float(options.width) / float(options.height);
     std::uint64_t maps = 0, largestPass = 0;
@@ -192,7 +250,7 @@ std::uint64_t shadowMapBytes(const Scene& scene, const RenderOptions& options, c
             largestPass =
                 std::max(largestPass, rasterBytes(c,
                                                   binEntries(scene, view.clipFromWorld(), viewport,
-                                                             view.depth, int(threads)),
+                                                             view.depth, int(threads), counting),
                                                   side, side, 1, threads));
         }
     }
@@ -201,7 +259,8 @@ std::uint64_t shadowMapBytes(const Scene& scene, const RenderOptions& options, c
 
 } // namespace
 
-std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& options, bool streamed) {
+std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& options, bool streamed,
+                                  BinEntries counting) {
     const Counts c = countsOf(scene);
     const std::uint64_t width = std::uint64_t(options.width),
                         height = std::uint64_t(options.height);
@@ -215,7 +274,7 @@ std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& optio
         if (scene.materials[std::size_t(mesh.material)].maps.bumpy())
             bytes += mesh.positions.size() * sizeof(SurfaceDerivatives);
     if (options.shadows == Shadows::Map)
-        bytes += shadowMapBytes(scene, options, c, threads);
+        bytes += shadowMapBytes(scene, options, c, threads, counting);
     if (tracesSecondaryRays(scene, options) && options.hsr != Hsr::Raycast) // it shares its own
         bytes += c.triangles * kBvhBytesPerTriangle;
 
@@ -228,8 +287,8 @@ std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& optio
     }
     switch (options.hsr) {
     case Hsr::ZBuffer:
-        bytes += image +
-                 rasterBytes(c, cameraBinEntries(scene, options), width, height, samples, threads);
+        bytes += image + rasterBytes(c, cameraBinEntries(scene, options, counting), width, height,
+                                     samples, threads);
         break;
     case Hsr::Painter:
     case Hsr::PainterNaive:
@@ -237,7 +296,8 @@ std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& optio
         // limit leaves), then the same back end as the z-buffer, with a chunk more for the
         // triangles the sort leaves to the depth test.
         bytes += image + depthSortBytes(c.triangles) + tilesOf(width, height) * kTileListBytes +
-                 rasterBytes(c, cameraBinEntries(scene, options), width, height, samples, threads);
+                 rasterBytes(c, cameraBinEntries(scene, options, counting), width, height, samples,
+                             threads);
         break;
     case Hsr::Scanline:
         // hsr/scanline: clip-space vertices, the edge table, and rows one sample high; the

@@ -11,10 +11,16 @@
 
 namespace illum {
 
+/// How the estimate counts the z-buffer's bin entries (a triangle's index in each tile it
+/// touches): each triangle projected as assembly will (Counted), or at most the tiles its mesh's
+/// box covers (Bounded: no pass over the vertices but the box's, never fewer than Counted, and
+/// Counted for a mesh whose box reaches the near or far plane or the guard band).
+enum class BinEntries { Counted, Bounded };
+
 /// The peak heap bytes of rendering `scene` with `options`: the image (unless `streamed`, as
 /// renderToFile runs the scan-line algorithm), the algorithm's buffers and per-triangle data,
 /// and shadow maps or the shadow rays' BVH.
 std::uint64_t estimateRenderBytes(const Scene& scene, const RenderOptions& options,
-                                  bool streamed = false);
+                                  bool streamed = false, BinEntries counting = BinEntries::Counted);
 
 } // namespace illum
