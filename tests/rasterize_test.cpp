@@ -55,11 +55,9 @@ std::vector<ScreenTriangle> tilingMesh(Viewport viewport, int cells, unsigned se
 BinnedTriangles oneTile(const std::vector<ScreenTriangle>& triangles) {
     BinnedTriangles binned;
     BinnedTriangles::Chunk& chunk = binned.chunks.emplace_back();
-    chunk.tiles.resize(1);
-    for (std::size_t i = 0; i < triangles.size(); ++i) {
-        chunk.tiles[0].push_back(std::uint16_t(i));
-        chunk.triangles.push_back(triangles[i]);
-    }
+    for (const ScreenTriangle& t : triangles)
+        chunk.triangles.push_back(t);
+    chunk.tiles = TileLists(std::vector<TileBox>(triangles.size(), {0, 0, 0, 0}), 1, 1);
     return binned;
 }
 

@@ -48,6 +48,7 @@ add_library(illum
     raster/rasterize.cpp
     raster/sample_pattern.cpp
     raster/setup.cpp
+    raster/tile_lists.cpp
     raster/tile_renderer.cpp
     raster/vertex.cpp
     gi/brdf.cpp

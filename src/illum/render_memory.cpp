@@ -24,9 +24,13 @@ namespace {
 // Where a stage keeps a private type (the scan-line's edge table, the BVH's nodes, the
 // painter's sorter), the figure was measured with tests/heap_counter and rounded up.
 constexpr std::uint64_t kChunkTriangles = 8192; // raster/assemble.cpp's chunk
-constexpr std::uint64_t kTileListBytes =
-    24 + 16; // a std::vector per tile per chunk, and its heap block
-// A bin entry is a 16-bit index in a tile's list, which grows by doubling: at most 4 bytes.
+// Per tile per chunk, where its list starts in the chunk's array (raster/tile_lists.h): 4 bytes,
+// counted at the 40 of the std::vector and heap block each tile once had, so that the limit still
+// refuses what it refused. (A chunk's tile boxes, 8 bytes a triangle while it is assembled, fall
+// within the second screen triangle rasterBytes counts for each.)
+constexpr std::uint64_t kTileListBytes = 24 + 16;
+// A bin entry is a 16-bit index in its chunk's array; counted at the 4 bytes it took while the
+// lists grew by doubling.
 constexpr std::uint64_t kBinEntryBytes = 2 * 2;
 // The BVH: packs of four triangles (160 bytes: 40 a triangle), its 4- or 8-wide nodes, and at
 // the build's peak its 40-byte references and binary nodes; measured 139 to 140 bytes a

@@ -13,14 +13,25 @@ namespace {
 constexpr std::size_t kChunk = 8192;
 static_assert(kChunk * (kMaxClippedVertices - 2) <= 0x10000);
 
-using Chunk = BinnedTriangles::Chunk;
+// A chunk while it is assembled: its triangles so far, and each one's box of tiles, from which
+// its tile lists are made once all are set up.
+struct Chunk {
+    BinnedTriangles::Chunk& binned;
+    std::vector<TileBox> boxes;
+};
 
-void bin(Chunk& chunk, const ScreenTriangle& t, const TileGrid& grid) {
-    auto index = std::uint16_t(chunk.triangles.size());
-    chunk.triangles.push_back(t);
-    for (int ty = t.minY / grid.tileSize; ty <= t.maxY / grid.tileSize; ++ty)
-        for (int tx = t.minX / grid.tileSize; tx <= t.maxX / grid.tileSize; ++tx)
-            chunk.tiles[std::size_t(ty) * grid.columns + tx].push_back(index);
+// Sets up a triangle in the chunk's next slot and, unless setup drops it, keeps it there and
+// notes the tiles its pixel box touches.
+bool setUpInChunk(Chunk& chunk, const ScreenVertex (&corners)[3], const glm::vec3 (&bary)[3],
+                  Viewport viewport, std::int32_t mesh, std::uint32_t triangle, SampleBox samples,
+                  const TileGrid& grid) {
+    ScreenTriangle& t = chunk.binned.triangles.next();
+    if (!setupTriangle(t, corners, bary, viewport, mesh, triangle, samples))
+        return false;
+    chunk.binned.triangles.keep();
+    chunk.boxes.push_back({std::uint16_t(grid.tileOf(t.minX)), std::uint16_t(grid.tileOf(t.minY)),
+                           std::uint16_t(grid.tileOf(t.maxX)), std::uint16_t(grid.tileOf(t.maxY))});
+    return true;
 }
 
 // What every triangle of one assembly is set up and binned against.
@@ -37,36 +48,36 @@ struct Assembly {
         const auto& v = t.corners;
         if (outcode(v[0].position, depth) & outcode(v[1].position, depth) &
             outcode(v[2].position, depth)) {
-            ++chunk.culled;
+            ++chunk.binned.culled;
             return;
         }
         bool drawn = false;
         auto emit = [&](const ClipVertex& a, const ClipVertex& b, const ClipVertex& c) {
-            if (auto screen = setupTriangle(a, b, c, viewport, t.mesh, t.triangle, key, samples)) {
-                bin(chunk, *screen, grid);
-                drawn = true;
-            }
+            const ScreenVertex corners[3] = {projectVertex(a.position, viewport, key),
+                                             projectVertex(b.position, viewport, key),
+                                             projectVertex(c.position, viewport, key)};
+            const glm::vec3 bary[3] = {a.bary, b.bary, c.bary};
+            drawn |=
+                setUpInChunk(chunk, corners, bary, viewport, t.mesh, t.triangle, samples, grid);
         };
         if (!needsClipping(v[0].position, v[1].position, v[2].position, guard, depth)) {
             emit(v[0], v[1], v[2]);
         } else {
-            ++chunk.clipped;
+            ++chunk.binned.clipped;
             ClippedPolygon polygon;
             int n = clipTriangle(v, guard, depth, polygon);
             for (int k = 1; k + 1 < n; ++k)
                 emit(polygon[0], polygon[k], polygon[k + 1]);
         }
-        chunk.culled += !drawn;
+        chunk.binned.culled += !drawn;
     }
 
     // Sets up and bins a whole triangle that needs no clipping, its corners projected already.
     void setUpAndBin(Chunk& chunk, const ScreenVertex (&corners)[3], std::int32_t mesh,
                      std::uint32_t triangle) const {
         static const glm::vec3 kCorners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-        if (auto screen = setupTriangle(corners, kCorners, viewport, mesh, triangle, samples))
-            bin(chunk, *screen, grid);
-        else
-            ++chunk.culled;
+        if (!setUpInChunk(chunk, corners, kCorners, viewport, mesh, triangle, samples, grid))
+            ++chunk.binned.culled;
     }
 };
 
@@ -78,14 +89,15 @@ BinnedTriangles assemble(std::size_t count, Draw draw, const TileGrid& grid, int
     out.chunks.resize((count + kChunk - 1) / kChunk);
     const auto pool = std::make_shared<TrianglePool>(count);
     parallelFor(int(out.chunks.size()), threads, [&](int c) {
-        Chunk& chunk = out.chunks[c];
-        chunk.tiles.resize(grid.count());
+        Chunk chunk{out.chunks[c], {}};
         const std::size_t first = std::size_t(c) * kChunk, end = std::min(count, first + kChunk);
-        chunk.triangles = ChunkTriangles(pool, pool->slots + first, end - first);
+        chunk.binned.triangles = ChunkTriangles(pool, pool->slots + first, end - first);
+        chunk.boxes.reserve(end - first);
         for (std::size_t i = first; i < end; ++i)
             draw(chunk, i);
+        chunk.binned.tiles = TileLists(chunk.boxes, grid.count(), grid.columns);
     });
-    for (const Chunk& chunk : out.chunks) {
+    for (const BinnedTriangles::Chunk& chunk : out.chunks) {
         stats.trianglesClipped += chunk.clipped;
         stats.trianglesCulled += chunk.culled;
         stats.trianglesRasterized += std::int64_t(chunk.triangles.size());
@@ -161,7 +173,7 @@ BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vec
         const unsigned a = mesh.codes[corners[0]], b = mesh.codes[corners[1]],
                        c = mesh.codes[corners[2]];
         if (outsideView(a, b, c)) {
-            ++chunk.culled;
+            ++chunk.binned.culled;
         } else if (!needsClipping(a, b, c)) {
             const ScreenVertex screen[3] = {mesh.screen[corners[0]], mesh.screen[corners[1]],
                                             mesh.screen[corners[2]]};

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <array>
+#include <bit>
+#include <cassert>
 #include <cstdint>
 #include <vector>
 
@@ -11,17 +13,25 @@
 #include "raster/chunk_triangles.h"
 #include "raster/clip.h"
 #include "raster/setup.h"
+#include "raster/tile_lists.h"
 #include "scene/scene.h"
 
 namespace illum {
 
-/// The screen cut into square tiles, row-major.
+/// The screen cut into square tiles, row-major; their side a power of two.
 struct TileGrid {
     int tileSize, columns, rows;
     TileGrid(Viewport viewport, int size)
         : tileSize(size), columns((viewport.width + size - 1) / size),
-          rows((viewport.height + size - 1) / size) {}
+          rows((viewport.height + size - 1) / size), m_shift(std::countr_zero(unsigned(size))) {
+        assert(std::has_single_bit(unsigned(size)));
+    }
     int count() const { return columns * rows; }
+    /// The column (or row) of tiles holding pixel column (or row) `pixel` >= 0.
+    int tileOf(int pixel) const { return pixel >> m_shift; }
+
+private:
+    int m_shift; // log2(tileSize)
 };
 
 /// Nearer: a sample takes a triangle only if it is strictly nearer (the z-buffer; of two at equal
@@ -34,7 +44,7 @@ enum class DepthTest { Nearer, Always };
 struct BinnedTriangles {
     struct Chunk {
         ChunkTriangles triangles;
-        std::vector<std::vector<std::uint16_t>> tiles; // per tile, indices into triangles
+        TileLists tiles; // per tile, indices into triangles
         std::int64_t clipped = 0, culled = 0;
         DepthTest test = DepthTest::Nearer; // how its triangles take samples
     };

@@ -37,12 +37,19 @@ public:
     ChunkTriangles& operator=(ChunkTriangles&&) = default;
 
     void push_back(const ScreenTriangle& t) {
-        if (m_size < m_capacity)
-            std::construct_at(m_slice + m_size, t);
-        else
-            m_rest.push_back(t);
-        ++m_size;
+        next() = t;
+        keep();
     }
+    /// Where the next triangle goes, for setup to write it in place; it is one of the chunk's
+    /// only once kept. Until then a second next() gives the same place.
+    ScreenTriangle& next() {
+        if (m_size < m_capacity)
+            return *::new (static_cast<void*>(m_slice + m_size)) ScreenTriangle; // not zeroed
+        if (m_rest.size() == m_size - m_capacity)
+            m_rest.emplace_back();
+        return m_rest.back();
+    }
+    void keep() { ++m_size; }
     /// Triangle i < size(); past it, the slice's slots were never written (asserted where
     /// NDEBUG is not defined: Debug builds; Release and the sanitizer build define it).
     const ScreenTriangle& operator[](std::size_t i) const {

@@ -82,6 +82,14 @@ std::optional<ScreenTriangle> setupTriangle(const ScreenVertex (&corners)[3],
                                             std::int32_t mesh, std::uint32_t triangle,
                                             SampleBox samples) {
     ScreenTriangle t{};
+    if (!setupTriangle(t, corners, bary, viewport, mesh, triangle, samples))
+        return std::nullopt;
+    return t;
+}
+
+bool setupTriangle(ScreenTriangle& t, const ScreenVertex (&corners)[3], const glm::vec3 (&bary)[3],
+                   Viewport viewport, std::int32_t mesh, std::uint32_t triangle,
+                   SampleBox samples) {
     for (int i = 0; i < 3; ++i) {
         t.x[i] = corners[i].x;
         t.y[i] = corners[i].y;
@@ -91,7 +99,7 @@ std::optional<ScreenTriangle> setupTriangle(const ScreenVertex (&corners)[3],
     }
     t.area2 = t.edge(0, t.x[0], t.y[0]);
     if (t.area2 == 0)
-        return std::nullopt;
+        return false;
     // Counter-clockwise in NDC (y up) is negative area with y down.
     t.frontFacing = t.area2 < 0;
     if (t.area2 < 0) {
@@ -123,13 +131,13 @@ std::optional<ScreenTriangle> setupTriangle(const ScreenVertex (&corners)[3],
     t.maxX = std::min(viewport.width - 1, lastPixel(maxX, samples.minX));
     t.maxY = std::min(viewport.height - 1, lastPixel(maxY, samples.minY));
     if (t.minX > t.maxX || t.minY > t.maxY)
-        return std::nullopt;
+        return false;
     if (samples.minX == samples.maxX && samples.minY == samples.maxY &&
         !coverSampleOfSmallBox(t, samples))
-        return std::nullopt;
+        return false;
     t.mesh = mesh;
     t.triangle = triangle;
-    return t;
+    return true;
 }
 
 std::optional<ScreenTriangle> setupTriangle(const ClipVertex& a, const ClipVertex& b,

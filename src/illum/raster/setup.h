@@ -73,6 +73,12 @@ std::optional<ScreenTriangle> setupTriangle(const ScreenVertex (&corners)[3],
                                             std::int32_t mesh, std::uint32_t triangle,
                                             SampleBox samples = {});
 
+/// The same, written into `t` (assembly's slot for it); false where that gives nullopt, `t`
+/// then partly written.
+bool setupTriangle(ScreenTriangle& t, const ScreenVertex (&corners)[3], const glm::vec3 (&bary)[3],
+                   Viewport viewport, std::int32_t mesh, std::uint32_t triangle,
+                   SampleBox samples = {});
+
 /// Projects, snaps and sets up a triangle; nullopt if it covers no sample centre's grid cell.
 std::optional<ScreenTriangle> setupTriangle(const ClipVertex& a, const ClipVertex& b,
                                             const ClipVertex& c, Viewport viewport,
