@@ -219,6 +219,20 @@ TEST(RenderPasses, PngsBesideTheBeautyWhichIsUnchanged) {
     EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 5);
 }
 
+TEST(RenderPasses, APassImageNeverOverwritesTheScenesInputs) {
+    test::TempDir dir;
+    // The scene file is named as -o out.png's diffuse pass would be.
+    const std::string scenePath = dir.write("out.diffuse.png", kScene);
+    SceneFile file = loadScene(scenePath);
+    file.options.width = file.options.height = 8;
+    file.options.passes = {{PassKind::Depth}, {PassKind::Diffuse}};
+    Stats stats;
+    EXPECT_THROW(renderToFile(file.scene, file.options, (dir / "out.png").string(), stats),
+                 UsageError);
+    EXPECT_EQ(test::readFile(scenePath), kScene);
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+}
+
 TEST(RenderPasses, OneMultiLayerExrReadBackWithOpenExr) {
     test::TempDir dir;
     SceneFile file = test::sceneFileFromJson(kScene);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 
@@ -364,11 +365,25 @@ void writeExr(const PassRender& render, const RenderOptions& options, ExrWriter&
     writer.commit();
 }
 
+// A pass's image is named after the output: it must not land on a file the scene was read from
+// (a texture named brick.normal.png, the scene itself), which the output's own check misses.
+void checkNotAnInput(const Scene& scene, const std::string& path) {
+    std::error_code error;
+    for (const std::string& input : scene.inputs)
+        if (std::filesystem::equivalent(input, path, error))
+            throw UsageError("the pass image " + excerpt(path, kQuotedPath) +
+                             " is one of the scene's inputs (" + excerpt(input, kQuotedPath) +
+                             "); give -o another name");
+}
+
 } // namespace
 
 void renderPassesToFile(const Scene& scene, const RenderOptions& options, const std::string& output,
                         Stats& stats, const Limits& limits) {
     const std::vector<Pass> passes = expandPasses(scene, options);
+    if (formatOf(output) == ImageFormat::Png)
+        for (const Pass& pass : passes)
+            checkNotAnInput(scene, passPath(output, pass));
     // Every file opened before the render, so that one that cannot be written stops it at once.
     if (formatOf(output) == ImageFormat::Exr) {
         std::vector<std::string> channels = {"R", "G", "B"};
