@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "render_passes.h"
 #include "report/explain.h"
 #include "test_util.h"
 
@@ -109,6 +110,43 @@ TEST(Explain, APhongPixelByHand) {
               std::string::npos);
     EXPECT_NE(explanationJson(file.scene, e).find("\"rgb8\""), std::string::npos);
     EXPECT_THROW(explain(file.scene, file.options, {{8, 0}}, stats), UsageError);
+}
+
+TEST(Explain, AnAreaLightsSIsTheShadowPassWithoutShadowsAndWithRays) {
+    // A rectangle light of 4 points over a floor, a card between them: S is the mean of the
+    // points' answers, 1 where nothing is asked, as the shadow pass holds it. (Soft shadow
+    // maps shade the light as a whole, a path of their own.)
+    SceneFile file = test::sceneFileFromJson(R"({
+      "image": { "width": 12, "height": 10 },
+      "camera": { "eye": [0, 3, 3], "target": [0, 0, 0], "fov": 50 },
+      "materials": { "m": { "color": [0.8, 0.8, 0.8], "kd": 0.8, "ks": 0 } },
+      "lights": [ { "type": "area", "position": [0, 2, 0], "u": [0.6, 0, 0], "v": [0, 0, 0.6],
+                    "color": [4, 4, 4], "samples": 4 } ],
+      "objects": [ { "plane": { "size": 4 }, "material": "m" },
+                   { "plane": { "size": 0.5 }, "material": "m", "translate": [0.2, 1, 0] } ]
+    })");
+    for (Shadows shadows : {Shadows::None, Shadows::Ray}) {
+        SCOPED_TRACE(nameOf(kShadowNames, shadows));
+        RenderOptions options = file.options;
+        options.shadows = shadows;
+        options.passes = {{PassKind::Shadow, 0}};
+        Stats stats;
+        const Image pass = renderPasses(file.scene, options, stats).passes.at(0).image;
+        std::vector<std::pair<int, int>> pixels;
+        for (int y = 0; y < 10; ++y)
+            for (int x = 0; x < 12; ++x)
+                pixels.push_back({x, y});
+        int partly = 0;
+        for (const PixelExplanation& p : explain(file.scene, options, pixels, stats).pixels) {
+            const SampleExplanation& s = p.samples.at(0);
+            if (!s.hit || s.points.empty() || s.points[0].lights.empty())
+                continue;
+            const float S = s.points[0].lights[0].visibility.r;
+            EXPECT_FLOAT_EQ(S, pass.at(p.x, p.y).r) << p.x << ", " << p.y;
+            partly += S > 0 && S < 1;
+        }
+        EXPECT_EQ(partly > 0, shadows == Shadows::Ray);
+    }
 }
 
 } // namespace

@@ -35,6 +35,10 @@ public:
         return of(s, weight * diffuse, specular ? weight * *specular : Colour(0));
     }
     static void add(Share& into, const Share& share) {
+        if (into.points == 0) { // the light's first point
+            into = share;
+            return;
+        }
         const Colour seen = into.visibility + share.visibility;
         const int points = into.points + share.points;
         const Colour diffuse = into.diffuse + share.diffuse,
