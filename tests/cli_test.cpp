@@ -633,6 +633,16 @@ TEST_F(Cli, CompareVisionShowsOneRenderAsEachVisionSeesIt) {
         << r.err;
 }
 
+// A sheet whose every cell failed is written (each cell says why), but the status says so:
+// 2 where every failure was a limit, the input's fault.
+TEST_F(Cli, CompareFailsWhereEveryCellFailed) {
+    CliResult r = run("compare " + quote(m_scene) + " -o " + quote(m_output) +
+                      " --width 400 --height 400 --max-memory 1");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "illum: error: every cell of the sheet failed")) << r.err;
+    EXPECT_TRUE(fs::exists(m_output));
+}
+
 // A warning a render gives (here: Gouraud shading misses a spot's cone) reaches the user of
 // compare too, once, though every algorithm renders in a child process of its own.
 TEST_F(Cli, CompareSaysWhatTheRendersWarnedOfOnce) {

@@ -12,6 +12,26 @@ namespace illum::cli {
 
 namespace {
 
+// The sheet is written whatever failed, each failure in its cell; the status is 0 where some
+// cell holds a picture (the failures warned of), else 2 where every failure was the input's
+// (a limit refused it), 1 otherwise (a timeout, say).
+int sheetStatus(const std::vector<AlgorithmRun>& runs, const std::string& output) {
+    std::size_t failed = 0, inputs = 0;
+    for (const AlgorithmRun& run : runs) {
+        failed += !run.ok;
+        inputs += !run.ok && run.usersMistake;
+    }
+    if (failed < runs.size()) {
+        if (failed > 0)
+            printWarnings({std::to_string(failed) + " of " + std::to_string(runs.size()) +
+                           " cells of the sheet failed (above)"});
+        return 0;
+    }
+    std::fprintf(stderr, "illum: error: every cell of the sheet failed (above); %s shows why\n",
+                 excerpt(output, kQuotedPath).c_str());
+    return inputs == failed ? 2 : 1;
+}
+
 // compare --vision: one render (the scene's algorithm), as each vision in the list sees it.
 int compareVisions(const SceneFlags& flags, double timeout) {
     const auto [scene, options] = loadFor(flags, false);
@@ -75,7 +95,7 @@ int compareIllumination(const SceneFlags& flags, double timeout) {
     }
     printWarnings(warningsOf(runs));
     writeImage(giSheet(runs, methods), flags.output, options.display);
-    return 0;
+    return sheetStatus(runs, flags.output);
 }
 
 } // namespace
@@ -96,16 +116,17 @@ int compareCommand(const SceneFlags& flags, double timeout) {
     std::vector<AlgorithmRun> runs = runAlgorithms(scene, options, all, timeout, limitsOf(flags));
     for (const AlgorithmRun& run : runs) {
         if (run.ok)
-            std::printf("%-14s %10.1f ms %10.1f MiB peak %8ld pixels differ from zbuffer\n",
+            std::printf("%-14s %10.1f ms %10.1f MiB peak %8ld %s from zbuffer\n",
                         nameOf(kHsrNames, run.hsr).c_str(), run.ms, run.peakBytes / (1 << 20),
-                        run.fromZBuffer.differingPixels);
+                        run.fromZBuffer.differingPixels,
+                        run.fromZBuffer.differingPixels == 1 ? "pixel differs" : "pixels differ");
         else
             std::printf("%-14s failed: %s\n", nameOf(kHsrNames, run.hsr).c_str(),
                         run.error.c_str());
     }
     printWarnings(warningsOf(runs));
     writeImage(compareSheet(runs), flags.output, options.display);
-    return 0;
+    return sheetStatus(runs, flags.output);
 }
 
 } // namespace illum::cli

@@ -106,9 +106,12 @@ Image compareSheet(const std::vector<AlgorithmRun>& runs) {
         if (run.ok) {
             cell.lines.push_back(
                 format("%.0f ms, %.1f MiB peak", run.ms, run.peakBytes / (1 << 20)));
-            cell.lines.push_back(reference ? format("%.0f pixels differ from zbuffer",
-                                                    double(run.fromZBuffer.differingPixels))
-                                           : "no zbuffer render to compare");
+            const long differing = run.fromZBuffer.differingPixels;
+            cell.lines.push_back(reference
+                                     ? format(differing == 1 ? "%ld pixel differs from zbuffer"
+                                                             : "%ld pixels differ from zbuffer",
+                                              differing)
+                                     : "no zbuffer render to compare");
         } else {
             cell.lines.push_back(run.error.substr(0, 60));
         }
