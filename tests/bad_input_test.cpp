@@ -186,6 +186,13 @@ std::vector<BadInput> badInputs() {
          "--timeout bounds any render"},
         {"PassesUnderPath", "scenes/sphere.json --gi path --passes diffuse",
          "--passes are the local model's terms; they are not drawn under --gi path"},
+        {"FilePassesUnderPath", "scenes/passes-under-path.json",
+         "scenes/passes-under-path.json:2:37: the passes are the local model's terms; they are "
+         "not drawn under --gi path (render.passes)"},
+        {"FilePatchesBeyondTheLimit", "scenes/patches-beyond-the-limit.json",
+         "scenes/patches-beyond-the-limit.json:2:46: radiosity: patches of size 0.01 would be "
+         "16006482, more than the limit of 16384; raise render.patch_size or --max-patches "
+         "(render.patch_size)"},
         {"ExplainUnderPath", "explain scenes/sphere.json 0 0 --gi path",
          "illum explain shows the local model's equation; it does not take --gi path"},
         // Radiosity's settings (docs/global-illumination.md).

@@ -268,6 +268,7 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision) {
     if (flags.passes) {
         options.passes =
             parsePassList(flags.passes->empty() ? "all" : *flags.passes, options.allPasses);
+        options.passesAt = {};
         for (const Pass& pass : options.passes)
             if (const std::string problem = passLightProblem(pass, file.scene.lights.size());
                 !problem.empty())

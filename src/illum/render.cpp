@@ -70,9 +70,14 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
     if (options.timeLimit > 0 && options.gi != Gi::Path)
         throw UsageError("--time-limit is for --gi path, which stops at a whole number of samples "
                          "per pixel; --timeout bounds any render");
-    if (options.gi != Gi::None && (!options.passes.empty() || options.allPasses))
-        throw UsageError("--passes are the local model's terms; they are not drawn under --gi " +
-                         nameOf(kGiNames, options.gi));
+    if (options.gi != Gi::None && (!options.passes.empty() || options.allPasses)) {
+        const std::string why = " are the local model's terms; they are not drawn under --gi " +
+                                nameOf(kGiNames, options.gi);
+        // At the scene file's render.passes, where they are the file's (not --passes').
+        if (options.passesAt.line > 0)
+            throw InputError(options.passesAt, "the passes" + why);
+        throw UsageError("--passes" + why);
+    }
     if (options.gi != Gi::None && options.observer)
         throw UsageError("illum explain shows the local model's equation; it does not take --gi " +
                          nameOf(kGiNames, options.gi));

@@ -239,11 +239,15 @@ Scene radiosityScene(const Scene& scene, const RenderOptions& options, Stats& st
         throw UsageError("radiosity: the scene's " + std::to_string(triangles) +
                          " triangles are a patch each at least, more than the limit of " +
                          std::to_string(limits.maxPatches) + "; raise --max-patches");
-    if (count > limits.maxPatches)
-        throw UsageError("radiosity: patches of size " + std::string(size) + " would be " +
-                         std::to_string(count) + ", more than the limit of " +
-                         std::to_string(limits.maxPatches) +
-                         "; raise render.patch_size or --max-patches");
+    if (count > limits.maxPatches) {
+        const std::string message =
+            "radiosity: patches of size " + std::string(size) + " would be " +
+            std::to_string(count) + ", more than the limit of " +
+            std::to_string(limits.maxPatches) + "; raise render.patch_size or --max-patches";
+        if (options.patchSize > 0 && options.patchSizeAt.line > 0)
+            throw InputError(options.patchSizeAt, message);
+        throw UsageError(message);
+    }
     const std::uint64_t bytes = radiosityBytes(count) + patchMeshBytes(scene, patchSize);
     if (bytes > limits.maxMemoryBytes)
         throw UsageError("radiosity: " + std::to_string(count) + " patches would take about " +

@@ -184,10 +184,15 @@ private:
         }
         if (render.has("max_depth"))
             o.maxDepth = int(render["max_depth"].integer(0, 64));
-        if (render.has("passes"))
+        if (render.has("passes")) {
             readPasses(render["passes"]);
-        if (render.has("patch_size"))
-            o.patchSize = render["patch_size"].number(kSmallestLength, kLargestCoordinate);
+            o.passesAt = render["passes"].where();
+        }
+        if (render.has("patch_size")) {
+            JsonValue size = render["patch_size"];
+            o.patchSize = size.number(kSmallestLength, kLargestCoordinate);
+            o.patchSizeAt = size.where();
+        }
         if (render.has("radiosity_tolerance"))
             o.radiosityTolerance = render["radiosity_tolerance"].number(1e-9, 1);
         if (render.has("radiosity_specular"))
