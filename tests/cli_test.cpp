@@ -633,6 +633,24 @@ TEST_F(Cli, CompareVisionShowsOneRenderAsEachVisionSeesIt) {
         << r.err;
 }
 
+// bench's --hsr is a list of algorithms, each named once, or all; its outputs are two files.
+// Each mistake is refused before the study starts.
+TEST_F(Cli, BenchRefusesAnEmptyOrRepeatedAlgorithmAndOneFileForPlotAndTable) {
+    for (const auto& [args, why] : std::vector<std::pair<std::string, std::string>>{
+             {"--hsr ''", "--hsr: an empty name in \"\""},
+             {"--hsr ,zbuffer", "--hsr: an empty name in \",zbuffer\""},
+             {"--hsr zbuffer,", "--hsr: an empty name in \"zbuffer,\""},
+             {"--hsr zbuffer,zbuffer", "--hsr: zbuffer named twice"},
+             {"--hsr zbufer", "--hsr: unknown algorithm \"zbufer\""},
+             {"--plot " + quote(m_output) + " --table " + quote(m_output),
+              "--plot and --table name the same file"}}) {
+        const CliResult r = run("bench " + args);
+        EXPECT_EQ(r.status, 2) << args;
+        EXPECT_TRUE(startsWith(r.err, "illum: error: " + why)) << r.err;
+        EXPECT_EQ(r.out, "") << args;
+    }
+}
+
 // A sheet whose every cell failed is written (each cell says why), but the status says so:
 // 2 where every failure was a limit, the input's fault.
 TEST_F(Cli, CompareFailsWhereEveryCellFailed) {

@@ -1,10 +1,43 @@
 #include "commands.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace illum::cli {
+
+namespace {
+
+// --hsr's list other than "all": algorithm names separated by commas, each once.
+std::vector<Hsr> algorithmList(const std::string& text) {
+    std::string names;
+    for (const auto& [name, hsr] : kHsrNames)
+        names += (names.empty() ? "" : ", ") + name;
+    const auto refuse = [&](const std::string& what) {
+        return UsageError("--hsr: " + what + " in \"" + excerpt(text) +
+                          "\"; expected all, or a comma-separated list of " + names);
+    };
+    std::vector<Hsr> out;
+    std::stringstream list(text);
+    for (std::string name; std::getline(list, name, ',');) {
+        const auto known = std::find_if(kHsrNames.begin(), kHsrNames.end(),
+                                        [&](const auto& entry) { return entry.first == name; });
+        if (name.empty())
+            throw refuse("an empty name");
+        if (known == kHsrNames.end())
+            throw refuse("unknown algorithm \"" + excerpt(name) + "\"");
+        if (std::find(out.begin(), out.end(), known->second) != out.end())
+            throw refuse(name + " named twice");
+        out.push_back(known->second);
+    }
+    if (out.empty() || text.back() == ',')
+        throw refuse("an empty name");
+    return out;
+}
+
+} // namespace
 
 int benchCommand(const ScalingOptions& options, const std::string& hsrList, const std::string& plot,
                  const std::string& table) {
@@ -12,21 +45,12 @@ int benchCommand(const ScalingOptions& options, const std::string& hsrList, cons
     for (const std::string& output : {plot, table})
         if (!output.empty())
             checkOutputPath(output);
+    std::error_code error;
+    if (!plot.empty() && (plot == table || std::filesystem::equivalent(plot, table, error)))
+        throw UsageError("--plot and --table name the same file, " + excerpt(plot, kQuotedPath));
     ScalingOptions o = options;
-    if (hsrList != "all") {
-        o.algorithms.clear();
-        std::stringstream list(hsrList);
-        for (std::string name; std::getline(list, name, ',');) {
-            bool known = false;
-            for (const auto& [n, hsr] : kHsrNames)
-                if (n == name) {
-                    o.algorithms.push_back(hsr);
-                    known = true;
-                }
-            if (!known)
-                throw UsageError("--hsr: unknown algorithm \"" + excerpt(name) + "\"");
-        }
-    }
+    if (hsrList != "all")
+        o.algorithms = algorithmList(hsrList);
     ScalingStudy study = runScalingStudy(o, [](const std::string& line) {
         std::printf("%s\n", line.c_str());
         std::fflush(stdout);
