@@ -82,7 +82,7 @@ TEST(Isa, TheAvx2TraversalFindsTheBaselinesHitsBitForBit) {
     })",
                                             std::string(ILLUM_SOURCE_DIR) + "/scenes/models");
     // Random rays, and rays aimed at the sphere's and plane's corners, where edge functions are
-    // exactly zero and the scalar redo in double decides.
+    // exactly zero and the redo in double decides.
     std::vector<Ray> rays;
     std::mt19937 random(11);
     std::uniform_real_distribution<float> coordinate(-2, 2);

@@ -37,15 +37,6 @@ template <int W> std::uint64_t fingerprintOf(const BvhTree<W>& tree) {
 
 } // namespace
 
-bool scalarTriangleTest(const ShearedRay& ray, const float* a, const float* b, const float* c,
-                        float tMin, float tMax, RawHit& hit) {
-    const auto h = intersectTriangle(ray, Point3(a[0], a[1], a[2]), Point3(b[0], b[1], b[2]),
-                                     Point3(c[0], c[1], c[2]), tMin, tMax);
-    if (h)
-        hit = {h->t, h->bary[0], h->bary[1], h->bary[2], 0};
-    return h.has_value();
-}
-
 bool isHole(const CutOuts& cutOuts, const std::uint32_t* meshStart, std::size_t meshes,
             std::uint32_t triangle, float u, float v, float w) {
     const std::int32_t mesh = meshOf(meshStart, meshes, triangle);

@@ -14,6 +14,7 @@ namespace stdx = std::experimental;
 template <int W> using Floats = stdx::simd<float, stdx::simd_abi::deduce_t<float, W>>;
 using Pack4 = Floats<4>;
 using Mask4 = Pack4::mask_type;
+using Doubles4 = stdx::simd<double, stdx::simd_abi::deduce_t<double, 4>>;
 
 // The tree is at most 60 deep (the build's limit), and a W-wide node pushes at most W - 1
 // entries more than it pops.
@@ -71,12 +72,25 @@ struct PackHits {
     float t[4], u[4], v[4], w[4];
 };
 
+// The edge functions u, v and w of a pack's four triangles redone in double, as the scalar test
+// redoes them where one is exactly zero: double(cx) * by - double(cy) * bx and so on, each
+// product exact, the difference rounded once in double and once to float.
+[[gnu::always_inline]] inline void redoInDouble(const Pack4 (&x)[3], const Pack4 (&y)[3], Pack4& u,
+                                                Pack4& v, Pack4& w) {
+    auto wide = [](const Pack4& f) { return stdx::static_simd_cast<Doubles4>(f); };
+    auto cross = [&](int a, int b) {
+        return stdx::static_simd_cast<Pack4>(wide(x[a]) * wide(y[b]) - wide(y[a]) * wide(x[b]));
+    };
+    u = cross(2, 1);
+    v = cross(0, 2);
+    w = cross(1, 0);
+}
+
 // The watertight test (ray/ray.h's intersectTriangle) on a pack's four triangles at once: lane
-// for lane the same float operations in the same order, so that each lane's answer is the
-// scalar test's to the bit; a lane where an edge function is exactly zero takes the scalar test
-// itself, for its redo in double. A lane not in use has NaN corners: no comparison holds there.
-// Answers a bit per lane hit with t in (tMin, tMax); `out` gets their t and, with `weights`, their
-// barycentrics.
+// for lane the same float operations in the same order, and in a lane where an edge function is
+// exactly zero the same redo in double, so that each lane's answer is the scalar test's to the
+// bit. A lane not in use has NaN corners: no comparison holds there. Answers a bit per lane hit
+// with t in (tMin, tMax); `out` gets their t and, with `weights`, their barycentrics.
 [[gnu::always_inline]] inline int intersectPack(const ShearedRay& r, const BvhPack& pack,
                                                 float tMin, float tMax, bool weights,
                                                 PackHits& out) {
@@ -92,36 +106,27 @@ struct PackHits {
         x[v] = (load(v, r.kx) - ox) - sx * z[v];
         y[v] = (load(v, r.ky) - oy) - sy * z[v];
     }
-    const Pack4 u = x[2] * y[1] - y[2] * x[1];
-    const Pack4 v = x[0] * y[2] - y[0] * x[2];
-    const Pack4 w = x[1] * y[0] - y[1] * x[0];
+    Pack4 u = x[2] * y[1] - y[2] * x[1];
+    Pack4 v = x[0] * y[2] - y[0] * x[2];
+    Pack4 w = x[1] * y[0] - y[1] * x[0];
     const Mask4 edge = u == zero || v == zero || w == zero;
+    if (stdx::any_of(edge)) [[unlikely]] {
+        Pack4 ud, vd, wd;
+        redoInDouble(x, y, ud, vd, wd);
+        stdx::where(edge, u) = ud;
+        stdx::where(edge, v) = vd;
+        stdx::where(edge, w) = wd;
+    }
     const Mask4 outside = (u < zero || v < zero || w < zero) && (u > zero || v > zero || w > zero);
     const Pack4 det = u + v + w;
     const Pack4 t = (u * sz * z[0] + v * sz * z[1] + w * sz * z[2]) / det;
-    const Mask4 hit = !edge && !outside && det != zero && t > Pack4(tMin) && t < Pack4(tMax);
-    int bits = bitsOf(hit);
+    const int bits = bitsOf(!outside && det != zero && t > Pack4(tMin) && t < Pack4(tMax));
     if (bits) {
         t.copy_to(out.t, stdx::element_aligned);
         if (weights) {
             (u / det).copy_to(out.u, stdx::element_aligned);
             (v / det).copy_to(out.v, stdx::element_aligned);
             (w / det).copy_to(out.w, stdx::element_aligned);
-        }
-    }
-    for (int edges = bitsOf(edge); edges; edges &= edges - 1) {
-        const int lane = lowestBit(edges);
-        float corner[3][3];
-        for (int vertex = 0; vertex < 3; ++vertex)
-            for (int axis = 0; axis < 3; ++axis)
-                corner[vertex][axis] = pack.corner[vertex][axis][lane];
-        RawHit h;
-        if (scalarTriangleTest(r, corner[0], corner[1], corner[2], tMin, tMax, h)) {
-            out.t[lane] = h.t;
-            out.u[lane] = h.u;
-            out.v[lane] = h.v;
-            out.w[lane] = h.w;
-            bits |= 1 << lane;
         }
     }
     return bits;
@@ -207,15 +212,16 @@ struct NearestSoFar {
 
 // Tests a leaf's packs against the ray and takes each hit that beats `nearest` (anyHit: answers
 // true at the first hit). Past the first hit, an equally near one is still looked at, for the tie
-// rule: equally near hits go to the lowest scene-wide triangle number.
-template <int W, bool anyHit>
+// rule: equally near hits go to the lowest scene-wide triangle number. `holes`: the scene has
+// cut-outs (q.cutOuts), whose holes a hit must miss.
+template <int W, bool anyHit, bool holes>
 [[gnu::always_inline]] inline bool testLeaf(const BvhArrays<W>& tree, const BvhQuery& q,
                                             const Entry& leaf, NearestSoFar& nearest) {
-    const bool weights = !anyHit || q.cutOuts; // a shadow ray needs a hit's weights for holes only
+    const bool weights = !anyHit || holes; // a shadow ray needs a hit's weights for holes only
     const float limit =
         nearest.found ? __builtin_nextafterf(nearest.tMax, __builtin_inff()) : nearest.tMax;
-    for (std::uint32_t p = leaf.index; p < leaf.index + leaf.count; ++p) {
-        const BvhPack& pack = tree.packs[p];
+    // Answers true at a shadow ray's first hit.
+    auto testPack = [&](const BvhPack& pack) __attribute__((always_inline)) {
         PackHits hits;
         for (int bits = intersectPack(*q.sheared, pack, q.tMin, limit, weights, hits); bits;
              bits &= bits - 1) {
@@ -225,8 +231,8 @@ template <int W, bool anyHit>
             const RawHit& best = nearest.best;
             if (nearest.found && (t > best.t || (t == best.t && triangle > best.triangle)))
                 continue;
-            if (q.cutOuts && isHole(*q.cutOuts, tree.meshStart, tree.meshCount, triangle, hits.u[i],
-                                    hits.v[i], hits.w[i]))
+            if (holes && isHole(*q.cutOuts, tree.meshStart, tree.meshCount, triangle, hits.u[i],
+                                hits.v[i], hits.w[i]))
                 continue;
             if (anyHit)
                 return true; // without cut-outs, hits.u, v and w were never written
@@ -234,16 +240,25 @@ template <int W, bool anyHit>
             nearest.best = {t, hits.u[i], hits.v[i], hits.w[i], triangle};
             nearest.tMax = t;
         }
-    }
+        return false;
+    };
+    // A leaf is one pack but at the build's depth limit: the first outside the loop over the
+    // others, so that GCC does not hoist the pack test's broadcasts to every leaf's start.
+    const BvhPack* packs = tree.packs + leaf.index;
+    if (testPack(packs[0]))
+        return true;
+    for (std::uint32_t p = 1; p < leaf.count; ++p)
+        if (testPack(packs[p]))
+            return true;
     return false;
 }
 
 // The nearest hit (anyHit: any hit) in (tMin, tMax), depth first: at a node, the nearest child
 // entered next and the others onto the stack, farthest first (anyHit: in no particular order).
-template <int W, bool anyHit>
+// Compiled apart for scenes with and without cut-outs (`holes`), so that the walk of a scene
+// without them calls no function at all and keeps the ray in registers throughout.
+template <int W, bool anyHit, bool holes>
 bool traverse(const BvhArrays<W>& tree, const BvhQuery& q, RawHit& best) {
-    if (tree.packCount == 0)
-        return false;
     const SlabRay<W> slab(q);
     NearestSoFar nearest{false, q.tMax, best};
 
@@ -251,7 +266,7 @@ bool traverse(const BvhArrays<W>& tree, const BvhQuery& q, RawHit& best) {
     int top = 0;
     Entry current{0, 0, q.tMin};
     for (;;) {
-        if (current.count == 0) {
+        if (current.count == 0) [[likely]] { // nodes outnumber leaves on a walk
             Floats<W> near;
             const int entered =
                 enteredChildren(tree.nodes[current.index], slab, q.tMin, nearest.tMax, near);
@@ -260,7 +275,7 @@ bool traverse(const BvhArrays<W>& tree, const BvhQuery& q, RawHit& best) {
                                                    q.tMin, stack, top);
                 continue;
             }
-        } else if (testLeaf<W, anyHit>(tree, q, current, nearest)) {
+        } else if (testLeaf<W, anyHit, holes>(tree, q, current, nearest)) {
             return true;
         }
         // The next entry that a nearer hit has not ruled out since it was pushed.
@@ -272,13 +287,21 @@ bool traverse(const BvhArrays<W>& tree, const BvhQuery& q, RawHit& best) {
     }
 }
 
+// The walk compiled for `q`'s scene: with cut-outs or without.
+template <int W, bool anyHit> bool walk(const BvhArrays<W>& tree, const BvhQuery& q, RawHit& hit) {
+    if (tree.packCount == 0)
+        return false;
+    return q.cutOuts ? traverse<W, anyHit, true>(tree, q, hit)
+                     : traverse<W, anyHit, false>(tree, q, hit);
+}
+
 template <int W> bool intersect(const BvhArrays<W>& tree, const BvhQuery& query, RawHit& hit) {
-    return traverse<W, false>(tree, query, hit);
+    return walk<W, false>(tree, query, hit);
 }
 
 template <int W> bool occluded(const BvhArrays<W>& tree, const BvhQuery& query) {
     RawHit hit;
-    return traverse<W, true>(tree, query, hit);
+    return walk<W, true>(tree, query, hit);
 }
 
 } // namespace

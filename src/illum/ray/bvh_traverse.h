@@ -28,10 +28,6 @@ struct BvhQuery {
     const CutOuts* cutOuts;
 };
 
-/// The scalar watertight test (ray/ray.h) as baseline code, for the lanes whose edge function
-/// is exactly zero: its redo in double then rounds as everywhere else.
-bool scalarTriangleTest(const ShearedRay& ray, const float* a, const float* b, const float* c,
-                        float tMin, float tMax, RawHit& hit);
 /// Whether the point (u, v, w) of scene-wide triangle `triangle` is a cut-out's hole.
 bool isHole(const CutOuts& cutOuts, const std::uint32_t* meshStart, std::size_t meshes,
             std::uint32_t triangle, float u, float v, float w);
