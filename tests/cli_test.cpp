@@ -489,8 +489,8 @@ TEST_F(Cli, TimeoutStopsASlowRenderAndLeavesThePreviousOutput) {
         SCOPED_TRACE(seconds);
         CliResult r = render(m_scene, std::string("--timeout ") + seconds);
         EXPECT_EQ(r.status, 2);
-        EXPECT_TRUE(startsWith(r.err, "illum: error: --timeout: expected a positive number of "
-                                      "seconds"))
+        EXPECT_TRUE(startsWith(r.err, "illum: error: --timeout: expected a positive, finite "
+                                      "number of seconds"))
             << r.err;
     }
 }

@@ -352,6 +352,17 @@ TEST(PlyLoader, PointCloudsAndUnknownHeaderLinesWarn) {
     EXPECT_EQ(points.warnings[0],
               (dir / "points.ply").string() +
                   ":8: the file has no faces (a point cloud?); nothing to draw");
+    // Faces, none with an area, are not a point cloud (a quad on a line is split into none).
+    const ObjModel line =
+        parsePly("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                 "end_header\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n4 0 1 2 3\n",
+                 "l.ply");
+    EXPECT_TRUE(line.meshes.empty());
+    ASSERT_FALSE(line.warnings.empty());
+    EXPECT_NE(line.warnings.back().find("none of the file's 1 face has an area; nothing to draw"),
+              std::string::npos)
+        << line.warnings.back();
     // Blender 2.47 wrote a comment without its keyword (assimp's Wuson.ply).
     const ObjModel blender =
         parsePly("ply\nformat ascii 1.0\nCreated by Blender3D 247\n" + kTriangleHeader.substr(21) +

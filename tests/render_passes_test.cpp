@@ -196,9 +196,14 @@ TEST(RenderPasses, PassListsParseAndNameBadEntries) {
     EXPECT_THROW(parsePassList("diffuse:x", all), UsageError);
     for (const char* empty : {"", "diffuse,", ",diffuse", "diffuse,,normal"})
         EXPECT_THROW(parsePassList(empty, all), UsageError) << empty;
-    EXPECT_EQ(passLightProblem({PassKind::Diffuse, 2}, 2),
+    std::vector<Light> lights(2);
+    lights[0].type = LightType::Ambient;
+    lights[1].type = LightType::Point;
+    EXPECT_EQ(passLightProblem({PassKind::Diffuse, 2}, lights),
               "the pass diffuse:2 names light 2, but the scene has 2 lights (0 to 1)");
-    EXPECT_EQ(passLightProblem({PassKind::Diffuse, 1}, 2), "");
+    EXPECT_EQ(passLightProblem({PassKind::Diffuse, 1}, lights), "");
+    EXPECT_EQ(passLightProblem({PassKind::Shadow, 0}, lights),
+              "the pass shadow:0 names light 0, an ambient light: its term is the pass ambient");
     EXPECT_EQ(passPath("out/a.PNG", {PassKind::Shadow, 0}), "out/a.shadow_0.png");
     EXPECT_EQ(passPath("a", {PassKind::Depth}), "a.depth.png");
 }

@@ -59,7 +59,7 @@ CLI::Validator positiveSeconds() {
             const double seconds = std::strtod(text.c_str(), &end);
             return end != text.c_str() && *end == '\0' && seconds > 0 && std::isfinite(seconds)
                        ? std::string()
-                       : std::string("expected a positive number of seconds");
+                       : std::string("expected a positive, finite number of seconds");
         },
         "SECONDS");
 }
@@ -270,7 +270,7 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision) {
             parsePassList(flags.passes->empty() ? "all" : *flags.passes, options.allPasses);
         options.passesAt = {};
         for (const Pass& pass : options.passes)
-            if (const std::string problem = passLightProblem(pass, file.scene.lights.size());
+            if (const std::string problem = passLightProblem(pass, file.scene.lights);
                 !problem.empty())
                 throw UsageError("--passes: " + problem);
     }

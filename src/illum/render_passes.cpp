@@ -181,15 +181,22 @@ std::vector<Pass> parsePassList(const std::string& list, bool& all) {
     return passes;
 }
 
-std::string passLightProblem(const Pass& pass, std::size_t lightCount) {
-    if (pass.light < 0 || std::size_t(pass.light) < lightCount)
+std::string passLightProblem(const Pass& pass, const std::vector<Light>& lights) {
+    const std::size_t lightCount = lights.size();
+    const std::string named = "the pass " + nameOf(kPassNames, pass.kind) + ":" +
+                              std::to_string(pass.light) + " names light " +
+                              std::to_string(pass.light);
+    if (pass.light < 0)
         return "";
+    if (std::size_t(pass.light) < lightCount)
+        return lights[std::size_t(pass.light)].type == LightType::Ambient
+                   ? named + ", an ambient light: its term is the pass ambient"
+                   : "";
     const std::string has = lightCount == 0   ? "no lights"
                             : lightCount == 1 ? "1 light (index 0)"
                                               : std::to_string(lightCount) + " lights (0 to " +
                                                     std::to_string(lightCount - 1) + ")";
-    return "the pass " + nameOf(kPassNames, pass.kind) + ":" + std::to_string(pass.light) +
-           " names light " + std::to_string(pass.light) + ", but the scene has " + has;
+    return named + ", but the scene has " + has;
 }
 
 std::vector<Pass> expandPasses(const Scene& scene, const RenderOptions& options) {
@@ -265,8 +272,7 @@ PassRender renderPasses(const Scene& scene, const RenderOptions& options, Stats&
                         const Limits& limits) {
     const std::vector<Pass> passes = expandPasses(scene, options);
     for (const Pass& pass : passes)
-        if (const std::string problem = passLightProblem(pass, scene.lights.size());
-            !problem.empty())
+        if (const std::string problem = passLightProblem(pass, scene.lights); !problem.empty())
             throw UsageError(problem);
     const PassBuffers buffers(passes, options.width, options.height);
     RenderOptions watched = options;

@@ -21,8 +21,9 @@ namespace illum {
 std::optional<Pass> parsePass(const std::string& entry, std::string& why);
 /// A comma-separated list of passes, or "all" (sets `all`); throws UsageError ("--passes: ...").
 std::vector<Pass> parsePassList(const std::string& list, bool& all);
-/// Why a pass names a light the scene lacks, or "" where each names one it has.
-std::string passLightProblem(const Pass& pass, std::size_t lightCount);
+/// Why a pass names a light the scene lacks, or an ambient one (which has no diffuse,
+/// specular or shadow term of its own); "" where it names none, or one it can show.
+std::string passLightProblem(const Pass& pass, const std::vector<Light>& lights);
 
 /// The passes a render makes, in order: options.passes, or every pass where options.allPasses
 /// (reflection and refraction where a material traces rays, background where it is not black,

@@ -687,12 +687,17 @@ private:
         }
         for (const FaceSplitter::Warning& warning : splitter.warnings())
             warn(warning.place, true, warning.message);
+        const std::size_t faces = m_faceSizes.size();
         m_faceCorners = {};
         m_faceSizes = {};
         m_faceOffsets = {};
 
         if (m_mesh.triangles.empty()) {
-            warn(m_dataStart, false, "the file has no faces (a point cloud?); nothing to draw");
+            warn(m_dataStart, false,
+                 faces == 0 ? std::string("the file has no faces (a point cloud?); nothing to draw")
+                            : "none of the file's " + std::to_string(faces) +
+                                  (faces == 1 ? " face has" : " faces have") +
+                                  " an area; nothing to draw");
             return;
         }
         m_mesh.normals = givenOrComputedNormals(m_mesh.positions, m_mesh.triangles, m_mesh.normals);

@@ -98,7 +98,7 @@ public:
         }
         for (std::size_t i = 0; i < m_options.passes.size(); ++i)
             if (const std::string problem =
-                    passLightProblem(m_options.passes[i], m_scene.lights.size());
+                    passLightProblem(m_options.passes[i], m_scene.lights);
                 !problem.empty())
                 throw InputError(m_passesAt[i], problem);
         countMeshUses(root["objects"]);
