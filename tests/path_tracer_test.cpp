@@ -234,6 +234,23 @@ TEST(PathTracer, ManySamplesSumWithoutDrift) {
     EXPECT_NEAR(image.at(0, 0).g, 0.1f, 1e-7f);
 }
 
+// A Lambertian square (kd 0.5, Od (1, .5, .25)) under a white sky, no lights: every path
+// gathers the sky once, so a hit sees kd Od exactly, (0.5, 0.25, 0.125). Fog of colour (0, 1, 0)
+// with s = 0.5 at every depth cues it as the local model does, to 0.5 I + 0.5 (0, 1, 0); a
+// camera ray past the square's edge sees the sky unfogged.
+TEST(PathTracer, FogCuesWhatACameraRayBringsBack) {
+    const SceneFile file = test::sceneFileFromJson(R"({
+      "image": {"width": 8, "height": 8, "background": [1, 1, 1]},
+      "camera": {"eye": [0, 5, 0], "target": [0, 0, 0], "up": [0, 0, -1], "fov": 60},
+      "render": {"gi": "path", "samples": 2},
+      "materials": {"m": {"color": [1, 0.5, 0.25], "ka": 0, "kd": 0.5}},
+      "objects": [{"plane": {"size": 2}, "material": "m"}],
+      "fog": {"color": [0, 1, 0], "z_front": 0, "z_back": 10, "s_front": 0.5, "s_back": 0.5}})");
+    const Image image = light(file, file.options);
+    test::expectNear(image.at(4, 4), {0.25f, 0.625f, 0.0625f});
+    test::expectNear(image.at(0, 0), {1, 1, 1});
+}
+
 // Two emissive triangles, the second with a 1e-9 share of the power: in a float CDF the first's
 // running sum rounds to 1 and the second could never be drawn, though its density says it is.
 TEST(PathTracer, AnEmitterWithATinyShareIsStillDrawn) {

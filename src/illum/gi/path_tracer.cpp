@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 
-
 #include "core/colour.h"
 #include "core/parallel.h"
 #include "gi/brdf.h"
@@ -59,12 +58,26 @@ public:
             m_plain.push_back(plainOf(material));
     }
 
+    // What a camera ray `primary` brings back to the eye for sample `sample` of pixel `pixel`:
+    // the radiance along it, depth-cued by the eye-space depth of its first hit exactly as the
+    // local model cues a surface (I' = s I + (1 - s) I_fog); a ray that meets nothing sees the
+    // background unfogged, as in the local model.
+    Colour seen(std::uint32_t pixel, std::uint32_t sample, const PrimaryRay& primary,
+                RayCounts& rays) const {
+        float depth = kInfinity; // the first hit's t, eye-space depth along a primary ray
+        const Colour light =
+            trace(pixel, sample, primary.ray, primary.tMin, primary.tMax, rays, depth);
+        return m_scene.fog && depth < kInfinity ? depthCue(light, depth, *m_scene.fog) : light;
+    }
+
+private:
     // The radiance arriving at the eye along `ray` (t in (tMin, tMax), in its own units) for
     // sample `sample` of pixel `pixel`: at each bounce, what the path meets emits (weighed
     // against next-event estimation, which found the same light one bounce earlier), the light
-    // next-event estimation finds from here, then the next direction drawn from the BSDF.
+    // next-event estimation finds from here, then the next direction drawn from the BSDF. The
+    // first hit's t is written to `firstHit` (left as it is where the ray meets nothing).
     Colour trace(std::uint32_t pixel, std::uint32_t sample, Ray ray, float tMin, float tMax,
-                 RayCounts& rays) const {
+                 RayCounts& rays, float& firstHit) const {
         const PathRng rng(pixel, sample);
         Colour light(0), throughput(1);
         Material mapped; // the material of a hit whose maps or vertex colours modulate it
@@ -76,6 +89,8 @@ public:
                 light += throughput * m_background;
                 break;
             }
+            if (bounce == 0)
+                firstHit = hit->t;
             const std::optional<PathVertex> at = vertexAt(*hit, ray, mapped);
             if (!at)
                 break;
@@ -110,7 +125,6 @@ public:
         return light;
     }
 
-private:
     // How a path arrived at its current ray: by a delta lobe (or from the camera), which no other
     // strategy could have found, or drawn from smooth lobes with density `pdf` per solid angle.
     struct Arrival {
@@ -363,8 +377,7 @@ Image renderPathTraced(const Scene& scene, const RenderOptions& options, Stats& 
                         const glm::vec2 in = pixelSample(std::uint32_t(s), offset);
                         const PrimaryRay primary = camera.at(float(x) + in.x, float(y) + in.y);
                         ++rays[band].primary;
-                        const Colour c = tracer.trace(pixel, std::uint32_t(s), primary.ray,
-                                                      primary.tMin, primary.tMax, rays[band]);
+                        const Colour c = tracer.seen(pixel, std::uint32_t(s), primary, rays[band]);
                         // One NaN or infinite sample (a degenerate normal, a density that
                         // overflowed) would spoil the pixel for good: it is left out.
                         if (std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b))

@@ -18,7 +18,9 @@ inline constexpr int kRouletteAfter = 3;
 /// The path-traced image: options.samples paths per pixel (or as many whole samples per pixel
 /// as options.timeLimit allows, at least one, said in stats.notes), through the ray caster's
 /// BVH. Surfaces are lit from both sides; camera rays that meet nothing see the background,
-/// and so does any path that leaves the scene (it is a uniform sky).
+/// and so does any path that leaves the scene (it is a uniform sky). Where the scene has fog,
+/// what a camera ray brings back is depth-cued by the depth of its first hit, as in the local
+/// model.
 Image renderPathTraced(const Scene& scene, const RenderOptions& options, Stats& stats);
 
 } // namespace illum
