@@ -1,8 +1,9 @@
 // MTL texture maps: map_Kd, map_Ka, map_Ks, map_Ke, map_Ns and map_d onto their material slots,
 // decoded once each; the options -o, -s and -clamp, the specification's others and unknown ones
 // a warning at their line and column; a missing, outside or broken file an error at the MTL's
-// line and column of its name; Ni 0 taken as 1. And a rendered texel: an OBJ quad whose map_Kd
-// is a 2 x 2 image shows each texel in its own quarter, the image's top row at the top.
+// line and column of its name; Ni 0 taken as 1; a nameless newmtl skipped. And a rendered texel: an
+// OBJ quad whose map_Kd is a 2 x 2 image shows each texel in its own quarter, the image's top row
+// at the top.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -160,6 +161,21 @@ TEST(MtlLoader, NiZeroIsTakenAsOneWithAWarning) {
                                      ":3: Ni of material m is 0, which exporters write for no "
                                      "index; taken as 1");
     EXPECT_FLOAT_EQ(model.materials.at(0).ior, 1.0f);
+}
+
+// Blender 2.61 writes `newmtl ` with no name (assimp's empty_mat.mtl): a warning at its line,
+// and its statements, even ones that would be errors, are skipped up to the next newmtl.
+TEST(MtlLoader, ANamelessNewmtlIsSkippedWithAWarning) {
+    test::TempDir dir;
+    ObjModel model = loadObj(objWithMtl(dir, "newmtl \nKd not a colour\nnewmtl m\nKd 0.5\n"));
+    ASSERT_EQ(model.warnings.size(), 1u);
+    EXPECT_EQ(model.warnings[0], canonical(dir, "m.mtl") +
+                                     ":1: newmtl without a name (no usemtl can pick it: a bare "
+                                     "usemtl is the default material); its statements are "
+                                     "skipped");
+    ASSERT_EQ(model.materials.size(), 1u);
+    EXPECT_EQ(model.materials[0].name, "m");
+    EXPECT_FLOAT_EQ(model.materials[0].colour.r, 0.5f);
 }
 
 // A square of side 2 facing the camera, its texture coordinates from (0, 0) at the bottom left

@@ -69,7 +69,6 @@ std::vector<fs::path> assimpModels() {
 // broken on purpose, binary glTF 1.0, or written wrong.
 const std::vector<std::string> kRefused = {
     "OBJ/box_UTF16BE.obj",
-    "OBJ/empty_mat.obj",
     "OBJ/number_formats.obj",
     "PLY/issue623.ply",
     "PLY/pond.0.ply",

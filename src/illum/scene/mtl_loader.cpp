@@ -70,12 +70,16 @@ public:
             if (s.keyword == "newmtl") {
                 finish();
                 std::string_view name = restOfLine(m_text, s.rest, s.end);
-                if (name.empty())
-                    fail(s.start, "newmtl needs a material name");
                 m_block = MtlBlock{std::string(name), s.line, {}};
                 m_open = true;
+                m_nameless = name.empty();
+                if (m_nameless)
+                    warn(s.line, "newmtl without a name (no usemtl can pick it: a bare usemtl is "
+                                 "the default material); its statements are skipped");
                 return;
             }
+            if (m_nameless)
+                return;
             bool used = true;
             MtlStatements& b = m_block.statements;
             if (s.keyword == "Ka")
@@ -324,6 +328,8 @@ private:
         if (!m_open)
             return;
         m_open = false;
+        if (m_nameless)
+            return;
         const MtlBlock& b = m_block;
         if (m_library.index.count(b.name)) {
             warn(b.line,
@@ -340,7 +346,8 @@ private:
     std::vector<std::string>& m_warnings;
     ModelTextures* m_textures;
     MtlBlock m_block;
-    bool m_open = false; // a newmtl block is being read
+    bool m_open = false;     // a newmtl block is being read
+    bool m_nameless = false; // and it has no name, so its statements are skipped
 };
 
 } // namespace
