@@ -6,6 +6,7 @@
 
 #include "heap_counter.h"
 #include "scene/primitives.h"
+#include "test_util.h"
 
 namespace illum {
 namespace {
@@ -98,6 +99,26 @@ TEST(Primitives, TextureCoordinatesFollowTheShape) {
     for (std::size_t i = 0; i < cube.uvs.size(); ++i)
         for (int c = 0; c < 2; ++c)
             EXPECT_TRUE(cube.uvs[i][c] == 0 || cube.uvs[i][c] == 1);
+}
+
+// Each cube face's texture as docs/textures.md says: a side face upright seen from outside
+// (dP/dv up +y, dP/du to the viewer's right, up x n), the top's dP/dv toward -z and the bottom's
+// toward +z, dP/du along +x for both. Before, the -z and +x faces and the top were turned a
+// quarter.
+TEST(Primitives, CubeFacesAreUpright) {
+    const Mesh cube = makeCube(2);
+    for (const auto& t : cube.triangles) {
+        const Normal3 n = cube.normals[t[0]];
+        SCOPED_TRACE(testing::Message() << "face " << n.x << " " << n.y << " " << n.z);
+        const Point3 p0 = cube.positions[t[0]];
+        const Vector3 e1 = cube.positions[t[1]] - p0, e2 = cube.positions[t[2]] - p0;
+        const TexCoord d1 = cube.uvs[t[1]] - cube.uvs[t[0]], d2 = cube.uvs[t[2]] - cube.uvs[t[0]];
+        const float det = d1.x * d2.y - d1.y * d2.x;
+        const Vector3 dPdu = (d2.y * e1 - d1.y * e2) / det, dPdv = (d1.x * e2 - d2.x * e1) / det;
+        const Vector3 up = n.y == 0 ? Vector3(0, 1, 0) : Vector3(0, 0, -n.y);
+        test::expectNear(glm::normalize(dPdv), up);
+        test::expectNear(glm::normalize(dPdu), glm::cross(up, n));
+    }
 }
 
 } // namespace

@@ -24,6 +24,17 @@ Mesh reserved(MeshSize size) {
     return mesh;
 }
 
+// The axes a cube face's texture runs along, u x v = n so that no face is mirrored: a side face
+// upright as seen from outside (v up +y, u to the viewer's right); the top's v toward -z and the
+// bottom's toward +z, u along +x, so that, as in a box's unfolded cross around the +z face, the
+// top's lower edge is the +z face's upper edge and the bottom's upper edge its lower edge.
+std::pair<Vector3, Vector3> cubeTextureAxes(Normal3 n) {
+    if (n.y != 0)
+        return {{1, 0, 0}, {0, 0, -n.y}};
+    const Vector3 up(0, 1, 0);
+    return {glm::cross(up, n), up};
+}
+
 } // namespace
 
 MeshSize sphereSize(int segments) {
@@ -108,10 +119,13 @@ Mesh makeCube(float size) {
             if (side < 0)
                 std::swap(u, v);
             auto first = std::uint32_t(mesh.positions.size());
+            const auto [tu, tv] = cubeTextureAxes(n);
             for (auto [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
-                mesh.positions.push_back(h * (n + float(a) * u + float(b) * v));
+                const Vector3 corner = float(a) * u + float(b) * v;
+                mesh.positions.push_back(h * (n + corner));
                 mesh.normals.push_back(n);
-                mesh.uvs.emplace_back(float(a + 1) / 2, float(b + 1) / 2); // per face, unmirrored
+                mesh.uvs.emplace_back((glm::dot(corner, tu) + 1) / 2,
+                                      (glm::dot(corner, tv) + 1) / 2);
             }
             addQuad(mesh, first, first + 1, first + 2, first + 3);
         }
