@@ -40,6 +40,7 @@ add_library(illum
     shade/lighting.cpp
     shade/mapped_material.cpp
     shade/bump.cpp
+    shade/ray_tree.cpp
     shade/surface_shader.cpp
     shade/terms.cpp
     shade/spot_sampling.cpp

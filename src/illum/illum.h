@@ -23,7 +23,7 @@ inline constexpr const char* kVersion = "0.1.0";
 
 /// Renders `scene` with the visibility algorithm `options.hsr` and applies the tone; throws
 /// UsageError, before allocating anything, for options or a scene beyond `limits` (image size,
-/// samples, lights, triangles, the estimated memory); an InputError at `image.width` or
+/// samples, lights, triangles, the estimated memory, a material's ray tree); an InputError at `image.width` or
 /// `image.height` where the side too large for the algorithm is the scene file's.
 Image render(const Scene& scene, const RenderOptions& options, Stats& stats,
              const Limits& limits = {});

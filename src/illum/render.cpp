@@ -4,9 +4,11 @@
 // light as it arrives), then the eye's vision.
 #include "illum.h"
 
+#include <cstdio>
 #include <type_traits>
 #include <vector>
 
+#include "core/colour.h"
 #include "gi/path_tracer.h"
 #include "gi/radiosity.h"
 #include "hsr/painter.h"
@@ -18,11 +20,45 @@
 #include "render_memory.h"
 #include "render_passes.h"
 #include "shade/bump.h"
+#include "shade/ray_tree.h"
 #include "shade/spot_sampling.h"
 
 namespace illum {
 
 namespace {
+
+// The ray tree a camera sample spawns, where every surface it meets were one material a mesh
+// uses, at most limits.maxRayTree rays: k_r + k_t over 1 makes it grow by up to twice a level,
+// for as many levels as the least weight traced allows (2^52 rays at 0.9 + 0.9, max_depth 64).
+void checkRayTrees(const Scene& scene, const RenderOptions& options, const Limits& limits) {
+    std::vector<bool> used(scene.materials.size());
+    for (const Mesh& mesh : scene.meshes)
+        used[std::size_t(mesh.material)] = true;
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        const Material& material = scene.materials[i];
+        if (!used[i])
+            continue;
+        const double rays = rayTreeSize(material, options.maxDepth);
+        if (!(rays > limits.maxRayTree))
+            continue;
+        char numbers[256];
+        std::snprintf(numbers, sizeof numbers,
+                      "reflectivity %g, transparency %g, translucency %g%s, max_depth %d",
+                      double(largestChannel(material.reflectivity)),
+                      double(largestChannel(material.transparency)),
+                      double(largestChannel(material.translucency)),
+                      material.fresnel ? " (fresnel)" : "", options.maxDepth);
+        char count[32];
+        std::snprintf(count, sizeof count, "%.3g", rays);
+        throw UsageError("material \"" + excerpt(material.name) +
+                         "\": a camera sample could spawn " + count +
+                         " reflected and refracted rays (" + numbers +
+                         "; rays fainter than 1/256 are not traced), more than " +
+                         std::to_string(std::int64_t(limits.maxRayTree)) +
+                         "; lower render.max_depth, or make its reflectivity + transparency + "
+                         "translucency at most 1");
+    }
+}
 
 // Everything a render will ask for is checked against the limits before any of it is allocated.
 void checkOptions(const Scene& scene, const RenderOptions& options, const Limits& limits,
@@ -81,6 +117,8 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
     if (options.gi != Gi::None && options.observer)
         throw UsageError("illum explain shows the local model's equation; it does not take --gi " +
                          nameOf(kGiNames, options.gi));
+    if (options.gi != Gi::Path) // the path tracer follows one ray a bounce
+        checkRayTrees(scene, options, limits);
     if (scene.lights.size() > limits.maxLights)
         throw UsageError("the scene has more than " + std::to_string(limits.maxLights) +
                          " lights; raise the limit with --max-lights");

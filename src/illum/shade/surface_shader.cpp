@@ -9,6 +9,7 @@
 #include "core/colour.h"
 #include "core/hash.h"
 #include "core/parallel.h"
+#include "shade/ray_tree.h"
 
 namespace illum {
 
@@ -510,8 +511,6 @@ SampleTerms SurfaceShader::sampleTerms(const SurfaceHit& hit, float zEye) const 
 
 namespace {
 
-constexpr float kLeastWeight = 1.0f / 256; // Hall & Greenberg 1983: fainter rays are not traced
-
 // Two numbers in [0, 1) from (pixel, sample, depth, which ray): a hash, never the thread.
 glm::vec2 jitter(std::uint32_t pixel, std::uint32_t sample, int depth, std::uint32_t which) {
     const std::uint32_t a =
@@ -608,7 +607,7 @@ void SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight, Ra
                                            m_samples, jitter(hit.pixel, hit.sample, depth, which))
                                   : axis;
     };
-    if (largestChannel(kr) * weight >= kLeastWeight) {
+    if (largestChannel(kr) * weight >= kLeastRayWeight) {
         Vector3 r = spread(mirror(d, n), 0);
         if (glm::dot(r, ng) <= 0) // the cone reaches below the surface: keep the mirror ray
             r = mirror(d, n);
@@ -616,14 +615,14 @@ void SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight, Ra
         add(true, kr * trace({above, r}, reflectedDifferential(dHit, d, n), hit, depth,
                              weight * largestChannel(kr), rays));
     }
-    if (refracted && largestChannel(kt) * weight >= kLeastWeight) {
+    if (refracted && largestChannel(kt) * weight >= kLeastRayWeight) {
         ++rays.refraction;
         add(false, kt * trace({below, glm::normalize(*refracted)},
                               refractedDifferential(dHit, d, n, n1 / n2), hit, depth,
                               weight * largestChannel(kt), rays));
     }
     const Colour ktl = material.translucency;
-    if (largestChannel(ktl) * weight >= kLeastWeight) {
+    if (largestChannel(ktl) * weight >= kLeastRayWeight) {
         Vector3 through = spread(d, 1);
         if (glm::dot(through, ng) >= 0)
             through = d;
