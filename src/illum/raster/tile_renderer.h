@@ -10,6 +10,7 @@
 #include <functional>
 #include <optional>
 
+#include "core/error.h"
 #include "core/stats.h"
 #include "image/eye.h"
 #include "image/image.h"
@@ -50,14 +51,15 @@ void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid,
                     const std::function<void(const TileBuffer&, int)>& resolve);
 
 /// Where the tile loop writes each pixel: what a pixel holds (`Pixel`), the pixel a linear colour
-/// (the box filter of its samples) becomes, and the place of pixel (x, y).
+/// (the box filter of its samples) becomes, one at a time or `count` at once, and a row of a
+/// tile's finished pixels, written into the frame from (x, y) on.
 template <class F>
-concept TileFrame = requires(F& frame, const F& constFrame, Colour linear, int x, int y) {
+concept TileFrame = requires(F& frame, const F& constFrame, Colour linear, const Colour* linears,
+                             typename F::Pixel* out, int x, int y, int count) {
     typename F::Pixel;
     { constFrame.pixel(linear) } -> std::convertible_to<typename F::Pixel>;
-    { constFrame.index(x, y) } -> std::convertible_to<std::size_t>;
-    { frame[std::size_t(0)] } -> std::same_as<typename F::Pixel&>;
-    frame.fill(std::size_t(0), std::size_t(1), constFrame.pixel(linear));
+    constFrame.pixels(linears, count, out);
+    frame.writeRow(x, y, static_cast<const typename F::Pixel*>(out), count);
 };
 
 /// The float image: each pixel linear, or, where `finish` is given, through the eye and clamped.
@@ -67,11 +69,12 @@ struct ImageFrame {
     const ClampedThroughEye* finish = nullptr;
 
     Colour pixel(Colour linear) const { return finish ? (*finish)(linear) : linear; }
-    std::size_t index(int x, int y) const { return std::size_t(y) * image.width + x; }
-    Colour& operator[](std::size_t i) { return image.pixels[i]; }
-    /// `count` pixels from index `first` on, all `value`.
-    void fill(std::size_t first, std::size_t count, Colour value) {
-        std::fill_n(image.pixels.begin() + std::ptrdiff_t(first), count, value);
+    void pixels(const Colour* linear, int count, Colour* out) const {
+        for (int i = 0; i < count; ++i)
+            out[i] = pixel(linear[i]);
+    }
+    void writeRow(int x, int y, const Colour* row, int count) {
+        std::copy_n(row, count, image.pixels.begin() + std::ptrdiff_t(y) * image.width + x);
     }
 };
 
@@ -83,10 +86,12 @@ struct PictureFrame {
     const ClampedThroughEye& finish;
 
     Rgb8 pixel(Colour linear) const { return encoded(finish(linear), picture.display); }
-    std::size_t index(int x, int y) const { return std::size_t(y) * picture.width + x; }
-    Rgb8& operator[](std::size_t i) { return picture.pixels[i]; }
-    void fill(std::size_t first, std::size_t count, Rgb8 value) {
-        std::fill_n(picture.pixels.begin() + std::ptrdiff_t(first), count, value);
+    void pixels(const Colour* linear, int count, Rgb8* out) const {
+        for (int i = 0; i < count; ++i)
+            out[i] = pixel(linear[i]);
+    }
+    void writeRow(int x, int y, const Rgb8* row, int count) {
+        std::copy_n(row, count, picture.pixels.begin() + std::ptrdiff_t(y) * picture.width + x);
     }
 };
 
@@ -108,23 +113,27 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
         binned, grid, pattern, cutOuts, options, stats, [&](const TileBuffer& tile, int index) {
             // Each sample's colour, in the visibility buffer's order; samples of one mesh that
             // the shader takes side by side are gathered kLanes at a time. With one sample a
-            // pixel, a colour goes straight into its pixel, as the box filter of one sample,
-            // (0 + c) * 1; with more, into `colours`, resolved after. A target is the pixel's
-            // index in the frame (one sample a pixel) or the sample's slot in `colours`.
+            // pixel, a colour becomes its pixel at once, as the box filter of one sample,
+            // (0 + c) * 1; with more, it goes into `colours`, resolved after. Either way a
+            // sample's target is its slot (with one sample a pixel, its pixel's place in the
+            // tile). The tile's pixels are kept here and written into the frame row by row: a
+            // pixel of 8-bit codes stored through the frame's own memory may alias anything, and
+            // the loop would reload all it holds after each one.
+            using Pixel = typename Frame::Pixel;
+            ILLUM_CHECK(tile.width() <= kTileSize && tile.y1 - tile.y0 <= kTileSize);
+            Pixel pixels[kTileSize * kTileSize];
             const bool direct = n == 1;
             std::vector<Colour> colours(direct ? 0 : tile.samples.size());
-            auto target = [&](std::size_t slot, int x, int y) {
-                return direct ? frame.index(x, y) : slot;
-            };
             auto store = [&](std::size_t into, Colour c) {
                 if (direct)
-                    frame[into] = frame.pixel((Colour(0) + c) * weight);
+                    pixels[into] = frame.pixel((Colour(0) + c) * weight);
                 else
                     colours[into] = c;
             };
-            // The background, as store() makes it, made once.
-            const typename Frame::Pixel background =
-                frame.pixel((Colour(0) + options.background) * weight);
+            // The background, as store() makes it, made once, and a row of it.
+            const Pixel background = frame.pixel((Colour(0) + options.background) * weight);
+            Pixel backgroundRow[kTileSize];
+            std::fill_n(backgroundRow, tile.width(), background);
             // Neighbouring samples mostly see one triangle: its terms are looked up once a run.
             std::uint32_t seen = kNoTriangle;
             const ScreenTriangle* triangle = nullptr;
@@ -144,8 +153,17 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
                 interpolateRun();
                 Colour out[kLanes];
                 shader.shadeLanes(lanes, out);
-                for (int i = 0; i < lanes.count; ++i)
-                    store(targets[i], out[i]);
+                if (direct) {
+                    Pixel finished[kLanes];
+                    for (int i = 0; i < lanes.count; ++i)
+                        out[i] = (Colour(0) + out[i]) * weight;
+                    frame.pixels(out, lanes.count, finished);
+                    for (int i = 0; i < lanes.count; ++i)
+                        pixels[targets[i]] = finished[i];
+                } else {
+                    for (int i = 0; i < lanes.count; ++i)
+                        colours[targets[i]] = out[i];
+                }
                 lanes.count = run = 0;
             };
             bool inLanes = false;
@@ -166,7 +184,7 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
                             else
                                 break;
                         }
-                        frame.fill(frame.index(x, y), std::size_t(end - x), background);
+                        std::copy_n(backgroundRow, end - x, pixels + slot);
                         slot += std::size_t(end - x);
                         x = end - 1;
                         continue;
@@ -197,7 +215,7 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
                             for (int k = 0; k < 3; ++k)
                                 edges[k][i] = double(e[k]);
                             lanes.frontFacing[i] = t.frontFacing;
-                            targets[i] = target(slot, x, y);
+                            targets[i] = slot;
                             if (lanes.count == kLanes)
                                 flush();
                             continue;
@@ -208,29 +226,33 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
                                                 float(y) + float(pattern[s].y) / kSubpixel)
                                             .ray;
                         const auto pixel = std::uint32_t(y * options.width + x);
-                        store(target(slot, x, y),
-                              shader.shadeSample({t.mesh, t.triangle, at.bary, t.frontFacing, ray,
-                                                  pixel, std::uint32_t(s),
-                                                  shader.needsFootprint(t.mesh)
-                                                      ? pixelFootprint(t, at)
-                                                      : PixelFootprint{}},
-                                                 at.w, rays[index]));
+                        store(slot, shader.shadeSample({t.mesh, t.triangle, at.bary, t.frontFacing,
+                                                        ray, pixel, std::uint32_t(s),
+                                                        shader.needsFootprint(t.mesh)
+                                                            ? pixelFootprint(t, at)
+                                                            : PixelFootprint{}},
+                                                       at.w, rays[index]));
                     }
                 }
             }
             if (lanes.count > 0)
                 flush();
-            if (direct)
-                return;
-            slot = 0;
-            for (int y = tile.y0; y < tile.y1; ++y) {
-                for (int x = tile.x0; x < tile.x1; ++x) {
-                    Colour sum(0);
-                    for (int s = 0; s < n; ++s)
-                        sum += colours[slot++];
-                    frame[frame.index(x, y)] = frame.pixel(sum * weight);
+            const int width = tile.width();
+            if (!direct) { // each pixel the box filter of its samples
+                std::size_t sample = 0, pixel = 0;
+                Colour row[kTileSize];
+                for (int y = tile.y0; y < tile.y1; ++y, pixel += std::size_t(width)) {
+                    for (int x = 0; x < width; ++x) {
+                        Colour sum(0);
+                        for (int s = 0; s < n; ++s)
+                            sum += colours[sample++];
+                        row[x] = sum * weight;
+                    }
+                    frame.pixels(row, width, pixels + pixel);
                 }
             }
+            for (int y = tile.y0; y < tile.y1; ++y)
+                frame.writeRow(tile.x0, y, pixels + std::size_t(y - tile.y0) * width, width);
         });
     stats.rays += shader.setupRays();
     stats.rays.primary += std::int64_t(options.width) * options.height * n;
