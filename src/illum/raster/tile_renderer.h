@@ -138,6 +138,7 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
             std::uint32_t seen = kNoTriangle;
             const ScreenTriangle* triangle = nullptr;
             std::optional<Interpolator> interpolator;
+            std::optional<EdgeWalk> walk;
             SampleLanes lanes;
             std::size_t targets[kLanes];
             // The edge functions of lanes [run, lanes.count), samples of `triangle` all,
@@ -201,11 +202,12 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
                             seen = sample.triangle;
                             triangle = &binned[seen];
                             interpolator.emplace(*triangle);
+                            walk.emplace(*triangle);
                             inLanes = shader.shadesInLanes(triangle->mesh);
                         }
                         const ScreenTriangle& t = *triangle;
                         std::int64_t e[3];
-                        edgesAt(t, x, y, pattern[s], e);
+                        walk->at(x, y, pattern[s], e);
                         if (inLanes) {
                             if (lanes.count > 0 && lanes.mesh != t.mesh)
                                 flush();
