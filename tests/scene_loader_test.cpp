@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "heap_counter.h"
 #include "scene/primitives.h"
 #include "test_util.h"
 
@@ -261,6 +262,19 @@ TEST(SceneLoader, ReadsAreaLights) {
     EXPECT_FLOAT_EQ(disc.radius, 0.5f);
     EXPECT_EQ(disc.samples, 16); // the default
     EXPECT_NEAR(disc.area(), 0.25 * 3.14159265, 1e-6);
+}
+
+// Loading a primitive holds it once: its vectors' bytes and the parsed JSON, not a second
+// copy (a braced list copied each primitive into the object's meshes, twice the estimate the
+// --max-memory check had passed).
+TEST(SceneLoader, APrimitiveIsHeldOnceWhileItLoads) {
+    const std::uint64_t bytes = planeSize(333).bytes(); // 6.2 MB
+    const std::size_t before = test::resetHeapPeak();
+    const SceneFile file = test::sceneFileFromJson(
+        R"({"camera": {"eye": [0, 1, 5], "target": [0, 0, 0]},
+            "objects": [{"plane": {"segments": 333}}]})");
+    EXPECT_LT(test::heapPeak() - before, bytes + bytes / 8);
+    EXPECT_EQ(file.scene.meshes.size(), 1u);
 }
 
 TEST(SceneLoader, AllowsLineAndBlockComments) {

@@ -97,8 +97,7 @@ public:
                 readLight(light);
         }
         for (std::size_t i = 0; i < m_options.passes.size(); ++i)
-            if (const std::string problem =
-                    passLightProblem(m_options.passes[i], m_scene.lights);
+            if (const std::string problem = passLightProblem(m_options.passes[i], m_scene.lights);
                 !problem.empty())
                 throw InputError(m_passesAt[i], problem);
         countMeshUses(root["objects"]);
@@ -541,9 +540,14 @@ private:
             shading = pick(object["shading"], kShadingNames);
 
         // Each object's meshes are its own copy in world space; readMesh and readPrimitive
-        // count them against the limits before they are made.
-        std::vector<Mesh> meshes = object.has("mesh") ? readMesh(object["mesh"], material)
-                                                      : std::vector<Mesh>{readPrimitive(object)};
+        // count them against the limits before they are made. The primitive is moved in: a
+        // braced list would copy it, and the copy doubled the loading's peak (a sphere of 4096
+        // segments, 449 MiB, peaked at 925 MB).
+        std::vector<Mesh> meshes;
+        if (object.has("mesh"))
+            meshes = readMesh(object["mesh"], material);
+        else
+            meshes.push_back(readPrimitive(object));
         Vector3 translate(0), rotate(0), scale(1);
         if (object.has("translate"))
             translate = object["translate"].vec3();
