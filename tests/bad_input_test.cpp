@@ -694,11 +694,11 @@ std::vector<BadInput> badInputs() {
          "scenes/sphere.json:2:25: nesting deeper than 3 levels; raise the limit with "
          "--max-json-depth"},
         {"ShadowMapsBeyondTheDefaultMemory", "scenes/huge-shadow-maps.json --shadows map",
-         "the render would take about 12298 MiB, more than the limit of 8192 MiB; raise it with "
+         "the render would take at least 12298 MiB, more than the limit of 8192 MiB; raise it with "
          "--max-memory"},
         {"ImageBeyondTheMemoryFlag",
          "scenes/sphere.json --width 4096 --height 4096 --threads 1 --max-memory 64",
-         "the render would take about 195 MiB, more than the limit of 64 MiB; raise it with "
+         "the render would take at least 195 MiB, more than the limit of 64 MiB; raise it with "
          "--max-memory"},
         // Counted before the shape or the copy is made: 4097 x 4097 vertices of 32 bytes (a
         // position, a normal, a texture coordinate) and 2 x 4096 x 4096 triangles of 12 are

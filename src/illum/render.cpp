@@ -126,17 +126,27 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
         throw UsageError("the scene has more than " + std::to_string(limits.maxTriangles) +
                          " triangles; raise the limit with --max-triangles");
     // The scene's meshes stay while it renders: the limit is on both together. The bound first,
-    // from the meshes' boxes: where it fits, so does the estimate, which projects every vertex.
+    // from the meshes' boxes: where it fits, so does the estimate, which projects every vertex
+    // (36 bytes of scratch a vertex). Where even the estimate without bin entries exceeds the
+    // limit, it is refused without that pass (a sphere of 4096 segments, 449 MiB, peaked at
+    // 890 MB in it, over a 500 MiB limit).
     std::uint64_t meshes = 0;
     for (const Mesh& mesh : scene.meshes)
         meshes += sizeOf(mesh).bytes();
+    auto refuse = [&](std::uint64_t bytes, const char* about) {
+        throw UsageError("the render would take " + std::string(about) +
+                         std::to_string(bytes / kMiB + 1) + " MiB, more than the limit of " +
+                         formatBytes(limits.maxMemoryBytes) + "; raise it with --max-memory");
+    };
+    if (const std::uint64_t least =
+            estimateRenderBytes(scene, options, streamed, BinEntries::None) + meshes;
+        least > limits.maxMemoryBytes)
+        refuse(least, "at least ");
     if (estimateRenderBytes(scene, options, streamed, BinEntries::Bounded) + meshes >
         limits.maxMemoryBytes) {
         const std::uint64_t bytes = estimateRenderBytes(scene, options, streamed) + meshes;
         if (bytes > limits.maxMemoryBytes)
-            throw UsageError("the render would take about " + std::to_string(bytes / kMiB + 1) +
-                             " MiB, more than the limit of " + formatBytes(limits.maxMemoryBytes) +
-                             "; raise it with --max-memory");
+            refuse(bytes, "about ");
     }
 }
 

@@ -167,6 +167,8 @@ std::uint64_t binEntries(const Scene& scene, const Matrix4& clipFromWorld, Viewp
     std::vector<ScreenBox> boxes;
     std::vector<std::uint64_t> entries; // per chunk of triangles
     std::uint64_t total = 0;
+    if (counting == BinEntries::None)
+        return total;
     for (const Mesh& mesh : scene.meshes) {
         if (counting == BinEntries::Bounded)
             if (const auto bound = boundedBinEntries(mesh, clipFromWorld, viewport, depth)) {

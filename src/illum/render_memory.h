@@ -14,8 +14,9 @@ namespace illum {
 /// How the estimate counts the z-buffer's bin entries (a triangle's index in each tile it
 /// touches): each triangle projected as assembly will (Counted), or at most the tiles its mesh's
 /// box covers (Bounded: no pass over the vertices but the box's, never fewer than Counted, and
-/// Counted for a mesh whose box reaches the near or far plane or the guard band).
-enum class BinEntries { Counted, Bounded };
+/// Counted for a mesh whose box reaches the near or far plane or the guard band), or none (None:
+/// a lower bound on the estimate, from the counts alone).
+enum class BinEntries { Counted, Bounded, None };
 
 /// The peak heap bytes of rendering `scene` with `options`: the image (unless `streamed`, as
 /// renderToFile runs the scan-line algorithm), the algorithm's buffers and per-triangle data,
