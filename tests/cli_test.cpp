@@ -651,13 +651,13 @@ TEST_F(Cli, BenchRefusesAnEmptyOrRepeatedAlgorithmAndOneFileForPlotAndTable) {
     }
 }
 
-// A sheet whose every cell failed is written (each cell says why), but the status says so:
+// A sheet whose every render failed is written (each cell says why), but the status says so:
 // 2 where every failure was a limit, the input's fault.
 TEST_F(Cli, CompareFailsWhereEveryCellFailed) {
     CliResult r = run("compare " + quote(m_scene) + " -o " + quote(m_output) +
                       " --width 400 --height 400 --max-memory 1");
     EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_TRUE(contains(r.err, "illum: error: every cell of the sheet failed")) << r.err;
+    EXPECT_TRUE(contains(r.err, "illum: error: every render failed")) << r.err;
     EXPECT_TRUE(fs::exists(m_output));
 }
 

@@ -45,8 +45,11 @@ int benchCommand(const ScalingOptions& options, const std::string& hsrList, cons
     for (const std::string& output : {plot, table})
         if (!output.empty())
             checkOutputPath(output);
+    // Neither file need exist yet: the paths are compared, symbolic links resolved.
     std::error_code error;
-    if (!plot.empty() && (plot == table || std::filesystem::equivalent(plot, table, error)))
+    if (!plot.empty() && !table.empty() &&
+        std::filesystem::weakly_canonical(plot, error) ==
+            std::filesystem::weakly_canonical(table, error))
         throw UsageError("--plot and --table name the same file, " + excerpt(plot, kQuotedPath));
     ScalingOptions o = options;
     if (hsrList != "all")

@@ -21,13 +21,14 @@ int sheetStatus(const std::vector<AlgorithmRun>& runs, const std::string& output
         failed += !run.ok;
         inputs += !run.ok && run.usersMistake;
     }
+    std::fflush(stdout); // the table "above" comes first where both go to one file
     if (failed < runs.size()) {
         if (failed > 0)
-            printWarnings({std::to_string(failed) + " of " + std::to_string(runs.size()) +
-                           " cells of the sheet failed (above)"});
+            printWarnings({std::to_string(failed) + " of the " + std::to_string(runs.size()) +
+                           " renders failed (above)"});
         return 0;
     }
-    std::fprintf(stderr, "illum: error: every cell of the sheet failed (above); %s shows why\n",
+    std::fprintf(stderr, "illum: error: every render failed (above); %s shows why\n",
                  excerpt(output, kQuotedPath).c_str());
     return inputs == failed ? 2 : 1;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <regex>
 
 #include "core/measure.h"
 #include "illum.h"
@@ -42,6 +43,14 @@ std::string format(const char* pattern, double a, double b = 0) {
     char buffer[128];
     std::snprintf(buffer, sizeof buffer, pattern, a, b);
     return buffer;
+}
+
+// A failure as a cell shows it: the reason, without the file position an input error starts
+// with (stdout has the whole line), cut to what a cell holds.
+std::string failureCaption(const std::string& error) {
+    static const std::regex position(R"(^.*?:[0-9]+:[0-9]+: )");
+    return std::regex_replace(error, position, "", std::regex_constants::format_first_only)
+        .substr(0, 60);
 }
 
 } // namespace
@@ -90,6 +99,16 @@ std::vector<std::string> warningsOf(const std::vector<AlgorithmRun>& runs) {
     return all;
 }
 
+std::vector<std::string> algorithmCaption(const AlgorithmRun& run, bool compared) {
+    if (!run.ok)
+        return {failureCaption(run.error)};
+    const long differing = run.fromZBuffer.differingPixels;
+    return {format("%.0f ms, %.1f MiB peak", run.ms, run.peakBytes / (1 << 20)),
+            !compared        ? "no zbuffer render to compare"
+            : differing == 1 ? "1 pixel differs from zbuffer"
+                             : std::to_string(differing) + " pixels differ from zbuffer"};
+}
+
 Image compareSheet(const std::vector<AlgorithmRun>& runs) {
     const AlgorithmRun* reference = nullptr;
     int width = 1, height = 1;
@@ -103,18 +122,8 @@ Image compareSheet(const std::vector<AlgorithmRun>& runs) {
     for (const AlgorithmRun& run : runs) {
         Captioned cell{run.ok ? run.image : Image(width, height, Colour(0.3f, 0.1f, 0.1f)),
                        {nameOf(kHsrNames, run.hsr)}};
-        if (run.ok) {
-            cell.lines.push_back(
-                format("%.0f ms, %.1f MiB peak", run.ms, run.peakBytes / (1 << 20)));
-            const long differing = run.fromZBuffer.differingPixels;
-            cell.lines.push_back(reference
-                                     ? format(differing == 1 ? "%ld pixel differs from zbuffer"
-                                                             : "%ld pixels differ from zbuffer",
-                                              differing)
-                                     : "no zbuffer render to compare");
-        } else {
-            cell.lines.push_back(run.error.substr(0, 60));
-        }
+        for (std::string& line : algorithmCaption(run, reference != nullptr))
+            cell.lines.push_back(std::move(line));
         cells.push_back(std::move(cell));
     }
     for (const AlgorithmRun& run : runs) {
@@ -149,7 +158,7 @@ Image giSheet(const std::vector<AlgorithmRun>& runs, const std::vector<Gi>& meth
                 cell.lines.push_back(
                     note.substr(note.find(": ") == std::string::npos ? 0 : note.find(": ") + 2));
         } else {
-            cell.lines.push_back(run.error.substr(0, 60));
+            cell.lines.push_back(failureCaption(run.error));
         }
         cells.push_back(std::move(cell));
     }

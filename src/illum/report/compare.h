@@ -15,7 +15,7 @@
 namespace illum {
 
 struct AlgorithmRun {
-    Hsr hsr;
+    Hsr hsr = Hsr::ZBuffer;
     bool ok = false;
     std::string error;         // why it did not run, if !ok
     bool usersMistake = false; // it failed on an InputError or UsageError (a limit refused it)
@@ -40,6 +40,10 @@ std::vector<std::string> warningsOf(const std::vector<AlgorithmRun>& runs);
 std::vector<AlgorithmRun> runAlgorithms(const Scene& scene, const RenderOptions& options,
                                         const std::vector<Hsr>& algorithms, double timeoutSeconds,
                                         const Limits& limits = {});
+
+/// The lines under a render on the sheet: its time and peak memory and how many pixels differ
+/// from the z-buffer's (where there is one to compare with, `compared`), or why it failed.
+std::vector<std::string> algorithmCaption(const AlgorithmRun& run, bool compared);
 
 /// The sheet: the renders in a row with captions, and under each its difference from the
 /// z-buffer's render, amplified 8 times.
