@@ -37,7 +37,8 @@ public:
     ChunkTriangles& operator=(ChunkTriangles&&) = default;
 
     void push_back(const ScreenTriangle& t) {
-        next() = t;
+        const ScreenTriangle copy = t; // t may be one of m_rest's, which next() can move
+        next() = copy;
         keep();
     }
     /// Where the next triangle goes, for setup to write it in place; it is one of the chunk's

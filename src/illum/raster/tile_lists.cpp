@@ -1,5 +1,8 @@
 #include "raster/tile_lists.h"
 
+#include <cstdint>
+#include <stdexcept>
+
 namespace illum {
 
 TileLists::TileLists(std::span<const TileBox> boxes, int tiles, int columns)
@@ -16,8 +19,13 @@ TileLists::TileLists(std::span<const TileBox> boxes, int tiles, int columns)
     // Counts into first[t + 1], then sums them: first[t] is the count of the tiles before t.
     for (const TileBox& box : boxes)
         eachTile(box, [&](std::size_t tile) { ++m_first[tile + 1]; });
-    for (std::size_t t = 0; t < std::size_t(tiles); ++t)
+    for (std::size_t t = 0; t < std::size_t(tiles); ++t) {
+        // 8192 triangles, each clipped into up to 7, in every tile of a 16384² image stay
+        // under 2^32 entries, but only by 12%: a larger chunk or image must not wrap.
+        if (m_first[t + 1] > UINT32_MAX - m_first[t])
+            throw std::length_error("a chunk's tile lists hold more than 2^32 entries");
         m_first[t + 1] += m_first[t];
+    }
     m_indices.resize(m_first[std::size_t(tiles)]);
     std::vector<std::uint32_t> next(m_first.begin(), m_first.end() - 1);
     for (std::size_t i = 0; i < boxes.size(); ++i)
