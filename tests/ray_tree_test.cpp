@@ -1,6 +1,6 @@
 // The ray tree a camera sample can spawn (shade/ray_tree): its size where it is known in closed
-// form, and render() refusing, before any ray, a material whose k_r + k_t exceed 1 at a depth
-// that would never finish (assimp-free: a scene of two lines).
+// form, and render() warning of a material whose k_r + k_t exceed 1 at a depth where the tree
+// could grow without end (a scene of two lines).
 #include <gtest/gtest.h>
 
 #include "illum.h"
@@ -32,7 +32,10 @@ TEST(RayTree, SizeIsTheCountOfSequencesAboveTheLeastWeight) {
     EXPECT_LE(rayTreeSize(tracing(0, 1, true), 64), 256 * 64);
 }
 
-TEST(RayTree, RenderRefusesATreeThatWouldNeverFinish) {
+// The count is a bound, not a prediction: inside one cube of k_r + k_t = 1.8 a ray splits into
+// one that stays and one that leaves, so the render takes milliseconds though the bound is
+// 9e15. It is warned of, naming the material and its numbers; under --gi path, not.
+TEST(RayTree, ATreeThatCouldGrowWithoutEndIsWarnedOf) {
     const std::string scene = R"({"image": {"width": 8, "height": 6},
       "camera": {"eye": [0, 0, 0], "target": [0, 0, -1]}, "render": {"max_depth": )";
     const std::string rest = R"(},
@@ -40,21 +43,19 @@ TEST(RayTree, RenderRefusesATreeThatWouldNeverFinish) {
       "objects": [{"cube": {"size": 1}, "translate": [0, 0, -3], "material": "g"}]})";
     SceneFile deep = test::sceneFileFromJson(scene + "64" + rest);
     Stats stats;
-    try {
-        render(deep.scene, deep.options, stats);
-        FAIL() << "rendered";
-    } catch (const UsageError& e) {
-        const std::string message = e.what();
-        EXPECT_NE(message.find("material \"g\": a camera sample could spawn"), std::string::npos)
-            << message;
-        EXPECT_NE(message.find("reflectivity 0.9, transparency 0.9"), std::string::npos);
-        EXPECT_NE(message.find("max_depth 64"), std::string::npos);
-    }
+    render(deep.scene, deep.options, stats);
+    const std::vector<std::string> warnings = rayTreeWarnings(deep.scene, deep.options);
+    ASSERT_EQ(warnings.size(), 1u);
+    const std::string& warning = warnings[0];
+    EXPECT_NE(warning.find("material \"g\": a camera sample could spawn up to 9.01e+15"),
+              std::string::npos)
+        << warning;
+    EXPECT_NE(warning.find("reflectivity 0.9, transparency 0.9"), std::string::npos);
+    EXPECT_NE(warning.find("max_depth 64"), std::string::npos);
     const SceneFile shallow = test::sceneFileFromJson(scene + "5" + rest);
-    EXPECT_NO_THROW(render(shallow.scene, shallow.options, stats));
+    EXPECT_TRUE(rayTreeWarnings(shallow.scene, shallow.options).empty());
     deep.options.gi = Gi::Path; // one ray a bounce, whatever the coefficients
-    deep.options.samples = 1;
-    EXPECT_NO_THROW(render(deep.scene, deep.options, stats));
+    EXPECT_TRUE(rayTreeWarnings(deep.scene, deep.options).empty());
 }
 
 } // namespace

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "render_passes.h"
+#include "shade/ray_tree.h"
 
 namespace illum::cli {
 
@@ -276,6 +277,7 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision) {
     }
     if (visionFlag || (flags.visionModel && oneVision))
         checkEye(eye);
+    printWarnings(rayTreeWarnings(file.scene, options)); // now: the render may never report
     return file;
 }
 

@@ -20,45 +20,11 @@
 #include "render_memory.h"
 #include "render_passes.h"
 #include "shade/bump.h"
-#include "shade/ray_tree.h"
 #include "shade/spot_sampling.h"
 
 namespace illum {
 
 namespace {
-
-// The ray tree a camera sample spawns, where every surface it meets were one material a mesh
-// uses, at most limits.maxRayTree rays: k_r + k_t over 1 makes it grow by up to twice a level,
-// for as many levels as the least weight traced allows (2^52 rays at 0.9 + 0.9, max_depth 64).
-void checkRayTrees(const Scene& scene, const RenderOptions& options, const Limits& limits) {
-    std::vector<bool> used(scene.materials.size());
-    for (const Mesh& mesh : scene.meshes)
-        used[std::size_t(mesh.material)] = true;
-    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
-        const Material& material = scene.materials[i];
-        if (!used[i])
-            continue;
-        const double rays = rayTreeSize(material, options.maxDepth);
-        if (!(rays > limits.maxRayTree))
-            continue;
-        char numbers[256];
-        std::snprintf(numbers, sizeof numbers,
-                      "reflectivity %g, transparency %g, translucency %g%s, max_depth %d",
-                      double(largestChannel(material.reflectivity)),
-                      double(largestChannel(material.transparency)),
-                      double(largestChannel(material.translucency)),
-                      material.fresnel ? " (fresnel)" : "", options.maxDepth);
-        char count[32];
-        std::snprintf(count, sizeof count, "%.3g", rays);
-        throw UsageError("material \"" + excerpt(material.name) +
-                         "\": a camera sample could spawn " + count +
-                         " reflected and refracted rays (" + numbers +
-                         "; rays fainter than 1/256 are not traced), more than " +
-                         std::to_string(std::int64_t(limits.maxRayTree)) +
-                         "; lower render.max_depth, or make its reflectivity + transparency + "
-                         "translucency at most 1");
-    }
-}
 
 // Everything a render will ask for is checked against the limits before any of it is allocated.
 void checkOptions(const Scene& scene, const RenderOptions& options, const Limits& limits,
@@ -119,8 +85,6 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
     if (options.gi != Gi::None && options.observer)
         throw UsageError("illum explain shows the local model's equation; it does not take --gi " +
                          nameOf(kGiNames, options.gi));
-    if (options.gi != Gi::Path) // the path tracer follows one ray a bounce
-        checkRayTrees(scene, options, limits);
     if (scene.lights.size() > limits.maxLights)
         throw UsageError("the scene has more than " + std::to_string(limits.maxLights) +
                          " lights; raise the limit with --max-lights");
@@ -186,7 +150,10 @@ void streamScanline(const Scene& scene, const RenderOptions& options, Writer& wr
     writer.commit();
 }
 
-void warnOfMissedSpots(const Scene& scene, const RenderOptions& options, Stats& stats) {
+// What the scene may not render as its author expects: spots Gouraud misses, bumps too fine
+// for their mesh (ray trees that may never finish are the caller's to say first:
+// rayTreeWarnings).
+void warnOfTheScene(const Scene& scene, const RenderOptions& options, Stats& stats) {
     for (std::string& warning : missedSpotWarnings(scene, options))
         stats.warnings.push_back(std::move(warning));
     for (std::string& warning : bumpWarnings(scene, options))
@@ -233,14 +200,14 @@ Image renderThroughEye(const Scene& scene, const RenderOptions& options, Stats& 
                        const Limits& limits, bool tone) {
     checkOptions(scene, options, limits, false);
     if (finishedInTiles(options, tone)) {
-        warnOfMissedSpots(scene, options, stats);
+        warnOfTheScene(scene, options, stats);
         const ClampedThroughEye finish = clampedThroughEye(options);
         return renderZBuffer(scene, options, stats, &finish);
     }
     Image image;
     switch (options.gi) {
     case Gi::None:
-        warnOfMissedSpots(scene, options, stats);
+        warnOfTheScene(scene, options, stats);
         image = renderLocal(scene, options, stats, limits);
         break;
     case Gi::Radiosity:
@@ -264,7 +231,7 @@ void renderResolvedPicture(const Scene& scene, const RenderOptions& options, Pic
                            Stats& stats, const Limits& limits) {
     if (finishedInTiles(options, true)) {
         checkOptions(scene, options, limits, false);
-        warnOfMissedSpots(scene, options, stats);
+        warnOfTheScene(scene, options, stats);
         picture.reshape(options.width, options.height, options.display);
         renderZBuffer(scene, options, stats, clampedThroughEye(options), picture);
         return;
@@ -279,7 +246,7 @@ template <class Writer>
 void renderInto(Writer& writer, const Scene& scene, const RenderOptions& options, bool toned,
                 Stats& stats, const Limits& limits) {
     if (options.hsr == Hsr::Scanline) {
-        warnOfMissedSpots(scene, options, stats);
+        warnOfTheScene(scene, options, stats);
         streamScanline(scene, options, writer, toned, stats);
         return;
     }

@@ -22,10 +22,6 @@ struct Limits {
     // Per pixel under --gi path, which accumulates them one at a time (its memory does not grow
     // with them; its time does, linearly: --time-limit bounds it).
     int maxPathSamples = 65536;
-    // Rays one camera sample's ray tree may hold (reflected, refracted, translucent ones, to
-    // render.max_depth and down to the least weight traced): where every material's k_r + k_t +
-    // k_tl is at most 1 the tree holds at most 256 rays a level, 16384 at max_depth 64.
-    double maxRayTree = 1e6;
 
     // Resource limits: raised with --max-memory, --max-triangles, --max-lights,
     // --max-patches, --max-file-size, --max-json-depth.

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 
 #include "core/colour.h"
+#include "core/error.h"
 
 namespace illum {
 
@@ -65,6 +67,38 @@ double rayTreeSize(const Material& material, int maxDepth) {
         most = std::max(most, sequencesAbove({kr, kt, ktl}, maxDepth));
     }
     return most;
+}
+
+std::vector<std::string> rayTreeWarnings(const Scene& scene, const RenderOptions& options) {
+    constexpr double kManyRays = 1e6;
+    std::vector<std::string> warnings;
+    if (options.gi == Gi::Path) // the path tracer follows one ray a bounce
+        return warnings;
+    std::vector<bool> used(scene.materials.size());
+    for (const Mesh& mesh : scene.meshes)
+        used[std::size_t(mesh.material)] = true;
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        const Material& material = scene.materials[i];
+        const double rays = used[i] ? rayTreeSize(material, options.maxDepth) : 0;
+        if (!(rays > kManyRays))
+            continue;
+        char numbers[256];
+        std::snprintf(numbers, sizeof numbers,
+                      "reflectivity %g, transparency %g, translucency %g%s, max_depth %d",
+                      double(largestChannel(material.reflectivity)),
+                      double(largestChannel(material.transparency)),
+                      double(largestChannel(material.translucency)),
+                      material.fresnel ? " (fresnel)" : "", options.maxDepth);
+        char count[32];
+        std::snprintf(count, sizeof count, "%.3g", rays);
+        warnings.push_back("material \"" + excerpt(material.name) +
+                           "\": a camera sample could spawn up to " + count +
+                           " reflected and refracted rays where they meet it again (" + numbers +
+                           "; rays fainter than 1/256 are not traced); if the render does not "
+                           "finish, lower render.max_depth, make its reflectivity + transparency "
+                           "+ translucency at most 1, or bound it with --timeout");
+    }
+    return warnings;
 }
 
 } // namespace illum
