@@ -643,6 +643,8 @@ TEST_F(Cli, BenchRefusesAnEmptyOrRepeatedAlgorithmAndOneFileForPlotAndTable) {
              {"--hsr zbuffer,zbuffer", "--hsr: zbuffer named twice"},
              {"--hsr zbufer", "--hsr: unknown algorithm \"zbufer\""},
              {"--plot " + quote(m_output) + " --table " + quote(m_output),
+              "--plot and --table name the same file"},
+             {"--plot not-yet.csv --table ./not-yet.csv",
               "--plot and --table name the same file"}}) {
         const CliResult r = run("bench " + args);
         EXPECT_EQ(r.status, 2) << args;

@@ -46,10 +46,12 @@ int benchCommand(const ScalingOptions& options, const std::string& hsrList, cons
         if (!output.empty())
             checkOutputPath(output);
     // Neither file need exist yet: the paths are compared, symbolic links resolved.
-    std::error_code error;
+    namespace fs = std::filesystem;
+    std::error_code plotError, tableError;
     if (!plot.empty() && !table.empty() &&
-        std::filesystem::weakly_canonical(plot, error) ==
-            std::filesystem::weakly_canonical(table, error))
+        fs::weakly_canonical(fs::absolute(plot), plotError) ==
+            fs::weakly_canonical(fs::absolute(table), tableError) &&
+        !plotError && !tableError)
         throw UsageError("--plot and --table name the same file, " + excerpt(plot, kQuotedPath));
     ScalingOptions o = options;
     if (hsrList != "all")
