@@ -185,11 +185,10 @@ std::vector<BadInput> badInputs() {
          "--time-limit is for --gi path, which stops at a whole number of samples per pixel; "
          "--timeout bounds any render"},
         {"PassesUnderPath", "scenes/sphere.json --gi path --passes diffuse",
-         "--passes are the local model's terms; they are not drawn under global illumination "
-         "(path)"},
+         "--passes are the local model's terms; they are not drawn when gi is path"},
         {"FilePassesUnderPath", "scenes/passes-under-path.json",
          "scenes/passes-under-path.json:2:37: the passes are the local model's terms; they are "
-         "not drawn under global illumination (path) (render.passes)"},
+         "not drawn when gi is path (render.passes)"},
         {"FilePatchesBeyondTheLimit", "scenes/patches-beyond-the-limit.json",
          "scenes/patches-beyond-the-limit.json:2:46: radiosity: patches of size 0.01 would be "
          "16006482, more than the limit of 16384; raise render.patch_size or --max-patches "

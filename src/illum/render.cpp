@@ -74,9 +74,8 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
                          "per pixel; --timeout bounds any render");
     if (options.gi != Gi::None && (!options.passes.empty() || options.allPasses)) {
         // gi may be the file's or --gi's: neither is named.
-        const std::string why =
-            " are the local model's terms; they are not drawn under global illumination (" +
-            nameOf(kGiNames, options.gi) + ")";
+        const std::string why = " are the local model's terms; they are not drawn when gi is " +
+                                nameOf(kGiNames, options.gi);
         // At the scene file's render.passes, where they are the file's (not --passes').
         if (options.passesAt.line > 0)
             throw InputError(options.passesAt, "the passes" + why);
