@@ -220,10 +220,8 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision) {
                          "NAME[:SEVERITY]");
     const Eye vision = visionFlag ? parseVision(*flags.vision) : Eye();
     SceneFile file = loadScene(flags.scene, limitsOf(flags));
-    for (const std::string& input : file.scene.inputs)
-        if (output && std::filesystem::equivalent(input, flags.output, error))
-            throw UsageError("the output " + excerpt(flags.output, kQuotedPath) +
-                             " is one of the scene's inputs (" + excerpt(input, kQuotedPath) + ")");
+    if (output)
+        checkNotAnInput(file.scene.inputs, flags.output, "the output");
     printWarnings(file.scene.warnings);
     if (output)
         printWarnings(outputNameWarnings(flags.output));

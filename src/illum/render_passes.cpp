@@ -371,17 +371,6 @@ void writeExr(const PassRender& render, const RenderOptions& options, ExrWriter&
     writer.commit();
 }
 
-// A pass's image is named after the output: it must not land on a file the scene was read from
-// (a texture named brick.normal.png, the scene itself), which the output's own check misses.
-void checkNotAnInput(const Scene& scene, const std::string& path) {
-    std::error_code error;
-    for (const std::string& input : scene.inputs)
-        if (std::filesystem::equivalent(input, path, error))
-            throw UsageError("the pass image " + excerpt(path, kQuotedPath) +
-                             " is one of the scene's inputs (" + excerpt(input, kQuotedPath) +
-                             "); give -o another name");
-}
-
 } // namespace
 
 void renderPassesToFile(const Scene& scene, const RenderOptions& options, const std::string& output,
@@ -389,7 +378,10 @@ void renderPassesToFile(const Scene& scene, const RenderOptions& options, const 
     const std::vector<Pass> passes = expandPasses(scene, options);
     if (formatOf(output) == ImageFormat::Png)
         for (const Pass& pass : passes)
-            checkNotAnInput(scene, passPath(output, pass));
+            // Named after the output, a pass's image must not land on a file the scene was
+            // read from (a texture named brick.normal.png), which the output's check misses.
+            checkNotAnInput(scene.inputs, passPath(output, pass), "the pass image",
+                            "; give -o another name");
     // Every file opened before the render, so that one that cannot be written stops it at once.
     if (formatOf(output) == ImageFormat::Exr) {
         std::vector<std::string> channels = {"R", "G", "B"};

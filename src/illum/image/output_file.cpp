@@ -148,4 +148,14 @@ void checkOutputPath(const std::string& path) {
     OutputFile probe(path); // destroyed uncommitted: nothing is left
 }
 
+void checkNotAnInput(const std::vector<std::string>& inputs, const std::string& path,
+                     const std::string& what, const std::string& advice) {
+    std::error_code error;
+    for (const std::string& input : inputs)
+        if (std::filesystem::equivalent(input, path, error))
+            throw UsageError(what + " " + excerpt(path, kQuotedPath) +
+                             " is one of the scene's inputs (" + excerpt(input, kQuotedPath) + ")" +
+                             advice);
+}
+
 } // namespace illum

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace illum {
 
@@ -38,5 +39,10 @@ private:
 
 /// Throws UsageError, as OutputFile would, if `path` cannot be written; creates nothing.
 void checkOutputPath(const std::string& path);
+
+/// Throws UsageError if `path`, an output (`what`: "the output", "the pass image"), is one of
+/// `inputs`, the files a scene was read from, however named (links, "./"); `advice` follows.
+void checkNotAnInput(const std::vector<std::string>& inputs, const std::string& path,
+                     const std::string& what, const std::string& advice = "");
 
 } // namespace illum
