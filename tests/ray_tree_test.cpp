@@ -30,6 +30,10 @@ TEST(RayTree, SizeIsTheCountOfSequencesAboveTheLeastWeight) {
     EXPECT_EQ(rayTreeSize(tracing(0, 0), 64), 0);
     // Fresnel glass: F + k_t (1 - F) <= 1, so at most 256 rays a level.
     EXPECT_LE(rayTreeSize(tracing(0, 1, true), 64), 256 * 64);
+    // ... whatever its reflectivity, which the shader ignores there (lighting.cpp interfaceAt).
+    Material glass = tracing(0, 1, true), mirroredGlass = tracing(0.9f, 1, true);
+    glass.translucency = mirroredGlass.translucency = Colour(0.5f);
+    EXPECT_EQ(rayTreeSize(mirroredGlass, 64), rayTreeSize(glass, 64));
 }
 
 // The count is a bound, not a prediction: inside one cube of k_r + k_t = 1.8 a ray splits into

@@ -57,14 +57,14 @@ double rayTreeSize(const Material& material, int maxDepth) {
     const double kr = largestChannel(material.reflectivity),
                  kt = largestChannel(material.transparency),
                  ktl = largestChannel(material.translucency);
-    double most = sequencesAbove({kr + kt, 0, ktl}, maxDepth); // total internal reflection
-    if (material.fresnel) {
-        for (int eighths = 0; eighths <= 8; ++eighths) {
-            const double f = eighths / 8.0;
-            most = std::max(most, sequencesAbove({f, kt * (1 - f), ktl}, maxDepth));
-        }
-    } else {
-        most = std::max(most, sequencesAbove({kr, kt, ktl}, maxDepth));
+    if (!material.fresnel) // refracted, or totally reflected: all of k_r + k_t reflects
+        return std::max(sequencesAbove({kr, kt, ktl}, maxDepth),
+                        sequencesAbove({kr + kt, 0, ktl}, maxDepth));
+    // k_r is F, whatever the material's reflectivity; total internal reflection is F = 1.
+    double most = 0;
+    for (int eighths = 0; eighths <= 8; ++eighths) {
+        const double f = eighths / 8.0;
+        most = std::max(most, sequencesAbove({f, kt * (1 - f), ktl}, maxDepth));
     }
     return most;
 }
@@ -83,12 +83,17 @@ std::vector<std::string> rayTreeWarnings(const Scene& scene, const RenderOptions
         if (!(rays > kManyRays))
             continue;
         char numbers[256];
-        std::snprintf(numbers, sizeof numbers,
-                      "reflectivity %g, transparency %g, translucency %g%s, max_depth %d",
-                      double(largestChannel(material.reflectivity)),
-                      double(largestChannel(material.transparency)),
-                      double(largestChannel(material.translucency)),
-                      material.fresnel ? " (fresnel)" : "", options.maxDepth);
+        if (material.fresnel)
+            std::snprintf(numbers, sizeof numbers,
+                          "fresnel, transparency %g, translucency %g, max_depth %d",
+                          double(largestChannel(material.transparency)),
+                          double(largestChannel(material.translucency)), options.maxDepth);
+        else
+            std::snprintf(numbers, sizeof numbers,
+                          "reflectivity %g, transparency %g, translucency %g, max_depth %d",
+                          double(largestChannel(material.reflectivity)),
+                          double(largestChannel(material.transparency)),
+                          double(largestChannel(material.translucency)), options.maxDepth);
         char count[32];
         std::snprintf(count, sizeof count, "%.3g", rays);
         warnings.push_back("material \"" + excerpt(material.name) +
@@ -96,7 +101,8 @@ std::vector<std::string> rayTreeWarnings(const Scene& scene, const RenderOptions
                            " reflected and refracted rays where they meet it again (" + numbers +
                            "; rays fainter than 1/256 are not traced); if the render does not "
                            "finish, lower render.max_depth, make its reflectivity + transparency "
-                           "+ translucency at most 1, or bound it with --timeout");
+                           "+ translucency at most 1 (in an MTL file: Ks under illum 3, 4 "
+                           "and 6, and (1 - d) Tf), or bound it with --timeout");
     }
     return warnings;
 }

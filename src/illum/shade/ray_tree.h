@@ -22,8 +22,9 @@ inline constexpr float kLeastRayWeight = 1.0f / 256;
 /// traced at most `maxDepth` deep: the number of sequences of lobes (reflected k_r, refracted
 /// k_t, translucent k_tl, each its largest channel) of length 1 .. maxDepth whose product of
 /// weights stays at least kLeastRayWeight, sum over a + b + c = d of d! / (a! b! c!). A
-/// Fresnel surface's split k_r = F, k_t (1 - F) is counted at the worst of F in 0, 1/8, ..., 1,
-/// and total internal reflection as one ray of k_r + k_t. A float, as the count can pass any
+/// Fresnel surface's split k_r = F, k_t (1 - F) is counted at the worst of F in 0, 1/8, ..., 1
+/// (its reflectivity unused, as the shader ignores it), and total internal reflection elsewhere
+/// as one ray of k_r + k_t. A float, as the count can pass any
 /// integer's range (2^64 at max_depth 64).
 double rayTreeSize(const Material& material, int maxDepth);
 
