@@ -5,6 +5,7 @@
 #include <random>
 
 #include "ray/bvh.h"
+#include "ray/bvh_build.h"
 #include "test_util.h"
 
 namespace illum {
@@ -206,6 +207,9 @@ TEST(Bvh, BoxesTooLargeForTheirAreaStillBuild) {
 
 TEST(Bvh, TheSameTreeForAnyThreadCount) {
     Scene scene = bunnyAndFriends();
+    // This scene is smaller than kBvhParallelFrom: built on threads from its first triangle.
+    EXPECT_EQ(fingerprintOf(buildBvh<4>(scene, 1, 0)), fingerprintOf(buildBvh<4>(scene, 3, 0)));
+    EXPECT_EQ(fingerprintOf(buildBvh<8>(scene, 1, 0)), fingerprintOf(buildBvh<8>(scene, 3, 0)));
     for (int width : {4, 8}) {
         const Bvh one(scene, 1, {Isa::Baseline, width}), three(scene, 3, {Isa::Baseline, width});
         EXPECT_EQ(one.nodeCount(), three.nodeCount());

@@ -13,28 +13,6 @@ std::int32_t meshOf(const std::uint32_t* meshStart, std::size_t meshes, std::uin
     return std::int32_t(std::upper_bound(meshStart, meshStart + meshes, triangle) - meshStart - 1);
 }
 
-// FNV-1a over a value's bytes.
-template <class T> void hashInto(std::uint64_t& hash, const T& value) {
-    const auto* bytes = reinterpret_cast<const unsigned char*>(&value);
-    for (std::size_t i = 0; i < sizeof(T); ++i)
-        hash = (hash ^ bytes[i]) * 0x100000001b3ull;
-}
-
-template <int W> std::uint64_t fingerprintOf(const BvhTree<W>& tree) {
-    std::uint64_t hash = 0xcbf29ce484222325ull;
-    for (const BvhNode<W>& node : tree.nodes) {
-        hashInto(hash, node.box);
-        hashInto(hash, node.child);
-        hashInto(hash, node.count);
-        hashInto(hash, node.children);
-    }
-    for (const BvhPack& pack : tree.packs) {
-        hashInto(hash, pack.corner);
-        hashInto(hash, pack.triangle);
-    }
-    return hash;
-}
-
 } // namespace
 
 bool isHole(const CutOuts& cutOuts, const std::uint32_t* meshStart, std::size_t meshes,

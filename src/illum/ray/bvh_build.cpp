@@ -133,14 +133,16 @@ void buildBinary(LargeVector<Reference>& refs, LargeVector<BinaryNode>& nodes, s
 }
 
 // The binary tree over `refs`: the top levels on this thread, the subtrees below them on
-// `threads` threads, each into its own nodes, then appended in order, so that the tree is the
-// same for any thread count.
-LargeVector<BinaryNode> buildBinary(LargeVector<Reference>& refs, int threads) {
+// `threads` threads (one below `parallelFrom` triangles), each into its own nodes, then appended
+// in order, so that the tree is the same for any thread count.
+LargeVector<BinaryNode> buildBinary(LargeVector<Reference>& refs, int threads,
+                                    std::size_t parallelFrom) {
     LargeVector<BinaryNode> nodes(1);
     std::vector<Subtree> subtrees;
     buildBinary(refs, nodes, 0, 0, std::uint32_t(refs.size()), 0, &subtrees);
     std::vector<LargeVector<BinaryNode>> built(subtrees.size());
-    parallelFor(int(subtrees.size()), threads, [&](int s) {
+    const int workers = refs.size() < parallelFrom ? 1 : threads;
+    parallelFor(int(subtrees.size()), workers, [&](int s) {
         built[s].reserve(subtrees[s].count); // about 0.8 nodes a triangle
         built[s].resize(1);
         buildBinary(refs, built[s], 0, subtrees[s].first, subtrees[s].count, kParallelDepth,
@@ -354,7 +356,7 @@ void packLeaves(const Scene& scene, const LargeVector<BinaryNode>& binary,
 
 } // namespace
 
-template <int W> BvhTree<W> buildBvh(const Scene& scene, int threads) {
+template <int W> BvhTree<W> buildBvh(const Scene& scene, int threads, std::size_t parallelFrom) {
     BvhTree<W> tree;
     std::uint32_t count = 0;
     for (const Mesh& mesh : scene.meshes) {
@@ -367,7 +369,7 @@ template <int W> BvhTree<W> buildBvh(const Scene& scene, int threads) {
     LargeVector<std::uint32_t> order(count); // the triangles in the leaves' order
     {
         LargeVector<Reference> refs = referencesOf(scene, tree.meshStart, count);
-        binary = buildBinary(refs, threads);
+        binary = buildBinary(refs, threads, parallelFrom);
         for (std::uint32_t i = 0; i < count; ++i)
             order[i] = refs[i].triangle;
     }
@@ -376,7 +378,35 @@ template <int W> BvhTree<W> buildBvh(const Scene& scene, int threads) {
     return tree;
 }
 
-template BvhTree<4> buildBvh<4>(const Scene&, int);
-template BvhTree<8> buildBvh<8>(const Scene&, int);
+namespace {
+
+// FNV-1a over a value's bytes.
+template <class T> void hashInto(std::uint64_t& hash, const T& value) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(&value);
+    for (std::size_t i = 0; i < sizeof(T); ++i)
+        hash = (hash ^ bytes[i]) * 0x100000001b3ull;
+}
+
+} // namespace
+
+template <int W> std::uint64_t fingerprintOf(const BvhTree<W>& tree) {
+    std::uint64_t hash = 0xcbf29ce484222325ull;
+    for (const BvhNode<W>& node : tree.nodes) {
+        hashInto(hash, node.box);
+        hashInto(hash, node.child);
+        hashInto(hash, node.count);
+        hashInto(hash, node.children);
+    }
+    for (const BvhPack& pack : tree.packs) {
+        hashInto(hash, pack.corner);
+        hashInto(hash, pack.triangle);
+    }
+    return hash;
+}
+
+template BvhTree<4> buildBvh<4>(const Scene&, int, std::size_t);
+template BvhTree<8> buildBvh<8>(const Scene&, int, std::size_t);
+template std::uint64_t fingerprintOf(const BvhTree<4>&);
+template std::uint64_t fingerprintOf(const BvhTree<8>&);
 
 } // namespace illum

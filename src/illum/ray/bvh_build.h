@@ -3,15 +3,28 @@
 // In: the scene's meshes. Out: the tree (ray/bvh_nodes.h), the same bytes for any thread count.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+
 #include "ray/bvh_nodes.h"
 #include "scene/scene.h"
 
 namespace illum {
 
+/// Below this many triangles a build runs on the calling thread whatever its `threads`: starting
+/// a thread costs about half a millisecond on the development machine, the bunny's whole build
+/// (3,674 triangles) 0.7 ms, and at 16k triangles (a 6 ms build) two threads were still no faster
+/// than one (docs/performance.md, stop 24).
+inline constexpr std::size_t kBvhParallelFrom = 32768;
+
 /// Wald 2007 binned SAH (16 bins, a leaf's cost counted in packs of four), then collapsed into
 /// W-wide nodes, W = 4 or 8 (Wald, Benthin & Boulos 2008), cut where the nodes' summed area is
 /// least (Ylitie, Karras & Laine 2017); subtrees below the top levels are built on `threads`
-/// threads, the same tree for any count.
-template <int W> BvhTree<W> buildBvh(const Scene& scene, int threads);
+/// threads from `parallelFrom` triangles up, the same tree for any count.
+template <int W>
+BvhTree<W> buildBvh(const Scene& scene, int threads, std::size_t parallelFrom = kBvhParallelFrom);
+
+/// A hash of every node's and pack's fields: equal for equal trees.
+template <int W> std::uint64_t fingerprintOf(const BvhTree<W>& tree);
 
 } // namespace illum
