@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/stats.h"
+#include "image/clamped_codes.h"
 #include "image/eye.h"
 #include "image/image.h"
 #include "image/picture.h"
@@ -79,14 +80,23 @@ struct ImageFrame {
 };
 
 /// The 8-bit picture: each pixel through the eye, clamped and encoded for the picture's display,
-/// the bytes writePng(image) would have written.
+/// the bytes writePng(image) would have written. For a linear display seen with normal vision,
+/// pixels() takes their channels in SIMD lanes (image/clamped_codes.h: the same bytes).
 struct PictureFrame {
     using Pixel = Rgb8;
     Picture& picture;
     const ClampedThroughEye& finish;
+    ClampedCodes codes = clampedCodesFor(hostIsa());
 
     Rgb8 pixel(Colour linear) const { return encoded(finish(linear), picture.display); }
     void pixels(const Colour* linear, int count, Rgb8* out) const {
+        static_assert(sizeof(Colour) == 3 * sizeof(float) && sizeof(Rgb8) == 3);
+        if (picture.display == Display::Linear && finish.vision.identity()) {
+            const float filter[3] = {finish.filter.r, finish.filter.g, finish.filter.b};
+            codes(reinterpret_cast<const float*>(linear), std::size_t(count) * 3, filter,
+                  reinterpret_cast<std::uint8_t*>(out));
+            return;
+        }
         for (int i = 0; i < count; ++i)
             out[i] = pixel(linear[i]);
     }
