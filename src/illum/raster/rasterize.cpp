@@ -2,20 +2,17 @@
 
 #include <algorithm>
 #include <array>
-#include <experimental/simd>
+
+#include "raster/box_lanes.h"
 
 namespace illum {
 
 namespace {
 
-namespace stdx = std::experimental;
-
-using Ints = stdx::native_simd<std::int32_t>;
-constexpr int kWidth = int(Ints::size());
-
 // What one covered sample does, at depth `depth` and edge values e0, e1, e2 (each less its
 // edge's bias): the depth test, then (`cutOut`: the triangle's mesh has an alpha map) the hole
-// test, then the write. Both paths below come here for every covered sample.
+// test, then the write. The scalar paths below come here for every covered sample; the lanes
+// (raster/box_lanes.h) do the same without the hole test, which keeps a cut-out's boxes here.
 template <DepthTest test, bool cutOut>
 void coverSample(const ScreenTriangle& t, std::uint32_t id, float depth, std::int64_t e0,
                  std::int64_t e1, std::int64_t e2, VisibilitySample& out, RasterCounters& counters,
@@ -86,23 +83,23 @@ bool boxInTile(const ScreenTriangle& t, const TileBuffer& tile,
     return true;
 }
 
-// Whether the lanes take the box: edge values are linear, so over the box, widened to whole
-// groups of kWidth pixels, they are largest and smallest at its corners; where those fit in 32
-// bits, so does every value the lanes step through, and kWidth pixels are tested at once,
-// exactly. (A box of one or two pixels, as most of a fine mesh's are, is quicker tested one
-// sample at a time.)
-bool fitsInLanes(const BoxInTile& box) {
+// Whether lanes `width` pixels wide take the box: edge values are linear, so over the box,
+// widened to whole groups of `width` pixels, they are largest and smallest at its corners; where
+// those fit in 32 bits, so does every value the lanes step through, and `width` pixels are tested
+// at once, exactly. (A box of one or two pixels, as most of a fine mesh's are, is quicker tested
+// one sample at a time.)
+bool fitsInLanes(const BoxInTile& box, int width) {
     if ((box.x1 - box.x0 + 1) * (box.y1 - box.y0 + 1) <= 2)
         return false;
-    const int groups = (box.x1 - box.x0) / kWidth + 1;
+    const int groups = (box.x1 - box.x0) / width + 1;
     for (int i = 0; i < 3; ++i) {
-        const std::int64_t right = box.stepX[i] * (groups * kWidth - 1),
+        const std::int64_t right = box.stepX[i] * (groups * width - 1),
                            down = box.stepY[i] * (box.y1 - box.y0);
         const std::int64_t lo = box.rowStart[i] + std::min<std::int64_t>(0, right) +
                                 std::min<std::int64_t>(0, down) + box.lowest;
         const std::int64_t hi = box.rowStart[i] + std::max<std::int64_t>(0, right) +
                                 std::max<std::int64_t>(0, down) + box.highest;
-        const std::int64_t groupStep = std::abs(box.stepX[i]) * kWidth;
+        const std::int64_t groupStep = std::abs(box.stepX[i]) * width;
         if (lo < std::numeric_limits<std::int32_t>::min() ||
             hi >= std::numeric_limits<std::int32_t>::max() || // plus a bias of 1
             groupStep > std::numeric_limits<std::int32_t>::max())
@@ -111,52 +108,31 @@ bool fitsInLanes(const BoxInTile& box) {
     return true;
 }
 
-// The box kWidth pixels at a time in 32-bit lanes (fitsInLanes). The depth, as the scalar path
-// computes it, lane for lane: each edge value plus its bias to float (exact for the same
-// integer), times its weight, summed left to right.
-template <DepthTest test, bool cutOut>
-void rasterizeInLanes(const ScreenTriangle& t, std::uint32_t id, BoxInTile box, int n,
-                      TileBuffer& tile, RasterCounters& counters, const CutOuts* cutOuts) {
-    using Depths = stdx::rebind_simd_t<float, Ints>;
-    const int groups = (box.x1 - box.x0) / kWidth + 1;
-    const Ints lane([](int i) { return i; });
-    Ints across[3], groupStep[3], bias[3];
-    Depths weight[3];
-    for (int i = 0; i < 3; ++i) {
-        across[i] = lane * Ints(std::int32_t(box.stepX[i]));
-        groupStep[i] = Ints(std::int32_t(box.stepX[i] * kWidth));
-        bias[i] = Ints(t.bias[i]);
-        weight[i] = Depths(box.depthWeight[i]);
-    }
-    for (int y = box.y0; y <= box.y1; ++y) {
-        VisibilitySample* row = &tile.samples[tile.index(box.x0, y, 0)];
-        for (int s = 0; s < n; ++s) {
-            Ints e[3];
-            for (int i = 0; i < 3; ++i)
-                e[i] = Ints(std::int32_t(box.rowStart[i] + box.offsets[s * 3 + i])) + across[i];
-            for (int g = 0;; ++g) {
-                const auto inside =
-                    ((e[0] | e[1] | e[2]) >= 0) && (lane <= box.x1 - box.x0 - g * kWidth);
-                if (stdx::any_of(inside)) {
-                    const Depths depth =
-                        stdx::static_simd_cast<Depths>(e[0] + bias[0]) * weight[0] +
-                        stdx::static_simd_cast<Depths>(e[1] + bias[1]) * weight[1] +
-                        stdx::static_simd_cast<Depths>(e[2] + bias[2]) * weight[2];
-                    for (int k = stdx::find_first_set(inside); k < kWidth; ++k)
-                        if (inside[k])
-                            coverSample<test, cutOut>(t, id, depth[k], e[0][k], e[1][k], e[2][k],
-                                                      row[(g * kWidth + k) * n + s], counters,
-                                                      cutOuts);
-                }
-                if (g + 1 == groups)
-                    break; // (a step more might leave 32 bits)
-                for (int i = 0; i < 3; ++i)
-                    e[i] += groupStep[i];
-            }
-        }
+// The box through `lanes` (raster/box_lanes.h), which fitsInLanes() allowed: its numbers, each
+// sample's edge values at the box's first pixel in `starts`.
+void rasterizeInLanes(const ScreenTriangle& t, std::uint32_t id, DepthTest test,
+                      const BoxInTile& box, int n, const BoxLanes& lanes,
+                      std::vector<std::int64_t>& starts, TileBuffer& tile,
+                      RasterCounters& counters) {
+    LaneBox in{};
+    in.first = &tile.samples[tile.index(box.x0, box.y0, 0)];
+    in.rowStride = tile.width() * n;
+    in.samplesPerPixel = n;
+    in.width = box.x1 - box.x0 + 1, in.height = box.y1 - box.y0 + 1;
+    in.room = tile.x1 - box.x0;
+    for (int s = 0; s < n; ++s)
         for (int i = 0; i < 3; ++i)
-            box.rowStart[i] += box.stepY[i];
+            starts[std::size_t(s) * 3 + i] = box.rowStart[i] + box.offsets[s * 3 + i];
+    in.start = starts.data();
+    for (int i = 0; i < 3; ++i) {
+        in.stepY[i] = box.stepY[i];
+        in.stepX[i] = std::int32_t(box.stepX[i]);
+        in.bias[i] = t.bias[i];
+        in.depthWeight[i] = box.depthWeight[i];
     }
+    in.id = id;
+    in.always = test == DepthTest::Always;
+    lanes.cover(in, counters);
 }
 
 // The box one sample at a time, in 64 bits.
@@ -211,19 +187,27 @@ void rasterizePixel(const ScreenTriangle& t, std::uint32_t id,
     }
 }
 
+// What a triangle's box needs besides the triangle: the sample pattern, the lanes, and room for
+// the per-sample edge terms (3 a sample each).
+struct TriangleScratch {
+    const std::vector<SampleOffset>& pattern;
+    const BoxLanes& lanes;
+    std::vector<std::int64_t> offsets, starts;
+};
+
+// A box that may have a cut-out's holes goes sample by sample (the hole test is baseline code).
 template <DepthTest test, bool cutOut>
-void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id,
-                       const std::vector<SampleOffset>& pattern, std::vector<std::int64_t>& offsets,
+void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id, TriangleScratch& scratch,
                        TileBuffer& tile, RasterCounters& counters, const CutOuts* cutOuts) {
     if (t.minX == t.maxX && t.minY == t.maxY)
-        return rasterizePixel<test, cutOut>(t, id, pattern, tile, counters, cutOuts);
+        return rasterizePixel<test, cutOut>(t, id, scratch.pattern, tile, counters, cutOuts);
     BoxInTile box;
-    if (!boxInTile(t, tile, pattern, offsets, box))
+    if (!boxInTile(t, tile, scratch.pattern, scratch.offsets, box))
         return;
     tile.open(box.x0, box.x1, box.y0, box.y1);
-    const int n = int(pattern.size());
-    if (fitsInLanes(box))
-        rasterizeInLanes<test, cutOut>(t, id, box, n, tile, counters, cutOuts);
+    const int n = int(scratch.pattern.size());
+    if (!cutOut && fitsInLanes(box, scratch.lanes.width))
+        rasterizeInLanes(t, id, test, box, n, scratch.lanes, scratch.starts, tile, counters);
     else
         rasterizeSampleBySample<test, cutOut>(t, id, box, n, tile, counters, cutOuts);
 }
@@ -282,8 +266,10 @@ void TileBuffer::widen(RowSpan& row, int y, int first, int end) {
 
 void rasterizeTile(const BinnedTriangles& binned, int tileIndex,
                    const std::vector<SampleOffset>& pattern, TileBuffer& tile,
-                   RasterCounters& counters, const CutOuts* cutOuts) {
-    std::vector<std::int64_t> offsets(pattern.size() * 3);
+                   RasterCounters& counters, const CutOuts* cutOuts, Isa isa) {
+    TriangleScratch scratch{pattern, boxLanesFor(isa),
+                            std::vector<std::int64_t>(pattern.size() * 3),
+                            std::vector<std::int64_t>(pattern.size() * 3)};
     for (std::size_t c = 0; c < binned.chunks.size(); ++c) {
         const BinnedTriangles::Chunk& chunk = binned.chunks[c];
         const bool nearer = chunk.test == DepthTest::Nearer;
@@ -294,7 +280,7 @@ void rasterizeTile(const BinnedTriangles& binned, int tileIndex,
         for (std::uint16_t index : chunk.tiles[tileIndex]) {
             const ScreenTriangle& t = chunk.triangles[index];
             (cutOuts && cutOuts->any() && cutOuts->cutsOut(t.mesh) ? cut : solid)(
-                t, BinnedTriangles::id(c, index), pattern, offsets, tile, counters, cutOuts);
+                t, BinnedTriangles::id(c, index), scratch, tile, counters, cutOuts);
         }
     }
 }

@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/isa.h"
 #include "core/unset_allocator.h"
 #include "raster/assemble.h"
 #include "raster/sample_pattern.h"
@@ -80,10 +81,12 @@ struct RasterCounters {
 
 /// Rasterises the triangles binned to tile `tileIndex`, in submission order, into `tile`, each
 /// chunk's under its own depth test. A sample on a hole of `cutOuts` (null: none; tested where it
-/// would pass the depth test, at its perspective-correct barycentrics) is left as it was.
+/// would pass the depth test, at its perspective-correct barycentrics) is left as it was. Boxes
+/// of more than two pixels whose edge values fit 32 bits go through `isa`'s lanes
+/// (raster/box_lanes.h; the same samples whatever the set).
 void rasterizeTile(const BinnedTriangles& binned, int tileIndex,
                    const std::vector<SampleOffset>& pattern, TileBuffer& tile,
-                   RasterCounters& counters, const CutOuts* cutOuts = nullptr);
+                   RasterCounters& counters, const CutOuts* cutOuts = nullptr, Isa isa = hostIsa());
 
 /// Edge function values of triangle t at sample s of pixel (x, y).
 inline void edgesAt(const ScreenTriangle& t, int x, int y, SampleOffset s, std::int64_t e[3]) {
