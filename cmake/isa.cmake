@@ -3,7 +3,8 @@
 # to TARGET, whose include directories and warnings they share, and whose position independence
 # (a shared library, or POSITION_INDEPENDENT_CODE set on TARGET before this call). The caller
 # chooses a variant at run time with hostIsa(). Floating point is never contracted into FMAs, so
-# that each variant rounds exactly as the baseline does. Off x86, every variant is the baseline.
+# that each variant rounds exactly as the baseline does, except where a source asks for one by
+# name (the BVH's slab test, whose boxes are padded for it; never a hit's arithmetic). Off x86, every variant is the baseline.
 #
 # A Debug build compiles the variants at -Og, not -O0: at -O0, <experimental/simd> leaves inline
 # functions out of line whose names carry no instruction set (its broadcasts' lambdas, size()),
@@ -15,7 +16,7 @@ function(illum_isa_variants target source)
     set(flags_baseline "")
     set(flags_avx2 "")
     if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-        set(flags_avx2 -mavx2)
+        set(flags_avx2 -mavx2 -mfma)
     endif()
     get_target_property(type ${target} TYPE)
     get_target_property(pic ${target} POSITION_INDEPENDENT_CODE)

@@ -10,8 +10,9 @@ bool cpuRuns(Isa isa) {
     case Isa::Baseline: return true;
     case Isa::Avx2:
 #if defined(__x86_64__) || defined(__i386__)
-        // libgcc's check includes the OS's saving of the YMM registers (XGETBV).
-        return __builtin_cpu_supports("avx2");
+        // libgcc's check includes the OS's saving of the YMM registers (XGETBV). Every CPU with
+        // AVX2 that x86-64 compilers target has FMA too; the variant is compiled with both.
+        return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 #else
         return false;
 #endif

@@ -17,7 +17,7 @@ namespace illum {
 
 enum class Isa {
     Baseline, // x86-64's SSE2 (or any other architecture's own baseline)
-    Avx2,     // AVX2: 8-float vectors
+    Avx2,     // AVX2 and FMA: 8-float vectors
 };
 
 /// The best set this process may use: the best the CPU and OS run (cpuid, through

@@ -32,22 +32,43 @@ int lowestBit(int bits) {
     return __builtin_ctz(unsigned(bits));
 }
 
-// A ray prepared for the slab test (Kay & Kajiya 1986): its origin and inverse direction in
-// every lane, and for each axis the side of a box (BvhNode::box[side]) the ray enters by, so
-// that the test needs no min / max to order each slab's two distances.
+// A ray prepared for the slab test (Kay & Kajiya 1986): its inverse direction and its origin
+// times it in every lane, so that a plane's distance is one multiply-subtract, box x inverse -
+// origin x inverse (fused under AVX2 with FMA, Embree's form; the baseline rounds the product
+// first), and for each axis the side of a box (BvhNode::box[side]) the ray enters by, so that
+// the test needs no min / max to order each slab's two distances. A direction component smaller
+// than 2^-60 (zero included) is taken as 2^-60 of its sign, so that a ray parallel to a slab
+// gets distances of about +-2^60 x its offset from the planes, never inf x 0 or inf - inf.
+// The boxes are padded by about 8 ulp of their coordinates (ray/bvh_build.cpp), more than the
+// difference between this form's rounding and (box - origin) x inverse's where the ray's origin
+// is within a few times the box's coordinates; the pack test, exact, decides every hit.
 template <int W> struct SlabRay {
-    Floats<W> origin[3], inverse[3];
+    Floats<W> inverse[3], originOffset[3]; // 1 / direction, -origin / direction
     int nearSide[3];
     explicit SlabRay(const BvhQuery& q) {
+        constexpr float kSmallest = 0x1p-60f;
         for (int axis = 0; axis < 3; ++axis) {
-            const float inverseDirection = 1.0f / q.direction[axis];
-            origin[axis] = Floats<W>(q.origin[axis]);
+            const float d = q.direction[axis];
+            const float inverseDirection =
+                1.0f / (__builtin_fabsf(d) < kSmallest ? __builtin_copysignf(kSmallest, d) : d);
             inverse[axis] = Floats<W>(inverseDirection);
-            // A direction of -0 gives -inf, which enters by the high side.
+            originOffset[axis] = Floats<W>(-(q.origin[axis] * inverseDirection));
+            // A direction of -0 gives -2^60, which enters by the high side.
             nearSide[axis] = __builtin_signbit(inverseDirection) ? 1 : 0;
         }
     }
 };
+
+// box x inverse + originOffset: one plane's distances along the ray (SlabRay).
+template <class F>
+[[gnu::always_inline]] inline F planeDistance(const F& box, const F& inverse,
+                                              const F& originOffset) {
+#ifdef __FMA__
+    return stdx::fma(box, inverse, originOffset);
+#else
+    return box * inverse + originOffset;
+#endif
+}
 
 // The children of `node` that the ray enters with t in [tMin, tMax], as bits; `near` gets each
 // child's entry distance. A slot not in use has an empty box, which no ray enters. Inlined into
@@ -56,8 +77,8 @@ template <int W>
 [[gnu::always_inline]] inline int enteredChildren(const BvhNode<W>& node, const SlabRay<W>& r,
                                                   float tMin, float tMax, Floats<W>& near) {
     auto distance = [&](int side, int axis) {
-        return (Floats<W>(node.box[side][axis], stdx::vector_aligned) - r.origin[axis]) *
-               r.inverse[axis];
+        return planeDistance(Floats<W>(node.box[side][axis], stdx::vector_aligned), r.inverse[axis],
+                             r.originOffset[axis]);
     };
     const int nx = r.nearSide[0], ny = r.nearSide[1], nz = r.nearSide[2];
     near = stdx::max(stdx::max(distance(nx, 0), distance(ny, 1)),
