@@ -665,11 +665,13 @@ void compareRaster(const Args& args, const illum::Scene& scene, illum::RenderOpt
     for (const Case& c : cases) {
         options.shading = c.shading;
         options.specular = c.specular;
-        // illum's 8-bit picture, kept from one frame to the next as llvmpipe's frame is.
+        // illum's 8-bit picture and its front end's arrays, kept from one frame to the next as
+        // llvmpipe keeps its frame and its buffers.
         illum::Picture picture;
+        illum::FrameStorage storage;
         const double illumMs = medianMs(args, [&] {
             illum::Stats stats;
-            illum::renderPicture(scene, options, picture, stats);
+            illum::renderPicture(scene, options, picture, storage, stats);
         });
         const double peerMs = medianMs(args, [&] {
             if (c.glsl)

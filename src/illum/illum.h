@@ -12,6 +12,7 @@
 #include "image/picture.h"
 #include "image/png_writer.h"
 #include "image/tone.h"
+#include "raster/frame_storage.h"
 #include "render_options.h"
 #include "scene/scene.h"
 #include "scene/scene_loader.h"
@@ -23,8 +24,8 @@ inline constexpr const char* kVersion = "0.1.0";
 
 /// Renders `scene` with the visibility algorithm `options.hsr` and applies the tone; throws
 /// UsageError, before allocating anything, for options or a scene beyond `limits` (image size,
-/// samples, lights, triangles, the estimated memory, a material's ray tree); an InputError at `image.width` or
-/// `image.height` where the side too large for the algorithm is the scene file's.
+/// samples, lights, triangles, the estimated memory, a material's ray tree); an InputError at
+/// `image.width` or `image.height` where the side too large for the algorithm is the scene file's.
 Image render(const Scene& scene, const RenderOptions& options, Stats& stats,
              const Limits& limits = {});
 
@@ -34,6 +35,12 @@ Image render(const Scene& scene, const RenderOptions& options, Stats& stats,
 /// float image between (a third of the memory to write); any other encodes render()'s image.
 void renderPicture(const Scene& scene, const RenderOptions& options, Picture& picture, Stats& stats,
                    const Limits& limits = {});
+
+/// The same, the z-buffer's front end writing its large arrays (the vertices' clip positions and
+/// projections, the screen triangles) into `storage`'s, kept from the frame before as the
+/// picture is: a caller who renders frame after frame with one storage faults their pages once.
+void renderPicture(const Scene& scene, const RenderOptions& options, Picture& picture,
+                   FrameStorage& storage, Stats& stats, const Limits& limits = {});
 
 /// As render, but without the tone: the light arriving at the eye, through its filter and its
 /// vision, linear and unclamped (what an EXR output holds).

@@ -227,12 +227,12 @@ Image renderThroughEye(const Scene& scene, const RenderOptions& options, Stats& 
 
 // renderPicture() for options already resolved().
 void renderResolvedPicture(const Scene& scene, const RenderOptions& options, Picture& picture,
-                           Stats& stats, const Limits& limits) {
+                           FrameStorage& storage, Stats& stats, const Limits& limits) {
     if (finishedInTiles(options, true)) {
         checkOptions(scene, options, limits, false);
         warnOfTheScene(scene, options, stats);
         picture.reshape(options.width, options.height, options.display);
-        renderZBuffer(scene, options, stats, clampedThroughEye(options), picture);
+        renderZBuffer(scene, options, stats, clampedThroughEye(options), picture, storage);
         return;
     }
     const Image image = renderThroughEye(scene, options, stats, limits, true);
@@ -253,7 +253,8 @@ void renderInto(Writer& writer, const Scene& scene, const RenderOptions& options
     if constexpr (std::is_same_v<Writer, PngWriter>) {
         if (finishedInTiles(options, toned)) {
             Picture picture;
-            renderResolvedPicture(scene, options, picture, stats, limits);
+            FrameStorage storage;
+            renderResolvedPicture(scene, options, picture, storage, stats, limits);
             StageTimer timer;
             writer.writeRows(picture);
             writer.commit();
@@ -295,14 +296,20 @@ Image render(const Scene& scene, const RenderOptions& options, Stats& stats, con
 
 void renderPicture(const Scene& scene, const RenderOptions& options, Picture& picture, Stats& stats,
                    const Limits& limits) {
+    FrameStorage storage;
+    renderPicture(scene, options, picture, storage, stats, limits);
+}
+
+void renderPicture(const Scene& scene, const RenderOptions& options, Picture& picture,
+                   FrameStorage& storage, Stats& stats, const Limits& limits) {
     if (options.gi == Gi::Radiosity) {
         throughRadiosity(scene, options, stats, limits,
                          [&](const Scene& shown, const RenderOptions& local) {
-                             renderPicture(shown, local, picture, stats, limits);
+                             renderPicture(shown, local, picture, storage, stats, limits);
                          });
         return;
     }
-    renderResolvedPicture(scene, resolved(options), picture, stats, limits);
+    renderResolvedPicture(scene, resolved(options), picture, storage, stats, limits);
 }
 
 Image renderLight(const Scene& scene, const RenderOptions& options, Stats& stats,

@@ -8,21 +8,23 @@ namespace illum {
 
 namespace {
 
-// The z-buffer into `frame` (raster/tile_renderer.h's TileFrame).
+// The z-buffer into `frame` (raster/tile_renderer.h's TileFrame), the front end's arrays in
+// `storage`'s.
 template <class Frame>
-void drawZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats, Frame& frame) {
+void drawZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats, Frame& frame,
+                 FrameStorage& storage) {
     StageTimer timer;
     const RenderShading shading(scene, options);
     stats.addStage("shading setup", timer.ms());
 
-    const auto clip = cameraVertices(scene, options, stats);
+    const auto& clip = cameraVertices(scene, options, stats, storage);
 
     timer = StageTimer();
     const Viewport viewport{options.width, options.height};
     const TileGrid grid(viewport, kTileSize);
     const BinnedTriangles binned =
         assembleTriangles(scene, clip, viewport, cameraPlanes(scene), grid, threadCount(options),
-                          stats, SampleBox::of(samplePattern(options.samples)));
+                          stats, SampleBox::of(samplePattern(options.samples)), storage);
     stats.addStage("clip, setup, bin", timer.ms());
 
     const CutOuts cutOuts(scene);
@@ -36,15 +38,16 @@ Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& sta
                     const ClampedThroughEye* finish) {
     Image image = Image::unset(options.width, options.height);
     ImageFrame frame{image, finish};
-    drawZBuffer(scene, options, stats, frame);
+    FrameStorage storage;
+    drawZBuffer(scene, options, stats, frame, storage);
     return image;
 }
 
 void renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats,
-                   const ClampedThroughEye& finish, Picture& picture) {
+                   const ClampedThroughEye& finish, Picture& picture, FrameStorage& storage) {
     ILLUM_CHECK(picture.width == options.width && picture.height == options.height);
     PictureFrame frame{picture, finish};
-    drawZBuffer(scene, options, stats, frame);
+    drawZBuffer(scene, options, stats, frame, storage);
 }
 
 } // namespace illum

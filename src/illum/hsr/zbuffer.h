@@ -8,6 +8,7 @@
 #include "image/eye.h"
 #include "image/image.h"
 #include "image/picture.h"
+#include "raster/frame_storage.h"
 #include "render_options.h"
 #include "scene/scene.h"
 
@@ -18,8 +19,9 @@ Image renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& sta
                     const ClampedThroughEye* finish = nullptr);
 
 /// The picture, each pixel through the eye, clamped and encoded for picture.display, written
-/// from the tiles into `picture` as it stands (reshape() it to the options' size first).
+/// from the tiles into `picture` as it stands (reshape() it to the options' size first); the
+/// front end's arrays written into `storage`'s, kept from the frame before.
 void renderZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats,
-                   const ClampedThroughEye& finish, Picture& picture);
+                   const ClampedThroughEye& finish, Picture& picture, FrameStorage& storage);
 
 } // namespace illum

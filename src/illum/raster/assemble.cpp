@@ -82,12 +82,12 @@ struct Assembly {
 };
 
 // Assembles `count` triangles in chunks of kChunk, draw(chunk, i) drawing the i-th in draw order.
+// Their screen triangles go to `pool`'s slots, one for each.
 template <class Draw>
 BinnedTriangles assemble(std::size_t count, Draw draw, const TileGrid& grid, int threads,
-                         Stats& stats) {
+                         Stats& stats, const std::shared_ptr<TrianglePool>& pool) {
     BinnedTriangles out;
     out.chunks.resize((count + kChunk - 1) / kChunk);
-    const auto pool = std::make_shared<TrianglePool>(count);
     parallelFor(int(out.chunks.size()), threads, [&](int c) {
         Chunk chunk{out.chunks[c], {}};
         const std::size_t first = std::size_t(c) * kChunk, end = std::min(count, first + kChunk);
@@ -106,22 +106,16 @@ BinnedTriangles assemble(std::size_t count, Draw draw, const TileGrid& grid, int
     return out;
 }
 
-// A mesh's vertices as assembly reads them: each one's clip code, and where it needs no
-// clipping its projection, once per vertex rather than once per triangle that shares it.
-struct MeshVertices {
-    std::vector<unsigned> codes;
-    std::vector<ScreenVertex> screen;
-};
-
-std::vector<MeshVertices> projectVertices(const std::vector<std::vector<Point4>>& clip,
-                                          const Assembly& assembly, int threads) {
+// Each mesh's vertices as assembly reads them, into `out`.
+void projectVertices(const std::vector<std::vector<Point4>>& clip, const Assembly& assembly,
+                     int threads, std::vector<MeshVertices>& out) {
     constexpr std::size_t kVertexChunk = 16384;
-    std::vector<MeshVertices> out(clip.size());
+    out.resize(clip.size());
     for (std::size_t m = 0; m < clip.size(); ++m) {
         const std::vector<Point4>& positions = clip[m];
         MeshVertices& mesh = out[m];
-        mesh.codes.resize(positions.size());
-        mesh.screen.resize(positions.size());
+        FrameStorage::resize(mesh.codes, positions.size());
+        FrameStorage::resize(mesh.screen, positions.size());
         const int chunks = int((positions.size() + kVertexChunk - 1) / kVertexChunk);
         parallelFor(chunks, threads, [&](int c) {
             const std::size_t end = std::min(positions.size(), (c + 1) * kVertexChunk);
@@ -133,7 +127,6 @@ std::vector<MeshVertices> projectVertices(const std::vector<std::vector<Point4>>
             }
         });
     }
-    return out;
 }
 
 ClipTriangle sceneTriangle(const Scene& scene, const std::vector<std::vector<Point4>>& clip,
@@ -154,6 +147,14 @@ float guardBand(Viewport viewport) {
 BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vector<Point4>>& clip,
                                   Viewport viewport, const DepthPlanes& depth, const TileGrid& grid,
                                   int threads, Stats& stats, SampleBox samples) {
+    FrameStorage storage;
+    return assembleTriangles(scene, clip, viewport, depth, grid, threads, stats, samples, storage);
+}
+
+BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vector<Point4>>& clip,
+                                  Viewport viewport, const DepthPlanes& depth, const TileGrid& grid,
+                                  int threads, Stats& stats, SampleBox samples,
+                                  FrameStorage& storage) {
     std::vector<std::size_t> firstOfMesh; // global index of each mesh's first triangle
     std::size_t count = 0;
     for (const Mesh& mesh : scene.meshes) {
@@ -161,7 +162,8 @@ BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vec
         count += mesh.triangles.size();
     }
     const Assembly assembly{viewport, depth, grid, samples};
-    const std::vector<MeshVertices> vertices = projectVertices(clip, assembly, threads);
+    projectVertices(clip, assembly, threads, storage.vertices);
+    const std::vector<MeshVertices>& vertices = storage.vertices;
     auto draw = [&](Chunk& chunk, std::size_t i) {
         // The last mesh starting at or before i; an empty mesh shares its successor's start.
         const int m =
@@ -182,7 +184,7 @@ BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vec
             assembly.clipSetUpAndBin(chunk, sceneTriangle(scene, clip, m, triangle));
         }
     };
-    return assemble(count, draw, grid, threads, stats);
+    return assemble(count, draw, grid, threads, stats, storage.trianglePool(count));
 }
 
 BinnedTriangles assembleTriangles(const std::vector<ClipTriangle>& triangles, Viewport viewport,
@@ -192,7 +194,7 @@ BinnedTriangles assembleTriangles(const std::vector<ClipTriangle>& triangles, Vi
     return assemble(
         triangles.size(),
         [&](Chunk& chunk, std::size_t i) { assembly.clipSetUpAndBin(chunk, triangles[i]); }, grid,
-        threads, stats);
+        threads, stats, std::make_shared<TrianglePool>(triangles.size()));
 }
 
 std::vector<ClipTriangle> clipTriangles(const Scene& scene,

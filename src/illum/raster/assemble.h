@@ -12,6 +12,7 @@
 #include "core/stats.h"
 #include "raster/chunk_triangles.h"
 #include "raster/clip.h"
+#include "raster/frame_storage.h"
 #include "raster/setup.h"
 #include "raster/tile_lists.h"
 #include "scene/scene.h"
@@ -79,6 +80,14 @@ float guardBand(Viewport viewport);
 BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vector<Point4>>& clip,
                                   Viewport viewport, const DepthPlanes& depth, const TileGrid& grid,
                                   int threads, Stats& stats, SampleBox samples = {});
+
+/// The same, with each vertex's clip code and projection and the screen triangles written into
+/// `storage`'s arrays, kept from the frame before (the result holds its triangle pool until it
+/// is destroyed).
+BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vector<Point4>>& clip,
+                                  Viewport viewport, const DepthPlanes& depth, const TileGrid& grid,
+                                  int threads, Stats& stats, SampleBox samples,
+                                  FrameStorage& storage);
 
 /// Assembles triangles in the order given (the painter's algorithm draws in this order).
 BinnedTriangles assembleTriangles(const std::vector<ClipTriangle>& triangles, Viewport viewport,

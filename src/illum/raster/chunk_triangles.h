@@ -18,12 +18,14 @@ namespace illum {
 /// Slots for a whole assembly's triangles, in huge pages, written in place (never zero-filled).
 /// Shared by its chunks, each of which keeps it alive wherever it is moved.
 struct TrianglePool {
-    explicit TrianglePool(std::size_t count)
-        : slots(static_cast<ScreenTriangle*>(allocateLarge(count * sizeof(ScreenTriangle)))) {}
+    explicit TrianglePool(std::size_t n)
+        : slots(static_cast<ScreenTriangle*>(allocateLarge(n * sizeof(ScreenTriangle)))), count(n) {
+    }
     TrianglePool(const TrianglePool&) = delete;
     TrianglePool& operator=(const TrianglePool&) = delete;
     ~TrianglePool() { freeLarge(slots); }
     ScreenTriangle* slots;
+    std::size_t count; // slots
 };
 
 class ChunkTriangles {

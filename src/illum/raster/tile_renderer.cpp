@@ -17,10 +17,18 @@ DepthPlanes cameraPlanes(const Scene& scene) {
 
 std::vector<std::vector<Point4>> cameraVertices(const Scene& scene, const RenderOptions& options,
                                                 Stats& stats) {
+    FrameStorage storage;
+    cameraVertices(scene, options, stats, storage);
+    return std::move(storage.clip);
+}
+
+const std::vector<std::vector<Point4>>& cameraVertices(const Scene& scene,
+                                                       const RenderOptions& options, Stats& stats,
+                                                       FrameStorage& storage) {
     StageTimer timer;
-    auto clip = transformVertices(scene, clipFromWorld(scene, options), threadCount(options));
+    transformVertices(scene, clipFromWorld(scene, options), threadCount(options), storage.clip);
     stats.addStage("vertex", timer.ms());
-    return clip;
+    return storage.clip;
 }
 
 void rasterizeTiles(const BinnedTriangles& binned, const TileGrid& grid,

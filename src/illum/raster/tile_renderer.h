@@ -295,4 +295,9 @@ DepthPlanes cameraPlanes(const Scene& scene);
 std::vector<std::vector<Point4>> cameraVertices(const Scene& scene, const RenderOptions& options,
                                                 Stats& stats);
 
+/// The same, into `storage`'s clip positions, kept from the frame before; returns them.
+const std::vector<std::vector<Point4>>& cameraVertices(const Scene& scene,
+                                                       const RenderOptions& options, Stats& stats,
+                                                       FrameStorage& storage);
+
 } // namespace illum

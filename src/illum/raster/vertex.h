@@ -13,4 +13,9 @@ namespace illum {
 std::vector<std::vector<Point4>> transformVertices(const Scene& scene, const Matrix4& clipFromWorld,
                                                    int threads);
 
+/// The same, into `clip`, whose arrays are kept where they already have their mesh's size
+/// (FrameStorage::resize).
+void transformVertices(const Scene& scene, const Matrix4& clipFromWorld, int threads,
+                       std::vector<std::vector<Point4>>& clip);
+
 } // namespace illum
