@@ -81,8 +81,8 @@ struct Assembly {
     }
 };
 
-// Assembles `count` triangles in chunks of kChunk, draw(chunk, i) drawing the i-th in draw order.
-// Their screen triangles go to `pool`'s slots, one for each.
+// Assembles `count` triangles in chunks of kChunk, draw(chunk, first, end) drawing the
+// [first, end)-th in draw order. Their screen triangles go to `pool`'s slots, one for each.
 template <class Draw>
 BinnedTriangles assemble(std::size_t count, Draw draw, const TileGrid& grid, int threads,
                          Stats& stats, const std::shared_ptr<TrianglePool>& pool) {
@@ -93,8 +93,7 @@ BinnedTriangles assemble(std::size_t count, Draw draw, const TileGrid& grid, int
         const std::size_t first = std::size_t(c) * kChunk, end = std::min(count, first + kChunk);
         chunk.binned.triangles = ChunkTriangles(pool, pool->slots + first, end - first);
         chunk.boxes.reserve(end - first);
-        for (std::size_t i = first; i < end; ++i)
-            draw(chunk, i);
+        draw(chunk, first, end);
         chunk.binned.tiles = TileLists(chunk.boxes, grid.count(), grid.columns);
     });
     for (const BinnedTriangles::Chunk& chunk : out.chunks) {
@@ -164,24 +163,31 @@ BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vec
     const Assembly assembly{viewport, depth, grid, samples};
     projectVertices(clip, assembly, threads, storage.vertices);
     const std::vector<MeshVertices>& vertices = storage.vertices;
-    auto draw = [&](Chunk& chunk, std::size_t i) {
-        // The last mesh starting at or before i; an empty mesh shares its successor's start.
-        const int m =
-            int(std::upper_bound(firstOfMesh.begin(), firstOfMesh.end(), i) - firstOfMesh.begin()) -
-            1;
-        const auto triangle = std::uint32_t(i - firstOfMesh[m]);
-        const auto& corners = scene.meshes[m].triangles[triangle];
-        const MeshVertices& mesh = vertices[m];
-        const unsigned a = mesh.codes[corners[0]], b = mesh.codes[corners[1]],
-                       c = mesh.codes[corners[2]];
-        if (outsideView(a, b, c)) {
-            ++chunk.binned.culled;
-        } else if (!needsClipping(a, b, c)) {
-            const ScreenVertex screen[3] = {mesh.screen[corners[0]], mesh.screen[corners[1]],
-                                            mesh.screen[corners[2]]};
-            assembly.setUpAndBin(chunk, screen, m, triangle);
-        } else {
-            assembly.clipSetUpAndBin(chunk, sceneTriangle(scene, clip, m, triangle));
+    // Mesh by mesh, what each needs looked up once rather than once a triangle.
+    auto draw = [&](Chunk& chunk, std::size_t first, std::size_t end) {
+        // The last mesh starting at or before first; an empty mesh shares its successor's start.
+        int m = int(std::upper_bound(firstOfMesh.begin(), firstOfMesh.end(), first) -
+                    firstOfMesh.begin()) -
+                1;
+        for (; first < end; ++m) {
+            const auto& triangles = scene.meshes[m].triangles;
+            const std::size_t meshEnd = std::min(end, firstOfMesh[m] + triangles.size());
+            const unsigned* codes = vertices[m].codes.data();
+            const ScreenVertex* projected = vertices[m].screen.data();
+            for (auto triangle = std::uint32_t(first - firstOfMesh[m]); first < meshEnd;
+                 ++first, ++triangle) {
+                const auto& corners = triangles[triangle];
+                const unsigned a = codes[corners[0]], b = codes[corners[1]], c = codes[corners[2]];
+                if (outsideView(a, b, c)) {
+                    ++chunk.binned.culled;
+                } else if (!needsClipping(a, b, c)) {
+                    const ScreenVertex screen[3] = {projected[corners[0]], projected[corners[1]],
+                                                    projected[corners[2]]};
+                    assembly.setUpAndBin(chunk, screen, m, triangle);
+                } else {
+                    assembly.clipSetUpAndBin(chunk, sceneTriangle(scene, clip, m, triangle));
+                }
+            }
         }
     };
     return assemble(count, draw, grid, threads, stats, storage.trianglePool(count));
@@ -193,8 +199,11 @@ BinnedTriangles assembleTriangles(const std::vector<ClipTriangle>& triangles, Vi
     const Assembly assembly{viewport, depth, grid, samples};
     return assemble(
         triangles.size(),
-        [&](Chunk& chunk, std::size_t i) { assembly.clipSetUpAndBin(chunk, triangles[i]); }, grid,
-        threads, stats, std::make_shared<TrianglePool>(triangles.size()));
+        [&](Chunk& chunk, std::size_t first, std::size_t end) {
+            for (std::size_t i = first; i < end; ++i)
+                assembly.clipSetUpAndBin(chunk, triangles[i]);
+        },
+        grid, threads, stats, std::make_shared<TrianglePool>(triangles.size()));
 }
 
 std::vector<ClipTriangle> clipTriangles(const Scene& scene,
