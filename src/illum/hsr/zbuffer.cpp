@@ -22,7 +22,7 @@ void drawZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats,
     timer = StageTimer();
     const Viewport viewport{options.width, options.height};
     const TileGrid grid(viewport, kTileSize);
-    const BinnedTriangles binned =
+    BinnedTriangles binned =
         assembleTriangles(scene, clip, viewport, cameraPlanes(scene), grid, threadCount(options),
                           stats, SampleBox::of(samplePattern(options.samples)), storage);
     stats.addStage("clip, setup, bin", timer.ms());
@@ -30,6 +30,7 @@ void drawZBuffer(const Scene& scene, const RenderOptions& options, Stats& stats,
     const CutOuts cutOuts(scene);
     renderTiles(binned, grid, CameraRays(scene.camera, options.width, options.height),
                 shading.shader(), &cutOuts, options, stats, frame);
+    keepTileLists(std::move(binned), storage);
 }
 
 } // namespace

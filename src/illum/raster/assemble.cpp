@@ -82,10 +82,12 @@ struct Assembly {
 };
 
 // Assembles `count` triangles in chunks of kChunk, draw(chunk, first, end) drawing the
-// [first, end)-th in draw order. Their screen triangles go to `pool`'s slots, one for each.
+// [first, end)-th in draw order. Their screen triangles go to `pool`'s slots, one for each; chunk
+// c's tile lists into the memory of kept[c], where there is one (kept is then emptied).
 template <class Draw>
 BinnedTriangles assemble(std::size_t count, Draw draw, const TileGrid& grid, int threads,
-                         Stats& stats, const std::shared_ptr<TrianglePool>& pool) {
+                         Stats& stats, const std::shared_ptr<TrianglePool>& pool,
+                         std::vector<TileLists>& kept) {
     BinnedTriangles out;
     out.chunks.resize((count + kChunk - 1) / kChunk);
     parallelFor(int(out.chunks.size()), threads, [&](int c) {
@@ -94,8 +96,11 @@ BinnedTriangles assemble(std::size_t count, Draw draw, const TileGrid& grid, int
         chunk.binned.triangles = ChunkTriangles(pool, pool->slots + first, end - first);
         chunk.boxes.reserve(end - first);
         draw(chunk, first, end);
-        chunk.binned.tiles = TileLists(chunk.boxes, grid.count(), grid.columns);
+        if (std::size_t(c) < kept.size())
+            chunk.binned.tiles = std::move(kept[std::size_t(c)]);
+        chunk.binned.tiles.rebuild(chunk.boxes, grid.count(), grid.columns);
     });
+    kept.clear();
     for (const BinnedTriangles::Chunk& chunk : out.chunks) {
         stats.trianglesClipped += chunk.clipped;
         stats.trianglesCulled += chunk.culled;
@@ -190,20 +195,28 @@ BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vec
             }
         }
     };
-    return assemble(count, draw, grid, threads, stats, storage.trianglePool(count));
+    return assemble(count, draw, grid, threads, stats, storage.trianglePool(count),
+                    storage.tileLists);
+}
+
+void keepTileLists(BinnedTriangles&& binned, FrameStorage& storage) {
+    storage.tileLists.resize(binned.chunks.size());
+    for (std::size_t c = 0; c < binned.chunks.size(); ++c)
+        storage.tileLists[c] = std::move(binned.chunks[c].tiles);
 }
 
 BinnedTriangles assembleTriangles(const std::vector<ClipTriangle>& triangles, Viewport viewport,
                                   const DepthPlanes& depth, const TileGrid& grid, int threads,
                                   Stats& stats, SampleBox samples) {
     const Assembly assembly{viewport, depth, grid, samples};
+    std::vector<TileLists> none;
     return assemble(
         triangles.size(),
         [&](Chunk& chunk, std::size_t first, std::size_t end) {
             for (std::size_t i = first; i < end; ++i)
                 assembly.clipSetUpAndBin(chunk, triangles[i]);
         },
-        grid, threads, stats, std::make_shared<TrianglePool>(triangles.size()));
+        grid, threads, stats, std::make_shared<TrianglePool>(triangles.size()), none);
 }
 
 std::vector<ClipTriangle> clipTriangles(const Scene& scene,

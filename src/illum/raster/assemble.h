@@ -89,6 +89,10 @@ BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vec
                                   int threads, Stats& stats, SampleBox samples,
                                   FrameStorage& storage);
 
+/// Hands the tile lists of a frame drawn with `storage` back to it, for the next frame's
+/// assembly to make its own in their memory.
+void keepTileLists(BinnedTriangles&& binned, FrameStorage& storage);
+
 /// Assembles triangles in the order given (the painter's algorithm draws in this order).
 BinnedTriangles assembleTriangles(const std::vector<ClipTriangle>& triangles, Viewport viewport,
                                   const DepthPlanes& depth, const TileGrid& grid, int threads,

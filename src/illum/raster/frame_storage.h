@@ -1,7 +1,8 @@
 // The large arrays a z-buffer frame's front end fills, kept by a caller that draws frame after
 // frame (as a Picture keeps the frame itself), so that their pages are faulted in and zeroed by
 // the kernel once rather than every frame: each vertex's clip-space position, its clip code and
-// projection, and a slot for each screen triangle. A one-shot render takes a fresh one.
+// projection, a slot for each screen triangle, the tiles' lists. A one-shot render takes a fresh
+// one.
 // In: nothing; each stage sizes its array to the frame. Out: the arrays, as the frame left them.
 #pragma once
 
@@ -12,6 +13,7 @@
 #include "core/types.h"
 #include "raster/chunk_triangles.h"
 #include "raster/setup.h"
+#include "raster/tile_lists.h"
 
 namespace illum {
 
@@ -31,6 +33,8 @@ struct FrameStorage {
     std::vector<std::vector<Point4>> clip; // the vertex stage's, per mesh and vertex
     std::vector<MeshVertices> vertices;    // assembly's, per mesh
     std::shared_ptr<TrianglePool> triangles;
+    // Assembly's, per chunk: handed back once the frame is drawn (keepTileLists, assemble.h).
+    std::vector<TileLists> tileLists;
 
     /// `v` resized to n elements, its memory kept only where it holds exactly n (the elements
     /// then as the last frame left them, each stage writing every one it reads).

@@ -1,12 +1,20 @@
 #include "raster/tile_lists.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 
+#include "raster/frame_storage.h"
+
 namespace illum {
 
-TileLists::TileLists(std::span<const TileBox> boxes, int tiles, int columns)
-    : m_first(std::size_t(tiles) + 1, 0) {
+TileLists::TileLists(std::span<const TileBox> boxes, int tiles, int columns) {
+    rebuild(boxes, tiles, columns);
+}
+
+void TileLists::rebuild(std::span<const TileBox> boxes, int tiles, int columns) {
+    FrameStorage::resize(m_first, std::size_t(tiles) + 1);
+    std::fill(m_first.begin(), m_first.end(), 0);
     auto eachTile = [&](const TileBox& box, auto visit) {
         if (box.x0 == box.x1 && box.y0 == box.y1) { // most of a fine mesh's triangles
             visit(std::size_t(box.y0) * columns + box.x0);
@@ -26,7 +34,7 @@ TileLists::TileLists(std::span<const TileBox> boxes, int tiles, int columns)
             throw std::length_error("a chunk's tile lists hold more than 2^32 entries");
         m_first[t + 1] += m_first[t];
     }
-    m_indices.resize(m_first[std::size_t(tiles)]);
+    FrameStorage::resize(m_indices, m_first[std::size_t(tiles)]);
     std::vector<std::uint32_t> next(m_first.begin(), m_first.end() - 1);
     for (std::size_t i = 0; i < boxes.size(); ++i)
         eachTile(boxes[i], [&](std::size_t tile) { m_indices[next[tile]++] = std::uint16_t(i); });

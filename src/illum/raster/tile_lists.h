@@ -23,6 +23,10 @@ public:
     /// `tiles` tiles in rows `columns` wide.
     TileLists(std::span<const TileBox> boxes, int tiles, int columns);
 
+    /// The same lists made in place: the arrays' memory kept where they need just as many
+    /// entries as they hold (FrameStorage::resize), as a frame kept for the next one makes them.
+    void rebuild(std::span<const TileBox> boxes, int tiles, int columns);
+
     /// The indices of the triangles touching tile `tile`, in draw order.
     std::span<const std::uint16_t> operator[](std::size_t tile) const {
         return {m_indices.data() + m_first[tile], m_indices.data() + m_first[tile + 1]};
