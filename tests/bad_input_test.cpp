@@ -546,6 +546,13 @@ std::vector<BadInput> badInputs() {
          objRow("tf-above-one.obj")},
 
         // Files that are not what they should be.
+        {"MeshOfAnotherFormat", "{tmp}/scene.json",
+         "{tmp}/scene.json:2:23: mesh {tmp}/mesh.stl: unsupported model format .stl; illum reads "
+         "OBJ (.obj), PLY (.ply) and glTF (.gltf, .glb) (objects[0].mesh)",
+         [](const fs::path& tmp) {
+             writeFile(tmp / "mesh.stl", "solid cube\nendsolid cube\n");
+             meshScene(tmp, "mesh.stl");
+         }},
         {"SceneIsAFolder", "{tmp}/folder.json", "{tmp}/folder.json: is a directory, not a file",
          [](const fs::path& tmp) { fs::create_directory(tmp / "folder.json"); }},
         {"MeshIsAFolder", "{tmp}/scene.json",

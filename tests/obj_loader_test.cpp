@@ -784,6 +784,9 @@ const BadObj kBadObjs[] = {
      "3:3: vertex coordinate nan is not a finite number"},
     {"LoneCrLinesIndexOutOfRange", "v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 4\r",
      "4:7: vertex index 4 is out of range (3 defined)"},
+    // Another format read as OBJ had no faces, and drew nothing without an error.
+    {"AsciiStlIsNotAnObj", "# an STL\nsolid cube\n  facet normal 0 0 1\n",
+     "2:1: not an OBJ file: no line is an OBJ statement (v, f, ...); this one starts \"solid\""},
 };
 
 TEST(ObjLoader, CommentAfterAFaceIsAComment) {
@@ -825,6 +828,12 @@ INSTANTIATE_TEST_SUITE_P(ObjLoader, BadObjTest, testing::ValuesIn(kBadObjs),
                          [](const testing::TestParamInfo<BadObj>& row) {
                              return std::string(row.param.name);
                          });
+
+TEST(ObjLoader, BinaryBytesAreNotAnObj) {
+    test::TempDir dir;
+    std::string path = dir.write("png.obj", std::string("v 0 0 0\n\x89PNG\0\0", 14));
+    EXPECT_EQ(objError(path), path + ":2:4: not an OBJ file: it holds binary bytes (a NUL)");
+}
 
 TEST(ObjLoader, Utf16WithItsZeroBytesIsRejected) {
     test::TempDir dir;

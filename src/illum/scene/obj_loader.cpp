@@ -55,6 +55,18 @@ std::uint64_t objLoadBytes(std::uint64_t textBytes, const ObjCounts& counts) {
            (counts.colours ? (counts.vertices + meshVertices * 2) * sizeof(glm::vec4) : 0);
 }
 
+// The keywords of the OBJ format (Wavefront's Appendix B1): a file without any of them, or with
+// a NUL byte, is some other file (an STL, an FBX, an image) and not an OBJ without faces.
+bool isObjKeyword(std::string_view keyword) {
+    static constexpr std::array<std::string_view, 40> kKeywords = {
+        "v",     "vt",    "vn",    "vp",       "f",        "l",      "p",          "g",
+        "o",     "s",     "mg",    "usemtl",   "mtllib",   "cstype", "deg",        "bmat",
+        "step",  "curv",  "curv2", "surf",     "parm",     "trim",   "hole",       "scrv",
+        "sp",    "end",   "con",   "lod",      "usemap",   "maplib", "shadow_obj", "trace_obj",
+        "ctech", "stech", "bevel", "c_interp", "d_interp", "call",   "csh",        "res"};
+    return std::find(kKeywords.begin(), kKeywords.end(), keyword) != kKeywords.end();
+}
+
 // One face corner: a position, a texture coordinate and a normal (-1 for none), 0-based.
 struct Corner {
     std::uint32_t vertex;
@@ -86,6 +98,7 @@ public:
           m_folder(canonicalFolder(fs::path(file).parent_path())) {}
 
     ObjModel read() {
+        checkIsObj();
         ObjCounts counts = count();
         m_coloured = counts.colours;
         m_counts[0] = counts.vertices;
@@ -121,6 +134,24 @@ private:
     void warn(int line, const std::string& message) {
         m_model.warnings.push_back(excerpt(m_file, kQuotedPath) + ":" + std::to_string(line) +
                                    ": " + printable(message));
+    }
+
+    // Some line is an OBJ statement, or the file holds none but comments and blank lines; and
+    // no byte is NUL, which no text has.
+    void checkIsObj() const {
+        if (const std::size_t nul = m_text.find('\0'); nul != std::string::npos)
+            fail(nul, "not an OBJ file: it holds binary bytes (a NUL)");
+        std::optional<ObjStatement> firstOther;
+        bool anyObj = false;
+        forEachStatement(m_text, [&](const ObjStatement& s) {
+            anyObj = anyObj || isObjKeyword(s.keyword);
+            if (!firstOther && !s.keyword.empty() && s.keyword[0] != '#')
+                firstOther = s;
+        });
+        if (!anyObj && firstOther)
+            fail(firstOther->start, "not an OBJ file: no line is an OBJ statement (v, f, ...); "
+                                    "this one starts \"" +
+                                        excerpt(firstOther->keyword) + "\"");
     }
 
     // First pass: counts, because a positive index may name a vertex defined further down and

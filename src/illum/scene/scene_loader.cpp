@@ -38,7 +38,8 @@ bool withinLargestCoordinate(const std::vector<Vector3>& values) {
     return true;
 }
 
-// A mesh file by its extension, in any case: .ply is PLY, .gltf and .glb glTF, anything else OBJ.
+// A mesh file by its extension, in any case: .ply is PLY, .gltf and .glb glTF, .obj (or none)
+// OBJ; any other is refused, since an STL, FBX or PNG read as OBJ was an empty model.
 ObjModel loadModel(const std::filesystem::path& path, const Limits& limits,
                    std::uint64_t trianglesBefore, std::uint64_t bytesBefore) {
     std::string extension = path.extension().string();
@@ -48,7 +49,11 @@ ObjModel loadModel(const std::filesystem::path& path, const Limits& limits,
         return loadPly(path.string(), limits, trianglesBefore, bytesBefore);
     if (extension == ".gltf" || extension == ".glb")
         return loadGltf(path.string(), limits, trianglesBefore, bytesBefore);
-    return loadObj(path.string(), limits, trianglesBefore, bytesBefore);
+    if (extension == ".obj" || extension.empty())
+        return loadObj(path.string(), limits, trianglesBefore, bytesBefore);
+    throw InputError({path.string(), 0, 0, ""},
+                     "unsupported model format " + excerpt(path.extension().string()) +
+                         "; illum reads OBJ (.obj), PLY (.ply) and glTF (.gltf, .glb)");
 }
 
 template <class Enum> Enum pick(const JsonValue& value, const Names<Enum>& names) {
