@@ -477,13 +477,14 @@ TEST(ObjLoader, ConcaveFaceKeepsItsNotch) {
 
 TEST(ObjLoader, FacesWithoutAreaAreLeftOutWithOneWarning) {
     test::TempDir dir;
+    // A triangle on one line too (it was kept without a word).
     std::string path = dir.write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nv 0 1 0\n"
-                                             "f 1 2 5\nf 1 2 3 4\nf 4 3 2 1\n");
+                                             "f 1 2 5\nf 1 2 3\nf 1 2 3 4\nf 4 3 2 1\n");
     ObjModel model = loadObj(path);
     ASSERT_EQ(model.meshes.size(), 1u);
     EXPECT_EQ(model.meshes[0].triangles.size(), 1u);
     ASSERT_EQ(model.warnings.size(), 1u);
-    EXPECT_EQ(model.warnings[0], path + ":7: 2 faces have no area (the first here); left out");
+    EXPECT_EQ(model.warnings[0], path + ":7: 3 faces have no area (the first here); left out");
 }
 
 // vn 1e20 1e20 1e20 squared overflows a float: the normal became (0, 0, 0) and took all light

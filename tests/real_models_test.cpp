@@ -132,7 +132,7 @@ TEST(RealModels, TheNamedModelsLoadWhole) {
     };
     for (const Row& row :
          {Row{"PLY/Wuson.ply", 3732, 1}, Row{"OBJ/WusonOBJ.obj", 3732, 1},
-          Row{"OBJ/spider.obj", 1368, 4},
+          Row{"OBJ/spider.obj", 1312, 4}, // and 56 faces without area, left out
           Row{"glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb", 121496, 115}}) {
         SCOPED_TRACE(row.file);
         const SceneFile file = modelScene(kModels / row.file);

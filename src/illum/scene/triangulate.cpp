@@ -260,17 +260,23 @@ std::uint32_t PolygonTriangulator::row(double y) const {
 
 bool FaceSplitter::split(std::span<const Point3> corners,
                          std::vector<std::array<std::uint32_t, 3>>& out, std::size_t place) {
+    PolygonKind kind = PolygonKind::Simple;
     if (corners.size() == 3) {
-        out.push_back({0, 1, 2});
-        return true;
+        // A triangle is kept as it is, unless its corners are on one line, as a polygon's are.
+        const glm::dvec3 normal = newellNormal(corners);
+        kind = normal == glm::dvec3(0) ? PolygonKind::NoArea : PolygonKind::Simple;
+        if (kind == PolygonKind::Simple)
+            out.push_back({0, 1, 2});
+    } else {
+        const PolygonTriangulation result = m_triangulator.triangulate(corners, out, m_testsLeft);
+        if (result.kind == PolygonKind::TooIntricate)
+            return false;
+        m_testsLeft -= result.tests;
+        kind = result.kind;
     }
-    const PolygonTriangulation result = m_triangulator.triangulate(corners, out, m_testsLeft);
-    if (result.kind == PolygonKind::TooIntricate)
-        return false;
-    m_testsLeft -= result.tests;
-    Noted* noted = result.kind == PolygonKind::Crossed  ? &m_crossed
-                   : result.kind == PolygonKind::NoArea ? &m_noArea
-                                                        : nullptr;
+    Noted* noted = kind == PolygonKind::Crossed  ? &m_crossed
+                   : kind == PolygonKind::NoArea ? &m_noArea
+                                                 : nullptr;
     if (noted && noted->count++ == 0)
         noted->place = place;
     return true;

@@ -68,7 +68,8 @@ inline constexpr std::uint64_t kMaxTriangulationTests = 200'000'000;
 class FaceSplitter {
 public:
     /// Appends the triangles of the polygon `corners` to `out` as indices into `corners` (a
-    /// triangle as it is, even without area); false where the file's budget ran out.
+    /// triangle as it is; none for a face without area, which the warnings count); false where
+    /// the file's budget ran out.
     bool split(std::span<const Point3> corners, std::vector<std::array<std::uint32_t, 3>>& out,
                std::size_t place);
 
