@@ -19,7 +19,7 @@
 #include "image/image_writer.h"
 #include "render_memory.h"
 #include "render_passes.h"
-#include "shade/bump.h"
+#include "shade/mapped_material.h"
 #include "shade/spot_sampling.h"
 
 namespace illum {
@@ -149,13 +149,13 @@ void streamScanline(const Scene& scene, const RenderOptions& options, Writer& wr
     writer.commit();
 }
 
-// What the scene may not render as its author expects: spots Gouraud misses, bumps too fine
-// for their mesh (ray trees that may never finish are the caller's to say first:
-// rayTreeWarnings).
+// What the scene may not render as its author expects: spots Gouraud misses, bumps and maps
+// flat and Gouraud shading cannot show (ray trees that may never finish are the caller's to say
+// first: rayTreeWarnings).
 void warnOfTheScene(const Scene& scene, const RenderOptions& options, Stats& stats) {
     for (std::string& warning : missedSpotWarnings(scene, options))
         stats.warnings.push_back(std::move(warning));
-    for (std::string& warning : bumpWarnings(scene, options))
+    for (std::string& warning : phongOnlyMapWarnings(scene, options))
         stats.warnings.push_back(std::move(warning));
 }
 

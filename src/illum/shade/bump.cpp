@@ -1,7 +1,6 @@
 #include "shade/bump.h"
 
 #include <cmath>
-#include <set>
 
 namespace illum {
 
@@ -119,26 +118,6 @@ Normal3 bumpedNormal(const MaterialMaps& maps, Normal3 normal, const SurfaceDeri
                       (fu * glm::cross(n, d.dpdv) + fv * glm::cross(d.dpdu, n)) / area;
     }
     return bumped;
-}
-
-std::vector<std::string> bumpWarnings(const Scene& scene, const RenderOptions& options) {
-    std::set<std::pair<int, Shading>> told;
-    std::vector<std::string> warnings;
-    for (const Mesh& mesh : scene.meshes) {
-        const Shading shading = mesh.shading.value_or(options.shading);
-        if (shading == Shading::Phong ||
-            !scene.materials[std::size_t(mesh.material)].maps.bumpy() ||
-            !told.insert({mesh.object, shading}).second)
-            continue;
-        warnings.push_back(
-            (mesh.object >= 0 ? "objects[" + std::to_string(mesh.object) + "]"
-                              : std::string("a mesh")) +
-            " has a bump or normal map, but " +
-            (shading == Shading::Gouraud ? "gouraud shading lights it at its vertices"
-                                         : "flat shading lights it at its triangles' centroids") +
-            " with the mesh's own normals and cannot show a bump (phong shading does)");
-    }
-    return warnings;
 }
 
 } // namespace illum

@@ -2,7 +2,8 @@
 // over the surface derivatives dP/du and dP/dv that a mesh's texture coordinates give (its
 // tangent frame, handedness kept as glTF's MikkTSpace convention expects).
 // In: a mesh, a material's bump and normal maps, a hit's interpolated normal and texture
-// coordinate. Out: the tilted shading normal; warnings where a shading mode cannot show it.
+// coordinate. Out: the tilted shading normal (shade/mapped_material.h warns where a shading
+// mode cannot show it).
 #pragma once
 
 #include <array>
@@ -47,9 +48,5 @@ SurfaceDerivatives interpolatedDerivatives(const std::vector<SurfaceDerivatives>
 ///    map's own coordinates.
 Normal3 bumpedNormal(const MaterialMaps& maps, Normal3 normal, const SurfaceDerivatives& d,
                      TexCoord uv, UvFootprint footprint);
-
-/// One warning per object whose material is bumpy but whose shading is flat or Gouraud, which
-/// light at centroids or vertices with the mesh's own normals and cannot show a bump.
-std::vector<std::string> bumpWarnings(const Scene& scene, const RenderOptions& options);
 
 } // namespace illum

@@ -3,9 +3,14 @@
 // that the local model (shade/surface_shader.h) and the path tracer (gi/path_tracer.h) light.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "core/types.h"
+#include "render_options.h"
 #include "scene/material.h"
 #include "scene/mesh.h"
+#include "scene/scene.h"
 
 namespace illum {
 
@@ -32,5 +37,12 @@ Material plainOf(Material material);
 /// as the texture coordinates are, a `flat` face's the mean of its corners'.
 MapValues mapsAt(const Mesh& mesh, const Material& material, std::uint32_t triangle, glm::vec3 bary,
                  bool flat, TexCoord uv, UvFootprint footprint);
+
+/// What flat and Gouraud shading cannot show, which light the untextured material at centroids
+/// or vertices (docs/textures.md): one warning per object whose material is bumpy (they light
+/// with the mesh's own normals), and one per object whose material has a ka, ke or shininess map
+/// (only the colour, kd and ks maps modulate what they lit; a ke map that is the colour map, as
+/// MTL illum 0 makes, is applied all the same).
+std::vector<std::string> phongOnlyMapWarnings(const Scene& scene, const RenderOptions& options);
 
 } // namespace illum
