@@ -26,5 +26,26 @@ TEST(Compare, AnAlgorithmsCaptionCountsItsPixelsAndGivesAFailuresReason) {
               (std::vector<std::string>{"radiosity: too many patches"}));
 }
 
+// Where the z-buffer's render failed (wider than it draws, say), the table says the others have
+// none to be compared with, as their cells do; it said "0 pixels differ from zbuffer".
+TEST(Compare, TheTableSaysWhereThereIsNoZBufferRenderToCompare) {
+    std::vector<AlgorithmRun> runs(2);
+    runs[0].hsr = Hsr::ZBuffer;
+    runs[0].error = "the image is 20000 x 2; too wide";
+    runs[1].hsr = Hsr::Scanline;
+    runs[1].ok = true;
+    runs[1].ms = 1.5;
+    runs[1].peakBytes = 1 << 20;
+    EXPECT_EQ(
+        compareTable(runs),
+        (std::vector<std::string>{
+            "zbuffer        failed: the image is 20000 x 2; too wide",
+            "scanline              1.5 ms        1.0 MiB peak  no zbuffer render to compare"}));
+    runs[0].ok = true;
+    runs[1].fromZBuffer.differingPixels = 3;
+    EXPECT_EQ(compareTable(runs).at(1),
+              "scanline              1.5 ms        1.0 MiB peak  3 pixels differ from zbuffer");
+}
+
 } // namespace
 } // namespace illum

@@ -1,8 +1,8 @@
 #include "commands.h"
 
 #include <cstdio>
-#include <sstream>
 
+#include "core/comma_list.h"
 #include "render_passes.h"
 #include "report/compare.h"
 #include "report/passes_sheet.h"
@@ -40,16 +40,13 @@ int compareVisions(const SceneFlags& flags, double timeout) {
     if (*flags.vision == "all") {
         eyes = everyVision(options.eye);
     } else {
-        std::stringstream list(*flags.vision);
-        for (std::string entry; std::getline(list, entry, ',');) {
+        for (const std::string& entry : commaList("--vision", *flags.vision, "visions")) {
             Eye eye = parseVision(entry, options.eye);
             if (!brettelSimulates(eye.vision))
                 eye.model = VisionModel::Machado; // --vision-model is for the dichromacies
             checkEye(eye);
             eyes.push_back(eye);
         }
-        if (eyes.empty())
-            throw UsageError("--vision: expected all, or a comma-separated list of visions");
     }
     RenderOptions normal = options;
     normal.eye = Eye();
@@ -115,16 +112,8 @@ int compareCommand(const SceneFlags& flags, double timeout) {
     for (const auto& [name, hsr] : kHsrNames)
         all.push_back(hsr);
     std::vector<AlgorithmRun> runs = runAlgorithms(scene, options, all, timeout, limitsOf(flags));
-    for (const AlgorithmRun& run : runs) {
-        if (run.ok)
-            std::printf("%-14s %10.1f ms %10.1f MiB peak %8ld %s from zbuffer\n",
-                        nameOf(kHsrNames, run.hsr).c_str(), run.ms, run.peakBytes / (1 << 20),
-                        run.fromZBuffer.differingPixels,
-                        run.fromZBuffer.differingPixels == 1 ? "pixel differs" : "pixels differ");
-        else
-            std::printf("%-14s failed: %s\n", nameOf(kHsrNames, run.hsr).c_str(),
-                        run.error.c_str());
-    }
+    for (const std::string& line : compareTable(runs))
+        std::printf("%s\n", line.c_str());
     printWarnings(warningsOf(runs));
     writeImage(compareSheet(runs), flags.output, options.display);
     return sheetStatus(runs, flags.output);

@@ -53,6 +53,25 @@ std::string failureCaption(const std::string& error) {
         .substr(0, 60);
 }
 
+// The z-buffer's render among `runs`, which the others are compared with; null where it failed
+// or is not there.
+const AlgorithmRun* zbufferReference(const std::vector<AlgorithmRun>& runs) {
+    const AlgorithmRun* reference = nullptr;
+    for (const AlgorithmRun& run : runs)
+        if (run.ok && run.hsr == Hsr::ZBuffer)
+            reference = &run;
+    return reference;
+}
+
+// How many of a render's pixels differ from the z-buffer's, or, where there is none to compare
+// with (`compared` false), that there is none.
+std::string differenceFromZBuffer(const AlgorithmRun& run, bool compared) {
+    const long differing = run.fromZBuffer.differingPixels;
+    return !compared        ? "no zbuffer render to compare"
+           : differing == 1 ? "1 pixel differs from zbuffer"
+                            : std::to_string(differing) + " pixels differ from zbuffer";
+}
+
 } // namespace
 
 AlgorithmRun runOnce(const Scene& scene, const RenderOptions& options, double timeoutSeconds,
@@ -80,10 +99,7 @@ std::vector<AlgorithmRun> runAlgorithms(const Scene& scene, const RenderOptions&
         o.hsr = hsr;
         runs.push_back(runOnce(scene, o, timeoutSeconds, limits));
     }
-    const AlgorithmRun* reference = nullptr;
-    for (const AlgorithmRun& run : runs)
-        if (run.ok && run.hsr == Hsr::ZBuffer)
-            reference = &run;
+    const AlgorithmRun* reference = zbufferReference(runs);
     for (AlgorithmRun& run : runs)
         if (run.ok && reference)
             run.fromZBuffer = compareImages(run.image, reference->image, 1.5f / 255);
@@ -102,19 +118,28 @@ std::vector<std::string> warningsOf(const std::vector<AlgorithmRun>& runs) {
 std::vector<std::string> algorithmCaption(const AlgorithmRun& run, bool compared) {
     if (!run.ok)
         return {failureCaption(run.error)};
-    const long differing = run.fromZBuffer.differingPixels;
     return {format("%.0f ms, %.1f MiB peak", run.ms, run.peakBytes / (1 << 20)),
-            !compared        ? "no zbuffer render to compare"
-            : differing == 1 ? "1 pixel differs from zbuffer"
-                             : std::to_string(differing) + " pixels differ from zbuffer"};
+            differenceFromZBuffer(run, compared)};
+}
+
+std::vector<std::string> compareTable(const std::vector<AlgorithmRun>& runs) {
+    const bool compared = zbufferReference(runs) != nullptr;
+    std::vector<std::string> lines;
+    for (const AlgorithmRun& run : runs) {
+        char name[16];
+        std::snprintf(name, sizeof name, "%-14s", nameOf(kHsrNames, run.hsr).c_str());
+        lines.push_back(name + (run.ok ? format(" %10.1f ms %10.1f MiB peak  ", run.ms,
+                                                run.peakBytes / (1 << 20)) +
+                                             differenceFromZBuffer(run, compared)
+                                       : " failed: " + run.error));
+    }
+    return lines;
 }
 
 Image compareSheet(const std::vector<AlgorithmRun>& runs) {
-    const AlgorithmRun* reference = nullptr;
+    const AlgorithmRun* reference = zbufferReference(runs);
     int width = 1, height = 1;
     for (const AlgorithmRun& run : runs) {
-        if (run.ok && run.hsr == Hsr::ZBuffer)
-            reference = &run;
         width = std::max(width, run.image.width);
         height = std::max(height, run.image.height);
     }

@@ -41,6 +41,11 @@ std::vector<AlgorithmRun> runAlgorithms(const Scene& scene, const RenderOptions&
                                         const std::vector<Hsr>& algorithms, double timeoutSeconds,
                                         const Limits& limits = {});
 
+/// compare's table on standard output, a line per render: its algorithm, time, peak memory and
+/// how many pixels differ from the z-buffer's render, as its cell on the sheet says (or that
+/// there is no z-buffer render to compare, where that one failed), or why it failed.
+std::vector<std::string> compareTable(const std::vector<AlgorithmRun>& runs);
+
 /// The lines under a render on the sheet: its time and peak memory and how many pixels differ
 /// from the z-buffer's (where there is one to compare with, `compared`), or why it failed.
 std::vector<std::string> algorithmCaption(const AlgorithmRun& run, bool compared);
