@@ -633,13 +633,24 @@ TEST_F(Cli, CompareVisionShowsOneRenderAsEachVisionSeesIt) {
         << r.err;
 }
 
+// Every flag's comma list is split alike: an empty entry is refused, as --passes did and
+// --vision let by.
+TEST_F(Cli, CompareVisionRefusesAnEmptyEntry) {
+    const CliResult r =
+        run("compare " + quote(m_scene) + " -o " + quote(m_output) + " --vision protanopia,");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "illum: error: --vision: \"protanopia,\" has an empty entry; expected all, "
+                     "or a comma-separated list of visions\n");
+    EXPECT_FALSE(fs::exists(m_output));
+}
+
 // bench's --hsr is a list of algorithms, each named once, or all; its outputs are two files.
 // Each mistake is refused before the study starts.
 TEST_F(Cli, BenchRefusesAnEmptyOrRepeatedAlgorithmAndOneFileForPlotAndTable) {
     for (const auto& [args, why] : std::vector<std::pair<std::string, std::string>>{
-             {"--hsr ''", "--hsr: an empty name in \"\""},
-             {"--hsr ,zbuffer", "--hsr: an empty name in \",zbuffer\""},
-             {"--hsr zbuffer,", "--hsr: an empty name in \"zbuffer,\""},
+             {"--hsr ''", "--hsr: expected all, or a comma-separated list of zbuffer"},
+             {"--hsr ,zbuffer", "--hsr: \",zbuffer\" has an empty entry"},
+             {"--hsr zbuffer,", "--hsr: \"zbuffer,\" has an empty entry"},
              {"--hsr zbuffer,zbuffer", "--hsr: zbuffer named twice"},
              {"--hsr zbufer", "--hsr: unknown algorithm \"zbufer\""},
              {"--plot " + quote(m_output) + " --table " + quote(m_output),

@@ -4,7 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+
+#include "core/comma_list.h"
 
 namespace illum::cli {
 
@@ -20,20 +21,15 @@ std::vector<Hsr> algorithmList(const std::string& text) {
                           "\"; expected all, or a comma-separated list of " + names);
     };
     std::vector<Hsr> out;
-    std::stringstream list(text);
-    for (std::string name; std::getline(list, name, ',');) {
+    for (const std::string& name : commaList("--hsr", text, names)) {
         const auto known = std::find_if(kHsrNames.begin(), kHsrNames.end(),
                                         [&](const auto& entry) { return entry.first == name; });
-        if (name.empty())
-            throw refuse("an empty name");
         if (known == kHsrNames.end())
             throw refuse("unknown algorithm \"" + excerpt(name) + "\"");
         if (std::find(out.begin(), out.end(), known->second) != out.end())
             throw refuse(name + " named twice");
         out.push_back(known->second);
     }
-    if (out.empty() || text.back() == ',')
-        throw refuse("an empty name");
     return out;
 }
 

@@ -1,4 +1,5 @@
 add_library(illum
+    core/comma_list.cpp
     core/error.cpp
     core/measure.cpp
     core/huge_pages.cpp

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
-#include <sstream>
 
+#include "core/comma_list.h"
 #include "illum.h"
 #include "image/exr_writer.h"
 #include "image/eye.h"
@@ -163,21 +163,13 @@ std::vector<Pass> parsePassList(const std::string& list, bool& all) {
         all = true;
         return passes;
     }
-    for (std::size_t start = 0, end; start <= list.size(); start = end + 1) {
-        end = std::min(list.find(',', start), list.size());
-        const std::string entry = list.substr(start, end - start);
-        if (entry.empty())
-            throw UsageError("--passes: \"" + excerpt(list) +
-                             "\" has an empty entry; expected all, or a comma-separated list of "
-                             "passes");
+    for (const std::string& entry : commaList("--passes", list, "passes")) {
         std::string why;
         const std::optional<Pass> pass = parsePass(entry, why);
         if (!pass)
             throw UsageError("--passes: " + why);
         passes.push_back(*pass);
     }
-    if (passes.empty())
-        throw UsageError("--passes: expected all, or a comma-separated list of passes");
     return passes;
 }
 
