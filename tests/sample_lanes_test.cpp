@@ -1,5 +1,6 @@
 // The tile loop's lanes (raster/sample_lanes.h): barycentrics and depths interpolated kLanes at
-// a time must be Interpolator::at()'s, to the bit, in every lane a run fills.
+// a time must be Interpolator::at()'s, to the bit, in every lane a run fills, through each
+// instruction set's interpolateInLanes this CPU runs.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -47,12 +48,17 @@ TEST(SampleLanes, InterpolatedLanesAreInterpolatorAtToTheBit) {
             for (int k = 0; k < 3; ++k)
                 edges[k][i] = double(e[i][k]);
         }
-        interpolateLanes(interpolator, edges, first, lanes);
-        for (int i = first; i < lanes.count; ++i) {
-            const Interpolated at = interpolator.at(e[i][0], e[i][1], e[i][2]);
-            for (int c = 0; c < 3; ++c)
-                EXPECT_TRUE(sameBits(lanes.bary[i][c], at.bary[c])) << "lane " << i;
-            EXPECT_TRUE(sameBits(lanes.zEye[i], at.w)) << "lane " << i;
+        for (Isa isa : {Isa::Baseline, Isa::Avx2}) {
+            if (!cpuRuns(isa))
+                continue;
+            interpolateLanes(interpolator, edges, first, lanes, interpolateInLanesFor(isa));
+            for (int i = first; i < lanes.count; ++i) {
+                const Interpolated at = interpolator.at(e[i][0], e[i][1], e[i][2]);
+                for (int c = 0; c < 3; ++c)
+                    EXPECT_TRUE(sameBits(lanes.bary[i][c], at.bary[c]))
+                        << isaName(isa) << " lane " << i;
+                EXPECT_TRUE(sameBits(lanes.zEye[i], at.w)) << isaName(isa) << " lane " << i;
+            }
         }
     }
 }

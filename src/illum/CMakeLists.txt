@@ -85,12 +85,13 @@ add_library(illum
     report/vision_sheet.cpp
 )
 target_include_directories(illum PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# The BVH's traversal, the rasteriser's lanes and the tiles' pixel codes, once per instruction set (core/isa.h), chosen at
+# The BVH's traversal, the rasteriser's lanes, the tiles' interpolation and pixel codes, once per instruction set (core/isa.h), chosen at
 # run time.
 include(${PROJECT_SOURCE_DIR}/cmake/isa.cmake)
 illum_isa_variants(illum ray/bvh_traverse.cpp)
 illum_isa_variants(illum image/clamped_codes.cpp)
 illum_isa_variants(illum raster/box_lanes.cpp)
+illum_isa_variants(illum raster/interpolate_lanes.cpp)
 target_link_libraries(illum
     PUBLIC glm::glm nlohmann_json::nlohmann_json
     PRIVATE PNG::PNG JPEG::JPEG OpenEXR::OpenEXR Freetype::Freetype Threads::Threads illum_warnings illum_sanitizers)

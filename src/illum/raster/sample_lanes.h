@@ -9,6 +9,7 @@
 #include <experimental/simd>
 
 #include "core/types.h"
+#include "raster/interpolate_lanes.h"
 #include "raster/setup.h"
 
 namespace illum {
@@ -17,6 +18,7 @@ namespace illum {
 /// wider, so that a batch is always whole registers. (This header is the baseline build's only,
 /// never a per-ISA variant's, so that is 8: two SSE2 registers.)
 inline constexpr int kLanes = std::max(8, int(std::experimental::native_simd<float>::size()));
+static_assert(kLanes % 4 == 0, "interpolateInLanes takes groups of four");
 
 /// Up to kLanes camera samples of one mesh, all seen from the eye.
 struct SampleLanes {
@@ -32,20 +34,12 @@ struct SampleLanes {
 using EdgeLanes = double[3][kLanes];
 
 /// Interpolator::at() for lanes [first, lanes.count) of `lanes`, whose samples are all of the
-/// interpolator's triangle, kLanes at a time: each lane's barycentrics and depth the bits at()
-/// gives it (the same arithmetic, Interpolator::atOf). Lanes past those are computed and dropped.
+/// interpolator's triangle, through `inLanes` (raster/interpolate_lanes.h, the variant of an
+/// instruction set): each lane's barycentrics and depth the bits at() gives it.
 inline void interpolateLanes(const Interpolator& interpolator, const EdgeLanes& edges, int first,
-                             SampleLanes& lanes) {
-    namespace stdx = std::experimental;
-    using Doubles = stdx::fixed_size_simd<double, kLanes>;
-    using Floats = stdx::fixed_size_simd<float, kLanes>;
-    auto load = [](const double* lane) { return Doubles(lane, stdx::element_aligned); };
-    Doubles bary[3], w;
-    interpolator.atOf(load(edges[0]), load(edges[1]), load(edges[2]), bary, w);
+                             SampleLanes& lanes, InterpolateInLanes inLanes) {
     float b[3][kLanes], z[kLanes];
-    for (int c = 0; c < 3; ++c)
-        stdx::static_simd_cast<Floats>(bary[c]).copy_to(b[c], stdx::element_aligned);
-    stdx::static_simd_cast<Floats>(w).copy_to(z, stdx::element_aligned);
+    inLanes(interpolator, &edges[0][0], kLanes, first, lanes.count, &b[0][0], z);
     for (int i = first; i < lanes.count; ++i) {
         lanes.bary[i] = glm::vec3(b[0][i], b[1][i], b[2][i]);
         lanes.zEye[i] = z[i];

@@ -118,6 +118,7 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
     const std::vector<SampleOffset> pattern = samplePattern(options.samples);
     const int n = int(pattern.size());
     const float weight = 1.0f / float(n);
+    const InterpolateInLanes interpolation = interpolateInLanesFor(hostIsa());
     std::vector<RayCounts> rays(grid.count()); // each tile its own
     rasterizeTiles(
         binned, grid, pattern, cutOuts, options, stats, [&](const TileBuffer& tile, int index) {
@@ -157,7 +158,7 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
             int run = 0;
             auto interpolateRun = [&] {
                 if (run < lanes.count)
-                    interpolateLanes(*interpolator, edges, run, lanes);
+                    interpolateLanes(*interpolator, edges, run, lanes, interpolation);
                 run = lanes.count;
             };
             auto flush = [&] {
