@@ -18,12 +18,20 @@ template <class M> [[gnu::always_inline]] inline unsigned bitsOf(const M& mask) 
     return unsigned(mask.__to_bitset().to_ulong());
 }
 
-// The depth of each lane at `at` (kWidth pixels, `step` samples apart), or 0 past `valid` of
-// them, whose memory may lie past the tile's end.
-Floats depthsAt(const VisibilitySample* at, int step, int valid) {
+// One group's samples, kWidth pixels `step` samples apart from `at`, of which `valid` lie in the
+// tile's memory: the depths and triangles of those (0 past them).
+struct GroupSamples {
+    Floats depth;
+    Ints triangle;
+};
+GroupSamples samplesAt(const VisibilitySample* at, int step, int valid) {
     if (valid >= kWidth)
-        return Floats([&](auto k) { return at[int(k) * step].depth; });
-    return Floats([&](auto k) { return int(k) < valid ? at[int(k) * step].depth : 0.0f; });
+        return {Floats([&](auto k) { return at[int(k) * step].depth; }),
+                Ints([&](auto k) { return std::int32_t(at[int(k) * step].triangle); })};
+    return {Floats([&](auto k) { return int(k) < valid ? at[int(k) * step].depth : 0.0f; }),
+            Ints([&](auto k) {
+                return int(k) < valid ? std::int32_t(at[int(k) * step].triangle) : 0;
+            })};
 }
 
 void cover(const LaneBox& box, RasterCounters& counters) {
@@ -54,16 +62,32 @@ void cover(const LaneBox& box, RasterCounters& counters) {
                         stdx::static_simd_cast<Floats>(e[1] + bias[1]) * weight[1] +
                         stdx::static_simd_cast<Floats>(e[2] + bias[2]) * weight[2];
                     VisibilitySample* at = row + std::ptrdiff_t(g) * kWidth * n + s;
+                    const int valid = box.room - g * kWidth;
+                    GroupSamples group = samplesAt(at, n, valid);
                     auto pass = stdx::__proposed::static_simd_cast<Floats>(inside);
                     if (!box.always)
-                        pass = pass && depth > depthsAt(at, n, box.room - g * kWidth);
+                        pass = pass && depth > group.depth;
+                    const auto passing = stdx::__proposed::static_simd_cast<Ints>(pass);
                     stdx::where(inside, fragments) += 1;
-                    stdx::where(stdx::__proposed::static_simd_cast<Ints>(pass), passes) += 1;
+                    stdx::where(passing, passes) += 1;
+                    // Each lane the new sample where it passes, else the one it held: written
+                    // back whole, without a branch, where the group lies in the tile's memory
+                    // (the tile is this thread's alone, so a sample written back unchanged is no
+                    // change, wherever it lies); the passing lanes alone elsewhere.
+                    stdx::where(pass, group.depth) = depth;
+                    stdx::where(passing, group.triangle) = Ints(std::int32_t(box.id));
                     float depths[kWidth];
-                    depth.copy_to(depths, stdx::element_aligned);
-                    for (unsigned bits = bitsOf(pass); bits != 0; bits &= bits - 1) {
-                        const int k = __builtin_ctz(bits);
-                        at[k * n] = {depths[k], box.id};
+                    std::int32_t triangles[kWidth];
+                    group.depth.copy_to(depths, stdx::element_aligned);
+                    group.triangle.copy_to(triangles, stdx::element_aligned);
+                    if (valid >= kWidth) {
+                        for (int k = 0; k < kWidth; ++k)
+                            at[k * n] = {depths[k], std::uint32_t(triangles[k])};
+                    } else {
+                        for (unsigned bits = bitsOf(pass); bits != 0; bits &= bits - 1) {
+                            const int k = __builtin_ctz(bits);
+                            at[k * n] = {depths[k], box.id};
+                        }
                     }
                 }
                 if (g + 1 == groups)
