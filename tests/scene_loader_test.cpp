@@ -392,6 +392,20 @@ TEST(SceneLoader, WarnsOfTextureMapsOnAMeshWithoutTextureCoordinates) {
                      "texture coordinates; every map is read at (0, 0) (objects[2])");
 }
 
+// Under "fresnel": true the reflectivity is Schlick's F, whatever "reflectivity" says: the loader
+// says so at that key (it was dropped without a word); a Fresnel material without one is quiet.
+TEST(SceneLoader, WarnsThatAFresnelMaterialsReflectivityIsUnused) {
+    const SceneFile file = parseScene(R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+  "materials": {"glass": {"fresnel": true, "reflectivity": 0.5, "ior": 1.5},
+                "water": {"fresnel": true, "ior": 1.33}},
+  "objects": []})",
+                                      "test.json", ".");
+    EXPECT_EQ(file.scene.warnings,
+              std::vector<std::string>{"test.json:2:60: reflectivity is not used: with "
+                                       "\"fresnel\": true, k_r is Schlick's F from ior "
+                                       "(materials.glass.reflectivity)"});
+}
+
 TEST(SceneLoader, MissingSceneFileIsAnInputError) {
     test::TempDir dir;
     std::string path = (dir / "absent.json").string();
@@ -683,6 +697,20 @@ std::vector<BadScene> badScenes() {
           R"( "attenuation": [0, 0, 0]}]})"},
          "test.json:3:17: attenuation coefficients must not all be zero "
          "(lights[0].attenuation)"},
+        {"AttenuationUnderflowsAFloat", // 1e-300 is greater than 0, but no float is
+         {kCamera, R"( "objects": [], "lights": [{"type": "point", "position": [0, 5, 0],)",
+          R"( "attenuation": [1e-300, 0, 0]}]})"},
+         "test.json:3:17: attenuation coefficients must not all be zero (as floats: one below "
+         "about 1.4e-45, such as 1e-300, is 0) (lights[0].attenuation)"},
+        // The range said is the one taken: 0 is refused.
+        {"SpotAngleBeyond90",
+         {kCamera, R"( "objects": [], "lights": [{"type": "spot", "position": [0, 5, 0],)",
+          R"( "direction": [0, -1, 0], "angle": 90.0001}]})"},
+         R"(test.json:3:36: value 90.0001 is out of range (0, 90] (lights[0].angle))"},
+        {"SpotAngleZero",
+         {kCamera, R"( "objects": [], "lights": [{"type": "spot", "position": [0, 5, 0],)",
+          R"( "direction": [0, -1, 0], "angle": 0}]})"},
+         R"(test.json:3:36: value 0 is out of range (0, 90] (lights[0].angle))"},
         {"AttenuationUnknownName",
          {kCamera, R"( "objects": [], "lights": [{"type": "point", "position": [0, 5, 0],)",
           R"( "attenuation": "inverse-cube"}]})"},

@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
         ->check(positiveSeconds());
     compare->add_flag("--gi", compareFlags.giSheet,
                       "Instead of the algorithms, the local model and each global illumination "
-                      "method side by side (through the scene's --hsr)");
+                      "method side by side (through the scene's \"hsr\")");
 
     SceneFlags explainFlags;
     int explainX = 0, explainY = 0;

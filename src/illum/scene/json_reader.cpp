@@ -417,6 +417,22 @@ float JsonValue::number(double min, double max) const {
     return static_cast<float>(x);
 }
 
+float JsonValue::positiveNumber(double max) const {
+    const float x = number(-kLargestCoordinate, kLargestCoordinate);
+    if (!(m_value->get<double>() > 0) || m_value->get<double>() > max)
+        fail("value " + excerpt(m_value->dump()) + " is out of range (0, " + formatBound(max) +
+             "]");
+    if (underflowsAFloat())
+        fail("value " + excerpt(m_value->dump()) +
+             " is 0 as a float, whose smallest is about 1.4e-45; it must be greater than 0");
+    return x;
+}
+
+bool JsonValue::underflowsAFloat() const {
+    return m_value->is_number() && m_value->get<double>() != 0 &&
+           static_cast<float>(m_value->get<double>()) == 0;
+}
+
 std::int64_t JsonValue::integer(std::int64_t min, std::int64_t max) const {
     if (!m_value->is_number())
         fail("expected an integer, found " + describe(*m_value));

@@ -60,6 +60,11 @@ public:
     bool isArray() const { return m_value->is_array(); }
 
     float number(double min = -kLargestCoordinate, double max = kLargestCoordinate) const;
+    /// A number in (0, max]: greater than 0, and as a float too ("value 1e-300 is 0 as a
+    /// float").
+    float positiveNumber(double max) const;
+    /// A number other than 0 that a float holds as 0 (1e-300: below about 1.4e-45).
+    bool underflowsAFloat() const;
     std::int64_t integer(std::int64_t min, std::int64_t max) const;
     std::string string() const;
     bool boolean() const;

@@ -403,6 +403,9 @@ private:
             }
             if (m.has("fresnel"))
                 material.fresnel = m["fresnel"].boolean();
+            if (material.fresnel && m.has("reflectivity") && material.reflectivity != Colour(0))
+                warn(m["reflectivity"], "reflectivity is not used: with \"fresnel\": true, k_r "
+                                        "is Schlick's F from ior");
             MaterialMaps& maps = material.maps;
             for (auto [key, slot] : {std::pair{"color_map", &maps.colour},
                                      {"ka_map", &maps.ka},
@@ -455,9 +458,7 @@ private:
         }
         if (l.type == LightType::Spot) {
             JsonValue angle = light["angle"];
-            l.angle = angle.number(0, 90);
-            if (l.angle <= 0)
-                angle.fail("angle must be greater than 0");
+            l.angle = angle.positiveNumber(90);
             if (light.has("penumbra"))
                 l.penumbra = light["penumbra"].number(0, l.angle);
             if (light.has("exponent"))
@@ -522,8 +523,15 @@ private:
             value.fail("attenuation must be [c1, c2, c3] or \"inverse-square\"");
         a.kind = Attenuation::Kind::Polynomial;
         a.coefficients = value.vec3(0, kLargestCoordinate);
-        if (a.coefficients == glm::vec3(0))
-            value.fail("attenuation coefficients must not all be zero");
+        if (a.coefficients == glm::vec3(0)) {
+            const std::vector<JsonValue> items = value.items();
+            const bool underflowed =
+                std::any_of(items.begin(), items.end(),
+                            [](const JsonValue& c) { return c.underflowsAFloat(); });
+            value.fail(
+                std::string("attenuation coefficients must not all be zero") +
+                (underflowed ? " (as floats: one below about 1.4e-45, such as 1e-300, is 0)" : ""));
+        }
         return a;
     }
 
@@ -717,6 +725,14 @@ private:
 
     // A textured material on a mesh without texture coordinates reads every map at (0, 0): a
     // warning naming the object and the material, once an object.
+    // A warning at a value of the scene: "FILE:LINE:COL: message (json.path)", as an error is.
+    void warn(const JsonValue& at, const std::string& message) {
+        const SourceLocation where = at.where();
+        m_scene.warnings.push_back(where.file + ":" + std::to_string(where.line) + ":" +
+                                   std::to_string(where.column) + ": " + message + " (" +
+                                   where.path + ")");
+    }
+
     // `objectMaterial`: the object's own "material", which replaces its meshes'.
     void warnOfMapsWithoutUvs(const JsonValue& object, const std::vector<Mesh>& meshes,
                               std::optional<int> objectMaterial) {
@@ -725,13 +741,9 @@ private:
                 m_scene.materials[std::size_t(objectMaterial.value_or(mesh.material))];
             if (!mesh.uvs.empty() || !(material.maps.any() || material.maps.alpha))
                 continue;
-            const SourceLocation at = object.where();
-            m_scene.warnings.push_back(
-                at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
-                ": material \"" + excerpt(material.name) +
-                "\" has texture maps but the object's mesh has no texture coordinates; every "
-                "map is read at (0, 0) (" +
-                at.path + ")");
+            warn(object, "material \"" + excerpt(material.name) +
+                             "\" has texture maps but the object's mesh has no texture "
+                             "coordinates; every map is read at (0, 0)");
             return;
         }
     }
