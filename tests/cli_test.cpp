@@ -105,6 +105,14 @@ TEST_F(Cli, HelpExitsZero) {
     EXPECT_TRUE(contains(sub.out, "--samples")) << sub.out;
 }
 
+// compare has no --hsr: its help says which of its renders goes beyond 16384 pixels a side.
+TEST_F(Cli, CompareHelpNamesNoFlagItLacks) {
+    const CliResult r = run("compare --help");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_TRUE(contains(r.out, "65536 by the scanline algorithm")) << r.out;
+    EXPECT_FALSE(contains(r.out, "--hsr")) << r.out;
+}
+
 // --gi path with --time-limit: the image is written, and standard error says how many samples
 // per pixel were reached (here the first, past a limit of a nanosecond), nothing else (the scene
 // has no ambient light to warn of).
@@ -662,6 +670,18 @@ TEST_F(Cli, BenchRefusesAnEmptyOrRepeatedAlgorithmAndOneFileForPlotAndTable) {
         EXPECT_TRUE(startsWith(r.err, "illum: error: " + why)) << r.err;
         EXPECT_EQ(r.out, "") << args;
     }
+}
+
+// bench's plot is an image as render's -o is: a name of another extension is warned of before the
+// study (it overwrote l1c.json with a PNG without a word); here a later mistake stops it.
+TEST_F(Cli, BenchWarnsOfAPlotNamedAsAnotherFormat) {
+    const std::string plot = (m_dir / "plot.json").string();
+    const CliResult r = run("bench --plot " + quote(plot) + " --hsr zbufer");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(startsWith(r.err, "illum: warning: " + plot +
+                                      " is written as a PNG (illum writes .png and .exr)\n"
+                                      "illum: error: --hsr: unknown algorithm"))
+        << r.err;
 }
 
 // A sheet whose every render failed is written (each cell says why), but the status says so:

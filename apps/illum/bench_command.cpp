@@ -49,6 +49,8 @@ int benchCommand(const ScalingOptions& options, const std::string& hsrList, cons
             fs::weakly_canonical(fs::absolute(table), tableError) &&
         !plotError && !tableError)
         throw UsageError("--plot and --table name the same file, " + excerpt(plot, kQuotedPath));
+    if (!plot.empty())
+        printWarnings(outputNameWarnings(plot));
     ScalingOptions o = options;
     if (hsrList != "all")
         o.algorithms = algorithmList(hsrList);

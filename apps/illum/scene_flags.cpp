@@ -42,15 +42,13 @@ Colour parseFilter(const std::string& text) {
     return filter;
 }
 
-// An output whose name ends in neither .png nor .exr is written as a PNG (formatOf): said where
-// the name has some other extension, which a reader would take for the file's format.
+} // namespace
+
 std::vector<std::string> outputNameWarnings(const std::string& output) {
     if (formatNamedBy(output) || std::filesystem::path(output).extension().empty())
         return {};
     return {excerpt(output, kQuotedPath) + " is written as a PNG (illum writes .png and .exr)"};
 }
-
-} // namespace
 
 // --timeout's value: CLI11's PositiveNumber names a range up to a double's largest, in full.
 CLI::Validator positiveSeconds() {
@@ -74,9 +72,10 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr, bool with
             ->required();
     const Limits defaults;
     // The range checked here is the scan-line's; the others' smaller one is checked on the scene.
+    // compare has no --hsr: there the scan-line algorithm's render alone goes beyond.
     const std::string sides = " (up to " + std::to_string(defaults.maxImageSide) + ", or " +
                               std::to_string(defaults.maxStreamedImageSide) +
-                              " with --hsr scanline)";
+                              (withHsr ? " with --hsr scanline)" : " by the scanline algorithm)");
     command->add_option("--width", flags.width, "Image width in pixels" + sides)
         ->check(CLI::Range(1, defaults.maxStreamedImageSide));
     command->add_option("--height", flags.height, "Image height in pixels" + sides)

@@ -52,4 +52,9 @@ void checkEye(const Eye& eye);
 /// Each warning on its own line on stderr.
 void printWarnings(const std::vector<std::string>& warnings);
 
+/// An image output whose name ends in neither .png nor .exr is written as a PNG (formatOf): a
+/// warning where the name has some other extension (.jpg, .json), which a reader would take for
+/// the file's format.
+std::vector<std::string> outputNameWarnings(const std::string& output);
+
 } // namespace illum::cli
