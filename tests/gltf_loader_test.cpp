@@ -244,6 +244,43 @@ TEST(GltfLoader, WhatTinygltfDoesNotCheckIsCheckedHere) {
               "m.gltf: GLB: the header says 255 bytes, the file has 32");
 }
 
+// A data URI whose bytes are not byteLength (or are not base64) was tinygltf's "Failed to decode
+// 'uri'" and 200 characters of the URI: the loader says what is wrong, quoting 60.
+TEST(GltfLoader, ADataUriOfTheWrongLengthSaysSo) {
+    Gltf gltf;
+    gltf.positions.resize(3 * 40); // 40 vertices: a URI longer than a message quotes
+    const std::string good = gltf.json();
+    const std::size_t length = good.rfind(R"("byteLength": )") + 14;
+    const std::size_t uri = good.find("data:application");
+    const std::string quoted = "\"" + good.substr(uri, kQuotedToken) + "...\")";
+    std::string json = good;
+    json.replace(length, 3, "999");
+    EXPECT_EQ(gltfError(json), "m.gltf: buffers[0].byteLength 999 does not match the 486 bytes "
+                               "of its data URI (" +
+                                   quoted);
+    json = good;
+    json.insert(good.find("\"}]}", uri), "!!!!");
+    EXPECT_EQ(gltfError(json), "m.gltf: buffers[0].uri: its data is not base64 (" + quoted);
+}
+
+// glTF allows a scale of 0 (to hide a node), but what it draws is flattened: a warning names
+// the node (it drew nothing without a word).
+TEST(GltfLoader, ASingularNodeTransformIsAWarningNamingTheNode) {
+    for (const std::string transform :
+         {R"("scale": [0, 0, 0])",
+          R"("matrix": [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0])"}) {
+        Gltf gltf;
+        gltf.nodes = R"([{}, {"mesh": 0, )" + transform + "}]";
+        gltf.roots = "[0, 1]";
+        const ObjModel model = load(gltf);
+        EXPECT_NE(std::find(model.warnings.begin(), model.warnings.end(),
+                            "m.gltf: nodes[1]: its transform is singular (determinant 0, as a "
+                            "scale of 0 makes), so meshes[0] is flattened and may draw nothing"),
+                  model.warnings.end())
+            << transform;
+    }
+}
+
 // tinygltf takes a value of the wrong type for no value at all, and a negative byteOffset for 0
 // (the triangle's indices read from its positions): each is an error at the value's line and
 // column, naming its JSON path, as glTF 2.0's schema gives its type and minimum.

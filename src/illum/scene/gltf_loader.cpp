@@ -1,6 +1,7 @@
 #include "scene/gltf_loader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
@@ -52,6 +53,42 @@ Material lectureMaterial(const PbrMaterial& pbr) {
 }
 
 namespace {
+
+// What is wrong with a buffer's base64 data URI, which tinygltf reports as "Failed to decode
+// 'uri' : " and the whole URI (200 characters of it here): "" where nothing is. tinygltf
+// decodes the base64 up to its first character that is none (padding "=" may follow) and
+// takes exactly byteLength bytes.
+std::string dataUriProblem(const nlohmann::json& document) {
+    if (!document.contains("buffers") || !document["buffers"].is_array())
+        return "";
+    const nlohmann::json& buffers = document["buffers"];
+    for (std::size_t i = 0; i < buffers.size(); ++i) {
+        const nlohmann::json& buffer = buffers[i];
+        if (!buffer.is_object() || !buffer.contains("uri") || !buffer["uri"].is_string())
+            continue;
+        const std::string& uri = buffer["uri"].get_ref<const std::string&>();
+        const std::size_t comma = uri.find(',');
+        if (uri.rfind("data:", 0) != 0 || comma == std::string::npos || comma < 7 ||
+            uri.compare(comma - 7, 7, ";base64") != 0)
+            continue;
+        const std::string at = "buffers[" + std::to_string(i) + "]";
+        const std::string_view data = std::string_view(uri).substr(comma + 1);
+        std::size_t n = 0;
+        while (n < data.size() && (std::isalnum(static_cast<unsigned char>(data[n])) ||
+                                   data[n] == '+' || data[n] == '/'))
+            ++n;
+        const std::string_view rest = data.substr(n);
+        if (!(rest.empty() || rest == "=" || rest == "=="))
+            return at + ".uri: its data is not base64 (\"" + excerpt(uri) + "\")";
+        const std::uint64_t bytes = n / 4 * 3 + (n % 4 > 1 ? n % 4 - 1 : 0);
+        if (buffer.contains("byteLength") && buffer["byteLength"].is_number_unsigned() &&
+            buffer["byteLength"].get<std::uint64_t>() != bytes)
+            return at + ".byteLength " + std::to_string(buffer["byteLength"].get<std::uint64_t>()) +
+                   " does not match the " + std::to_string(bytes) + " bytes of its data URI (\"" +
+                   excerpt(uri) + "\")";
+    }
+    return "";
+}
 
 // The largest normal scale a glTF material may give (the scene's normal_scale has the same).
 constexpr double kMaxNormalScale = 1e6;
@@ -309,6 +346,8 @@ private:
             fail("glTF " + excerpt(named) + " is not supported (only 1.0 and 2.0)");
         } else {
             checkGltfSchema(parsed); // where tinygltf would take a wrong value for no value
+            if (const std::string problem = dataUriProblem(document); !problem.empty())
+                fail(problem);
         }
         // An extension the file requires and illum does not read: without a geometry one
         // (compressed meshes) there is nothing to draw; without another, the look is not the
@@ -626,6 +665,12 @@ private:
                 if (std::size_t(node.mesh) >= m_gltf.meshes.size())
                     fail("nodes[" + std::to_string(step.node) + "].mesh " +
                          std::to_string(node.mesh) + " does not exist");
+                // glTF allows a scale of 0, to hide a node; the scene's own is an error.
+                if (glm::determinant(glm::dmat3(matrix)) == 0)
+                    warn("nodes[" + std::to_string(step.node) +
+                         "]: its transform is singular (determinant 0, as a scale of 0 makes), "
+                         "so meshes[" +
+                         std::to_string(node.mesh) + "] is flattened and may draw nothing");
                 const tinygltf::Mesh& mesh = m_gltf.meshes[std::size_t(node.mesh)];
                 for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
                     m_instances.push_back({&mesh.primitives[p],
