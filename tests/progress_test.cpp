@@ -2,7 +2,10 @@
 // reports all of its main pass without changing a byte of the image.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstring>
+#include <thread>
 
 #include "test_util.h"
 
@@ -19,8 +22,29 @@ TEST(ProgressLine, SaysNothingOfAShortRender) {
     EXPECT_EQ(ProgressLine::text(90, 100, 1), "");  // 1.1 s in all
     EXPECT_EQ(ProgressLine::text(1, 100, 0.3), ""); // too soon to tell
     EXPECT_EQ(ProgressLine::text(0, 100, 1), "");   // nothing done yet, and only 1 s gone
-    EXPECT_EQ(ProgressLine::text(0, 0, 5), "");     // no pass has begun
+    EXPECT_EQ(ProgressLine::text(0, 0, 1), "");     // no pass has begun, and only 1 s gone
     EXPECT_EQ(ProgressLine::text(0, 100, 3), "illum: rendering 0% (3 s)");
+}
+
+// The work before the main pass counts no item (a 4096-segment sphere's binning took 11 s in
+// silence): the line's own thread draws it at 0%, as docs/scene-format.md says.
+TEST(ProgressLine, ShowsTheWorkBeforeTheMainPassAtZero) {
+    EXPECT_EQ(ProgressLine::text(0, 0, 5), "illum: rendering 0% (5 s)");
+    std::FILE* out = std::tmpfile();
+    ASSERT_NE(out, nullptr);
+    std::atomic<double> now = 100;
+    {
+        ProgressLine line(
+            out, [&] { return now.load(); }, 1e-3);
+        now = 109; // nothing expected, nothing done, 9 s gone
+        for (int i = 0; i < 1000 && std::ftell(out) == 0; ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    std::rewind(out);
+    char buffer[64] = {};
+    const std::size_t n = std::fread(buffer, 1, sizeof buffer - 1, out);
+    std::fclose(out);
+    EXPECT_EQ(std::string(buffer, n), "\rillum: rendering 0% (9 s)\x1b[K\r\x1b[K");
 }
 
 // Drawn in place, at most every 0.2 s, and erased at the end.
@@ -29,7 +53,8 @@ TEST(ProgressLine, DrawsInPlaceAndErasesItself) {
     ASSERT_NE(out, nullptr);
     double now = 100;
     {
-        ProgressLine line(out, [&] { return now; });
+        ProgressLine line(
+            out, [&] { return now; }, 1e9); // drawn by done() alone
         line.expect(10);
         now = 100.1;
         line.done(); // too soon

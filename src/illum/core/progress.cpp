@@ -17,18 +17,18 @@ double steadySeconds() {
 
 } // namespace
 
-ProgressLine::ProgressLine(std::FILE* out, Clock clock)
+ProgressLine::ProgressLine(std::FILE* out, Clock clock, double tick)
     : m_out(out), m_clock(clock ? std::move(clock) : Clock(steadySeconds)), m_start(m_clock()),
-      m_nextDraw(m_start + kFirstLook) {}
+      m_nextDraw(m_start + kFirstLook), m_ticker([this, tick] { redrawUntilFinished(tick); }) {}
 
 ProgressLine::~ProgressLine() {
     finish();
 }
 
 std::string ProgressLine::text(std::int64_t done, std::int64_t total, double elapsed) {
-    if (elapsed < kFirstLook || total <= 0)
+    if (elapsed < kFirstLook)
         return "";
-    const double fraction = double(std::min(done, total)) / double(total);
+    const double fraction = total > 0 ? double(std::min(done, total)) / double(total) : 0;
     char line[96];
     if (fraction <= 0) {
         if (elapsed < kLongRender)
@@ -69,7 +69,22 @@ void ProgressLine::draw() {
     m_drawn = true;
 }
 
+void ProgressLine::redrawUntilFinished(double tick) {
+    std::unique_lock lock(m_ticking);
+    while (!m_finishing.wait_for(lock, std::chrono::duration<double>(tick),
+                                 [this] { return m_finished; }))
+        if (m_clock() >= m_nextDraw.load(std::memory_order_relaxed))
+            draw();
+}
+
 void ProgressLine::finish() {
+    {
+        std::lock_guard lock(m_ticking);
+        m_finished = true;
+    }
+    m_finishing.notify_one();
+    if (m_ticker.joinable())
+        m_ticker.join();
     std::lock_guard lock(m_drawing);
     if (m_drawn) {
         std::fprintf(m_out, "\r\x1b[K");
