@@ -68,5 +68,31 @@ TEST(ExtremeScale, SceneAt1e10DrawsWhatTheUnitSceneDraws) {
     }
 }
 
+// A face's normal is a cross product of two edges, whose squared length leaves a float's range
+// at either end: flat shading lit only the ambient term at 1e10 and at 1e-10, and the path
+// tracer, which takes the face's normal at every bounce, drew nothing at 1e10.
+TEST(ExtremeScale, FlatShadingAndPathTracingTakeTheFacesNormalAtAnyScale) {
+    const SceneFile unit = sceneAtScale(1);
+    for (double k : {1e10, 1e-10}) {
+        const SceneFile scaled = sceneAtScale(k);
+        RenderOptions options = unit.options;
+        options.width = 32;
+        options.height = 24;
+        options.shading = Shading::Flat;
+        SCOPED_TRACE(k);
+        EXPECT_EQ(pixelsDiffering(test::renderScene(unit.scene, options),
+                                  test::renderScene(scaled.scene, options), 0.25f),
+                  0);
+    }
+    RenderOptions options = unit.options;
+    options.width = 32;
+    options.height = 24;
+    options.gi = Gi::Path;
+    options.samples = 2;
+    EXPECT_EQ(pixelsDiffering(test::renderScene(unit.scene, options),
+                              test::renderScene(sceneAtScale(1e10).scene, options), 0.25f),
+              0);
+}
+
 } // namespace
 } // namespace illum

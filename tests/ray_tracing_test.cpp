@@ -186,8 +186,8 @@ TEST(RayTracing, AFlatMirrorShowsTheMirroredSceneSeenDirectly) {
                   {"sphere": {"segments": 48}, "material": "blue", "scale": [0.2, -0.2, 0.2],
                    "translate": [0.5, -1.05, 0]}]})");
     // Edges in view: the spheres, the copies (the reflection's edges) and the mirror's. Rays
-    // leave the mirror 1e-4 of the scene's diagonal above it (1.4e-3 here, 0.05 px at the
-    // spheres), which moves the reflection by as much: the mask is widened by that.
+    // leave the mirror its ray offset above it (ray/ray_offset.h: 9.5e-6 here, far below a
+    // pixel), which moves the reflection by as much.
     test::ScreenTriangles edges = test::screenTriangles(direct);
     const test::ScreenTriangles mirrorEdges = test::screenTriangles(mirrored);
     edges.insert(edges.end(), mirrorEdges.begin(), mirrorEdges.end());

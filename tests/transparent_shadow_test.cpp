@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "image/compare.h"
+#include "ray/ray_offset.h"
 #include "shade/lighting.h"
 #include "shadow/shadow_rays.h"
 #include "test_util.h"
@@ -117,7 +118,7 @@ Colour throughStack(int count) {
                             objects + "]}");
     const Bvh bvh(s);
     const ShadowRays rays(s, bvh);
-    const SurfacePoint point{{0, 0, 0}, {0, 1, 0}};
+    const SurfacePoint point{{0, 0, 0}, {0, 1, 0}, true, 0, rayOffsets(s)[0]};
     return rays.visible(0, point, *incidence(s.lights[0], point.position));
 }
 

@@ -13,6 +13,7 @@
 #include "gi/sampling.h"
 #include "ray/bvh.h"
 #include "ray/camera_rays.h"
+#include "ray/ray_offset.h"
 #include "shade/bump.h"
 #include "shade/lighting.h"
 #include "shade/mapped_material.h"
@@ -41,8 +42,7 @@ public:
     PathTracer(const Scene& scene, const RenderOptions& options, const Bvh& bvh)
         : m_scene(scene), m_bvh(bvh), m_emitters(scene), m_background(options.background),
           m_maxDepth(options.maxDepth) {
-        const Bounds b = scene.bounds();
-        m_offset = b.empty() ? 1e-4f : 1e-4f * glm::length(b.hi - b.lo);
+        const std::vector<float> offsets = rayOffsets(scene);
         for (std::size_t i = 0; i < scene.lights.size(); ++i) {
             const LightType type = scene.lights[i].type;
             if (scene.lights[i].localOnly) // the emissive surface it stands in for emits
@@ -52,8 +52,10 @@ public:
             else if (type != LightType::Ambient)
                 m_deltaLights.push_back(i);
         }
-        for (const Mesh& mesh : scene.meshes)
-            m_surfaces.push_back(surfaceOf(mesh, options));
+        for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+            m_surfaces.push_back(surfaceOf(scene.meshes[i], options));
+            m_surfaces.back().rayOffset = offsets[i];
+        }
         for (const Material& material : scene.materials)
             m_plain.push_back(plainOf(material));
     }
@@ -101,7 +103,7 @@ private:
             const Bsdf bsdf = makeBsdf(*at->material, at->shading, at->geometric, at->d, at->front);
             const Vector3 wo = -at->d;
             if (bsdf.smooth())
-                light += throughput * direct(bsdf, at->position, wo, rng, bounce, rays);
+                light += throughput * direct(bsdf, *at, wo, rng, bounce, rays);
             const std::optional<BsdfSample> next =
                 illum::sample(bsdf, wo, rng.uniform(bounce, kPick),
                               {rng.uniform(bounce, kDirectionU), rng.uniform(bounce, kDirectionV)});
@@ -116,7 +118,7 @@ private:
                     break;
                 throughput /= q;
             }
-            ray = {offsetAlong(at->position, bsdf.geometric, next->wi), next->wi};
+            ray = {offsetAlong(*at, bsdf.geometric, next->wi), next->wi};
             tMin = 0;
             tMax = kInfinity;
             ++(next->transmitted ? rays.refraction : rays.reflection);
@@ -162,6 +164,7 @@ private:
         Vector3 d;
         bool front;
         Point3 position;
+        float offset; // its mesh's ray offset
     };
 
     // What a mesh's hits need beyond its material: whether it is shaded flat (with the geometric
@@ -171,6 +174,7 @@ private:
         bool flat = false;
         bool mapped = false;
         std::vector<SurfaceDerivatives> derivatives;
+        float rayOffset = 0; // how far off it the next ray starts (ray/ray_offset.h)
     };
 
     MeshSurface surfaceOf(const Mesh& mesh, const RenderOptions& options) const {
@@ -187,14 +191,10 @@ private:
     // which the vertex then points to.
     std::optional<PathVertex> vertexAt(const Hit& hit, const Ray& ray, Material& mapped) const {
         const Mesh& mesh = m_scene.meshes[std::size_t(hit.mesh)];
-        const auto& corners = mesh.triangles[hit.triangle];
-        const Point3 p0 = mesh.positions[corners[0]], p1 = mesh.positions[corners[1]],
-                     p2 = mesh.positions[corners[2]];
-        const Vector3 crossed = glm::cross(p1 - p0, p2 - p0);
-        const float area = glm::length(crossed);
-        if (!(area > 0))
+        const std::optional<Normal3> face = faceNormal(mesh, hit.triangle);
+        if (!face)
             return std::nullopt;
-        const Normal3 geometric = crossed / area;
+        const Normal3 geometric = *face;
         const Vector3 d = glm::normalize(ray.direction);
         const bool front = glm::dot(geometric, d) < 0;
         const SurfaceHit surface{hit.mesh, hit.triangle, hit.bary, front, ray};
@@ -207,7 +207,8 @@ private:
                      s.flat ? geometric : at->normal,
                      d,
                      front,
-                     at->position};
+                     at->position,
+                     s.rayOffset};
         if (s.mapped) {
             const TexCoord uv = interpolatedUv(mesh, surface);
             mapped = mappedAt(mesh, s, hit, uv);
@@ -239,24 +240,29 @@ private:
                at.material->ke;
     }
 
-    // The point a ray toward `w` leaves from: off the surface on w's side.
-    Point3 offsetAlong(Point3 p, Normal3 geometric, Vector3 w) const {
-        return p + (glm::dot(geometric, w) > 0 ? m_offset : -m_offset) * geometric;
+    // The point a ray toward `w` leaves `at` from: off the surface on w's side.
+    static Point3 offsetAlong(const PathVertex& at, Normal3 geometric, Vector3 w) {
+        return at.position + (glm::dot(geometric, w) > 0 ? at.offset : -at.offset) * geometric;
     }
 
-    bool unoccluded(Point3 p, Normal3 geometric, Vector3 toLight, float distance,
+    // Whether the light `distance` away along `toLight` reaches `at`: the segment stops short of
+    // it by as much as it starts off the surface, and by 1e-4 of its length, as shadow rays do
+    // (an emitter's own surface is not in the way).
+    bool unoccluded(const PathVertex& at, Normal3 geometric, Vector3 toLight, float distance,
                     RayCounts& rays) const {
         ++rays.shadow;
-        const float tMax = std::isfinite(distance) ? distance - 2 * m_offset : kInfinity;
-        return tMax > 0 && !m_bvh.occluded({offsetAlong(p, geometric, toLight), toLight}, 0, tMax);
+        const float tMax =
+            std::isfinite(distance) ? distance * (1 - 1e-4f) - 2 * at.offset : kInfinity;
+        return tMax > 0 && !m_bvh.occluded({offsetAlong(at, geometric, toLight), toLight}, 0, tMax);
     }
 
     // Next-event estimation: light reaching p straight from each light, through the BSDF's
     // smooth lobes: every delta light (point, spot, directional) once; one point on each area
     // light and one on the emissive triangles, each weighted against BSDF sampling by the power
     // heuristic.
-    Colour direct(const Bsdf& bsdf, Point3 p, Vector3 wo, const PathRng& rng, int bounce,
-                  RayCounts& rays) const {
+    Colour direct(const Bsdf& bsdf, const PathVertex& at, Vector3 wo, const PathRng& rng,
+                  int bounce, RayCounts& rays) const {
+        const Point3 p = at.position;
         Colour sum(0);
         for (std::size_t i : m_deltaLights) {
             const Light& delta = m_scene.lights[i];
@@ -264,7 +270,7 @@ private:
             if (!in || in->falloff == 0)
                 continue;
             const Colour f = evaluate(bsdf, wo, in->toLight);
-            if (f == Colour(0) || !unoccluded(p, bsdf.geometric, in->toLight, in->distance, rays))
+            if (f == Colour(0) || !unoccluded(at, bsdf.geometric, in->toLight, in->distance, rays))
                 continue;
             sum += f * (std::abs(glm::dot(bsdf.normal, in->toLight)) * kLightPower * in->falloff) *
                    delta.colour;
@@ -288,7 +294,7 @@ private:
                 return;
             const float pdfLight = pdfArea * distance * distance / cosAtLight;
             if (!(pdfLight > 0) || !std::isfinite(pdfLight) ||
-                !unoccluded(p, bsdf.geometric, wi, distance, rays))
+                !unoccluded(at, bsdf.geometric, wi, distance, rays))
                 return;
             const float weight = powerHeuristic(pdfLight, density(bsdf, wo, wi));
             sum += f * radiance * (std::abs(glm::dot(bsdf.normal, wi)) * weight / pdfLight);
@@ -313,7 +319,6 @@ private:
     Emitters m_emitters;
     Colour m_background;
     int m_maxDepth;
-    float m_offset;
     std::vector<std::size_t> m_areaLights, m_deltaLights;
     std::vector<MeshSurface> m_surfaces; // per mesh
     std::vector<Material> m_plain;       // per material: its coefficients without name or maps

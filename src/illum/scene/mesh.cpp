@@ -15,6 +15,16 @@ std::optional<Normal3> unitNormal(glm::dvec3 n) {
     return Normal3(n / glm::length(n));
 }
 
+std::optional<Normal3> faceNormal(const Mesh& mesh, std::uint32_t triangle) {
+    const auto& t = mesh.triangles[triangle];
+    const Point3 p0 = mesh.positions[t[0]], p1 = mesh.positions[t[1]], p2 = mesh.positions[t[2]];
+    const Vector3 n = glm::cross(p1 - p0, p2 - p0);
+    const float squared = glm::dot(n, n);
+    if (std::isnormal(squared))
+        return Normal3(n / std::sqrt(squared));
+    return unitNormal(glm::cross(glm::dvec3(p1) - glm::dvec3(p0), glm::dvec3(p2) - glm::dvec3(p0)));
+}
+
 std::vector<Normal3> vertexNormals(const std::vector<Point3>& positions,
                                    const std::vector<std::array<std::uint32_t, 3>>& triangles) {
     // The cross product's length is twice the face's area, so summing unnormalised face normals

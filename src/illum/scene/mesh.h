@@ -78,6 +78,18 @@ inline MeshSize sizeOf(const Mesh& mesh) {
 /// length leaves the range of a double, let alone a float.
 std::optional<Normal3> unitNormal(glm::dvec3 n);
 
+/// The unit normal of the mesh's `triangle` by its winding, (p1 - p0) x (p2 - p0) at unit length,
+/// or nothing where it has no area. In float where the cross product's squared length is a
+/// normal float, else in double: beyond sizes of about 1e9 it overflows, below about 1e-10 it
+/// underflows, and a flat-shaded cube of size 1e10 was lit by its ambient term alone.
+std::optional<Normal3> faceNormal(const Mesh& mesh, std::uint32_t triangle);
+
+/// The centroid of the mesh's `triangle`, (p0 + p1 + p2) / 3, where flat shading lights it.
+inline Point3 centroidOf(const Mesh& mesh, std::uint32_t triangle) {
+    const auto& t = mesh.triangles[triangle];
+    return (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0f;
+}
+
 /// Area-weighted vertex normals from the triangles' winding (a vertex no face uses gets +y).
 std::vector<Normal3> vertexNormals(const std::vector<Point3>& positions,
                                    const std::vector<std::array<std::uint32_t, 3>>& triangles);

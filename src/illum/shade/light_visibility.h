@@ -18,7 +18,15 @@ struct SurfacePoint {
     // Seeds the points taken on an area light: a hash of (pixel, sample), a vertex's or a
     // triangle's index, never the thread, so the same bytes come out on any thread count.
     std::uint32_t seed = 0;
+    float offset = 0; // how far off the surface a ray leaving it starts (ray/ray_offset.h)
 };
+
+/// The same point seen from behind its surface: where a translucent surface is lit through.
+inline SurfacePoint seenFromBehind(SurfacePoint point) {
+    point.normal = -point.normal;
+    point.frontFacing = true;
+    return point;
+}
 
 /// How one light (not ambient), or one point on an area light, arrives at a point; see
 /// incidence() in shade/lighting.h.

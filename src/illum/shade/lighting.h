@@ -324,8 +324,7 @@ typename Sink::Share lightShare(const SurfacePoint& point, const Material& mater
         sample.cosine = through;
         sample.behind = true;
         if (through > 0) {
-            sample.visibility =
-                shadow(true, SurfacePoint{point.position, -point.normal, true, point.seed}, in);
+            sample.visibility = shadow(true, seenFromBehind(point), in);
             sample.asked = true;
         }
         const Colour factor = through > 0 ? in.falloff * sample.visibility : Colour(in.falloff);
@@ -400,10 +399,7 @@ void illuminateInto(Sink& sink, const SurfacePoint& point, const Material& mater
             if (Sink::any(front) && centre)
                 Sink::shade(front, shadows->visible(i, point, *centre));
             if (Sink::any(behind) && centre)
-                Sink::shade(
-                    behind,
-                    shadows->visible(
-                        i, SurfacePoint{point.position, -point.normal, true, point.seed}, *centre));
+                Sink::shade(behind, shadows->visible(i, seenFromBehind(point), *centre));
         }
         sink.light(i, Sink::sum(front, behind));
     }

@@ -9,6 +9,7 @@
 #include "core/colour.h"
 #include "core/hash.h"
 #include "core/parallel.h"
+#include "ray/ray_offset.h"
 #include "shade/ray_tree.h"
 
 namespace illum {
@@ -100,8 +101,6 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
       m_shadowRays(shadows && options.shadows == Shadows::Ray), m_bvh(bvh),
       m_background(options.background), m_maxDepth(options.maxDepth),
       m_samples(std::max(1, options.samples)) {
-    const Bounds b = scene.bounds();
-    m_offset = b.empty() ? 1e-4f : 1e-4f * glm::length(b.hi - b.lo);
     const Point3 eye = scene.camera.eye;
     const int threads = threadCount(options);
     m_plain.resize(scene.materials.size());
@@ -116,10 +115,12 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
     for (const Mesh& mesh : scene.meshes)
         anyTextured = anyTextured || scene.materials[std::size_t(mesh.material)].maps.any() ||
                       mesh.radiositySurface >= 0;
+    const std::vector<float> offsets = rayOffsets(scene);
     for (std::size_t index = 0; index < scene.meshes.size(); ++index) {
         const Mesh& mesh = scene.meshes[index];
         const Material& material = scene.materials[mesh.material];
         MeshShading& s = m_meshes.emplace_back();
+        s.rayOffset = offsets[index];
         s.shading = mesh.shading.value_or(options.shading);
         s.specular = material.specular.value_or(options.specular);
         s.unlit = emissiveAndAmbient(material, scene.lights);
@@ -222,22 +223,22 @@ template <class V>
 V SurfaceShader::vertexColour(int mesh, std::uint32_t vertex, Point3 viewer, float side,
                               const Material& material, RayCounts& rays) const {
     const Mesh& m = m_scene.meshes[mesh];
-    return illuminateCounted<V>({m.positions[vertex], side * m.normals[vertex], true, vertex},
-                                material, m_meshes[mesh].specular, viewer, rays);
+    const MeshShading& s = m_meshes[mesh];
+    return illuminateCounted<V>(
+        {m.positions[vertex], side * m.normals[vertex], true, vertex, s.rayOffset}, material,
+        s.specular, viewer, rays);
 }
 
 template <class V>
 V SurfaceShader::faceColour(int mesh, std::uint32_t triangle, Point3 viewer, float side,
                             const Material& material, RayCounts& rays) const {
     const Mesh& m = m_scene.meshes[mesh];
-    const auto& t = m.triangles[triangle];
-    Point3 p0 = m.positions[t[0]], p1 = m.positions[t[1]], p2 = m.positions[t[2]];
-    Vector3 n = glm::cross(p1 - p0, p2 - p0);
-    float length = glm::length(n);
-    Point3 centroid = (p0 + p1 + p2) / 3.0f;
-    return length > 0 ? illuminateCounted<V>({centroid, side * n / length, true, triangle},
-                                             material, m_meshes[mesh].specular, viewer, rays)
-                      : unlit<V>(material);
+    const MeshShading& s = m_meshes[mesh];
+    const std::optional<Normal3> n = faceNormal(m, triangle);
+    return n ? illuminateCounted<V>(
+                   {centroidOf(m, triangle), side * *n, true, triangle, s.rayOffset}, material,
+                   s.specular, viewer, rays)
+             : unlit<V>(material);
 }
 
 template <class V>
@@ -342,6 +343,7 @@ std::optional<SurfacePoint> SurfaceShader::phongPoint(const SurfaceHit& hit, Tex
                                          uv, footprint, point->normal);
     point->normal *= hit.frontFacing ? 1.0f : -1.0f;
     point->seed = hashMix(hit.pixel * 0x9e3779b9u ^ hashMix(hit.sample)); // area lights' points
+    point->offset = s.rayOffset;
     return point;
 }
 
@@ -435,20 +437,19 @@ std::vector<SurfaceShader::LitPoint> SurfaceShader::litPoints(const SurfaceHit& 
     std::vector<LitPoint> out;
     switch (s.shading) {
     case Shading::Flat: {
-        const Point3 p0 = m.positions[t[0]], p1 = m.positions[t[1]], p2 = m.positions[t[2]];
-        const Vector3 n = glm::cross(p1 - p0, p2 - p0);
-        if (glm::length(n) > 0)
-            out.push_back({{(p0 + p1 + p2) / 3.0f, side * n / glm::length(n), true, hit.triangle},
-                           1,
-                           hit.triangle,
-                           material,
-                           s.specular,
-                           viewer});
+        if (const std::optional<Normal3> n = faceNormal(m, hit.triangle))
+            out.push_back(
+                {{centroidOf(m, hit.triangle), side * *n, true, hit.triangle, s.rayOffset},
+                 1,
+                 hit.triangle,
+                 material,
+                 s.specular,
+                 viewer});
         break;
     }
     case Shading::Gouraud:
         for (int i = 0; i < 3; ++i)
-            out.push_back({{m.positions[t[i]], side * m.normals[t[i]], true, t[i]},
+            out.push_back({{m.positions[t[i]], side * m.normals[t[i]], true, t[i], s.rayOffset},
                            hit.bary[i],
                            t[i],
                            material,
@@ -495,11 +496,8 @@ SampleTerms SurfaceShader::sampleTerms(const SurfaceHit& hit, float zEye) const 
     }
     const float side = hit.frontFacing ? 1.0f : -1.0f;
     if (ms.shading == Shading::Flat) {
-        const auto& t = m.triangles[hit.triangle];
-        const Vector3 n = glm::cross(m.positions[t[1]] - m.positions[t[0]],
-                                     m.positions[t[2]] - m.positions[t[0]]);
-        if (glm::length(n) > 0)
-            out.normal = side * glm::normalize(n);
+        if (const std::optional<Normal3> n = faceNormal(m, hit.triangle))
+            out.normal = side * *n;
     } else if (ms.shading == Shading::Gouraud) {
         if (const std::optional<SurfacePoint> p = interpolatedPoint(m, hit))
             out.normal = side * p->normal;
@@ -578,15 +576,14 @@ void SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight, Ra
                               m.positions[t[2]], 0, std::numeric_limits<float>::infinity()))
         exact.bary = again->bary;
     const std::optional<SurfacePoint> point = interpolatedPoint(m, exact);
-    Vector3 ng =
-        glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]);
-    if (!point || glm::length(ng) == 0 || glm::length(hit.ray.direction) == 0)
+    const std::optional<Normal3> face = faceNormal(m, hit.triangle);
+    if (!point || !face || glm::length(hit.ray.direction) == 0)
         return;
     // Both normals on the side the ray arrives from; inside a closed mesh (a back face) the ray
     // leaves through it, from ior to 1.
     const float side = hit.frontFacing ? 1.0f : -1.0f;
     const Normal3 n = side * point->normal;
-    ng = side * glm::normalize(ng);
+    const Normal3 ng = side * *face;
     const Vector3 d = glm::normalize(hit.ray.direction);
     const float n1 = hit.frontFacing ? 1 : material.ior, n2 = hit.frontFacing ? material.ior : 1;
     const Interface interface = interfaceAt(material, d, n, n1, n2);
@@ -601,7 +598,8 @@ void SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight, Ra
         dHit.dNdx *= side;
         dHit.dNdy *= side;
     }
-    const Point3 above = point->position + m_offset * ng, below = point->position - m_offset * ng;
+    const float offset = m_meshes[hit.mesh].rayOffset;
+    const Point3 above = point->position + offset * ng, below = point->position - offset * ng;
     auto spread = [&](Vector3 axis, std::uint32_t which) {
         return material.gloss > 0 ? inCone(axis, material.gloss, int(hit.sample % m_samples),
                                            m_samples, jitter(hit.pixel, hit.sample, depth, which))

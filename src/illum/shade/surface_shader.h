@@ -107,6 +107,7 @@ private:
         std::vector<Colour> vertexSpeculars, faceSpeculars;
         // Phong shading of a bumpy material: each vertex's dP/du and dP/dv (shade/bump.h).
         std::vector<SurfaceDerivatives> derivatives;
+        float rayOffset = 0; // how far off it secondary rays start (ray/ray_offset.h)
     };
     // A material's coefficients without its name and maps, which a textured or coloured sample
     // copies at no cost and modulates; and the same with ks = 0, which flat and Gouraud light
@@ -175,7 +176,6 @@ private:
     RayCounts m_setupRays;
     Colour m_background;
     int m_maxDepth, m_samples;
-    float m_offset; // how far secondary rays start off the surface, relative to the scene's size
 };
 
 /// The shading point of a hit on `mesh`: the position and the unit normal interpolated from the

@@ -3,16 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ray/ray_offset.h"
 #include "shade/lighting.h"
 
 namespace illum {
 
 ShadowRays::ShadowRays(const Scene& scene, const Bvh& bvh)
-    : m_scene(scene), m_bvh(bvh),
+    : m_scene(scene), m_bvh(bvh), m_offsets(rayOffsets(scene)),
       m_anyTransparent(std::any_of(scene.materials.begin(), scene.materials.end(),
                                    [](const Material& m) { return m.transparency != Colour(0); })) {
-    Bounds b = scene.bounds();
-    m_offset = b.empty() ? 1e-4f : 1e-4f * glm::length(b.hi - b.lo);
 }
 
 Colour transmittance(const Material& material, float cosine) {
@@ -25,7 +24,7 @@ Colour ShadowRays::visible(std::size_t /*light*/, const SurfacePoint& point,
                            const Incidence& in) const {
     // Start off the surface, along the normal on the light's side, so the ray cannot hit the
     // triangle it leaves (self-intersection, "shadow acne").
-    const Point3 origin = point.position + m_offset * point.normal;
+    const Point3 origin = point.position + point.offset * point.normal;
     // A directional light: every occluder along L counts. A light at a position (a point
     // light's, a spot's, a point on an area light): the segment from the origin to it, t in
     // (0, 1), stopping just short of the light (the direction is not normalised).
@@ -35,9 +34,9 @@ Colour ShadowRays::visible(std::size_t /*light*/, const SurfacePoint& point,
     if (!m_anyTransparent)
         return m_bvh.occluded(ray, 0, end) ? Colour(0) : Colour(1);
     // Through transparent surfaces, nearest first, each filtering what is left. The next search
-    // starts m_offset past the last hit, so a ray through an edge shared by two triangles
-    // crosses the surface once, not twice.
-    const float step = m_offset / glm::length(ray.direction);
+    // starts the surface's ray offset past the last hit, so a ray through an edge shared by two
+    // triangles crosses the surface once, not twice.
+    const float length = glm::length(ray.direction);
     const Vector3 direction = glm::normalize(ray.direction);
     Colour left(1);
     float from = 0;
@@ -51,14 +50,11 @@ Colour ShadowRays::visible(std::size_t /*light*/, const SurfacePoint& point,
         const Material& material = m_scene.materials[std::size_t(mesh.material)];
         if (material.transparency == Colour(0))
             return Colour(0);
-        const auto& t = mesh.triangles[hit->triangle];
-        const Vector3 n = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
-                                     mesh.positions[t[2]] - mesh.positions[t[0]]);
-        const float length = glm::length(n);
-        left *= transmittance(material, length > 0 ? glm::dot(n, direction) / length : 1);
+        const std::optional<Normal3> n = faceNormal(mesh, hit->triangle);
+        left *= transmittance(material, n ? glm::dot(*n, direction) : 1);
         if (left == Colour(0))
             return left;
-        from = hit->t + step;
+        from = hit->t + m_offsets[std::size_t(hit->mesh)] / length;
     }
 }
 

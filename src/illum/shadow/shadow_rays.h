@@ -5,6 +5,8 @@
 // share of the light that arrives: 1 if nothing is in the way, 0 behind an opaque surface.
 #pragma once
 
+#include <vector>
+
 #include "ray/bvh.h"
 #include "scene/scene.h"
 #include "shade/light_visibility.h"
@@ -27,7 +29,8 @@ public:
 private:
     const Scene& m_scene;
     const Bvh& m_bvh;
-    float m_offset;        // how far rays start off the surface, relative to the scene's size
+    std::vector<float>
+        m_offsets;         // per mesh, how far past a surface a ray goes on (ray/ray_offset.h)
     bool m_anyTransparent; // whether any material has a k_t: else the first hit ends a ray
 };
 
