@@ -58,6 +58,16 @@ Normal3 interpolatedNormal(const Mesh& mesh, const SurfaceHit& hit) {
     return b[0] * mesh.normals[t[0]] + b[1] * mesh.normals[t[1]] + b[2] * mesh.normals[t[2]];
 }
 
+SurfaceHit foundAgain(const Mesh& mesh, const SurfaceHit& hit) {
+    const auto& t = mesh.triangles[hit.triangle];
+    SurfaceHit exact = hit;
+    if (const std::optional<TriangleHit> again =
+            intersectTriangle(ShearedRay(hit.ray), mesh.positions[t[0]], mesh.positions[t[1]],
+                              mesh.positions[t[2]], 0, std::numeric_limits<float>::infinity()))
+        exact.bary = again->bary;
+    return exact;
+}
+
 std::optional<SurfacePoint> interpolatedPoint(const Mesh& mesh, const SurfaceHit& hit) {
     const auto& t = mesh.triangles[hit.triangle];
     const glm::vec3 b = hit.bary;
@@ -335,7 +345,10 @@ std::optional<SurfacePoint> SurfaceShader::phongPoint(const SurfaceHit& hit, Tex
                                                       UvFootprint footprint) const {
     const MeshShading& s = m_meshes[hit.mesh];
     const Mesh& m = m_scene.meshes[hit.mesh];
-    std::optional<SurfacePoint> point = interpolatedPoint(m, hit);
+    // Shadow rays leave from the ray caster's point, whichever algorithm found the hit (a ray
+    // grazing an occluder from two points a snapping apart may pass the one and not the other).
+    std::optional<SurfacePoint> point =
+        interpolatedPoint(m, m_shadowRays ? foundAgain(m, hit) : hit);
     if (!point)
         return point;
     if (!s.derivatives.empty())
@@ -563,18 +576,7 @@ void SurfaceShader::secondary(const SurfaceHit& hit, int depth, float weight, Ra
                               Add add) const {
     const Mesh& m = m_scene.meshes[hit.mesh];
     const Material& material = m_scene.materials[m.material];
-    const auto& t = m.triangles[hit.triangle];
-    // Rays leave from where hit.ray meets the triangle, found again here: a rasteriser's
-    // barycentrics are those of its corners snapped to 1/256 pixel, up to that far from the exact
-    // point, and through a lens (a glass ball) or off a curved mirror that much moves what a ray
-    // sees by whole checker squares. Found again, the point is the ray caster's own, whichever
-    // algorithm found the triangle. A sample the snapped triangle covers and the exact one does
-    // not (a hair from an edge) keeps its barycentrics.
-    SurfaceHit exact = hit;
-    if (const std::optional<TriangleHit> again =
-            intersectTriangle(ShearedRay(hit.ray), m.positions[t[0]], m.positions[t[1]],
-                              m.positions[t[2]], 0, std::numeric_limits<float>::infinity()))
-        exact.bary = again->bary;
+    const SurfaceHit exact = foundAgain(m, hit);
     const std::optional<SurfacePoint> point = interpolatedPoint(m, exact);
     const std::optional<Normal3> face = faceNormal(m, hit.triangle);
     if (!point || !face || glm::length(hit.ray.direction) == 0)

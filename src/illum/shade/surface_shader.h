@@ -178,6 +178,15 @@ private:
     int m_maxDepth, m_samples;
 };
 
+/// `hit` with the barycentrics where its ray meets the triangle, found again by the ray caster's
+/// watertight test: a rasteriser's are those of its corners snapped to 1/256 pixel, up to that
+/// far from the exact point, and through a lens (a glass ball) or off a curved mirror that much
+/// moves what a ray sees by whole checker squares. Found again, the point is the ray caster's
+/// own, whichever algorithm found the triangle; a sample the snapped triangle covers and the
+/// exact one does not (a hair from an edge) keeps its barycentrics. Secondary and shadow rays
+/// leave from it.
+SurfaceHit foundAgain(const Mesh& mesh, const SurfaceHit& hit);
+
 /// The shading point of a hit on `mesh`: the position and the unit normal interpolated from the
 /// triangle's corners; nothing where the corners' normals cancel.
 std::optional<SurfacePoint> interpolatedPoint(const Mesh& mesh, const SurfaceHit& hit);
