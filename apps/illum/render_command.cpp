@@ -10,12 +10,16 @@ namespace illum::cli {
 
 namespace {
 
+// The progress line is for a person watching: on a terminal only, and not with --quiet.
+bool showsProgress(const SceneFlags& flags) {
+    return !flags.quiet && ::isatty(STDERR_FILENO);
+}
+
 // Loads and renders; returns what --stats prints.
 std::string renderNow(const SceneFlags& flags) {
     auto [scene, options] = loadFor(flags);
-    // The line is for a person watching: on a terminal only, and not with --quiet.
     std::optional<ProgressLine> progress;
-    if (!flags.quiet && ::isatty(STDERR_FILENO))
+    if (showsProgress(flags))
         options.progress = &progress.emplace(stderr);
     Stats stats;
     renderToFile(scene, options, flags.output, stats, limitsOf(flags));
@@ -37,6 +41,8 @@ int renderCommand(const SceneFlags& flags, std::optional<double> timeout) {
     // Loading and rendering run in a child process that is killed on time, as compare runs each
     // algorithm; a killed render leaves the output as it was (the PNG has no name until whole).
     Measured run = measureInChild([&] { return renderNow(flags); }, *timeout);
+    if (!run.ok && showsProgress(flags))
+        std::fputs("\r\x1b[K", stderr); // the killed child's line, never finished, erased
     if (run.timedOut) {
         char seconds[32];
         std::snprintf(seconds, sizeof seconds, "%g", *timeout);
