@@ -26,8 +26,11 @@ struct MeshVertices {
 
 /// What one frame's vertex stage and assembly write, kept for the next. Each array holds exactly
 /// what the last frame asked of it: one of another size is freed before its replacement is
-/// allocated, so the storage never holds more than the frame just drawn needed (what
-/// estimateRenderBytes counts), and the memory limit stays an honest bound for every frame.
+/// allocated, so between frames the storage holds no more than the frame just drawn needed
+/// (what estimateRenderBytes counts). Within a frame of another scene, the arrays its earlier
+/// stages have not yet resized are still the last frame's, so the peak can reach both frames'
+/// estimates together: the memory limit is an honest bound for a run of frames of one scene
+/// (as bench/peers draws), not for frames of different large scenes through one storage.
 /// Its contents are the renderer's: a caller only keeps it, for one thread's frames at a time.
 struct FrameStorage {
     std::vector<std::vector<Point4>> clip; // the vertex stage's, per mesh and vertex
