@@ -261,6 +261,9 @@ TEST(GltfLoader, ADataUriOfTheWrongLengthSaysSo) {
     json = good;
     json.insert(good.find("\"}]}", uri), "!!!!");
     EXPECT_EQ(gltfError(json), "m.gltf: buffers[0].uri: its data is not base64 (" + quoted);
+    json = good; // a line's end after the data, which tinygltf's decoder took
+    json.insert(good.find("\"}]}", uri), "\\n");
+    EXPECT_EQ(gltfError(json), "(loaded without an error)");
 }
 
 // glTF allows a scale of 0 (to hide a node), but what it draws is flattened: a warning names

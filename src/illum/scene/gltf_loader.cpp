@@ -77,8 +77,12 @@ std::string dataUriProblem(const nlohmann::json& document) {
         while (n < data.size() && (std::isalnum(static_cast<unsigned char>(data[n])) ||
                                    data[n] == '+' || data[n] == '/'))
             ++n;
-        const std::string_view rest = data.substr(n);
-        if (!(rest.empty() || rest == "=" || rest == "=="))
+        // Padding, then perhaps white space (a line's end, which tinygltf's decoder stops at).
+        std::string_view rest = data.substr(n);
+        const std::size_t padding = std::min(rest.find_first_not_of('='), rest.size());
+        rest.remove_prefix(padding);
+        rest.remove_prefix(std::min(rest.find_first_not_of(" \t\r\n"), rest.size()));
+        if (padding > 2 || !rest.empty())
             return at + ".uri: its data is not base64 (\"" + excerpt(uri) + "\")";
         const std::uint64_t bytes = n / 4 * 3 + (n % 4 > 1 ? n % 4 - 1 : 0);
         if (buffer.contains("byteLength") && buffer["byteLength"].is_number_unsigned() &&
@@ -660,17 +664,19 @@ private:
                      " is reached twice in the scene's hierarchy (a cycle, or two parents)");
             met[std::size_t(step.node)] = true;
             const tinygltf::Node& node = m_gltf.nodes[std::size_t(step.node)];
-            const glm::dmat4 matrix = step.parent * localMatrix(node);
+            const glm::dmat4 local = localMatrix(node), matrix = step.parent * local;
+            // glTF allows a scale of 0, to hide a node; the scene's own is an error. Said of the
+            // node whose own transform it is, once, not of each mesh below it.
+            if (glm::determinant(glm::dmat3(local)) == 0)
+                warn("nodes[" + std::to_string(step.node) +
+                     "]: its transform is singular (determinant 0, as a scale of 0 makes), so " +
+                     (node.mesh >= 0 ? "meshes[" + std::to_string(node.mesh) + "]"
+                                     : std::string("what its children draw")) +
+                     " is flattened and may draw nothing");
             if (node.mesh >= 0) {
                 if (std::size_t(node.mesh) >= m_gltf.meshes.size())
                     fail("nodes[" + std::to_string(step.node) + "].mesh " +
                          std::to_string(node.mesh) + " does not exist");
-                // glTF allows a scale of 0, to hide a node; the scene's own is an error.
-                if (glm::determinant(glm::dmat3(matrix)) == 0)
-                    warn("nodes[" + std::to_string(step.node) +
-                         "]: its transform is singular (determinant 0, as a scale of 0 makes), "
-                         "so meshes[" +
-                         std::to_string(node.mesh) + "] is flattened and may draw nothing");
                 const tinygltf::Mesh& mesh = m_gltf.meshes[std::size_t(node.mesh)];
                 for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
                     m_instances.push_back({&mesh.primitives[p],
