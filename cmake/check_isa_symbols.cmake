@@ -1,7 +1,10 @@
 # The test that a variant of cmake/isa.cmake shares no code with the other variants: every
 # symbol its objects define for the linker (global or weak) is in its namespace illum::<ISA>,
 # except data that is the same bytes whatever the instruction set (the type descriptors that
-# UBSan's -fsanitize=function emits, the personality routine's pointer DW.ref.*). Any other
+# UBSan's -fsanitize=function emits, the personality routine's pointer DW.ref.*) and libstdc++'s
+# <experimental/simd> internals instantiated for this variant's flags, which carry the flags in
+# their names (_MachineFlagsTemplate<...>), so no other instruction set's code can share them
+# (an unoptimised build leaves them out of line: _S_fma under -mfma). Any other
 # global or weak definition is an inline function or template that baseline code may instantiate
 # too, of which the linker keeps one copy for all callers, perhaps the one that needs AVX2.
 #   cmake -DNM=nm -DISA=avx2 -DOBJECTS=a.o;b.o -P cmake/check_isa_symbols.cmake
@@ -29,6 +32,8 @@ foreach(line IN LISTS lines)
     if(at EQUAL 0)
         math(EXPR own "${own} + 1")
     elseif(NOT kind MATCHES "^[TWi]$" AND symbol MATCHES "^(typeinfo for |typeinfo name for |DW[.]ref[.])")
+        continue()
+    elseif(symbol MATCHES "^[^(]*std::experimental::parallelism_v2::_Simd[A-Za-z]*<.*_MachineFlagsTemplate<")
         continue()
     else()
         string(APPEND shared "\n  ${kind} ${symbol}")

@@ -111,7 +111,11 @@ public:
 
     /// at()'s arithmetic over D, double or SIMD lanes of doubles (the edge functions of several
     /// samples of this triangle), the same lane for lane: the barycentrics and w, in double.
-    template <class D> void atOf(const D& e0, const D& e1, const D& e2, D (&bary)[3], D& w) const {
+    /// Always inlined: raster/interpolate_lanes.cpp's AVX2 variant instantiates it, and an out-of-
+    /// line copy (an unoptimised build's) would be a symbol baseline code could share.
+    template <class D>
+    [[gnu::always_inline]] void atOf(const D& e0, const D& e1, const D& e2, D (&bary)[3],
+                                     D& w) const {
         // Screen-space weights l_i = e_i / area2; perspective-correct weights l_i / w_i,
         // renormalised.
         const D q0 = e0 * m_inverseArea * double(m_invW[0]);
