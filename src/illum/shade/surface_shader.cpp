@@ -125,7 +125,10 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
     for (const Mesh& mesh : scene.meshes)
         anyTextured = anyTextured || scene.materials[std::size_t(mesh.material)].maps.any() ||
                       mesh.radiositySurface >= 0;
-    const std::vector<float> offsets = rayOffsets(scene);
+    // Only rays leave from the offset: a frame without them (the z-buffer's usual one) skips the
+    // pass over every vertex and, on a flat mesh, every face.
+    const std::vector<float> offsets =
+        bvh || shadows ? rayOffsets(scene) : std::vector<float>(scene.meshes.size(), 0);
     for (std::size_t index = 0; index < scene.meshes.size(); ++index) {
         const Mesh& mesh = scene.meshes[index];
         const Material& material = scene.materials[mesh.material];
