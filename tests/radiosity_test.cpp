@@ -207,9 +207,9 @@ Patches litFloor(const Light& light, float rho) {
     return makePatches(scene, 0.4f);
 }
 
-// B = rho Ip f_att N.L averaged over each patch, inverse-square from (0.3, 1, 0.2); the item
-// buffer's pixels alias at the patches' edges, so each patch within `within`, the total within
-// 0.5%.
+// B = rho Ip f_att N.L averaged over each patch, inverse-square from (0.3, 1, 0.2); each patch
+// within `within` (its pixels, scaled to its exact area on the light's cube, still sample the
+// solid angle across it), the total within 0.5%.
 void expectPointLight(int side, double within) {
     Light light;
     light.type = LightType::Point;
@@ -240,7 +240,7 @@ void expectPointLight(int side, double within) {
 }
 
 TEST(Radiosity, PointLightIrradianceIsTheLocalModels) {
-    expectPointLight(256, 0.1);
+    expectPointLight(256, 0.01); // 0.1 before the pixels were scaled
 }
 
 TEST(RadiosityStatistics, PointLightIrradianceIsTheLocalModels) {
@@ -259,7 +259,8 @@ TEST(Radiosity, DirectionalLightIrradianceIsIpCosTheta) {
     const double exact = 0.8 * std::sqrt(0.5);
     double total = 0;
     for (std::uint32_t i = 0; i < p.count(); ++i) {
-        EXPECT_NEAR(s.radiosity[i].g, exact, 0.06 * exact) << i;
+        // Its pixels scaled to its exact area: no moire (each patch was within 6% before).
+        EXPECT_NEAR(s.radiosity[i].g, exact, 0.001 * exact) << i;
         total += p.area[i] * s.radiosity[i].g;
     }
     EXPECT_NEAR(total / 4, exact, 0.005 * exact);
