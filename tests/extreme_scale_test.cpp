@@ -94,5 +94,34 @@ TEST(ExtremeScale, FlatShadingAndPathTracingTakeTheFacesNormalAtAnyScale) {
               0);
 }
 
+// A lamp (an emissive square) over a floor, every length times k: the path tracer draws points on
+// the lamp by its triangles' areas and normals, whose float cross products left a float's range
+// at 1e10, and the floor went unlit.
+SceneFile lampAtScale(double k) {
+    std::ostringstream json;
+    json << std::setprecision(17) << R"({"image": {"width": 24, "height": 18},
+      "camera": {"eye": [0, )"
+         << 1.5 * k << ", " << 4 * k << R"(], "target": [0, 0, 0],
+                 "near": )"
+         << 0.1 * k << R"(, "far": )" << 50 * k << R"(},
+      "materials": {"lamp": {"color": [0, 0, 0], "ke": [3, 3, 3]}, "m": {"color": [0.8, 0.8, 0.8]}},
+      "objects": [{"plane": {"size": 4}, "material": "m", "scale": )"
+         << k << R"(},
+                  {"plane": {"size": 1}, "material": "lamp", "rotate": [180, 0, 0],
+                   "translate": [0, )"
+         << 1.5 * k << R"(, 0], "scale": )" << k << "}]}";
+    return test::sceneFileFromJson(json.str());
+}
+
+TEST(ExtremeScale, PathTracingDrawsAnEmittersPointsAtAnyScale) {
+    const SceneFile unit = lampAtScale(1);
+    RenderOptions options = unit.options;
+    options.gi = Gi::Path;
+    options.samples = 2;
+    EXPECT_EQ(pixelsDiffering(test::renderScene(unit.scene, options),
+                              test::renderScene(lampAtScale(1e10).scene, options), 0.25f),
+              0);
+}
+
 } // namespace
 } // namespace illum

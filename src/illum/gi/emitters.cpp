@@ -19,8 +19,8 @@ Emitters::Emitters(const Scene& scene) : m_scene(scene), m_meshPdf(scene.meshes.
             const auto& c = mesh.triangles[t];
             const Point3 a = mesh.positions[c[0]], b = mesh.positions[c[1]],
                          d = mesh.positions[c[2]];
-            const double area = 0.5 * double(glm::length(glm::cross(b - a, d - a)));
-            if (!(area > 0))
+            const double area = 0.5 * glm::length(glm::cross(glm::dvec3(b - a), glm::dvec3(d - a)));
+            if (!(area > 0) || !faceNormal(mesh, t))
                 continue;
             total += area * power;
             m_entries.push_back({std::int32_t(m), t});
@@ -54,7 +54,7 @@ EmitterPoint Emitters::sampleTriangle(double pick, glm::vec2 u) const {
         material.maps.ke
             ? material.ke * Colour(material.maps.ke.sample(uvAt(mesh, e.triangle, w), {}))
             : material.ke;
-    return {w[0] * a + w[1] * b + w[2] * d, glm::normalize(glm::cross(b - a, d - a)), radiance,
+    return {w[0] * a + w[1] * b + w[2] * d, *faceNormal(mesh, e.triangle), radiance,
             m_meshPdf[std::size_t(e.mesh)]};
 }
 

@@ -49,8 +49,12 @@ Image renderRaycast(const Scene& scene, const RenderOptions& options, Stats& sta
                     ++hits[band];
                     const auto& t = scene.meshes[hit->mesh].triangles[hit->triangle];
                     const auto& p = scene.meshes[hit->mesh].positions;
-                    Vector3 geometricNormal = glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
-                    bool frontFacing = glm::dot(geometricNormal, primary.ray.direction) < 0;
+                    // In double: a float cross product's sign is lost past sizes of about 1e19
+                    // and below about 1e-20.
+                    const glm::dvec3 winding =
+                        glm::cross(glm::dvec3(p[t[1]] - p[t[0]]), glm::dvec3(p[t[2]] - p[t[0]]));
+                    const bool frontFacing =
+                        glm::dot(winding, glm::dvec3(primary.ray.direction)) < 0;
                     const PixelFootprint footprint =
                         shader.needsFootprint(hit->mesh)
                             ? footprintOnTriangle(primary.ray, differential, p[t[0]], p[t[1]],
