@@ -152,11 +152,14 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr, bool with
                          "in this many seconds of tracing (at least one; the clock starts after "
                          "the BVH is built), and say how many")
             ->check(positiveSeconds());
+    // compare renders the local model in every panel, so its samples stop at the local model's.
+    const std::string most = std::to_string(defaults.maxSamples);
     command
         ->add_option("--samples", flags.samples,
-                     "Samples per pixel (up to " + std::to_string(defaults.maxSamples) + ", or " +
-                         std::to_string(defaults.maxPathSamples) + " with --gi path)")
-        ->check(CLI::Range(1, defaults.maxPathSamples));
+                     withHsr ? "Samples per pixel (up to " + most + ", or " +
+                                   std::to_string(defaults.maxPathSamples) + " with --gi path)"
+                             : "Samples per pixel (up to " + most + ")")
+        ->check(CLI::Range(1, withHsr ? defaults.maxPathSamples : defaults.maxSamples));
     command->add_option("--threads", flags.threads, "Threads (0: one per core)")
         ->check(CLI::Range(0, 1024));
     command->add_flag("--stats", flags.stats,
