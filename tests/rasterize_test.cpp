@@ -254,35 +254,30 @@ TEST(Rasterize, AnUnopenedTileKeepsWhatATileClearedWholeKeepsInsideItsSpans) {
     }
 }
 
-// EdgeWalk steps along rows where it can: along runs of pixels to the right (one sample and
-// four), across a row's end, back to the left and after a change of sample, its values are
-// edgesAt()'s, for a triangle far enough into the guard band that its values need 64 bits.
-TEST(Rasterize, EdgeWalkGivesEdgesAtAlongRunsAndJumps) {
+// Along a row, a run's first edgesAt() plus whole pixelSteps() are edgesAt() at each pixel (one
+// sample and four), for a triangle far enough into the guard band that its values need 64 bits.
+TEST(Rasterize, PixelStepsAlongARowGiveEdgesAt) {
     const ScreenVertex corners[3] = {
         {-900000 * 256, 100, 0.5f, 0.5f}, {5000, 3000, 0.25f, 0.25f}, {9000, 90000, 1, 1}};
     const glm::vec3 bary[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     const std::optional<ScreenTriangle> t = setupTriangle(corners, bary, {1 << 20, 1 << 20}, 0, 0);
     ASSERT_TRUE(t);
-    std::mt19937 random(5);
-    std::uniform_int_distribution<int> jump(0, 7);
-    for (int samples : {1, 4}) {
-        const std::vector<SampleOffset> pattern = samplePattern(samples);
-        EdgeWalk walk(*t);
-        int x = 10, y = 20, s = 0;
-        for (int i = 0; i < 2000; ++i) {
-            switch (jump(random)) {
-            case 0: x -= 3; break;                // back to the left
-            case 1: ++y, x = 5; break;            // the next row
-            case 2: s = (s + 1) % samples; break; // another sample of the pixel
-            default: ++x;                         // the pixel to the right
+    std::int64_t step[3];
+    pixelSteps(*t, step);
+    for (int samples : {1, 4})
+        for (const SampleOffset s : samplePattern(samples))
+            for (int y : {-7, 20, 3000}) {
+                std::int64_t e[3];
+                edgesAt(*t, -50, y, s, e);
+                for (int x = -50; x < 200; ++x) {
+                    std::int64_t expected[3];
+                    edgesAt(*t, x, y, s, expected);
+                    for (int k = 0; k < 3; ++k) {
+                        ASSERT_EQ(e[k], expected[k]) << x << " " << y << " " << s.x;
+                        e[k] += step[k];
+                    }
+                }
             }
-            std::int64_t expected[3], got[3];
-            edgesAt(*t, x, y, pattern[std::size_t(s)], expected);
-            walk.at(x, y, pattern[std::size_t(s)], got);
-            for (int k = 0; k < 3; ++k)
-                ASSERT_EQ(got[k], expected[k]) << i << " " << x << " " << y << " " << s;
-        }
-    }
 }
 
 TEST(Rasterize, SetupRejectsZeroAreaAndOffscreen) {

@@ -95,35 +95,13 @@ inline void edgesAt(const ScreenTriangle& t, int x, int y, SampleOffset s, std::
         e[i] = t.edge(i, px, py);
 }
 
-/// edgesAt() for the samples of one triangle taken along rows, as the tile loop reads them: a
-/// sample at the same offset in the pixel right of the last one is the last one's values plus a
-/// pixel's step (the functions are linear with integer steps, so the values are edgesAt()'s
-/// exactly); any other sample, edgesAt() itself.
-class EdgeWalk {
-public:
-    explicit EdgeWalk(const ScreenTriangle& t) : m_triangle(&t) {
-        for (int i = 0; i < 3; ++i)
-            m_step[i] = t.stepX(i) * kSubpixel;
-    }
-    /// edgesAt(t, x, y, s, e).
-    void at(int x, int y, SampleOffset s, std::int64_t e[3]) {
-        if (x == m_x + 1 && y == m_y && s.x == m_sample.x && s.y == m_sample.y) {
-            for (int i = 0; i < 3; ++i)
-                m_edges[i] += m_step[i];
-        } else {
-            edgesAt(*m_triangle, x, y, s, m_edges);
-        }
-        m_x = x, m_y = y, m_sample = s;
-        for (int i = 0; i < 3; ++i)
-            e[i] = m_edges[i];
-    }
-
-private:
-    const ScreenTriangle* m_triangle;
-    std::int64_t m_step[3];
-    int m_x = std::numeric_limits<int>::min(), m_y = 0; // the last sample's pixel and offset
-    SampleOffset m_sample{};
-    std::int64_t m_edges[3] = {};
-};
+/// Edge i's change from a sample to the sample at the same offset in the pixel to its right:
+/// edgesAt(t, x + 1, y, s, .)[i] - edgesAt(t, x, y, s, .)[i], the same at every pixel (the
+/// functions are linear with integer steps, so a row's values are its first plus whole steps,
+/// exactly).
+inline void pixelSteps(const ScreenTriangle& t, std::int64_t step[3]) {
+    for (int i = 0; i < 3; ++i)
+        step[i] = t.stepX(i) * kSubpixel;
+}
 
 } // namespace illum

@@ -122,8 +122,10 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
     std::vector<RayCounts> rays(grid.count()); // each tile its own
     rasterizeTiles(
         binned, grid, pattern, cutOuts, options, stats, [&](const TileBuffer& tile, int index) {
-            // Each sample's colour, in the visibility buffer's order; samples of one mesh that
-            // the shader takes side by side are gathered kLanes at a time. With one sample a
+            // Each sample's colour, row by row, a row's samples at one offset at a time, along
+            // runs of pixels that see one triangle (each sample is shaded alone, so the order is
+            // no part of its colour); samples of one mesh that the shader takes side by side are
+            // gathered kLanes at a time. With one sample a
             // pixel, a colour becomes its pixel at once, as the box filter of one sample,
             // (0 + c) * 1; with more, it goes into `colours`, resolved after. Either way a
             // sample's target is its slot (with one sample a pixel, its pixel's place in the
@@ -134,6 +136,7 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
             ILLUM_CHECK(tile.width() <= kTileSize && tile.y1 - tile.y0 <= kTileSize);
             Pixel pixels[kTileSize * kTileSize];
             const bool direct = n == 1;
+            const auto stride = std::size_t(n); // from a pixel's sample to the next pixel's
             std::vector<Colour> colours(direct ? 0 : tile.samples.size());
             auto store = [&](std::size_t into, Colour c) {
                 if (direct)
@@ -149,7 +152,6 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
             std::uint32_t seen = kNoTriangle;
             const ScreenTriangle* triangle = nullptr;
             std::optional<Interpolator> interpolator;
-            std::optional<EdgeWalk> walk;
             SampleLanes lanes;
             std::size_t targets[kLanes];
             // The edge functions of lanes [run, lanes.count), samples of `triangle` all,
@@ -179,78 +181,97 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
                 lanes.count = run = 0;
             };
             bool inLanes = false;
-            std::size_t slot = 0;
+            const int width = tile.width();
+            // The samples [first, first + count * n) at stride n, from `first`, no triangle's.
+            auto backgroundRun = [&](std::size_t first, int count) {
+                if (direct)
+                    std::copy_n(backgroundRow, count, pixels + first);
+                else
+                    for (int k = 0; k < count; ++k)
+                        colours[first + std::size_t(k) * stride] = options.background;
+            };
+            // Sample s of pixels [x, end) of row y, `first` the first one's slot, all seen by
+            // triangle `id`: its edge functions are edgesAt() at the run's start, then a pixel's
+            // step at each pixel (linear, with integer steps: the same values exactly).
+            auto drawnRun = [&](std::uint32_t id, int x, int end, int y, int s, std::size_t first) {
+                if (id != seen) {
+                    interpolateRun();
+                    seen = id;
+                    triangle = &binned[seen];
+                    interpolator.emplace(*triangle);
+                    inLanes = shader.shadesInLanes(triangle->mesh);
+                }
+                const ScreenTriangle& t = *triangle;
+                std::int64_t e[3], step[3];
+                edgesAt(t, x, y, pattern[s], e);
+                pixelSteps(t, step);
+                std::size_t slot = first;
+                if (inLanes) {
+                    if (lanes.count > 0 && lanes.mesh != t.mesh)
+                        flush();
+                    lanes.mesh = t.mesh;
+                    for (int left = end - x; left > 0;) {
+                        const int take = std::min(left, kLanes - lanes.count);
+                        for (int i = lanes.count; i < lanes.count + take; ++i, slot += stride) {
+                            lanes.triangle[i] = t.triangle;
+                            for (int k = 0; k < 3; ++k) {
+                                edges[k][i] = double(e[k]);
+                                e[k] += step[k];
+                            }
+                            lanes.frontFacing[i] = t.frontFacing;
+                            targets[i] = slot;
+                        }
+                        lanes.count += take;
+                        left -= take;
+                        if (lanes.count == kLanes)
+                            flush();
+                    }
+                    return;
+                }
+                for (; x < end; ++x, slot += stride) {
+                    const Interpolated at = interpolator->at(e[0], e[1], e[2]);
+                    for (int k = 0; k < 3; ++k)
+                        e[k] += step[k];
+                    const Ray ray = camera
+                                        .at(float(x) + float(pattern[s].x) / kSubpixel,
+                                            float(y) + float(pattern[s].y) / kSubpixel)
+                                        .ray;
+                    const auto pixel = std::uint32_t(y * options.width + x);
+                    store(slot,
+                          shader.shadeSample({t.mesh, t.triangle, at.bary, t.frontFacing, ray,
+                                              pixel, std::uint32_t(s),
+                                              shader.needsFootprint(t.mesh) ? pixelFootprint(t, at)
+                                                                            : PixelFootprint{}},
+                                             at.w, rays[index]));
+                }
+            };
             for (int y = tile.y0; y < tile.y1; ++y) {
                 // Outside the row's span no triangle was drawn: its samples are empty, unread.
                 const RowSpan span = tile.span(y);
-                for (int x = tile.x0; x < tile.x1; ++x) {
-                    if (direct && (!span.holds(x) || tile.samples[slot].triangle == kNoTriangle)) {
-                        // A run of background pixels, written at once.
+                const std::size_t row = std::size_t(y - tile.y0) * std::size_t(width);
+                auto slotOf = [&](int x, int s) {
+                    return (row + std::size_t(x - tile.x0)) * stride + std::size_t(s);
+                };
+                for (int s = 0; s < n; ++s) {
+                    backgroundRun(slotOf(tile.x0, s), span.first - tile.x0);
+                    backgroundRun(slotOf(span.end, s), tile.x1 - span.end);
+                    // Runs of samples that see one triangle, or none, along the row.
+                    for (int x = span.first; x < span.end;) {
+                        const std::size_t first = slotOf(x, s);
+                        const std::uint32_t id = tile.samples[first].triangle;
                         int end = x + 1;
-                        while (end < tile.x1) {
-                            if (!span.holds(end))
-                                end = end < span.first ? span.first : tile.x1;
-                            else if (tile.samples[slot + std::size_t(end - x)].triangle ==
-                                     kNoTriangle)
-                                ++end;
-                            else
-                                break;
-                        }
-                        std::copy_n(backgroundRow, end - x, pixels + slot);
-                        slot += std::size_t(end - x);
-                        x = end - 1;
-                        continue;
-                    }
-                    const bool drawn = span.holds(x);
-                    for (int s = 0; s < n; ++s, ++slot) {
-                        const VisibilitySample& sample = drawn ? tile.samples[slot] : kEmptySample;
-                        if (sample.triangle == kNoTriangle) {
-                            colours[slot] = options.background; // (direct: a run, above)
-                            continue;
-                        }
-                        if (sample.triangle != seen) {
-                            interpolateRun();
-                            seen = sample.triangle;
-                            triangle = &binned[seen];
-                            interpolator.emplace(*triangle);
-                            walk.emplace(*triangle);
-                            inLanes = shader.shadesInLanes(triangle->mesh);
-                        }
-                        const ScreenTriangle& t = *triangle;
-                        std::int64_t e[3];
-                        walk->at(x, y, pattern[s], e);
-                        if (inLanes) {
-                            if (lanes.count > 0 && lanes.mesh != t.mesh)
-                                flush();
-                            const int i = lanes.count++;
-                            lanes.mesh = t.mesh;
-                            lanes.triangle[i] = t.triangle;
-                            for (int k = 0; k < 3; ++k)
-                                edges[k][i] = double(e[k]);
-                            lanes.frontFacing[i] = t.frontFacing;
-                            targets[i] = slot;
-                            if (lanes.count == kLanes)
-                                flush();
-                            continue;
-                        }
-                        const Interpolated at = interpolator->at(e[0], e[1], e[2]);
-                        const Ray ray = camera
-                                            .at(float(x) + float(pattern[s].x) / kSubpixel,
-                                                float(y) + float(pattern[s].y) / kSubpixel)
-                                            .ray;
-                        const auto pixel = std::uint32_t(y * options.width + x);
-                        store(slot, shader.shadeSample({t.mesh, t.triangle, at.bary, t.frontFacing,
-                                                        ray, pixel, std::uint32_t(s),
-                                                        shader.needsFootprint(t.mesh)
-                                                            ? pixelFootprint(t, at)
-                                                            : PixelFootprint{}},
-                                                       at.w, rays[index]));
+                        while (end < span.end && tile.samples[slotOf(end, s)].triangle == id)
+                            ++end;
+                        if (id == kNoTriangle)
+                            backgroundRun(first, end - x);
+                        else
+                            drawnRun(id, x, end, y, s, first);
+                        x = end;
                     }
                 }
             }
             if (lanes.count > 0)
                 flush();
-            const int width = tile.width();
             if (!direct) { // each pixel the box filter of its samples
                 std::size_t sample = 0, pixel = 0;
                 Colour row[kTileSize];
