@@ -33,10 +33,10 @@ const char* kScene = R"({
 // Equal in every field; `box`: the pixel boxes too (a sample box tightens them).
 bool sameTriangle(const ScreenTriangle& a, const ScreenTriangle& b, bool box = true) {
     return std::memcmp(a.x, b.x, sizeof a.x) == 0 && std::memcmp(a.y, b.y, sizeof a.y) == 0 &&
-           a.area2 == b.area2 && std::memcmp(a.bias, b.bias, sizeof a.bias) == 0 &&
-           std::memcmp(a.invW, b.invW, sizeof a.invW) == 0 &&
-           std::memcmp(a.depth, b.depth, sizeof a.depth) == 0 && a.bary[0] == b.bary[0] &&
-           a.bary[1] == b.bary[1] && a.bary[2] == b.bary[2] &&
+           a.area2() == b.area2() && std::memcmp(a.bias, b.bias, sizeof a.bias) == 0 &&
+           a.invW(0) == b.invW(0) && a.invW(1) == b.invW(1) && a.invW(2) == b.invW(2) &&
+           std::memcmp(a.depth, b.depth, sizeof a.depth) == 0 && a.bary(0) == b.bary(0) &&
+           a.bary(1) == b.bary(1) && a.bary(2) == b.bary(2) &&
            (!box ||
             (a.minX == b.minX && a.minY == b.minY && a.maxX == b.maxX && a.maxY == b.maxY)) &&
            a.mesh == b.mesh && a.triangle == b.triangle && a.frontFacing == b.frontFacing;
@@ -124,7 +124,7 @@ std::vector<Expected> bruteForce(const std::vector<ClipTriangle>& triangles, Vie
         const auto t = setupTriangle(v[0], v[1], v[2], viewport, c.mesh, c.triangle);
         if (!t)
             continue;
-        const double inverseArea = 1.0 / double(t->area2);
+        const double inverseArea = 1.0 / double(t->area2());
         const float weight[3] = {float(t->depth[0] * inverseArea), float(t->depth[1] * inverseArea),
                                  float(t->depth[2] * inverseArea)};
         // Every pixel the snapped corners' box touches.

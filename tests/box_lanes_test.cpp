@@ -21,13 +21,15 @@ TEST(BoxLanes, EachVariantGivesEachSampleTheScalarCoverageAndDepthTest) {
     std::mt19937 random(5);
     std::uniform_real_distribution<float> centre(-1.1f, 1.1f), size(0.02f, 1.2f), w(1, 4);
     std::vector<ScreenTriangle> triangles;
+    PieceStore pieces; // every corner's barycentrics (1, 0, 0): pieces
     while (triangles.size() < 60) {
         const float cx = centre(random), cy = centre(random), r = size(random);
         auto at = [&](float dx, float dy) {
             return ClipVertex{Point4(cx + dx * r, cy + dy * r, 0, 1) * w(random), {1, 0, 0}};
         };
-        if (auto t = setupTriangle(at(0, 0), at(1, 0.3f), at(0.2f, 1), viewport, 0,
-                                   std::uint32_t(triangles.size())))
+        if (auto t =
+                setupTriangle(at(0, 0), at(1, 0.3f), at(0.2f, 1), viewport, 0,
+                              std::uint32_t(triangles.size()), DepthKey::InverseW, {}, &pieces))
             triangles.push_back(*t);
     }
     for (DepthTest test : {DepthTest::Nearer, DepthTest::Always}) {
@@ -43,7 +45,7 @@ TEST(BoxLanes, EachVariantGivesEachSampleTheScalarCoverageAndDepthTest) {
             RasterCounters counted;
             for (std::uint16_t i = 0; i < triangles.size(); ++i) {
                 const ScreenTriangle& t = triangles[i];
-                const double inverseArea = 1.0 / double(t.area2);
+                const double inverseArea = 1.0 / double(t.area2());
                 for (int y = t.minY; y <= t.maxY; ++y)
                     for (int x = t.minX; x <= t.maxX; ++x)
                         for (int s = 0; s < samples; ++s) {

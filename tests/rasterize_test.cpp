@@ -33,8 +33,10 @@ std::vector<ScreenTriangle> tilingMesh(Viewport viewport, int cells, unsigned se
         return ClipVertex{grid[std::size_t(j) * (cells + 1) + i], {1, 0, 0}};
     };
     std::vector<ScreenTriangle> triangles;
+    PieceStore pieces; // each corner's barycentrics (1, 0, 0): pieces
     auto add = [&](ClipVertex a, ClipVertex b, ClipVertex c) {
-        if (auto t = setupTriangle(a, b, c, viewport, 0, std::uint32_t(triangles.size())))
+        if (auto t = setupTriangle(a, b, c, viewport, 0, std::uint32_t(triangles.size()),
+                                   DepthKey::InverseW, {}, &pieces))
             triangles.push_back(*t);
     };
     for (int j = 0; j < cells; ++j) {
@@ -94,6 +96,7 @@ TEST(Rasterize, EdgesThroughSampleCentresGoToOneSideOnly) {
     // for even sizes, and on centres for the half-pixel offset below.
     Viewport viewport{33, 33};
     std::vector<ScreenTriangle> triangles;
+    PieceStore pieces; // each corner's barycentrics (1, 0, 0): pieces
     auto v = [&](float px, float py) {
         return ClipVertex{Point4(2 * px / viewport.width - 1, 1 - 2 * py / viewport.height, 0, 1),
                           {}};
@@ -103,7 +106,8 @@ TEST(Rasterize, EdgesThroughSampleCentresGoToOneSideOnly) {
             float x0 = 0.5f + 8 * i, y0 = 0.5f + 8 * j, x1 = x0 + 8, y1 = y0 + 8;
             for (auto [a, b, c] : {std::array{v(x0, y0), v(x1, y0), v(x1, y1)},
                                    std::array{v(x0, y0), v(x1, y1), v(x0, y1)}})
-                if (auto t = setupTriangle(a, b, c, viewport, 0, 0))
+                if (auto t =
+                        setupTriangle(a, b, c, viewport, 0, 0, DepthKey::InverseW, {}, &pieces))
                     triangles.push_back(*t);
         }
     }
@@ -129,8 +133,10 @@ TEST(Rasterize, GuardBandFanAndSmallTrianglesCoverEverySampleExactlyOnce) {
         const ClipVertex inner[4] = {at(-0.3f, -0.2f), at(0.4f, -0.2f), at(0.4f, 0.5f),
                                      at(-0.3f, 0.5f)};
         std::vector<ScreenTriangle> triangles;
+        PieceStore pieces; // each corner's barycentrics (1, 0, 0): pieces
         auto add = [&](const ClipVertex& a, const ClipVertex& b, const ClipVertex& c) {
-            if (auto t = setupTriangle(a, b, c, viewport, 0, std::uint32_t(triangles.size())))
+            if (auto t = setupTriangle(a, b, c, viewport, 0, std::uint32_t(triangles.size()),
+                                       DepthKey::InverseW, {}, &pieces))
                 triangles.push_back(*t);
         };
         for (int i = 0; i < 4; ++i) {
@@ -170,9 +176,9 @@ TEST(Rasterize, LanesAndScalarPathAgreeAtTheThirtyTwoBitBound) {
             TileBuffer tile(0, 0, 64, 64, samples);
             RasterCounters counters;
             rasterizeTile(oneTile({*t}), 0, pattern, tile, counters);
-            const float weight[3] = {float(t->depth[0] * (1.0 / double(t->area2))),
-                                     float(t->depth[1] * (1.0 / double(t->area2))),
-                                     float(t->depth[2] * (1.0 / double(t->area2)))};
+            const float weight[3] = {float(t->depth[0] * (1.0 / double(t->area2()))),
+                                     float(t->depth[1] * (1.0 / double(t->area2()))),
+                                     float(t->depth[2] * (1.0 / double(t->area2())))};
             double most = 0;
             for (int y = 0; y < 64; ++y) {
                 for (int x = 0; x < 64; ++x) {
@@ -216,13 +222,14 @@ TEST(Rasterize, AnUnopenedTileKeepsWhatATileClearedWholeKeepsInsideItsSpans) {
     std::mt19937 random(11);
     std::uniform_real_distribution<float> x(-0.9f, 0.9f), y(-0.5f, 0.3f), size(0.005f, 0.3f);
     std::vector<ScreenTriangle> triangles;
+    PieceStore pieces; // each corner's barycentrics (1, 0, 0): pieces
     for (int i = 0; i < 40; ++i) {
         const float cx = x(random), cy = y(random), r = size(random);
         auto at = [&](float dx, float dy) {
             return ClipVertex{Point4(cx + dx * r, cy + dy * r, 0, 1 + 0.1f * float(i)), {1, 0, 0}};
         };
-        if (auto t =
-                setupTriangle(at(0, 0), at(1, 0.2f), at(0.3f, 1), viewport, 0, std::uint32_t(i)))
+        if (auto t = setupTriangle(at(0, 0), at(1, 0.2f), at(0.3f, 1), viewport, 0,
+                                   std::uint32_t(i), DepthKey::InverseW, {}, &pieces))
             triangles.push_back(*t);
     }
     ASSERT_GT(triangles.size(), 30u);

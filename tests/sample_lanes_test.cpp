@@ -23,6 +23,7 @@ TEST(SampleLanes, InterpolatedLanesAreInterpolatorAtToTheBit) {
     std::mt19937 random(11);
     std::uniform_real_distribution<float> ndc(-1.5f, 1.5f), w(0.2f, 50), weight(0, 1);
     const Viewport viewport{200, 150};
+    PieceStore pieces; // the corners' barycentrics are random: pieces
     int runs = 0;
     while (runs < 200) {
         ClipVertex v[3];
@@ -32,7 +33,8 @@ TEST(SampleLanes, InterpolatedLanesAreInterpolatorAtToTheBit) {
             const glm::vec3 b(weight(random), weight(random), weight(random));
             c.bary = b / (b.x + b.y + b.z);
         }
-        const std::optional<ScreenTriangle> t = setupTriangle(v[0], v[1], v[2], viewport, 0, 0);
+        const std::optional<ScreenTriangle> t =
+            setupTriangle(v[0], v[1], v[2], viewport, 0, 0, DepthKey::InverseW, {}, &pieces);
         if (!t)
             continue;
         ++runs;

@@ -273,7 +273,12 @@ public:
     // screen): it can hide nothing, so it need not be ordered.
     bool add(const ClipTriangle& t, const Plane& plane) {
         const auto& c = t.corners;
-        if (!setupTriangle(c[0], c[1], c[2], m_viewport, t.mesh, t.triangle))
+        const ScreenVertex screen[3] = {
+            projectVertex(c[0].position, m_viewport, DepthKey::InverseW),
+            projectVertex(c[1].position, m_viewport, DepthKey::InverseW),
+            projectVertex(c[2].position, m_viewport, DepthKey::InverseW)};
+        ScreenTriangle unkept;
+        if (!setupTriangle(unkept, screen, m_viewport, t.mesh, t.triangle))
             return false;
         m_memory.roomForOne(m_items);
         m_memory.roomForOne(m_bounds);

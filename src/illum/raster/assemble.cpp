@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/error.h"
 #include "core/parallel.h"
 #include "raster/clip.h"
 
@@ -20,18 +21,27 @@ struct Chunk {
     std::vector<TileBox> boxes;
 };
 
-// Sets up a triangle in the chunk's next slot and, unless setup drops it, keeps it there and
+// Sets up a triangle in the chunk's next slot and, unless setup drops it, keeps it there (`bary`,
+// its corners' barycentrics, where it may be a piece or its depth key not 1/w: attachPiece) and
 // notes the tiles its pixel box touches.
-bool setUpInChunk(Chunk& chunk, const ScreenVertex (&corners)[3], const glm::vec3 (&bary)[3],
+bool setUpInChunk(Chunk& chunk, const ScreenVertex (&corners)[3], const glm::vec3 (*bary)[3],
                   Viewport viewport, std::int32_t mesh, std::uint32_t triangle, SampleBox samples,
                   const TileGrid& grid) {
     ScreenTriangle& t = chunk.binned.triangles.next();
-    if (!setupTriangle(t, corners, bary, viewport, mesh, triangle, samples))
+    if (!setupTriangle(t, corners, viewport, mesh, triangle, samples))
         return false;
+    if (bary)
+        attachPiece(t, corners, *bary, chunk.binned.triangles.pieces());
     chunk.binned.triangles.keep();
     chunk.boxes.push_back({std::uint16_t(grid.tileOf(t.minX)), std::uint16_t(grid.tileOf(t.minY)),
                            std::uint16_t(grid.tileOf(t.maxX)), std::uint16_t(grid.tileOf(t.maxY))});
     return true;
+}
+
+// The viewport, which a screen triangle's 16-bit pixel box must cover.
+Viewport checked(Viewport viewport) {
+    ILLUM_CHECK(viewport.width <= 0x10000 && viewport.height <= 0x10000);
+    return viewport;
 }
 
 // What every triangle of one assembly is set up and binned against.
@@ -58,7 +68,7 @@ struct Assembly {
                                              projectVertex(c.position, viewport, key)};
             const glm::vec3 bary[3] = {a.bary, b.bary, c.bary};
             drawn |=
-                setUpInChunk(chunk, corners, bary, viewport, t.mesh, t.triangle, samples, grid);
+                setUpInChunk(chunk, corners, &bary, viewport, t.mesh, t.triangle, samples, grid);
         };
         if (!needsClipping(v[0].position, v[1].position, v[2].position, guard, depth)) {
             emit(v[0], v[1], v[2]);
@@ -72,11 +82,13 @@ struct Assembly {
         chunk.binned.culled += !drawn;
     }
 
-    // Sets up and bins a whole triangle that needs no clipping, its corners projected already.
+    // Sets up and bins a whole triangle that needs no clipping, its corners projected already
+    // (with the depth key 1/w it needs no piece).
     void setUpAndBin(Chunk& chunk, const ScreenVertex (&corners)[3], std::int32_t mesh,
                      std::uint32_t triangle) const {
         static const glm::vec3 kCorners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-        if (!setUpInChunk(chunk, corners, kCorners, viewport, mesh, triangle, samples, grid))
+        const glm::vec3(*bary)[3] = key == DepthKey::InverseW ? nullptr : &kCorners;
+        if (!setUpInChunk(chunk, corners, bary, viewport, mesh, triangle, samples, grid))
             ++chunk.binned.culled;
     }
 };
@@ -165,7 +177,7 @@ BinnedTriangles assembleTriangles(const Scene& scene, const std::vector<std::vec
         firstOfMesh.push_back(count);
         count += mesh.triangles.size();
     }
-    const Assembly assembly{viewport, depth, grid, samples};
+    const Assembly assembly{checked(viewport), depth, grid, samples};
     projectVertices(clip, assembly, threads, storage.vertices);
     const std::vector<MeshVertices>& vertices = storage.vertices;
     // Mesh by mesh, what each needs looked up once rather than once a triangle.
@@ -208,7 +220,7 @@ void keepTileLists(BinnedTriangles&& binned, FrameStorage& storage) {
 BinnedTriangles assembleTriangles(const std::vector<ClipTriangle>& triangles, Viewport viewport,
                                   const DepthPlanes& depth, const TileGrid& grid, int threads,
                                   Stats& stats, SampleBox samples) {
-    const Assembly assembly{viewport, depth, grid, samples};
+    const Assembly assembly{checked(viewport), depth, grid, samples};
     std::vector<TileLists> none;
     return assemble(
         triangles.size(),

@@ -1,7 +1,8 @@
 // A chunk's screen triangles, where assembly writes them: first into the chunk's slice of one
 // block that holds a slot for every input triangle of the assembly (in huge pages, so that setup's
 // first store into fresh memory faults once per 2 MiB rather than once per 4 KiB), then, past the
-// slice (clipping made more triangles than the chunk had), into a vector of the chunk's own.
+// slice (clipping made more triangles than the chunk had), into a vector of the chunk's own; the
+// pieces' corners (a piece of a triangle points at them) into a store of its own.
 // In: screen triangles in draw order. Out: the same, by index.
 #pragma once
 
@@ -60,12 +61,15 @@ public:
         return i < m_capacity ? m_slice[i] : m_rest[i - m_capacity];
     }
     std::size_t size() const { return m_size; }
+    /// Where the chunk's pieces keep their corners (ScreenTriangle::piece points into it).
+    PieceStore& pieces() { return m_pieces; }
 
 private:
     std::shared_ptr<TrianglePool> m_pool; // null where the chunk has no slice
     ScreenTriangle* m_slice = nullptr;
     std::size_t m_capacity = 0, m_size = 0;
     std::vector<ScreenTriangle> m_rest;
+    PieceStore m_pieces;
 };
 
 } // namespace illum

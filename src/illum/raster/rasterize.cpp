@@ -30,7 +30,7 @@ void coverSample(const ScreenTriangle& t, std::uint32_t id, float depth, std::in
 
 // The depth key = sum e_i * depth_i / area2 is linear in the edge functions: its weights.
 void depthWeights(const ScreenTriangle& t, float weight[3]) {
-    const double inverseArea = 1.0 / double(t.area2);
+    const double inverseArea = 1.0 / double(t.area2());
     for (int i = 0; i < 3; ++i)
         weight[i] = float(t.depth[i] * inverseArea);
 }
@@ -60,8 +60,8 @@ struct BoxInTile {
 bool boxInTile(const ScreenTriangle& t, const TileBuffer& tile,
                const std::vector<SampleOffset>& pattern, std::vector<std::int64_t>& offsets,
                BoxInTile& box) {
-    box.x0 = std::max(t.minX, tile.x0), box.x1 = std::min(t.maxX, tile.x1 - 1);
-    box.y0 = std::max(t.minY, tile.y0), box.y1 = std::min(t.maxY, tile.y1 - 1);
+    box.x0 = std::max(int(t.minX), tile.x0), box.x1 = std::min(int(t.maxX), tile.x1 - 1);
+    box.y0 = std::max(int(t.minY), tile.y0), box.y1 = std::min(int(t.maxY), tile.y1 - 1);
     if (box.x0 > box.x1 || box.y0 > box.y1)
         return false;
     const int n = int(pattern.size());

@@ -1,8 +1,13 @@
 #include "raster/setup.h"
 
 #include <algorithm>
+#include <bit>
+#include <cassert>
 #include <cmath>
+#include <cstring>
 #include <utility>
+
+#include "core/error.h"
 
 namespace illum {
 
@@ -18,17 +23,22 @@ std::int32_t roundToFixed(double v) {
     return std::int32_t(whole + (rest >= 0.5) - (rest <= -0.5));
 }
 
+// A triangle's pixel box while it is set up, inclusive.
+struct PixelBox {
+    int minX, minY, maxX, maxY;
+};
+
 // One sample a pixel, at `sample`: where the triangle's pixel box is at most 2 x 2 pixels (as
 // most of a fine mesh's are), the box shrunk to the columns and rows of the pixels whose sample
 // the triangle covers (edge i at least its bias, as the rasteriser tests it); false if it covers
 // none, so that a triangle between the samples is never binned or rasterised. A larger box is
 // left as it is. Edge values step exactly: e(x + 1 pixel) = e(x) + stepX * kSubpixel.
-bool coverSampleOfSmallBox(ScreenTriangle& t, SampleBox sample) {
-    const int columns = t.maxX - t.minX + 1, rows = t.maxY - t.minY + 1;
+bool coverSampleOfSmallBox(const ScreenTriangle& t, SampleBox sample, PixelBox& box) {
+    const int columns = box.maxX - box.minX + 1, rows = box.maxY - box.minY + 1;
     if (columns > 2 || rows > 2)
         return true;
-    const std::int64_t px = std::int64_t(t.minX) * kSubpixel + sample.minX,
-                       py = std::int64_t(t.minY) * kSubpixel + sample.minY;
+    const std::int64_t px = std::int64_t(box.minX) * kSubpixel + sample.minX,
+                       py = std::int64_t(box.minY) * kSubpixel + sample.minY;
     std::int64_t first[3], right[3], down[3];
     for (int i = 0; i < 3; ++i) {
         first[i] = t.edge(i, px, py) - t.bias[i];
@@ -47,14 +57,25 @@ bool coverSampleOfSmallBox(ScreenTriangle& t, SampleBox sample) {
     if (covered == 0)
         return false;
     if (!(covered & 0b0101)) // nothing in the first column: the box is the second
-        ++t.minX;
+        ++box.minX;
     else if (!(covered & 0b1010))
-        t.maxX = t.minX;
+        box.maxX = box.minX;
     if (!(covered & 0b0011))
-        ++t.minY;
+        ++box.minY;
     else if (!(covered & 0b1100))
-        t.maxY = t.minY;
+        box.maxY = box.minY;
     return true;
+}
+
+const glm::vec3 kUnitCorners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+
+// A whole triangle's corners at w = 1 (an orthographic view's), as it is wound: back-facing (as
+// given), front-facing (corners 1 and 2 swapped).
+const PieceCorners kWholeAtUnitW[2] = {{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {1, 1, 1}},
+                                       {{{1, 0, 0}, {0, 0, 1}, {0, 1, 0}}, {1, 1, 1}}};
+
+bool sameBits(float a, float b) {
+    return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
 }
 
 } // namespace
@@ -80,35 +101,36 @@ SampleBox SampleBox::of(const std::vector<SampleOffset>& pattern) {
 std::optional<ScreenTriangle> setupTriangle(const ScreenVertex (&corners)[3],
                                             const glm::vec3 (&bary)[3], Viewport viewport,
                                             std::int32_t mesh, std::uint32_t triangle,
-                                            SampleBox samples) {
+                                            SampleBox samples, PieceStore* pieces) {
     ScreenTriangle t{};
-    if (!setupTriangle(t, corners, bary, viewport, mesh, triangle, samples))
+    if (!setupTriangle(t, corners, viewport, mesh, triangle, samples))
         return std::nullopt;
+    if (pieces) {
+        attachPiece(t, corners, bary, *pieces);
+    } else {
+        PieceStore none;
+        attachPiece(t, corners, bary, none);
+        ILLUM_CHECK(none.empty()); // a piece, and nowhere to keep its corners
+    }
     return t;
 }
 
-bool setupTriangle(ScreenTriangle& t, const ScreenVertex (&corners)[3], const glm::vec3 (&bary)[3],
-                   Viewport viewport, std::int32_t mesh, std::uint32_t triangle,
-                   SampleBox samples) {
+bool setupTriangle(ScreenTriangle& t, const ScreenVertex (&corners)[3], Viewport viewport,
+                   std::int32_t mesh, std::uint32_t triangle, SampleBox samples) {
     for (int i = 0; i < 3; ++i) {
         t.x[i] = corners[i].x;
         t.y[i] = corners[i].y;
-        t.invW[i] = corners[i].invW;
         t.depth[i] = corners[i].depth;
-        t.bary[i] = bary[i];
     }
-    t.area2 = t.edge(0, t.x[0], t.y[0]);
-    if (t.area2 == 0)
+    const std::int64_t area2 = t.area2();
+    if (area2 == 0)
         return false;
     // Counter-clockwise in NDC (y up) is negative area with y down.
-    t.frontFacing = t.area2 < 0;
-    if (t.area2 < 0) {
+    t.frontFacing = area2 < 0;
+    if (area2 < 0) {
         std::swap(t.x[1], t.x[2]);
         std::swap(t.y[1], t.y[2]);
-        std::swap(t.invW[1], t.invW[2]);
         std::swap(t.depth[1], t.depth[2]);
-        std::swap(t.bary[1], t.bary[2]);
-        t.area2 = -t.area2;
     }
     for (int i = 0; i < 3; ++i) {
         // Top-left rule: edge i runs from vertex i+1 to i+2; with y down and positive area the
@@ -126,29 +148,56 @@ bool setupTriangle(ScreenTriangle& t, const ScreenVertex (&corners)[3], const gl
         return (lo - most + kSubpixel - 1) >> kSubpixelBits;
     };
     auto lastPixel = [](std::int32_t hi, int least) { return (hi - least) >> kSubpixelBits; };
-    t.minX = std::max(0, firstPixel(minX, samples.maxX));
-    t.minY = std::max(0, firstPixel(minY, samples.maxY));
-    t.maxX = std::min(viewport.width - 1, lastPixel(maxX, samples.minX));
-    t.maxY = std::min(viewport.height - 1, lastPixel(maxY, samples.minY));
-    if (t.minX > t.maxX || t.minY > t.maxY)
+    PixelBox box{std::max(0, firstPixel(minX, samples.maxX)),
+                 std::max(0, firstPixel(minY, samples.maxY)),
+                 std::min(viewport.width - 1, lastPixel(maxX, samples.minX)),
+                 std::min(viewport.height - 1, lastPixel(maxY, samples.minY))};
+    if (box.minX > box.maxX || box.minY > box.maxY)
         return false;
     if (samples.minX == samples.maxX && samples.minY == samples.maxY &&
-        !coverSampleOfSmallBox(t, samples))
+        !coverSampleOfSmallBox(t, samples, box))
         return false;
+    assert(box.maxX <= 0xFFFF && box.maxY <= 0xFFFF);
+    t.minX = std::uint16_t(box.minX), t.minY = std::uint16_t(box.minY);
+    t.maxX = std::uint16_t(box.maxX), t.maxY = std::uint16_t(box.maxY);
     t.mesh = mesh;
     t.triangle = triangle;
+    t.piece = nullptr;
     return true;
+}
+
+void attachPiece(ScreenTriangle& t, const ScreenVertex (&corners)[3], const glm::vec3 (&bary)[3],
+                 PieceStore& pieces) {
+    const bool whole = std::memcmp(bary, kUnitCorners, sizeof kUnitCorners) == 0;
+    bool depthIsInvW = true, unitW = true;
+    for (const ScreenVertex& v : corners) {
+        depthIsInvW = depthIsInvW && sameBits(v.depth, v.invW);
+        unitW = unitW && sameBits(v.invW, 1.0f);
+    }
+    if (whole && depthIsInvW) {
+        t.piece = nullptr;
+    } else if (whole && unitW) {
+        t.piece = &kWholeAtUnitW[t.frontFacing];
+    } else {
+        PieceCorners& piece = pieces.emplace_back();
+        for (int i = 0; i < 3; ++i) {
+            const int corner = t.frontFacing && i > 0 ? 3 - i : i; // as setup wound it
+            piece.bary[i] = bary[corner];
+            piece.invW[i] = corners[corner].invW;
+        }
+        t.piece = &piece;
+    }
 }
 
 std::optional<ScreenTriangle> setupTriangle(const ClipVertex& a, const ClipVertex& b,
                                             const ClipVertex& c, Viewport viewport,
                                             std::int32_t mesh, std::uint32_t triangle, DepthKey key,
-                                            SampleBox samples) {
+                                            SampleBox samples, PieceStore* pieces) {
     const ScreenVertex corners[3] = {projectVertex(a.position, viewport, key),
                                      projectVertex(b.position, viewport, key),
                                      projectVertex(c.position, viewport, key)};
     const glm::vec3 bary[3] = {a.bary, b.bary, c.bary};
-    return setupTriangle(corners, bary, viewport, mesh, triangle, samples);
+    return setupTriangle(corners, bary, viewport, mesh, triangle, samples, pieces);
 }
 
 Interpolated interpolate(const ScreenTriangle& t, std::int64_t e0, std::int64_t e1,
@@ -160,14 +209,14 @@ PixelFootprint pixelFootprint(const ScreenTriangle& t, const Interpolated& at) {
     // The quotient rule on bary = sum q_i bary_i / sum q_i (sum q_i = 1/w), each q_i linear on
     // screen, its step per pixel dq_i = (de_i / area2) invW_i with de_i the edge function's step
     // times kSubpixel: d(bary) = (sum dq_i bary_i - bary sum dq_i) w.
-    const double inverseArea = 1.0 / double(t.area2);
+    const double inverseArea = 1.0 / double(t.area2());
     const glm::dvec3 bary(at.bary);
     auto derivative = [&](const std::int64_t step[3]) {
         glm::dvec3 weighted(0);
         double sum = 0;
         for (int i = 0; i < 3; ++i) {
-            const double dq = double(step[i] * kSubpixel) * inverseArea * t.invW[i];
-            weighted += dq * glm::dvec3(t.bary[i]);
+            const double dq = double(step[i] * kSubpixel) * inverseArea * t.invW(i);
+            weighted += dq * glm::dvec3(t.bary(i));
             sum += dq;
         }
         return glm::vec3((weighted - sum * bary) * double(at.w));

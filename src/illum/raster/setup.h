@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <vector>
 
@@ -13,19 +14,27 @@
 
 namespace illum {
 
+/// What a piece of a triangle carries at its corners beyond the screen: where each lies in the
+/// scene triangle, and 1/w there. A whole triangle (its corners the scene triangle's) whose depth
+/// key is 1/w needs none: its barycentrics are its corners' unit vectors and its 1/w its depth.
+struct PieceCorners {
+    glm::vec3 bary[3]; // barycentrics in the original triangle at each corner, in wound order
+    float invW[3];     // 1 / w at each corner
+};
+
 /// A triangle on screen in 24.8 fixed point, wound so that its edge functions are positive
-/// inside. Edge i is the edge opposite vertex i.
+/// inside. Edge i is the edge opposite vertex i. One cache line: what the rasteriser reads of
+/// every triangle, and what the tile loop reads of a visible one; a piece of a triangle, or one
+/// whose depth key is not 1/w, points at the rest (PieceCorners).
 struct ScreenTriangle {
     std::int32_t x[3], y[3]; // sub-pixel units, y down; |x|, |y| < 2^29 inside the guard band
-    std::int64_t area2;      // twice the area, > 0
-    std::int8_t bias[3];     // 0 where edge i is a top or left edge (it owns its samples), else 1
-    float invW[3];           // 1 / w at each vertex: linear on screen, for perspective correction
     float depth[3];          // the depth key at each vertex: linear on screen, larger is nearer
-    glm::vec3 bary[3];       // barycentrics in the original triangle at each vertex
-    int minX, minY, maxX, maxY; // covered pixels, inclusive, inside the viewport
+    std::uint16_t minX, minY, maxX, maxY; // covered pixels, inclusive, inside the viewport
     std::int32_t mesh;
     std::uint32_t triangle;
-    bool frontFacing; // wound counter-clockwise as seen by the viewer
+    std::int8_t bias[3]; // 0 where edge i is a top or left edge (it owns its samples), else 1
+    bool frontFacing;    // wound counter-clockwise as seen by the viewer (corners 1 and 2 swapped)
+    const PieceCorners* piece; // null: a whole triangle whose depth key is 1/w
 
     /// Edge function i at sub-pixel position (px, py): >= bias[i] inside.
     std::int64_t edge(int i, std::int64_t px, std::int64_t py) const {
@@ -34,7 +43,23 @@ struct ScreenTriangle {
     }
     std::int64_t stepX(int i) const { return -std::int64_t(y[(i + 2) % 3] - y[(i + 1) % 3]); }
     std::int64_t stepY(int i) const { return std::int64_t(x[(i + 2) % 3]) - x[(i + 1) % 3]; }
+    /// Twice the area, > 0: edge 0 at vertex 0.
+    std::int64_t area2() const { return edge(0, x[0], y[0]); }
+    /// 1 / w at vertex i: linear on screen, for perspective correction.
+    float invW(int i) const { return piece ? piece->invW[i] : depth[i]; }
+    /// The barycentrics in the original triangle at vertex i.
+    glm::vec3 bary(int i) const {
+        if (piece)
+            return piece->bary[i];
+        glm::vec3 unit(0);
+        unit[frontFacing && i > 0 ? 3 - i : i] = 1; // the scene triangle's corner, as wound
+        return unit;
+    }
 };
+static_assert(sizeof(ScreenTriangle) == 64, "one cache line");
+
+/// Where a chunk keeps its pieces' corners: their addresses stay while it grows or moves.
+using PieceStore = std::deque<PieceCorners>;
 
 struct Viewport {
     int width, height;
@@ -68,23 +93,32 @@ struct SampleBox {
 
 /// Sets up the triangle of three projected corners, each with its barycentrics in the scene
 /// triangle; nullopt if it has no area after snapping, or its box holds no sample of `samples`.
+/// A piece's corners (attachPiece) go into `pieces`, which must be given unless the triangle is
+/// whole (its barycentrics the unit vectors) and its depth key 1/w.
 std::optional<ScreenTriangle> setupTriangle(const ScreenVertex (&corners)[3],
                                             const glm::vec3 (&bary)[3], Viewport viewport,
                                             std::int32_t mesh, std::uint32_t triangle,
-                                            SampleBox samples = {});
+                                            SampleBox samples = {}, PieceStore* pieces = nullptr);
 
-/// The same, written into `t` (assembly's slot for it); false where that gives nullopt, `t`
-/// then partly written.
-bool setupTriangle(ScreenTriangle& t, const ScreenVertex (&corners)[3], const glm::vec3 (&bary)[3],
-                   Viewport viewport, std::int32_t mesh, std::uint32_t triangle,
-                   SampleBox samples = {});
+/// The same, written into `t` (assembly's slot for it), its piece null as for a whole triangle
+/// whose depth key is 1/w (attachPiece for any other); false where that gives nullopt, `t` then
+/// partly written. The viewport is at most 65536 a side.
+bool setupTriangle(ScreenTriangle& t, const ScreenVertex (&corners)[3], Viewport viewport,
+                   std::int32_t mesh, std::uint32_t triangle, SampleBox samples = {});
+
+/// Points `t`, set up from `corners` whose barycentrics are `bary`, at what it needs beyond the
+/// screen (ScreenTriangle::piece): nothing where it is whole and its depth is 1/w, a constant
+/// where it is whole at w = 1 (an orthographic view's), else its corners, kept in `pieces`.
+void attachPiece(ScreenTriangle& t, const ScreenVertex (&corners)[3], const glm::vec3 (&bary)[3],
+                 PieceStore& pieces);
 
 /// Projects, snaps and sets up a triangle; nullopt if it covers no sample centre's grid cell.
+/// `pieces` as above.
 std::optional<ScreenTriangle> setupTriangle(const ClipVertex& a, const ClipVertex& b,
                                             const ClipVertex& c, Viewport viewport,
                                             std::int32_t mesh, std::uint32_t triangle,
                                             DepthKey key = DepthKey::InverseW,
-                                            SampleBox samples = {});
+                                            SampleBox samples = {}, PieceStore* pieces = nullptr);
 
 /// Perspective-correct barycentrics in the original triangle at a sample whose edge functions
 /// are e0, e1, e2, and the eye-space depth w there.
@@ -99,8 +133,8 @@ Interpolated interpolate(const ScreenTriangle& t, std::int64_t e0, std::int64_t 
 class Interpolator {
 public:
     explicit Interpolator(const ScreenTriangle& t)
-        : m_inverseArea(1.0 / double(t.area2)), m_invW{t.invW[0], t.invW[1], t.invW[2]},
-          m_bary{glm::dvec3(t.bary[0]), glm::dvec3(t.bary[1]), glm::dvec3(t.bary[2])} {}
+        : m_inverseArea(1.0 / double(t.area2())), m_invW{t.invW(0), t.invW(1), t.invW(2)},
+          m_bary{glm::dvec3(t.bary(0)), glm::dvec3(t.bary(1)), glm::dvec3(t.bary(2))} {}
 
     /// interpolate(t, e0, e1, e2).
     Interpolated at(std::int64_t e0, std::int64_t e1, std::int64_t e2) const {
