@@ -207,10 +207,9 @@ Patches litFloor(const Light& light, float rho) {
     return makePatches(scene, 0.4f);
 }
 
-// B = rho Ip f_att N.L averaged over each patch, inverse-square from (0.3, 1, 0.2); each patch
-// within `within` (its pixels, scaled to its exact area on the light's cube, still sample the
-// solid angle across it), the total within 0.5%.
-void expectPointLight(int side, double within) {
+// B = rho Ip f_att N.L averaged over each patch, inverse-square from (0.3, 1, 0.2): each patch
+// within 0.5% (its 64 points against the 24 x 24 grid of patchMean), the total within 0.5%.
+TEST(Radiosity, PointLightIrradianceIsTheLocalModels) {
     Light light;
     light.type = LightType::Point;
     light.position = {0.3f, 1, 0.2f};
@@ -218,9 +217,7 @@ void expectPointLight(int side, double within) {
     light.attenuation.kind = Attenuation::Kind::InverseSquare;
     const float rho = 0.5f;
     const Patches p = litFloor(light, rho);
-    RadiositySettings settings;
-    settings.lightSide = side;
-    const RadiositySolution s = solveRadiosity(p, settings);
+    const RadiositySolution s = solveRadiosity(p, {});
     // Each patch shoots once, into nothing (the floor sees no other patch).
     EXPECT_EQ(s.iterations, std::int64_t(p.count()));
     double total = 0, exactTotal = 0;
@@ -230,40 +227,54 @@ void expectPointLight(int side, double within) {
                                  const double r = glm::length(d);
                                  return std::min(1.0, 1 / (r * r)) * d.y / r;
                              });
-        EXPECT_NEAR(s.radiosity[i].r, exact, within * exact) << i;
-        EXPECT_NEAR(s.radiosity[i].b, 2 * exact, 2 * within * exact) << i;
-        EXPECT_NEAR(s.radiosity[i].g, 0.5 * exact, 0.5 * within * exact) << i;
+        EXPECT_NEAR(s.radiosity[i].r, exact, 0.005 * exact) << i;
+        EXPECT_NEAR(s.radiosity[i].b, 2 * exact, 0.01 * exact) << i;
+        EXPECT_NEAR(s.radiosity[i].g, 0.5 * exact, 0.0025 * exact) << i;
         total += p.area[i] * s.radiosity[i].r;
         exactTotal += p.area[i] * exact;
     }
     EXPECT_NEAR(total, exactTotal, 0.005 * exactTotal);
 }
 
-TEST(Radiosity, PointLightIrradianceIsTheLocalModels) {
-    expectPointLight(256, 0.01); // 0.1 before the pixels were scaled
-}
-
-TEST(RadiosityStatistics, PointLightIrradianceIsTheLocalModels) {
-    expectPointLight(1024, 0.03);
-}
-
+// rho Ip cos theta on every patch, whatever the angle: the item buffer these lights were drawn
+// through before gave each patch its pixel count's light, off by up to its outline in pixels
+// (each patch within 6% at 45 degrees; stripes to black at 89, where a patch is a sliver on it).
 TEST(Radiosity, DirectionalLightIrradianceIsIpCosTheta) {
+    for (const float degrees : {45.0f, 89.0f}) {
+        SCOPED_TRACE(degrees);
+        const float theta = glm::radians(degrees);
+        Light light;
+        light.type = LightType::Directional;
+        light.direction = Vector3(0, -std::cos(theta), -std::sin(theta));
+        light.colour = Colour(1);
+        const Patches p = litFloor(light, 0.8f);
+        const RadiositySolution s = solveRadiosity(p, {});
+        const double exact = 0.8 * std::cos(double(theta));
+        for (std::uint32_t i = 0; i < p.count(); ++i)
+            EXPECT_NEAR(s.radiosity[i].g, exact, 1e-4 * exact) << i;
+    }
+}
+
+// Patches far smaller than the scene (a 0.2-wide square cut into 0.05 patches, and a speck 100
+// away) each get their own light: a view of the whole scene had pixels larger than them, and
+// most got none.
+TEST(Radiosity, PatchesMuchSmallerThanTheSceneGetTheirLight) {
+    Scene scene;
+    scene.materials = {diffuse(Colour(0.8f))};
+    scene.meshes = {quad({100, 0, 0}, {0, 0, 0.01f}, {0.01f, 0, 0}, 0),
+                    quad({-0.1f, 1, -0.1f}, {0, 0, 0.2f}, {0.2f, 0, 0}, 0)};
     Light light;
     light.type = LightType::Directional;
-    light.direction = glm::normalize(Vector3(0, -1, -1));
+    light.direction = {0, -1, 0};
     light.colour = Colour(1);
-    const Patches p = litFloor(light, 0.8f);
+    scene.lights = {light};
+    const Patches p = makePatches(scene, 0.05f);
     RadiositySettings settings;
-    settings.lightSide = 512;
+    settings.hemicubeSide = 32;
     const RadiositySolution s = solveRadiosity(p, settings);
-    const double exact = 0.8 * std::sqrt(0.5);
-    double total = 0;
-    for (std::uint32_t i = 0; i < p.count(); ++i) {
-        // Its pixels scaled to its exact area: no moire (each patch was within 6% before).
-        EXPECT_NEAR(s.radiosity[i].g, exact, 0.001 * exact) << i;
-        total += p.area[i] * s.radiosity[i].g;
-    }
-    EXPECT_NEAR(total / 4, exact, 0.005 * exact);
+    ASSERT_GE(p.endOf(1) - p.firstPatch[1], 16u);
+    for (std::uint32_t i = p.firstPatch[1]; i < p.endOf(1); ++i)
+        EXPECT_NEAR(s.radiosity[i].g, 0.8, 1e-4) << i;
 }
 
 // A square area light of side `side` at `height` over the origin, facing down, its floor patches
@@ -361,7 +372,6 @@ TEST(Radiosity, RedWallBleedsOntoTheFloor) {
     const Patches p = makePatches(redWallBox(), 0.25f);
     RadiositySettings settings;
     settings.hemicubeSide = 32;
-    settings.lightSide = 64;
     const RadiositySolution s = solveRadiosity(p, settings);
     EXPECT_LE(s.residual, 1e-3);
     // The floor's patches: redder than green near the red wall, less so far from it.
@@ -444,7 +454,6 @@ TEST(Radiosity, SameBytesAtAnyThreadCount) {
     const Patches p = makePatches(redWallBox(), 0.3f);
     RadiositySettings settings;
     settings.hemicubeSide = 32;
-    settings.lightSide = 64;
     settings.threads = 1;
     const RadiositySolution one = solveRadiosity(p, settings);
     settings.threads = 3;
@@ -513,7 +522,6 @@ TEST(Radiosity, ALocalOnlyLightIsLeftOut) {
     scene.lights.push_back(area);
     RadiositySettings settings;
     settings.hemicubeSide = 32;
-    settings.lightSide = 64;
     const RadiositySolution with = solveRadiosity(makePatches(scene, 0.5f), settings);
     Scene without = scene;
     without.lights.pop_back();

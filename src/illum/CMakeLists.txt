@@ -58,6 +58,7 @@ add_library(illum
     gi/path_tracer.cpp
     gi/sampling.cpp
     gi/hemicube.cpp
+    gi/light_power.cpp
     gi/patches.cpp
     gi/radiosity.cpp
     hsr/depth_sort.cpp

@@ -13,6 +13,7 @@
 #include "raster/assemble.h"
 #include "raster/rasterize.h"
 #include "raster/tile_renderer.h"
+#include "ray/bvh.h"
 #include "shade/bump.h"
 #include "shadow/shadow_maps.h"
 
@@ -32,11 +33,6 @@ constexpr std::uint64_t kTileListBytes = 24 + 16;
 // A bin entry is a 16-bit index in its chunk's array; counted at the 4 bytes it took while the
 // lists grew by doubling.
 constexpr std::uint64_t kBinEntryBytes = 2 * 2;
-// The BVH: packs of four triangles (160 bytes: 40 a triangle), its 4- or 8-wide nodes, and at
-// the build's peak its 40-byte references and binary nodes; measured 139 to 140 bytes a
-// triangle at its peak with the earlier 48-byte triangle records (spheres of 9,800 to 159,200
-// triangles); tests/render_memory_test.cpp checks that the figure still bounds the peak.
-constexpr std::uint64_t kBvhBytesPerTriangle = 160;
 constexpr std::uint64_t kScanlineBytesPerTriangle = 1024; // measured about 800
 constexpr std::uint64_t kBaseBytes = 1 << 20; // sample patterns, counters, thread stacks' heap
 

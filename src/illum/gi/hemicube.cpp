@@ -1,8 +1,6 @@
 #include "gi/hemicube.h"
 
 #include <cmath>
-#include <cstdint>
-#include <vector>
 
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -14,7 +12,6 @@
 #include "raster/rasterize.h"
 #include "raster/sample_pattern.h"
 #include "raster/vertex.h"
-#include "shade/lighting.h"
 
 namespace illum {
 
@@ -24,100 +21,20 @@ constexpr int kTile = 64;
 
 // What one view of the patches shows: per pixel, row-major, the patch whose front is nearest
 // (kNoPatch: nothing, or a back face) and its depth key (1/w; NDC z for an orthographic view).
-// Where asked for, per patch, `scale`: its front's exact area on the view / the pixels it covers
-// unoccluded (exactOverCovered).
 struct ItemBuffer {
     Viewport viewport;
     std::vector<std::uint32_t> patch;
     std::vector<float> depth;
-    std::vector<float> scale;
 };
 
-// The area in pixels of t's part inside the viewport: t clipped to each of the viewport's sides
-// in turn (Sutherland & Hodgman 1974), then the shoelace formula.
-double areaInside(const ScreenTriangle& t, Viewport viewport) {
-    std::vector<glm::dvec2> polygon;
-    for (int i = 0; i < 3; ++i)
-        polygon.emplace_back(double(t.x[i]) / kSubpixel, double(t.y[i]) / kSubpixel);
-    const auto keep = [&polygon](int axis, double bound, double side) {
-        std::vector<glm::dvec2> kept;
-        for (std::size_t i = 0; i < polygon.size(); ++i) {
-            const glm::dvec2 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
-            const double da = side * (a[axis] - bound), db = side * (b[axis] - bound);
-            if (da >= 0)
-                kept.push_back(a);
-            if ((da >= 0) != (db >= 0))
-                kept.push_back(a + (b - a) * (da / (da - db)));
-        }
-        polygon = std::move(kept);
-    };
-    keep(0, 0, 1), keep(0, viewport.width, -1), keep(1, 0, 1), keep(1, viewport.height, -1);
-    double twice = 0;
-    for (std::size_t i = 0; i < polygon.size(); ++i) {
-        const glm::dvec2 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
-        twice += a.x * b.y - a.y * b.x;
-    }
-    return std::abs(twice) / 2;
-}
-
-// The pixel centres t covers, by the rasteriser's own rule (every edge function at least its
-// bias), whatever else is drawn there.
-std::int64_t pixelsCovered(const ScreenTriangle& t, SampleOffset centre) {
-    std::int64_t covered = 0;
-    std::int64_t e[3];
-    for (int y = t.minY; y <= t.maxY; ++y)
-        for (int x = t.minX; x <= t.maxX; ++x) {
-            edgesAt(t, x, y, centre, e);
-            covered += e[0] >= t.bias[0] && e[1] >= t.bias[1] && e[2] >= t.bias[2];
-        }
-    return covered;
-}
-
-// Per patch, its front's exact area on the view over the pixel centres its triangles cover. A
-// patch's count of pixels is off by up to its outline's length in pixels, which aliases into a
-// moire where patches and pixels do not line up; its visible pixels times this are its visible
-// area, exactly its area where nothing hides it. 1 where it covers no pixel centre.
-std::vector<float> exactOverCovered(const Patches& patches, const BinnedTriangles& binned,
-                                    Viewport viewport, SampleOffset centre, int threads) {
-    std::vector<std::vector<std::int64_t>> covered(binned.chunks.size());
-    parallelFor(int(binned.chunks.size()), threads, [&](int c) {
-        const ChunkTriangles& triangles = binned.chunks[std::size_t(c)].triangles;
-        covered[std::size_t(c)].resize(triangles.size());
-        for (std::size_t i = 0; i < triangles.size(); ++i)
-            if (triangles[i].frontFacing)
-                covered[std::size_t(c)][i] = pixelsCovered(triangles[i], centre);
-    });
-    std::vector<double> area(patches.count(), 0.0);
-    std::vector<std::int64_t> pixels(patches.count(), 0);
-    for (std::size_t c = 0; c < binned.chunks.size(); ++c) {
-        const ChunkTriangles& triangles = binned.chunks[c].triangles;
-        for (std::size_t i = 0; i < triangles.size(); ++i) {
-            const ScreenTriangle& t = triangles[i];
-            if (!t.frontFacing)
-                continue;
-            const std::uint32_t j = patches.of(t.mesh, t.triangle);
-            area[j] += areaInside(t, viewport);
-            pixels[j] += covered[c][i];
-        }
-    }
-    std::vector<float> out(patches.count(), 1.0f);
-    for (std::size_t j = 0; j < out.size(); ++j)
-        if (pixels[j] > 0)
-            out[j] = float(area[j] / double(pixels[j]));
-    return out;
-}
-
 // The z-buffer's item buffer of the patches through clipFromWorld: the rasteriser's own stages,
-// one sample per pixel at its centre, each tile on its own thread; with each patch's `scale`
-// where `measured`.
+// one sample per pixel at its centre, each tile on its own thread.
 ItemBuffer drawPatches(const Patches& patches, const CutOuts* cutOuts, const Matrix4& clipFromWorld,
-                       const DepthPlanes& planes, Viewport viewport, int threads,
-                       bool measured = false) {
+                       const DepthPlanes& planes, Viewport viewport, int threads) {
     ItemBuffer out{
         viewport,
         std::vector<std::uint32_t>(std::size_t(viewport.width) * viewport.height, kNoPatch),
-        std::vector<float>(std::size_t(viewport.width) * viewport.height, 0.0f),
-        {}};
+        std::vector<float>(std::size_t(viewport.width) * viewport.height, 0.0f)};
     const TileGrid grid(viewport, kTile);
     Stats ignored;
     const auto clip = transformVertices(patches.scene, clipFromWorld, threads);
@@ -141,8 +58,6 @@ ItemBuffer drawPatches(const Patches& patches, const CutOuts* cutOuts, const Mat
                 out.depth[pixel] = s.depth;
             }
     });
-    if (measured)
-        out.scale = exactOverCovered(patches, binned, viewport, centre[0], threads);
     return out;
 }
 
@@ -230,61 +145,6 @@ void Hemicube::formFactors(const Patches& patches, const CutOuts* cutOuts, Point
         add(drawPatches(patches, cutOuts, wall * lookAlong(eye, axis, normal), planes,
                         {m_side, m_side / 2}, 1),
             m_wall);
-}
-
-void lightPower(const Patches& patches, const CutOuts* cutOuts, const Light& light, int side,
-                int threads, std::vector<Colour>& power) {
-    const float size = diagonal(patches);
-    const float pixel = 2.0f / float(side);
-    if (light.type == LightType::Point || light.type == LightType::Spot) {
-        const float near = 1e-5f * size;
-        const float far = farPlane(patches, light.position, size);
-        const Matrix4 face = glm::frustum(-near, near, -near, near, near, far);
-        const Vector3 axes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
-                                 {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
-        for (const Vector3 axis : axes) {
-            const Vector3 up = std::abs(axis.y) > 0.5f ? Vector3(0, 0, 1) : Vector3(0, 1, 0);
-            const Vector3 right = glm::normalize(glm::cross(axis, up));
-            const Vector3 trueUp = glm::cross(right, axis);
-            const ItemBuffer seen =
-                drawPatches(patches, cutOuts, face * lookAlong(light.position, axis, up),
-                            DepthPlanes::perspective(near, far), {side, side}, threads, true);
-            for (int py = 0; py < side; ++py)
-                for (int px = 0; px < side; ++px) {
-                    const std::size_t i = std::size_t(py) * side + px;
-                    const std::uint32_t j = seen.patch[i];
-                    if (j == kNoPatch)
-                        continue;
-                    const float x = -1 + (float(px) + 0.5f) * pixel;
-                    const float y = 1 - (float(py) + 0.5f) * pixel;
-                    const float r2 = x * x + y * y + 1;
-                    // Solid angle of the pixel; distance along its ray from w = 1 / depth.
-                    const float solidAngle = pixel * pixel / (r2 * std::sqrt(r2));
-                    const float d = std::sqrt(r2) / seen.depth[i];
-                    const Vector3 toward = glm::normalize(x * right + y * trueUp + axis);
-                    const float spot =
-                        light.type == LightType::Spot ? spotFactor(light, toward) : 1.0f;
-                    power[j] += light.colour * (attenuation(light.attenuation, d) * spot * d * d *
-                                                solidAngle * seen.scale[j]);
-                }
-        }
-    } else if (light.type == LightType::Directional) {
-        const Bounds b = patches.scene.bounds();
-        const Point3 centre = (b.lo + b.hi) * 0.5f;
-        const float radius = 0.5f * size * 1.01f;
-        const Vector3 axis = light.direction;
-        const Vector3 up = std::abs(axis.y) > 0.5f ? Vector3(0, 0, 1) : Vector3(0, 1, 0);
-        const Matrix4 view = lookAlong(centre - 2 * radius * axis, axis, up);
-        const Matrix4 ortho =
-            glm::ortho(-radius, radius, -radius, radius, 0.5f * radius, 3.5f * radius);
-        const ItemBuffer seen =
-            drawPatches(patches, cutOuts, ortho * view, DepthPlanes::orthographic(), {side, side},
-                        threads, true);
-        const float texel = (2 * radius / float(side)) * (2 * radius / float(side));
-        for (std::uint32_t j : seen.patch)
-            if (j != kNoPatch)
-                power[j] += light.colour * (texel * seen.scale[j]);
-    }
 }
 
 } // namespace illum

@@ -2,8 +2,7 @@
 // rasteriser (raster/vertex, assemble, rasterize) as a visibility oracle, each sample naming the
 // nearest patch instead of shading it.
 // In: the patches and a point with its normal (a patch's centre, or a point on an area light).
-// Out: the form factor from a differential area there to every patch; for point, spot and
-// directional lights, the power each patch receives from them.
+// Out: the form factor from a differential area there to every patch.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +10,6 @@
 
 #include "gi/patches.h"
 #include "scene/cut_out.h"
-#include "scene/light.h"
 
 namespace illum {
 
@@ -40,13 +38,5 @@ private:
     int m_side;
     std::vector<float> m_top, m_wall; // delta form factors, row-major, a wall's top row first
 };
-
-/// The power a point, spot or directional light puts onto each patch's front, by the same
-/// z-buffer: a cube of six `side` x `side` views around a point or spot light, each pixel's
-/// solid angle dw times Ip f_att(d) spot d^2 (so that the patch's irradiance is the local model's
-/// Ip f_att spot N.L); one orthographic view along a directional light, each pixel's area times
-/// Ip. Added to power[j]; other lights add nothing.
-void lightPower(const Patches& patches, const CutOuts* cutOuts, const Light& light, int side,
-                int threads, std::vector<Colour>& power);
 
 } // namespace illum

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include <glm/gtc/constants.hpp>
 
@@ -13,6 +14,7 @@
 #include "core/parallel.h"
 #include "gi/emitters.h"
 #include "gi/hemicube.h"
+#include "gi/light_power.h"
 #include "scene/cut_out.h"
 #include "shade/lighting.h"
 #include "shade/mapped_material.h"
@@ -41,9 +43,16 @@ std::vector<Colour> receivedFromLights(const Patches& patches, const CutOuts& cu
     const std::size_t n = patches.count();
     const int threads = threadsOf(settings.threads);
     std::vector<Colour> power(n, Colour(0));
+    const bool anyDelta = std::any_of(
+        patches.scene.lights.begin(), patches.scene.lights.end(), [](const Light& light) {
+            return light.type != LightType::Area && light.type != LightType::Ambient;
+        });
+    const std::optional<Bvh> bvh =
+        anyDelta ? std::optional<Bvh>(std::in_place, patches.scene, threads) : std::nullopt;
     for (const Light& light : patches.scene.lights) {
         if (light.type != LightType::Area) {
-            lightPower(patches, &cutOuts, light, settings.lightSide, threads, power);
+            if (bvh)
+                lightPower(patches, *bvh, light, threads, power);
             continue;
         }
         // Each point of the light shoots a share of its power, pi L A / samples, through a
@@ -137,7 +146,7 @@ void addSurfaces(Scene& shown, const std::vector<Material>& sources) {
 
 std::uint64_t radiosityBytes(std::uint64_t patches) {
     return patches * patches * sizeof(float) +
-           patches * (sizeof(std::vector<float>) + 6 * sizeof(Colour) + 1);
+           patches * (sizeof(std::vector<float>) + 6 * sizeof(Colour) + 1 + kBvhBytesPerTriangle);
 }
 
 RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings& settings) {
@@ -145,7 +154,6 @@ RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings
     const int threads = threadsOf(settings.threads);
     RadiositySettings sized = settings;
     sized.hemicubeSide = resolution(settings.hemicubeSide, n, 6, 32, 128);
-    sized.lightSide = resolution(settings.lightSide, n, 16, 128, 1024);
     const Hemicube hemicube(sized.hemicubeSide);
     const CutOuts cutOuts(patches.scene);
     RadiositySolution out;

@@ -19,8 +19,6 @@ namespace illum {
 struct RadiositySettings {
     float tolerance = 1e-3f; // stop when the unshot energy is this fraction of what was put in
     int hemicubeSide = 0;    // pixels across a hemicube's top face; 0: 6 sqrt(patches), 32 .. 128
-    int lightSide = 0;       // pixels across each view of a point, spot or directional light; 0:
-                             // 16 sqrt(patches), 128 .. 1024
     int threads = 0;         // 0: one per core
     std::int64_t maxIterations = 0; // 0: 100 shots per patch
 };
@@ -36,9 +34,9 @@ struct RadiositySolution {
 /// Progressive refinement: every emitter first puts its light into the patches: a patch with
 /// ke > 0 has E = ke unshot; an area light shoots from each of its `samples` points (its
 /// lattice, as the local model takes them) with exitance pi L over a 1/samples share of its area
-/// through a hemicube; point, spot and directional lights from a point (or a plane) through
-/// lightPower(); a patch j receiving power P_j gets rho_j P_j / A_j unshot. Then, until the
-/// unshot energy sum_i A_i dB_i (channels summed) is at most `tolerance` of what was put in:
+/// through a hemicube; point, spot and directional lights by shadow rays from points on each
+/// patch (gi/light_power.h); a patch j receiving power P_j gets rho_j P_j / A_j unshot. Then, until
+/// the unshot energy sum_i A_i dB_i (channels summed) is at most `tolerance` of what was put in:
 /// the patch i with most unshot energy shoots, dB_j += rho_j dB_i F_ij A_i / A_j into every j
 /// its hemicube sees (B_j likewise), and dB_i = 0. Ambient lights put nothing in. The shots are
 /// sequential; the hemicubes of the next patches to shoot are drawn in parallel, each on one
@@ -46,7 +44,7 @@ struct RadiositySolution {
 RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings& settings);
 
 /// The bytes solveRadiosity() and the display may hold at most for `patches` patches: a row of
-/// form factors per patch (4 bytes each) and its vectors.
+/// form factors per patch (4 bytes each) and its vectors, and the BVH the lights' shadow rays walk.
 std::uint64_t radiosityBytes(std::uint64_t patches);
 
 /// The scene as `--gi radiosity` shows it: the patch meshes, each vertex carrying the

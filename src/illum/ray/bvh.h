@@ -18,6 +18,13 @@
 
 namespace illum {
 
+/// The bytes a Bvh holds a triangle, at most: packs of four triangles (160 bytes: 40 a
+/// triangle), its 4- or 8-wide nodes, and at the build's peak its 40-byte references and binary
+/// nodes; measured 139 to 140 bytes a triangle at its peak with the earlier 48-byte triangle
+/// records (spheres of 9,800 to 159,200 triangles); tests/render_memory_test.cpp checks that the
+/// figure still bounds the peak.
+inline constexpr std::uint64_t kBvhBytesPerTriangle = 160;
+
 /// The nearest hit: which triangle of which mesh, where along the ray, and where in the triangle.
 struct Hit {
     float t;
