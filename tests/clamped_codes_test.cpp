@@ -35,9 +35,9 @@ TEST(ClampedCodes, EachVariantGivesTheCodesOfEncodedFilteredAndToned) {
         if (!cpuRuns(isa))
             continue;
         for (Colour filter : {Colour(1), Colour(0.5f, 1.0f, 0.25f), Colour(0.9f, 0.0f, 3.0f)}) {
-            const float f[3] = {filter.r, filter.g, filter.b};
+            const CodesFilter f = codesFilter(filter.r, filter.g, filter.b);
             std::vector<std::uint8_t> codes(count + 1, 77);
-            clampedCodesFor(isa)(channels.data(), count, f, codes.data());
+            clampedCodesFor(isa)(channels.data(), count, f.channels, codes.data());
             for (std::size_t p = 0; p < count / 3; ++p) {
                 const Colour linear(channels[3 * p], channels[3 * p + 1], channels[3 * p + 2]);
                 const Rgb8 expected =

@@ -146,7 +146,8 @@ TEST(Lanes, ShadeLanesIsShadeSampleToTheBit) {
                         const bool front = random() % 4 != 0;
                         const float zEye = 2.5f + 3 * unit(random);
                         lanes.triangle[i] = triangle;
-                        lanes.bary[i] = bary;
+                        for (int c = 0; c < 3; ++c)
+                            lanes.bary[c][i] = bary[c];
                         lanes.frontFacing[i] = front;
                         lanes.zEye[i] = zEye;
                         hits[i] = {0, triangle, bary, front, {scene.camera.eye, Vector3(0, 0, -1)}};

@@ -18,7 +18,8 @@ bool sameBits(float a, float b) {
 
 // Random perspective triangles (w from 0.2 to 50 at the corners, clipped pieces' barycentrics),
 // each sampled at random pixels inside its box; each run starts at a random lane, as one does
-// where the triangle before it filled the lanes below.
+// where the triangle before it filled the lanes below, and the lanes outside it keep what they
+// held.
 TEST(SampleLanes, InterpolatedLanesAreInterpolatorAtToTheBit) {
     std::mt19937 random(11);
     std::uniform_real_distribution<float> ndc(-1.5f, 1.5f), w(0.2f, 50), weight(0, 1);
@@ -53,11 +54,18 @@ TEST(SampleLanes, InterpolatedLanesAreInterpolatorAtToTheBit) {
         for (Isa isa : {Isa::Baseline, Isa::Avx2}) {
             if (!cpuRuns(isa))
                 continue;
-            interpolateLanes(interpolator, edges, first, lanes, interpolateInLanesFor(isa));
-            for (int i = first; i < lanes.count; ++i) {
-                const Interpolated at = interpolator.at(e[i][0], e[i][1], e[i][2]);
+            for (int i = 0; i < kLanes; ++i) { // a lane outside [first, count) keeps these
                 for (int c = 0; c < 3; ++c)
-                    EXPECT_TRUE(sameBits(lanes.bary[i][c], at.bary[c]))
+                    lanes.bary[c][i] = -1;
+                lanes.zEye[i] = -1;
+            }
+            interpolateLanes(interpolator, edges, first, lanes, interpolateInLanesFor(isa));
+            for (int i = 0; i < kLanes; ++i) {
+                const bool interpolated = i >= first && i < lanes.count;
+                const Interpolated at = interpolated ? interpolator.at(e[i][0], e[i][1], e[i][2])
+                                                     : Interpolated{glm::vec3(-1), -1};
+                for (int c = 0; c < 3; ++c)
+                    EXPECT_TRUE(sameBits(lanes.bary[c][i], at.bary[c]))
                         << isaName(isa) << " lane " << i;
                 EXPECT_TRUE(sameBits(lanes.zEye[i], at.w)) << isaName(isa) << " lane " << i;
             }

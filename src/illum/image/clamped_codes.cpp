@@ -14,7 +14,7 @@ using Bytes = stdx::rebind_simd_t<std::uint8_t, Floats>;
 constexpr int kWidth = int(Floats::size());
 // The channels of one step: whole pixels in whole registers (8 pixels; 24 is 6 SSE2 registers,
 // 3 AVX2 ones), so that the filter's pattern is the same at every step.
-constexpr int kStep = 24;
+constexpr int kStep = kCodesStep;
 static_assert(kStep % kWidth == 0 && kStep % 3 == 0);
 
 // The codes of kStep channels, `filter` the filter of each. Channel by channel, what
@@ -46,12 +46,9 @@ void stepCodes(const float* linear, const float* filter, std::uint8_t* codes) {
 
 void clampedCodes(const float* linear, std::size_t count, const float* filter,
                   std::uint8_t* codes) {
-    float filters[kStep]; // the filter of each channel of a step
-    for (int j = 0; j < kStep; j += 3)
-        filters[j] = filter[0], filters[j + 1] = filter[1], filters[j + 2] = filter[2];
     std::size_t i = 0;
     for (; i + kStep <= count; i += kStep)
-        stepCodes(linear + i, filters, codes + i);
+        stepCodes(linear + i, filter, codes + i);
     if (i == count)
         return;
     // The last channels, through the same step: padded with zeros, their codes dropped.
@@ -60,7 +57,7 @@ void clampedCodes(const float* linear, std::size_t count, const float* filter,
     const std::size_t left = count - i;
     for (std::size_t j = 0; j < left; ++j)
         last[j] = linear[i + j];
-    stepCodes(last, filters, lastCodes);
+    stepCodes(last, filter, lastCodes);
     for (std::size_t j = 0; j < left; ++j)
         codes[i + j] = lastCodes[j];
 }

@@ -11,8 +11,25 @@
 
 namespace illum {
 
-/// codes[i] = encode(clamp(linear[i] * filter[i % 3], 0, 1), Display::Linear) for i < count:
-/// the channels of count / 3 pixels, each code the bits encoded(filteredAndToned(...)) gives.
+/// The channels a variant takes at a step: whole pixels (8) in whole registers of either set.
+inline constexpr int kCodesStep = 24;
+
+/// The filter of each channel of a step, r g b r g b ...: made once, for every step.
+struct CodesFilter {
+    float channels[kCodesStep];
+};
+
+/// The CodesFilter of filter (r, g, b).
+inline CodesFilter codesFilter(float r, float g, float b) {
+    CodesFilter f;
+    for (int j = 0; j < kCodesStep; j += 3)
+        f.channels[j] = r, f.channels[j + 1] = g, f.channels[j + 2] = b;
+    return f;
+}
+
+/// codes[i] = encode(clamp(linear[i] * filter[i % kCodesStep], 0, 1), Display::Linear) for
+/// i < count, `filter` a CodesFilter's channels: the channels of count / 3 pixels, each code the
+/// bits encoded(filteredAndToned(...)) gives.
 using ClampedCodes = void (*)(const float* linear, std::size_t count, const float* filter,
                               std::uint8_t* codes);
 

@@ -19,10 +19,18 @@ void interpolateInLanes(const Interpolator& interpolator, const double* edges, i
         auto load = [&](int k) { return Doubles(edges + k * stride + j, stdx::element_aligned); };
         Doubles b[3], depth;
         interpolator.atOf(load(0), load(1), load(2), b, depth);
+        // The lanes of [first, end) take the new values, the others keep theirs (a group the
+        // run's ends cut), all written back whole.
+        const Floats lane([](int i) { return float(i); });
+        const auto inRun = lane >= float(first - j) && lane < float(end - j);
+        auto write = [&](const Doubles& value, float* into) {
+            Floats v(into, stdx::element_aligned);
+            stdx::where(inRun, v) = stdx::static_simd_cast<Floats>(value);
+            v.copy_to(into, stdx::element_aligned);
+        };
         for (int c = 0; c < 3; ++c)
-            stdx::static_simd_cast<Floats>(b[c]).copy_to(bary + c * stride + j,
-                                                         stdx::element_aligned);
-        stdx::static_simd_cast<Floats>(depth).copy_to(w + j, stdx::element_aligned);
+            write(b[c], bary + c * stride + j);
+        write(depth, w + j);
     }
 }
 

@@ -11,8 +11,9 @@ namespace illum {
 
 /// For lanes [first, end) of a batch `stride` lanes wide (a multiple of 4, end <= stride), from
 /// edge k of lane i at edges[k * stride + i]: barycentric c at bary[c * stride + i] and the depth
-/// w at w[i], Interpolator::atOf's arithmetic in double rounded to float (at()'s bits). Lanes of
-/// the same groups of four outside [first, end) are computed from what `edges` holds there.
+/// w at w[i], Interpolator::atOf's arithmetic in double rounded to float (at()'s bits). Lanes
+/// outside [first, end) keep what they hold (those of the same groups of four are computed, from
+/// what `edges` holds there, and written back as they were).
 using InterpolateInLanes = void (*)(const Interpolator& interpolator, const double* edges,
                                     int stride, int first, int end, float* bary, float* w);
 

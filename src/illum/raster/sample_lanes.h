@@ -25,8 +25,10 @@ struct SampleLanes {
     int count = 0;
     std::int32_t mesh = 0;
     std::uint32_t triangle[kLanes];
-    glm::vec3 bary[kLanes]; // perspective-correct, in the scene triangle
-    float zEye[kLanes];     // eye-space depth
+    // [c][i]: lane i's perspective-correct barycentric c, in the scene triangle. Set, so that a
+    // lane left unset may be read and written back as it was (interpolateLanes).
+    float bary[3][kLanes] = {};
+    float zEye[kLanes] = {}; // eye-space depth
     bool frontFacing[kLanes];
 };
 
@@ -35,15 +37,11 @@ using EdgeLanes = double[3][kLanes];
 
 /// Interpolator::at() for lanes [first, lanes.count) of `lanes`, whose samples are all of the
 /// interpolator's triangle, through `inLanes` (raster/interpolate_lanes.h, the variant of an
-/// instruction set): each lane's barycentrics and depth the bits at() gives it.
+/// instruction set): each lane's barycentrics and depth the bits at() gives it, the other lanes
+/// left as they were.
 inline void interpolateLanes(const Interpolator& interpolator, const EdgeLanes& edges, int first,
                              SampleLanes& lanes, InterpolateInLanes inLanes) {
-    float b[3][kLanes], z[kLanes];
-    inLanes(interpolator, &edges[0][0], kLanes, first, lanes.count, &b[0][0], z);
-    for (int i = first; i < lanes.count; ++i) {
-        lanes.bary[i] = glm::vec3(b[0][i], b[1][i], b[2][i]);
-        lanes.zEye[i] = z[i];
-    }
+    inLanes(interpolator, &edges[0][0], kLanes, first, lanes.count, &lanes.bary[0][0], lanes.zEye);
 }
 
 } // namespace illum

@@ -87,13 +87,13 @@ struct PictureFrame {
     Picture& picture;
     const ClampedThroughEye& finish;
     ClampedCodes codes = clampedCodesFor(hostIsa());
+    CodesFilter filter = codesFilter(finish.filter.r, finish.filter.g, finish.filter.b);
 
     Rgb8 pixel(Colour linear) const { return encoded(finish(linear), picture.display); }
     void pixels(const Colour* linear, int count, Rgb8* out) const {
         static_assert(sizeof(Colour) == 3 * sizeof(float) && sizeof(Rgb8) == 3);
         if (picture.display == Display::Linear && finish.vision.identity()) {
-            const float filter[3] = {finish.filter.r, finish.filter.g, finish.filter.b};
-            codes(reinterpret_cast<const float*>(linear), std::size_t(count) * 3, filter,
+            codes(reinterpret_cast<const float*>(linear), std::size_t(count) * 3, filter.channels,
                   reinterpret_cast<std::uint8_t*>(out));
             return;
         }
@@ -168,9 +168,12 @@ void renderTiles(const BinnedTriangles& binned, const TileGrid& grid, const Came
                 Colour out[kLanes];
                 shader.shadeLanes(lanes, out);
                 if (direct) {
+                    // The box filter of one sample, (0 + c) * weight, channel by channel as
+                    // Colour's operators take it, so in whole registers.
                     Pixel finished[kLanes];
-                    for (int i = 0; i < lanes.count; ++i)
-                        out[i] = (Colour(0) + out[i]) * weight;
+                    float* channels = reinterpret_cast<float*>(out);
+                    for (int j = 0; j < 3 * lanes.count; ++j)
+                        channels[j] = (0.0f + channels[j]) * weight;
                     frame.pixels(out, lanes.count, finished);
                     for (int i = 0; i < lanes.count; ++i)
                         pixels[targets[i]] = finished[i];

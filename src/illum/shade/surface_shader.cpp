@@ -666,7 +666,7 @@ void SurfaceShader::shadeLanes(const SampleLanes& lanes, Colour* out) const {
     case Shading::Gouraud:
         for (int i = 0; i < lanes.count; ++i) {
             const auto& t = m.triangles[lanes.triangle[i]];
-            const glm::vec3 b = lanes.bary[i];
+            const float b[3] = {lanes.bary[0][i], lanes.bary[1][i], lanes.bary[2][i]};
             out[i] = lanes.frontFacing[i]
                          ? b[0] * s.vertexColours[t[0]] + b[1] * s.vertexColours[t[1]] +
                                b[2] * s.vertexColours[t[2]]
@@ -699,7 +699,7 @@ void SurfaceShader::phongLanes(const SampleLanes& lanes, Colour* out) const {
                 corner[0][k][c][i] = p[c];
                 corner[1][k][c][i] = n[c];
             }
-            bary[k][i] = sample ? lanes.bary[i][k] : 0.0f;
+            bary[k][i] = sample ? lanes.bary[k][i] : 0.0f;
         }
         front[i] = sample && lanes.frontFacing[i] ? 1.0f : 0.0f;
     }
