@@ -137,11 +137,12 @@ TEST_F(Cli, FileSamplesAreCheckedAfterTheGiFlag) {
 
 // compare --gi: the local model, radiosity and the path tracer side by side (the gallery's
 // Cornell sheet, docs/images/37-cornell-box-compare.png, is this at 256 x 256): each method
-// renders, and the sheet is written.
+// renders, and the sheet is written. The scene's 300 samples are the path tracer's: the other
+// cells take the 256 they can, and say so.
 TEST_F(Cli, CompareGiRendersEachMethod) {
-    const std::string scene = m_dir.write("gi.json", R"({"image": {"width": 8, "height": 6},
+    const std::string scene = m_dir.write("gi.json", R"({"image": {"width": 4, "height": 3},
         "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
-        "render": {"samples": 2, "patch_size": 10},
+        "render": {"samples": 300, "max_depth": 1, "patch_size": 10},
         "lights": [{"type": "directional", "direction": [0, 0, -1]}],
         "objects": [{"cube": {}}]})");
     CliResult r = run("compare " + quote(scene) + " --gi -o " + quote(m_output));
@@ -155,6 +156,9 @@ TEST_F(Cli, CompareGiRendersEachMethod) {
             timed.insert(m[1]);
     EXPECT_EQ(timed, (std::set<std::string>{"none", "path", "radiosity"})) << r.out;
     EXPECT_FALSE(contains(r.out, "failed")) << r.out;
+    EXPECT_TRUE(contains(r.err, "none takes 256 samples a pixel, the most it can; the scene's "
+                                "300 are the path tracer's"))
+        << r.err;
     EXPECT_TRUE(fs::exists(m_output));
 }
 

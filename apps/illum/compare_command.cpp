@@ -78,19 +78,30 @@ int comparePasses(const SceneFlags& flags) {
 // compare --gi: the local model and each global illumination method, side by side, labelled.
 int compareIllumination(const SceneFlags& flags, double timeout) {
     const auto [scene, options] = loadFor(flags);
+    const Limits limits = limitsOf(flags);
     std::vector<Gi> methods;
     std::vector<AlgorithmRun> runs;
+    std::vector<std::string> notes;
     for (const auto& [name, gi] : kGiNames) {
         RenderOptions o = options;
         o.gi = gi;
+        // A scene's samples past the local model's most are its path tracer's: the other cells
+        // take the most they can.
+        if (gi != Gi::Path && o.samples > limits.maxSamples) {
+            notes.push_back(name + " takes " + std::to_string(limits.maxSamples) +
+                            " samples a pixel, the most it can; the scene's " +
+                            std::to_string(o.samples) + " are the path tracer's");
+            o.samples = limits.maxSamples;
+        }
         methods.push_back(gi);
-        const AlgorithmRun& run = runs.emplace_back(runOnce(scene, o, timeout, limitsOf(flags)));
+        const AlgorithmRun& run = runs.emplace_back(runOnce(scene, o, timeout, limits));
         if (run.ok)
             std::printf("%-14s %10.1f ms %10.1f MiB peak\n", name.c_str(), run.ms,
                         run.peakBytes / (1 << 20));
         else
             std::printf("%-14s failed: %s\n", name.c_str(), run.error.c_str());
     }
+    printWarnings(notes);
     printWarnings(warningsOf(runs));
     writeImage(giSheet(runs, methods), flags.output, options.display);
     return sheetStatus(runs, flags.output);
