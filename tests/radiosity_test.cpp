@@ -624,6 +624,41 @@ TEST(Radiosity, ABlackPatchStillShowsTheLightArrivingAtItsVertices) {
     }
 }
 
+// A cube of 8 shared vertices (a welded OBJ without smoothing groups) lit from straight above:
+// Gouraud's vertex means spread the top's light over the sides' top corners; flat shading shows
+// each patch's own value, the top's 0.8 to its edges.
+TEST(Radiosity, FlatShadingShowsEachPatchsOwnValue) {
+    Scene scene;
+    scene.materials = {diffuse(Colour(0.8f))};
+    Mesh& cube = scene.meshes.emplace_back();
+    for (int i = 0; i < 8; ++i)
+        cube.positions.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+    cube.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                      {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+    cube.normals = vertexNormals(cube.positions, cube.triangles);
+    Light light;
+    light.type = LightType::Directional;
+    light.direction = {0, -1, 0};
+    light.colour = Colour(1);
+    scene.lights = {light};
+    RenderOptions options = smallRender();
+    options.patchSize = 10;
+    for (const Shading shading : {Shading::Gouraud, Shading::Flat}) {
+        options.shading = shading;
+        Stats stats;
+        const Mesh shown = radiosityScene(scene, options, stats, {}).meshes[0];
+        float leastOnTop = 1;
+        for (std::uint32_t t = 0; t < shown.triangles.size(); ++t)
+            if (faceNormal(shown, t)->y > 0.5f)
+                for (const std::uint32_t corner : shown.triangles[t])
+                    leastOnTop = std::min(leastOnTop, shown.radiosity[corner].g);
+        if (shading == Shading::Flat)
+            EXPECT_NEAR(leastOnTop, 0.8f, 1e-5f);
+        else
+            EXPECT_LT(leastOnTop, 0.6f);
+    }
+}
+
 TEST(Radiosity, ShownAlikeByEveryAlgorithmWithTheBleeding) {
     const Scene scene = redWallBox();
     RenderOptions options = smallRender();

@@ -290,12 +290,23 @@ Scene radiosityScene(const Scene& scene, const RenderOptions& options, Stats& st
                       double(options.radiosityTolerance));
         stats.warnings.emplace_back(line);
     }
-    std::vector<std::vector<Colour>> atVertices =
-        vertexValues(patches, shownValues(patches, solution));
+    const std::vector<Colour> values = shownValues(patches, solution);
+    std::vector<std::vector<Colour>> atVertices = vertexValues(patches, values);
+    const std::vector<std::uint32_t> firstPatch = patches.firstPatch;
     Scene shown = std::move(patches.scene);
     const std::vector<Material> sources = shown.materials;
-    for (std::size_t m = 0; m < shown.meshes.size(); ++m)
-        shown.meshes[m].radiosity = std::move(atVertices[m]);
+    for (std::size_t m = 0; m < shown.meshes.size(); ++m) {
+        Mesh& mesh = shown.meshes[m];
+        mesh.radiosity = std::move(atVertices[m]);
+        // Flat shading shows each patch's own value, the patches as facets: its corners are its
+        // own, not shared with (and averaged over) its neighbours, across a hard edge too.
+        if (mesh.shading.value_or(options.shading) == Shading::Flat) {
+            unweldWithFaceNormals(mesh);
+            for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+                for (const std::uint32_t corner : mesh.triangles[t])
+                    mesh.radiosity[corner] = values[firstPatch[m] + t];
+        }
+    }
     for (Material& material : shown.materials) {
         material.ka = material.kd = material.ke = Colour(0);
         if (!options.radiositySpecular)
