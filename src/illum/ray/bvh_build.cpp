@@ -81,27 +81,43 @@ struct Binning {
     }
 };
 
-// refs[first, first + count) in bins along each axis. Two sets of bins, for even and odd
-// references, merged after: neighbouring references mostly fall in the same bin, and one set
-// would make each grow wait on the last one's store.
+// Adds `r` to the bins its centroid falls in, one along each axis.
+[[gnu::always_inline]] inline void binInto(Bins& bins, const Reference& r, const Binning& binning) {
+    const LaneBox box = laneBoxOf(r);
+    for (int axis = 0; axis < 3; ++axis) {
+        const int bin = binning.binOf(r, axis);
+        ++bins.count[axis][bin];
+        bins.box[axis][bin].grow(box);
+    }
+}
+
+// refs[first, first + count) in bins along each axis. From 64 references on, two sets of bins,
+// for even and odd references, merged after: neighbouring references mostly fall in the same bin,
+// and one set would make each grow wait on the last one's store; below, the second set's
+// clearing and merging would cost more than that wait.
 Bins binReferences(const LargeVector<Reference>& refs, std::uint32_t first, std::uint32_t count,
                    const Binning& binning) {
-    std::array<Bins, 2> sets;
-    for (std::uint32_t i = first; i < first + count; ++i) {
-        const LaneBox box = laneBoxOf(refs[i]);
-        Bins& bins = sets[i & 1];
-        for (int axis = 0; axis < 3; ++axis) {
-            const int bin = binning.binOf(refs[i], axis);
-            ++bins.count[axis][bin];
-            bins.box[axis][bin].grow(box);
-        }
+    const std::uint32_t end = first + count;
+    Bins bins;
+    if (count < 64) {
+        for (std::uint32_t i = first; i < end; ++i)
+            binInto(bins, refs[i], binning);
+        return bins;
     }
+    Bins odd;
+    std::uint32_t i = first;
+    for (; i + 1 < end; i += 2) {
+        binInto(bins, refs[i], binning);
+        binInto(odd, refs[i + 1], binning);
+    }
+    if (i < end)
+        binInto(bins, refs[i], binning);
     for (int axis = 0; axis < 3; ++axis)
         for (int b = 0; b < kBins; ++b) {
-            sets[0].box[axis][b].grow(sets[1].box[axis][b]);
-            sets[0].count[axis][b] += sets[1].count[axis][b];
+            bins.box[axis][b].grow(odd.box[axis][b]);
+            bins.count[axis][b] += odd.count[axis][b];
         }
-    return sets[0];
+    return bins;
 }
 
 // The cheapest plane between bins: its axis, the first bin on its right (-1: none) and its cost,
