@@ -139,8 +139,11 @@ TEST(Lanes, ShadeLanesIsShadeSampleToTheBit) {
                     lanes.count = 1 + batch % kLanes;
                     SurfaceHit hits[kLanes];
                     for (int i = 0; i < lanes.count; ++i) {
+                        // Neighbours often share a triangle, as a run of a tile's row does.
                         const auto triangle =
-                            std::uint32_t(random() % std::uint32_t(mesh.triangles.size()));
+                            i > 0 && random() % 2 == 0
+                                ? lanes.triangle[i - 1]
+                                : std::uint32_t(random() % std::uint32_t(mesh.triangles.size()));
                         const float a = unit(random), b = unit(random) * (1 - a);
                         const glm::vec3 bary(a, b, 1 - a - b);
                         const bool front = random() % 4 != 0;

@@ -689,19 +689,29 @@ void SurfaceShader::phongLanes(const SampleLanes& lanes, Colour* out) const {
     alignas(32) LaneBary bary;
     alignas(32) float front[kLanes];
     const int width = int(Floats::size()), used = (lanes.count + width - 1) / width * width;
-    for (int i = 0; i < used; ++i) {
+    // Neighbouring lanes mostly hold one triangle: its corners are looked up once a run of them.
+    for (int i = 0; i < used;) {
         const bool sample = i < lanes.count;
+        int end = sample ? i + 1 : used;
+        while (end < lanes.count && lanes.triangle[end] == lanes.triangle[i])
+            ++end;
+        Point3 p[3];
+        Normal3 n[3];
         const auto& t = m.triangles[lanes.triangle[sample ? i : 0]];
         for (int k = 0; k < 3; ++k) {
-            const Point3 p = sample ? m.positions[t[k]] : Point3(0);
-            const Normal3 n = sample ? m.normals[t[k]] : Normal3(0);
-            for (int c = 0; c < 3; ++c) {
-                corner[0][k][c][i] = p[c];
-                corner[1][k][c][i] = n[c];
-            }
-            bary[k][i] = sample ? lanes.bary[k][i] : 0.0f;
+            p[k] = sample ? m.positions[t[k]] : Point3(0);
+            n[k] = sample ? m.normals[t[k]] : Normal3(0);
         }
-        front[i] = sample && lanes.frontFacing[i] ? 1.0f : 0.0f;
+        for (; i < end; ++i) {
+            for (int k = 0; k < 3; ++k) {
+                for (int c = 0; c < 3; ++c) {
+                    corner[0][k][c][i] = p[k][c];
+                    corner[1][k][c][i] = n[k][c];
+                }
+                bary[k][i] = sample ? lanes.bary[k][i] : 0.0f;
+            }
+            front[i] = sample && lanes.frontFacing[i] ? 1.0f : 0.0f;
+        }
     }
     for (int g = 0; g < lanes.count; g += width)
         phongGroup(lanes, g, corner, bary, front, out);
