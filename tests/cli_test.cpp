@@ -123,6 +123,19 @@ TEST_F(Cli, TimeLimitSaysHowManySamplesWereReached) {
     EXPECT_TRUE(fs::exists(m_output));
 }
 
+// What the path tracer does not use is said, not silently dropped: --shadows (it casts its own
+// rays to the lights) and a blinn or fast specular model (its lobe is Phong's).
+TEST_F(Cli, PathTracingSaysWhatItDoesNotUse) {
+    const std::string scene = m_dir.write("blinn.json", R"({"image": {"width": 2, "height": 2},
+        "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+        "materials": {"m": {"ks": 0.3, "specular": "blinn"}},
+        "objects": [{"sphere": {}, "material": "m"}]})");
+    CliResult r = render(scene, "--gi path --samples 1 --shadows map");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "--shadows is the local model's")) << r.err;
+    EXPECT_TRUE(contains(r.err, "material \"m\": the specular models blinn and fast")) << r.err;
+}
+
 // The file's samples are checked against the gi that --gi leaves, not the file's own: 300 under
 // the file's local model is path tracing's to take once --gi path says so.
 TEST_F(Cli, FileSamplesAreCheckedAfterTheGiFlag) {

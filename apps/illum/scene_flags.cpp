@@ -258,6 +258,9 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision) {
             material.specular.reset();
     override(flags.tone, kToneNames, options.tone);
     override(flags.shadows, kShadowNames, options.shadows);
+    if (flags.shadows && options.gi == Gi::Path)
+        printWarnings({"--shadows is the local model's; --gi path finds shadows by its own rays to "
+                       "the lights"});
     Eye& eye = options.eye;
     if (filter)
         eye.filter = *filter;

@@ -324,7 +324,17 @@ private:
     std::vector<Material> m_plain;       // per material: its coefficients without name or maps
 };
 
-void warn(const Scene& scene, Stats& stats) {
+void warn(const Scene& scene, const RenderOptions& options, Stats& stats) {
+    for (const Mesh& mesh : scene.meshes) {
+        const Material& m = scene.materials[std::size_t(mesh.material)];
+        if (m.ks != Colour(0) && m.specular.value_or(options.specular) != SpecularModel::Phong) {
+            stats.warnings.push_back("material \"" + m.name +
+                                     "\": the specular models blinn and fast are the local "
+                                     "model's; --gi path reflects by the normalised Phong lobe "
+                                     "(R.V)^n of every material");
+            break;
+        }
+    }
     for (std::size_t i = 0; i < scene.lights.size(); ++i)
         if (scene.lights[i].type == LightType::Ambient) {
             stats.warnings.push_back(
@@ -344,7 +354,7 @@ void warn(const Scene& scene, Stats& stats) {
 } // namespace
 
 Image renderPathTraced(const Scene& scene, const RenderOptions& options, Stats& stats) {
-    warn(scene, stats);
+    warn(scene, options, stats);
     StageTimer timer;
     const int threads = threadCount(options);
     const Bvh bvh(scene, threads);
