@@ -193,6 +193,13 @@ TEST(GltfLoader, MetallicRoughnessMapsOntoTheLecturesCoefficients) {
     EXPECT_FLOAT_EQ(model.materials[0].shininess, 30);
 }
 
+TEST(GltfLoader, ADoubleSidedMaterialIsTwoSided) {
+    Gltf gltf;
+    EXPECT_FALSE(load(gltf).materials.at(0).twoSided);
+    gltf.materials = R"([{"doubleSided": true}])";
+    EXPECT_TRUE(load(gltf).materials.at(0).twoSided);
+}
+
 TEST(GltfLoader, WhatTinygltfDoesNotCheckIsCheckedHere) {
     // Each row changes one thing of the good triangle.
     struct Row {

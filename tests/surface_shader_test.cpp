@@ -188,5 +188,38 @@ TEST(SurfaceShader, BackFacesOfThinSurfacesAreLitLikeFrontFaces) {
     }
 }
 
+// A two_sided material (a glTF's doubleSided) is lit from behind as from the front, under every
+// visibility algorithm and shading mode: the square seen from below, lit from below, is the
+// square seen from above, lit from above, mirrored left to right (the camera's right turns).
+TEST(SurfaceShader, ATwoSidedBackFaceIsLitLikeItsFrontInEveryAlgorithm) {
+    auto square = [](const std::string& hsr, const std::string& shading, float side) {
+        const std::string y = std::to_string(side);
+        return test::sceneFileFromJson(R"({
+          "image": {"width": 8, "height": 8},
+          "camera": {"eye": [0, )" + std::to_string(10 * side) +
+                                       R"(, 0], "target": [0, 0, 0], "up": [0, 0, -1], "fov": 5},
+          "render": {"hsr": ")" + hsr + R"(", "shading": ")" +
+                                       shading + R"("},
+          "materials": {"m": {"color": [0.9, 0.8, 0.6], "ka": 0.5, "kd": 0.7, "ks": 0.4,
+                              "shininess": 8, "two_sided": true}},
+          "lights": [{"type": "ambient", "color": [0.1, 0.1, 0.1]},
+                     {"type": "point", "position": [0.2, )" +
+                                       y + R"(, 0.1]}],
+          "objects": [{"plane": {"size": 1}, "material": "m"}]
+        })");
+    };
+    for (const auto& [hsr, algorithm] : kHsrNames)
+        for (const auto& [shading, mode] : kShadingNames) {
+            SCOPED_TRACE(hsr + " " + shading);
+            const Image above = test::renderScene(square(hsr, shading, 1));
+            const Image below = test::renderScene(square(hsr, shading, -1));
+            EXPECT_GT(above.at(2, 3).r, 0.2f); // lit, not only ambient (0.5 * 0.1 * 0.9)
+            // Pixels 3 and 4 of row 3 lie on the square's diagonal, where either view may take
+            // either triangle (a flat one's colour is its centroid's).
+            for (int x : {0, 1, 2, 5, 6, 7})
+                test::expectNear(below.at(7 - x, 3), above.at(x, 3));
+        }
+}
+
 } // namespace
 } // namespace illum

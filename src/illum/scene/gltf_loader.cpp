@@ -569,6 +569,8 @@ private:
                                                           -kMaxNormalScale, kMaxNormalScale));
             }
             cutOut(material, m, at);
+            // A double-sided material's back faces are lit with the normal reversed (3.9.5).
+            m.twoSided = material.doubleSided;
             m_model.materials.push_back(m);
         }
     }

@@ -98,6 +98,7 @@ struct Material {
     Colour translucency{0.0f};             // k_tl: diffuse transmission of a thin surface
     MaterialMaps maps;                     // textures over the coefficients above
     CutOutRule cutOut;                     // where maps.alpha (or a glTF mask) makes holes
+    bool twoSided = false;                 // a back face lit as a front (glTF doubleSided)
 
     /// Whether shading this material traces rays of its own (reflected or transmitted).
     bool tracesRays() const {

@@ -403,6 +403,8 @@ private:
             }
             if (m.has("fresnel"))
                 material.fresnel = m["fresnel"].boolean();
+            if (m.has("two_sided"))
+                material.twoSided = m["two_sided"].boolean();
             if (material.fresnel && m.has("reflectivity") && material.reflectivity != Colour(0))
                 warn(m["reflectivity"], "reflectivity is not used: with \"fresnel\": true, k_r "
                                         "is Schlick's F from ior");

@@ -137,7 +137,7 @@ SurfaceShader::SurfaceShader(const Scene& scene, const RenderOptions& options,
         s.shading = mesh.shading.value_or(options.shading);
         s.specular = material.specular.value_or(options.specular);
         s.unlit = emissiveAndAmbient(material, scene.lights);
-        s.twoSided = material.tracesRays();
+        s.twoSided = material.twoSided || material.tracesRays();
         s.textured = material.maps.any();
         s.coloured = !mesh.colours.empty();
         s.footprint =

@@ -96,7 +96,7 @@ private:
         Shading shading;
         SpecularModel specular;
         Colour unlit;  // ke + ka Ia Od: all a one-sided back face gets
-        bool twoSided; // reflects or lets light through, so seen and lit from either side
+        bool twoSided; // two_sided, or reflects or lets light through: lit from either side
         std::vector<Colour> vertexColours; // Gouraud, seen from the eye (textured: no specular)
         std::vector<Colour> faceColours;   // flat, seen from the eye (textured: no specular)
         // Textured flat and Gouraud: the specular, apart (seen from the eye). Vertex colours
