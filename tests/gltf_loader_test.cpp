@@ -200,6 +200,27 @@ TEST(GltfLoader, ADoubleSidedMaterialIsTwoSided) {
     EXPECT_TRUE(load(gltf).materials.at(0).twoSided);
 }
 
+// KHR_materials_emissive_strength scales the emission beyond 1; every other extension a file
+// uses or requires that illum does not read is a warning naming it, once.
+TEST(GltfLoader, EmissiveStrengthIsReadAndOtherExtensionsAreNamed) {
+    Gltf gltf;
+    gltf.materials = R"([{"emissiveFactor": [1, 0.5, 0.25],
+        "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}}}])";
+    gltf.extra = R"("extensionsUsed": ["KHR_materials_emissive_strength"],)";
+    const ObjModel strong = load(gltf);
+    EXPECT_EQ(strong.materials.at(0).ke, Colour(4, 2, 1));
+    EXPECT_TRUE(strong.warnings.empty());
+    gltf.extra =
+        R"("extensionsUsed": ["KHR_lights_punctual", "KHR_materials_pbrSpecularGlossiness"],
+                    "extensionsRequired": ["KHR_lights_punctual"],)";
+    EXPECT_EQ(load(gltf).warnings,
+              (std::vector<std::string>{
+                  "m.gltf: it requires the extension KHR_lights_punctual, which illum does not "
+                  "read; drawn without it",
+                  "m.gltf: it uses the extension KHR_materials_pbrSpecularGlossiness, which illum "
+                  "does not read; drawn without it"}));
+}
+
 TEST(GltfLoader, WhatTinygltfDoesNotCheckIsCheckedHere) {
     // Each row changes one thing of the good triangle.
     struct Row {

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <set>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -353,19 +354,7 @@ private:
             if (const std::string problem = dataUriProblem(document); !problem.empty())
                 fail(problem);
         }
-        // An extension the file requires and illum does not read: without a geometry one
-        // (compressed meshes) there is nothing to draw; without another, the look is not the
-        // author's.
-        if (document.contains("extensionsRequired") && document["extensionsRequired"].is_array())
-            for (const nlohmann::json& extension : document["extensionsRequired"]) {
-                const std::string name = extension.is_string() ? extension.get<std::string>() : "";
-                if (name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression")
-                    fail("its meshes are compressed (" + name + "), which illum does not read");
-                if (name == "KHR_texture_transform")
-                    continue;
-                warn("it requires the extension " + excerpt(name) +
-                     ", which illum does not read; drawn without it");
-            }
+        extensions(document, !upgraded.empty());
 
         m_access = {resolvedPath(fs::path(m_file).parent_path().empty()
                                      ? fs::path(".")
@@ -407,6 +396,34 @@ private:
             warn("tinygltf: " + excerpt(firstLine(warning), 200));
         for (const tinygltf::Buffer& buffer : m_gltf.buffers)
             m_buffersBytes += buffer.data.size();
+    }
+
+    // The extensions illum reads: of a glTF 1.0 file, KHR_materials_common (which its upgrade
+    // to 2.0 reads).
+    static bool readsExtension(const std::string& name, bool gltf1) {
+        return name == "KHR_texture_transform" || name == "KHR_materials_emissive_strength" ||
+               (gltf1 && name == "KHR_materials_common");
+    }
+
+    // An extension the file uses or requires and illum does not read: without a geometry one
+    // (compressed meshes) that it requires there is nothing to draw; without another, the look
+    // is not the author's: a warning, once for each.
+    void extensions(const nlohmann::json& document, bool gltf1) {
+        std::set<std::string> told;
+        for (const char* list : {"extensionsRequired", "extensionsUsed"}) {
+            if (!document.contains(list) || !document[list].is_array())
+                continue;
+            const bool required = std::string_view(list) == "extensionsRequired";
+            for (const nlohmann::json& extension : document[list]) {
+                const std::string name = extension.is_string() ? extension.get<std::string>() : "";
+                if (required &&
+                    (name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression"))
+                    fail("its meshes are compressed (" + name + "), which illum does not read");
+                if (!readsExtension(name, gltf1) && told.insert(name).second)
+                    warn((required ? "it requires the extension " : "it uses the extension ") +
+                         excerpt(name) + ", which illum does not read; drawn without it");
+            }
+        }
     }
 
     static std::string firstLine(const std::string& text) {
@@ -540,6 +557,11 @@ private:
                                                    float(material.emissiveFactor[1]),
                                                    float(material.emissiveFactor[2])),
                                          0.0f, 1.0f);
+            // KHR_materials_emissive_strength: the emission's factor, beyond 1 (its schema
+            // checked as glTF's is).
+            if (const auto found = material.extensions.find("KHR_materials_emissive_strength");
+                found != material.extensions.end() && found->second.Has("emissiveStrength"))
+                in.emissive *= float(found->second.Get("emissiveStrength").GetNumberAsDouble());
             Material m = lectureMaterial(in);
             m.name = material.name.empty()
                          ? "materials[" + std::to_string(m_model.materials.size()) + "]"

@@ -5,6 +5,8 @@
 #include <climits>
 #include <functional>
 
+#include "core/limits.h"
+
 namespace illum {
 
 namespace {
@@ -115,6 +117,11 @@ void material(JsonValue& m) {
     member(m, "emissiveFactor", numbers(3, 0, 1));
     member(m, "alphaMode", string); // the loader names the three it may be
     member(m, "alphaCutoff", number(0));
+    member(m, "doubleSided", boolean);
+    member(m, "extensions", [](JsonValue& extensions) {
+        member(extensions, "KHR_materials_emissive_strength",
+               [](JsonValue& e) { member(e, "emissiveStrength", number(0, kBrightest)); });
+    });
 }
 
 void primitive(JsonValue& p) {
