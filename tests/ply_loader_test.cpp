@@ -229,6 +229,34 @@ TEST(PlyLoader, TextureCoordinatesByEachOfTheirNames) {
     EXPECT_TRUE(none.meshes.at(0).uvs.empty());
 }
 
+// MeshLab's texture coordinates: a face's "texcoord" list, u and v for each corner. A vertex
+// whose corners' coordinates differ (the square's corner 0, on the seam between its two
+// triangles) is copied for each; one whose corners agree (corner 2) stays one.
+TEST(PlyLoader, TextureCoordinatesPerFaceCornerCopyTheVerticesTheySplit) {
+    const std::vector<PlyElement> square = {
+        {"vertex",
+         {{"float", "x", ""}, {"float", "y", ""}, {"float", "z", ""}},
+         {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}},
+        {"face",
+         {{"int", "vertex_indices", "uchar"}, {"float", "texcoord", "uchar"}},
+         {{3, 0, 1, 2, 6, 0, 0, 1, 0, 1, 1}, {3, 0, 2, 3, 6, 0.5, 0, 1, 1, 0, 1}}}};
+    for (const char* format : {"ascii", "binary_little_endian"}) {
+        SCOPED_TRACE(format);
+        const ObjModel model = parsePly(plyFile(format, square), "m.ply");
+        ASSERT_EQ(model.meshes.size(), 1u);
+        const Mesh& m = model.meshes[0];
+        EXPECT_EQ(m.positions,
+                  (std::vector<Point3>{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {0, 1, 0}}));
+        EXPECT_EQ(m.uvs, (std::vector<TexCoord>{{0, 0}, {1, 0}, {1, 1}, {0.5f, 0}, {0, 1}}));
+        EXPECT_EQ(m.triangles, (std::vector<T>{{0, 1, 2}, {3, 2, 4}}));
+        EXPECT_EQ(m.normals.size(), 5u);
+    }
+    std::vector<PlyElement> shortList = square;
+    shortList[1].rows[1] = {3, 0, 2, 3, 4, 0.5, 0, 1, 1};
+    EXPECT_EQ(plyError(plyFile("ascii", shortList)),
+              "m.ply:17:1: face 1 has 4 texcoord values for its 3 corners (u and v for each)");
+}
+
 TEST(PlyLoader, BadFilesSayWhatAndWhere) {
     EXPECT_EQ(plyError(kTriangleHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
               "(loaded without an error)");

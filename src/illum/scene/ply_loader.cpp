@@ -64,9 +64,10 @@ enum class Role : std::uint8_t {
     Green,
     Blue,
     Alpha,
-    Indices
+    Indices,
+    FaceUvs // a face's list of u, v for each of its corners (MeshLab's "texcoord")
 };
-constexpr int kRoles = int(Role::Indices) + 1;
+constexpr int kRoles = int(Role::FaceUvs) + 1;
 
 struct Property {
     std::string name;
@@ -136,13 +137,20 @@ public:
         // Everything the second pass and the mesh hold, at their peak together: the file, per
         // vertex its position, normal, texture coordinate and the computed normal's sum, the
         // faces' corners and offsets, the triangles, and ear clipping's scratch for the largest
-        // face; and a colour per vertex where it has one.
+        // face; and a colour per vertex where it has one. Where the faces give texture
+        // coordinates: those, each triangle's corners among them, and a copy of each vertex for
+        // each corner at most (its position, normal, coordinate and colour, and a list link).
         const std::uint64_t vertices = m_vertex ? m_vertex->count : 0;
-        checkLoadMemory(
-            m_file,
-            m_bytes.size() + vertices * (12 + 12 + 8 + 24 + 12 + (m_hasColours ? 16 : 0)) +
-                m_corners * 4 + m_faces * (4 + 8) + m_triangles * 12 + m_largestFace * (12 + 64),
-            m_bytesBefore, m_limits, "about ");
+        const std::uint64_t faceUvBytes =
+            m_hasFaceUvs ? m_faceUvItems * 4 + m_faces * 4 + m_triangles * 12 + vertices * 4 +
+                               m_corners * (12 + 12 + 8 + 4 + (m_hasColours ? 16 : 0))
+                         : 0;
+        checkLoadMemory(m_file,
+                        m_bytes.size() +
+                            vertices * (12 + 12 + 8 + 24 + 12 + (m_hasColours ? 16 : 0)) +
+                            m_corners * 4 + m_faces * (4 + 8) + m_triangles * 12 +
+                            m_largestFace * (12 + 64) + faceUvBytes,
+                        m_bytesBefore, m_limits, "about ");
         m_mesh.positions.reserve(vertices);
         if (m_hasNormals)
             m_mesh.normals.reserve(vertices);
@@ -153,6 +161,10 @@ public:
         m_faceCorners.reserve(m_corners);
         m_faceSizes.reserve(m_faces);
         m_faceOffsets.reserve(m_faces);
+        if (m_hasFaceUvs) {
+            m_faceUvCounts.reserve(m_faces);
+            m_faceUvValues.reserve(m_faceUvItems);
+        }
         m_mesh.triangles.reserve(m_triangles);
         readData(true);
         buildMesh();
@@ -406,6 +418,11 @@ private:
         if (!typeInfo(list->type).integer)
             failAtText(list->at, "\"" + list->name + "\" must be a list of integers");
         list->role = Role::Indices;
+        // Texture coordinates per corner (MeshLab's way): u, v for each of the face's corners.
+        if (Property* uvs = e.find("texcoord"); uvs && uvs->countType) {
+            uvs->role = Role::FaceUvs;
+            m_hasFaceUvs = true;
+        }
     }
 
     // Before a row is read: the rows the header declares must fit in the data the file holds
@@ -550,6 +567,8 @@ private:
                                      " items is longer than the rest of the file");
                     if (p.role == Role::Indices)
                         face(items, at, keep);
+                    else if (p.role == Role::FaceUvs)
+                        faceUvs(items, keep);
                     else
                         for (std::uint64_t i = 0; i < items; ++i)
                             next(p.type, at);
@@ -665,25 +684,88 @@ private:
         }
     }
 
+    // A face's texture coordinates, u and v for each corner (v = 0 at the image's bottom, as
+    // MeshLab writes them), finite and within a float; kept in the second pass.
+    void faceUvs(std::uint64_t items, bool keep) {
+        if (!keep)
+            m_faceUvItems += items;
+        else
+            m_faceUvCounts.push_back(std::uint32_t(std::min<std::uint64_t>(items, UINT32_MAX)));
+        for (std::uint64_t i = 0; i < items; ++i) {
+            std::size_t at = 0;
+            const double value = next(m_property->type, at);
+            if (!std::isfinite(value) || std::abs(value) > double(FLT_MAX))
+                fail(at, what() + ": " + excerpt(std::to_string(value)) +
+                             " is not a finite number within a float");
+            if (keep)
+                m_faceUvValues.push_back(float(value));
+        }
+    }
+
+    // The corners' texture coordinates where the faces give them: each vertex is copied for
+    // every different coordinate its corners have (its position, normal and colour with it),
+    // the triangles renumbered onto the copies. `cornerOf` is each triangle corner's index
+    // among the faces' corners.
+    void unweldFaceUvs(const std::vector<std::array<std::uint32_t, 3>>& cornerOf) {
+        constexpr std::uint32_t kNoCopy = UINT32_MAX;
+        const Mesh welded = std::move(m_mesh);
+        m_mesh = Mesh{};
+        m_mesh.triangles.resize(welded.triangles.size());
+        // Each vertex's copies, a list through nextCopy.
+        std::vector<std::uint32_t> firstCopy(welded.positions.size(), kNoCopy), nextCopy;
+        for (std::size_t t = 0; t < welded.triangles.size(); ++t)
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t v = welded.triangles[t][k];
+                const float* value = m_faceUvValues.data() + 2 * std::size_t(cornerOf[t][k]);
+                const TexCoord uv(value[0], value[1]);
+                std::uint32_t copy = firstCopy[v];
+                while (copy != kNoCopy && m_mesh.uvs[copy] != uv)
+                    copy = nextCopy[copy];
+                if (copy == kNoCopy) {
+                    copy = std::uint32_t(m_mesh.positions.size());
+                    m_mesh.positions.push_back(welded.positions[v]);
+                    m_mesh.normals.push_back(welded.normals[v]);
+                    if (!welded.colours.empty())
+                        m_mesh.colours.push_back(welded.colours[v]);
+                    m_mesh.uvs.push_back(uv);
+                    nextCopy.push_back(firstCopy[v]);
+                    firstCopy[v] = copy;
+                }
+                m_mesh.triangles[t][k] = copy;
+            }
+    }
+
     // The faces into triangles (a triangle as written, a polygon by ear clipping), and the
     // normals: the file's where it gives them, else computed from the faces around each vertex.
     void buildMesh() {
         FaceSplitter splitter;
         std::vector<Point3> polygon;
         std::vector<std::array<std::uint32_t, 3>> triangles;
+        std::vector<std::array<std::uint32_t, 3>> cornerOf; // where the faces give coordinates
+        if (m_hasFaceUvs)
+            cornerOf.reserve(m_triangles);
         std::size_t first = 0;
         for (std::size_t f = 0; f < m_faceSizes.size(); ++f) {
             const std::uint32_t* corners = m_faceCorners.data() + first;
             const std::uint32_t size = m_faceSizes[f];
-            first += size;
+            if (m_hasFaceUvs && m_faceUvCounts[f] != 2 * std::uint64_t(size))
+                fail(m_faceOffsets[f], "face " + std::to_string(f) + " has " +
+                                           std::to_string(m_faceUvCounts[f]) +
+                                           " texcoord values for its " + std::to_string(size) +
+                                           " corners (u and v for each)");
             polygon.clear();
             for (std::uint32_t c = 0; c < size; ++c)
                 polygon.push_back(m_mesh.positions[corners[c]]);
             triangles.clear();
             if (!splitter.split(polygon, triangles, m_faceOffsets[f]))
                 fail(m_faceOffsets[f], FaceSplitter::tooIntricate(size));
-            for (const auto& t : triangles)
+            for (const auto& t : triangles) {
                 m_mesh.triangles.push_back({corners[t[0]], corners[t[1]], corners[t[2]]});
+                if (m_hasFaceUvs)
+                    cornerOf.push_back({std::uint32_t(first + t[0]), std::uint32_t(first + t[1]),
+                                        std::uint32_t(first + t[2])});
+            }
+            first += size;
         }
         for (const FaceSplitter::Warning& warning : splitter.warnings())
             warn(warning.place, true, warning.message);
@@ -701,6 +783,9 @@ private:
             return;
         }
         m_mesh.normals = givenOrComputedNormals(m_mesh.positions, m_mesh.triangles, m_mesh.normals);
+        if (m_hasFaceUvs)
+            unweldFaceUvs(cornerOf);
+        m_faceUvValues = {};
         m_mesh.material = -1;
         m_model.meshes.push_back(std::move(m_mesh));
     }
@@ -716,6 +801,7 @@ private:
     const Element* m_vertex = nullptr;
     const Element* m_face = nullptr;
     bool m_hasNormals = false, m_hasUvs = false, m_hasColours = false, m_hasAlpha = false;
+    bool m_hasFaceUvs = false; // the face element's "texcoord" list
 
     // Where the reading is.
     std::size_t m_at = 0;
@@ -726,10 +812,13 @@ private:
 
     // The first pass's counts.
     std::uint64_t m_faces = 0, m_corners = 0, m_triangles = 0, m_largestFace = 0;
+    std::uint64_t m_faceUvItems = 0; // the faces' texcoord values
 
     // The second pass's faces, split once every vertex is known.
     std::vector<std::uint32_t> m_faceCorners, m_faceSizes;
     std::vector<std::size_t> m_faceOffsets;
+    std::vector<std::uint32_t> m_faceUvCounts; // each face's texcoord values
+    std::vector<float> m_faceUvValues;         // u, v for each corner, face after face
     Mesh m_mesh;
     ObjModel m_model;
 };
