@@ -261,7 +261,6 @@ TEST(Triangulate, DuplicateCornersAndSpikesAddNothing) {
 TEST(Triangulate, PolygonWithoutAreaGivesNoTriangles) {
     const Polygon2 rows[] = {
         {{0, 0}, {1, 0}, {2, 0}, {3, 0}}, // every corner on one line
-        {{0, 0}, {1, 1}, {1, 0}, {0, 1}}, // a bow tie: its two lobes cancel
         {{1, 1}, {1, 1}, {1, 1}, {1, 1}}, // one point four times
     };
     for (const Polygon2& polygon : rows) {
@@ -270,6 +269,16 @@ TEST(Triangulate, PolygonWithoutAreaGivesNoTriangles) {
                   PolygonKind::NoArea);
         EXPECT_TRUE(triangles.empty());
     }
+}
+
+// A symmetric bow tie's lobes cancel (Newell's normal is zero), yet it has area: it is split all
+// the same, the fan from corner 0, each triangle wound as its corners are, one lobe in each.
+TEST(Triangulate, ABowTieWhoseLobesCancelIsSplitAllTheSame) {
+    const Polygon2 bowTie = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
+    Triangles triangles;
+    EXPECT_EQ(PolygonTriangulator().triangulate(inPlaneZ(bowTie), triangles).kind,
+              PolygonKind::Crossed);
+    EXPECT_EQ(triangles, (Triangles{{0, 1, 2}, {0, 2, 3}}));
 }
 
 TEST(Triangulate, CrossedPolygonsEndWithValidTriangles) {

@@ -42,10 +42,8 @@ PolygonTriangulator::triangulate(std::span<const Point3> corners,
     // copied, not rounded: an axis-aligned face stays exact, collinear corners stay collinear.
     const glm::dvec3 size = glm::abs(normal);
     const int axis = size.x >= size.y && size.x >= size.z ? 0 : size.y >= size.z ? 1 : 2;
-    if (!(size[axis] > 0)) {
-        result.kind = PolygonKind::NoArea;
-        return result;
-    }
+    if (!(size[axis] > 0))
+        return cancellingLobes(corners, out);
     int u = (axis + 1) % 3, v = (axis + 2) % 3;
     if (normal[axis] < 0) // so that the polygon turns counter-clockwise in (u, v)
         std::swap(u, v);
@@ -125,6 +123,26 @@ PolygonTriangulator::triangulate(std::span<const Point3> corners,
             out.push_back({m_prev[i], i, m_next[i]});
         else if (turn < 0) // a last triangle wound the other way: a lobe of a crossed polygon
             result.kind = PolygonKind::Crossed;
+    }
+    return result;
+}
+
+// A polygon whose Newell normal is zero: every corner on one line (no area), or lobes whose
+// areas cancel (a symmetric bow tie), which cross: the fan from corner 0, each triangle with an
+// area wound as its corners are, so that every lobe is covered, once or more.
+PolygonTriangulation
+PolygonTriangulator::cancellingLobes(std::span<const Point3> corners,
+                                     std::vector<std::array<std::uint32_t, 3>>& out) {
+    PolygonTriangulation result;
+    result.kind = PolygonKind::NoArea;
+    const glm::dvec3 origin(corners[0]);
+    for (std::uint32_t i = 1; i + 1 < corners.size(); ++i) {
+        const glm::dvec3 a = glm::dvec3(corners[i]) - origin;
+        const glm::dvec3 b = glm::dvec3(corners[i + 1]) - origin;
+        if (glm::cross(a, b) != glm::dvec3(0)) {
+            out.push_back({0, i, i + 1});
+            result.kind = PolygonKind::Crossed;
+        }
     }
     return result;
 }

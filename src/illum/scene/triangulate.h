@@ -16,8 +16,9 @@ namespace illum {
 /// What triangulating one polygon found.
 enum class PolygonKind {
     Simple,      // every triangle an ear: they tile the polygon exactly, none outside, no overlap
-    NoArea,      // Newell's normal is zero (every corner on one line, or lobes that cancel)
-    Crossed,     // no ear was left before the end: edges cross or touch; cut all the same
+    NoArea,      // every corner on one line
+    Crossed,     // edges cross or touch (no ear was left before the end, or lobes that cancel
+                 // leave Newell's normal zero: then the fan from corner 0); cut all the same
     TooIntricate // the test budget ran out; `out` holds only the triangles cut so far
 };
 
@@ -40,6 +41,8 @@ public:
                                      std::uint64_t maxTests = UINT64_MAX);
 
 private:
+    static PolygonTriangulation cancellingLobes(std::span<const Point3> corners,
+                                                std::vector<std::array<std::uint32_t, 3>>& out);
     bool isEar(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint64_t& tests);
     void unlink(std::uint32_t i);
     void listReflexCorners();
