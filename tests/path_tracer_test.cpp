@@ -290,6 +290,37 @@ TEST(PathTracer, NonFiniteSamplesAreLeftOutAndCounted) {
     EXPECT_TRUE(said);
 }
 
+// A material that reflects more than arrives is named once, with the model file it comes
+// from: two files each with a material "m", one of them drawn twice, give two warnings; the
+// scene's own material none of a file.
+TEST(PathTracer, AMaterialThatMakesEnergyIsNamedOnceWithItsFile) {
+    test::TempDir dir;
+    const std::string triangle = "mtllib m.mtl\nusemtl m\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    for (const char* folder : {"a", "b"}) {
+        std::filesystem::create_directory(dir / folder);
+        dir.write(std::string(folder) + "/m.obj", triangle);
+        dir.write(std::string(folder) + "/m.mtl", "newmtl m\nKd 1 1 1\nKs 1 1 1\n");
+    }
+    const SceneFile file = test::sceneFileFromJson(R"({
+      "image": {"width": 2, "height": 2},
+      "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+      "render": {"gi": "path", "samples": 1, "max_depth": 1},
+      "materials": {"s": {"kd": 1, "ks": 1}},
+      "lights": [{"type": "point", "position": [0, 0, 3]}],
+      "objects": [{"mesh": "a/m.obj"}, {"mesh": "a/m.obj"}, {"mesh": "b/m.obj"},
+                  {"plane": {"size": 1}, "material": "s"}]})",
+                                                   dir.path().string());
+    Stats stats;
+    renderLight(file.scene, file.options, stats);
+    std::vector<std::string> said;
+    for (const std::string& w : stats.warnings)
+        if (w.find("exceed 1") != std::string::npos)
+            said.push_back(w.substr(0, w.find(':')));
+    EXPECT_EQ(said, (std::vector<std::string>{"material \"s\"",
+                                              "material \"m\" of " + (dir / "a/m.obj").string(),
+                                              "material \"m\" of " + (dir / "b/m.obj").string()}));
+}
+
 // --time-limit stops at a whole number of samples per pixel, and the image is the one asked for
 // with that many: here the limit is past after the first, which is always taken.
 TEST(PathTracer, TimeLimitStopsAtAWholeSamplePerPixelAndSaysSo) {

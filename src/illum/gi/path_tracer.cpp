@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include "core/colour.h"
+#include "core/error.h"
 #include "core/parallel.h"
 #include "gi/brdf.h"
 #include "gi/emitters.h"
@@ -343,12 +345,19 @@ void warn(const Scene& scene, const RenderOptions& options, Stats& stats) {
                 "ambient term stands for");
             break;
         }
-    for (const Material& m : scene.materials)
-        if (makesEnergy(m))
+    // Once for each material by its name and the file it comes from (three copies of one model
+    // file, each with its own materials, say it once).
+    std::set<std::string> told;
+    for (const Material& m : scene.materials) {
+        const std::string material =
+            "material \"" + m.name + "\"" +
+            (m.origin.empty() ? "" : " of " + excerpt(m.origin, kQuotedPath));
+        if (makesEnergy(m) && told.insert(material).second)
             stats.warnings.push_back(
-                "material \"" + m.name +
-                "\": kd Od + ks + translucency + reflectivity + transparency exceed 1, so the "
+                material +
+                ": kd Od + ks + translucency + reflectivity + transparency exceed 1, so the "
                 "path tracer scales them down together to reflect no more light than arrives");
+    }
 }
 
 } // namespace

@@ -83,6 +83,7 @@ struct CutOutRule {
 /// ka, kd, ks are per channel; colour (Od) tints ambient and diffuse, never specular.
 struct Material {
     std::string name;
+    std::string origin;                    // the model file it comes from; "" for the scene's
     Colour colour{1.0f};                   // Od
     Colour ka{0.2f};                       // ambient reflectance
     Colour kd{0.8f};                       // diffuse reflectance

@@ -706,8 +706,10 @@ private:
         // that names its own material does not).
         if (!material && shared.firstMaterial < 0 && !shared.model.materials.empty()) {
             shared.firstMaterial = int(m_scene.materials.size());
-            for (const Material& m : shared.model.materials)
+            for (Material& m : shared.model.materials) {
+                m.origin = path.string();
                 m_scene.materials.push_back(m);
+            }
         }
         const int first = shared.firstMaterial;
         std::vector<Mesh> meshes;
