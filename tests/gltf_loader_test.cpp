@@ -339,6 +339,20 @@ TEST(GltfLoader, ValuesTheSchemaForbidsAreErrorsAtTheirPlace) {
         {R"({"pbrMetallicRoughness": {)", R"({"pbrMetallicRoughness": ["not an object"], "x": {)",
          R"(["not an object"])", "expected an object, found an array",
          "materials[0].pbrMetallicRoughness"},
+        // A node's matrix or its translation, rotation and scale: tinygltf keeps the matrix.
+        {R"([{"mesh": 0}])",
+         R"([{"mesh": 0, "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1],
+              "translation": [5, 0, 0]}])",
+         "[5, 0, 0]",
+         "a node with a matrix has no translation (glTF 2.0, 3.5.3: a matrix, or translation, "
+         "rotation and scale)",
+         "nodes[0].translation"},
+        {R"("metallicFactor": 0,)",
+         R"("baseColorTexture": {"index": 0,
+             "extensions": {"KHR_texture_transform": {"offset": [0, 0, 0]}}}, "metallicFactor": 0,)",
+         "[0, 0, 0]", "expected an array of 2 numbers, found an array of 3",
+         "materials[0].pbrMetallicRoughness.baseColorTexture.extensions.KHR_texture_transform."
+         "offset"},
     };
     for (const Row& row : rows) {
         std::string json = Gltf{}.json();
@@ -517,20 +531,14 @@ TEST(GltfLoader, ATextureTransformTurnsFlipsAndMirrorsTheImage) {
         test::expectNear(image.at(16, 49), c.bottomLeft);
         test::expectNear(image.at(49, 49), c.bottomRight);
     }
-    std::string bad = test::gltfSquare(R"({"emissiveTexture": {"index": 0,
-        "extensions": {"KHR_texture_transform": {"offset": [0, "1"]}}}})",
-                                       "four.png");
-    const std::string path = (dir / "bad.gltf").string();
-    EXPECT_EQ(gltfError(bad, path),
-              path + ": materials[0].emissiveTexture.extensions.KHR_texture_transform.offset "
-                     "must be numbers within -10^6 .. 10^6");
 }
 
 TEST(GltfLoader, AnImageThatCannotBeDrawnIsAnError) {
     test::TempDir dir;
     const std::string path = (dir / "square.gltf").string();
     EXPECT_EQ(gltfError(texturedSquare("missing.png"), path),
-              path + ": images[0]: the image file missing.png cannot be read");
+              path + ": images[0]: the image file missing.png cannot be read (cannot open: No "
+                     "such file or directory)");
     EXPECT_EQ(gltfError(texturedSquare("data:image/png;base64," + base64("not a PNG")), path),
               path + ": materials[0].pbrMetallicRoughness.baseColorTexture: texture images[0]: "
                      "not a PNG or JPEG file");

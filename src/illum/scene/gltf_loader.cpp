@@ -509,6 +509,19 @@ private:
                       1 - offset.y - scale.y * std::cos(rotation)};
     }
 
+    // Why tinygltf found no bytes for the image file `uri` (it only asks whether a file exists):
+    // " (cannot open: No such file or directory)", the reader's own words.
+    std::string whyUnread(const std::string& uri) const {
+        if (uri.rfind("data:", 0) == 0)
+            return "";
+        try {
+            readInputFile(resolved(uri, m_access).string(), m_limits.maxFileBytes);
+        } catch (const InputError& e) {
+            return " (" + e.message() + ")";
+        }
+        return "";
+    }
+
     // An image's bytes: an image file's or data URI's as tinygltf read them, or a buffer view's,
     // the view checked against its buffer.
     std::string imageBytes(int index, const std::string& image) {
@@ -518,9 +531,9 @@ private:
                 !m_imageBytes[std::size_t(index)].empty())
                 return m_imageBytes[std::size_t(index)];
             fail(image + ": " +
-                 (m_access.refused.empty()
-                      ? "the image file " + excerpt(img.uri, kQuotedPath) + " cannot be read"
-                      : m_access.refused));
+                 (m_access.refused.empty() ? "the image file " + excerpt(img.uri, kQuotedPath) +
+                                                 " cannot be read" + whyUnread(img.uri)
+                                           : m_access.refused));
         }
         if (std::size_t(img.bufferView) >= m_gltf.bufferViews.size())
             fail(image + ": buffer view " + std::to_string(img.bufferView) + " does not exist");

@@ -96,7 +96,12 @@ void textureInfo(JsonValue& info) {
     member(info, "texCoord", integer(0, INT_MAX));
     member(info, "extensions", [](JsonValue& extensions) {
         // An object (keys() says so where it is not); the loader checks its numbers.
-        member(extensions, "KHR_texture_transform", [](JsonValue& t) { t.keys(); });
+        member(extensions, "KHR_texture_transform", [](JsonValue& t) {
+            member(t, "offset", numbers(2, -1e6, 1e6));
+            member(t, "rotation", number(-1e6, 1e6));
+            member(t, "scale", numbers(2, -1e6, 1e6));
+            member(t, "texCoord", integer(0, INT_MAX));
+        });
     });
 }
 
@@ -184,6 +189,12 @@ void node(JsonValue& n) {
     member(n, "rotation", numbers(4, -1, 1));
     member(n, "scale", numbers(3));
     member(n, "translation", numbers(3));
+    // A matrix or a translation, rotation and scale, never both (glTF 2.0, 3.5.3).
+    if (n.has("matrix"))
+        for (const char* key : {"translation", "rotation", "scale"})
+            if (n.has(key))
+                n[key].fail("a node with a matrix has no " + std::string(key) +
+                            " (glTF 2.0, 3.5.3: a matrix, or translation, rotation and scale)");
 }
 
 } // namespace
