@@ -255,6 +255,33 @@ TEST(Radiosity, DirectionalLightIrradianceIsIpCosTheta) {
     }
 }
 
+// A square cut out in a 2 x 2 checker (half of it holes) over a floor, lit from straight above:
+// the square receives the light of its solid half only (its holes receive nothing), and the
+// floor all of it but the solid half's shadow.
+TEST(Radiosity, ACutOutsHolesReceiveNoLightAndLetItThrough) {
+    const Scene scene = test::sceneFromJson(R"({
+      "camera": {"eye": [0, 5, 0], "target": [0, 0, 0], "up": [0, 0, -1]},
+      "textures": {"holes": {"checker": {"colors": [[1, 1, 1], [0, 0, 0]], "squares": 2},
+                             "filter": "nearest"}},
+      "materials": {"cut": {"kd": 0.5, "alpha_map": "holes"}, "floor": {"kd": 0.5}},
+      "lights": [{"type": "directional", "direction": [0, -1, 0]}],
+      "objects": [{"plane": {"size": 2}, "translate": [0, 1, 0], "material": "cut"},
+                  {"plane": {"size": 8}, "material": "floor"}]})");
+    const Patches p = makePatches(scene, 1);
+    RadiositySettings settings;
+    settings.hemicubeSide = 32;
+    settings.maxIterations = 1; // the lights' light is in before any patch shoots
+    const RadiositySolution s = solveRadiosity(p, settings);
+    auto received = [&](std::size_t mesh) {
+        double sum = 0;
+        for (std::uint32_t i = p.firstPatch[mesh]; i < p.endOf(mesh); ++i)
+            sum += double(p.area[i]) * s.arriving[i].g;
+        return sum;
+    };
+    EXPECT_NEAR(received(0), 2, 0.04);      // half of the square's 4
+    EXPECT_NEAR(received(1), 64 - 2, 0.04); // the floor's 64 less the solid half's shadow
+}
+
 // Patches far smaller than the scene (a 0.2-wide square cut into 0.05 patches, and a speck 100
 // away) each get their own light: a view of the whole scene had pixels larger than them, and
 // most got none.

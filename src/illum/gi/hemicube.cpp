@@ -20,21 +20,18 @@ namespace {
 constexpr int kTile = 64;
 
 // What one view of the patches shows: per pixel, row-major, the patch whose front is nearest
-// (kNoPatch: nothing, or a back face) and its depth key (1/w; NDC z for an orthographic view).
+// (kNoPatch: nothing, or a back face).
 struct ItemBuffer {
     Viewport viewport;
     std::vector<std::uint32_t> patch;
-    std::vector<float> depth;
 };
 
 // The z-buffer's item buffer of the patches through clipFromWorld: the rasteriser's own stages,
 // one sample per pixel at its centre, each tile on its own thread.
 ItemBuffer drawPatches(const Patches& patches, const CutOuts* cutOuts, const Matrix4& clipFromWorld,
                        const DepthPlanes& planes, Viewport viewport, int threads) {
-    ItemBuffer out{
-        viewport,
-        std::vector<std::uint32_t>(std::size_t(viewport.width) * viewport.height, kNoPatch),
-        std::vector<float>(std::size_t(viewport.width) * viewport.height, 0.0f)};
+    ItemBuffer out{viewport, std::vector<std::uint32_t>(
+                                 std::size_t(viewport.width) * viewport.height, kNoPatch)};
     const TileGrid grid(viewport, kTile);
     Stats ignored;
     const auto clip = transformVertices(patches.scene, clipFromWorld, threads);
@@ -55,7 +52,6 @@ ItemBuffer drawPatches(const Patches& patches, const CutOuts* cutOuts, const Mat
                     continue;
                 const std::size_t pixel = std::size_t(y) * viewport.width + x;
                 out.patch[pixel] = patches.of(t.mesh, t.triangle);
-                out.depth[pixel] = s.depth;
             }
     });
     return out;

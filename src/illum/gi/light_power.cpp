@@ -57,8 +57,8 @@ Arrival arrivalAt(const Light& light, Point3 x, Normal3 normal, float offset) {
 
 } // namespace
 
-void lightPower(const Patches& patches, const Bvh& bvh, const Light& light, int threads,
-                std::vector<Colour>& power) {
+void lightPower(const Patches& patches, const Bvh& bvh, const CutOuts& cutOuts, const Light& light,
+                int threads, std::vector<Colour>& power) {
     if (light.type != LightType::Point && light.type != LightType::Spot &&
         light.type != LightType::Directional)
         return;
@@ -71,10 +71,14 @@ void lightPower(const Patches& patches, const Bvh& bvh, const Light& light, int 
             std::size_t(std::upper_bound(patches.firstPatch.begin(), patches.firstPatch.end(), j) -
                         patches.firstPatch.begin() - 1);
         const Mesh& mesh = patches.scene.meshes[m];
-        const auto& c = mesh.triangles[j - patches.firstPatch[m]];
+        const std::uint32_t triangle = j - patches.firstPatch[m];
+        const auto& c = mesh.triangles[triangle];
+        const bool cut = cutOuts.cutsOut(std::int32_t(m));
         const Point3 a = mesh.positions[c[0]], b = mesh.positions[c[1]], d = mesh.positions[c[2]];
         Colour sum(0);
         for (const glm::vec3& w : points) {
+            if (cut && cutOuts.hole(std::int32_t(m), triangle, w))
+                continue; // a hole receives nothing; the light goes on through it
             const Arrival in =
                 arrivalAt(light, w[0] * a + w[1] * b + w[2] * d, patches.normal[j], offsets[m]);
             if (in.irradiance != Colour(0) && !bvh.occluded(in.ray, 0, in.tMax))

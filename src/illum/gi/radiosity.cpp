@@ -27,8 +27,8 @@ int threadsOf(int threads) {
     return threads > 0 ? threads : defaultThreadCount();
 }
 
-// The item buffers' resolution where the settings leave it to the patch count: a patch covers
-// some hundreds of pixels of a light's cube and some tens of a hemicube.
+// A hemicube's resolution where the settings leave it to the patch count: a patch covers some
+// tens of its pixels.
 int resolution(int given, std::size_t patches, float perRoot, int least, int most) {
     if (given > 0)
         return given;
@@ -52,7 +52,7 @@ std::vector<Colour> receivedFromLights(const Patches& patches, const CutOuts& cu
     for (const Light& light : patches.scene.lights) {
         if (light.type != LightType::Area) {
             if (bvh)
-                lightPower(patches, *bvh, light, threads, power);
+                lightPower(patches, *bvh, cutOuts, light, threads, power);
             continue;
         }
         // Each point of the light shoots a share of its power, pi L A / samples, through a
