@@ -41,11 +41,11 @@ struct BvhLayout {
 
 class Bvh {
 public:
-    /// Builds over every triangle of every mesh (Wald 2007 binned SAH, 16 bins on each axis,
-    /// leaves in packs of four), then collapses the binary tree into 4- or 8-wide nodes, cut where
-    /// their summed area is least (Ylitie, Karras & Laine 2017); subtrees below the top levels are
-    /// built on `threads` threads, the same tree for any count. `scene` must outlive it (its alpha
-    /// maps are read at each query).
+    /// Builds over every triangle of every mesh (Wald 2007 binned SAH, 16 bins, leaves in packs
+    /// of four), then collapses the binary tree into 4- or 8-wide nodes, cut where their summed
+    /// area is least (Ylitie, Karras & Laine 2017); subtrees below the top levels are built on
+    /// `threads` threads, the same tree for any count. `scene` must outlive it (its alpha maps
+    /// are read at each query).
     explicit Bvh(const Scene& scene, int threads = 1, BvhLayout layout = {});
 
     /// The nearest hit with t in (tMin, tMax); a cut-out's holes (scene/cut_out.h) are not hit.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <experimental/simd>
 #include <limits>
 
 #include "core/bounds.h"
@@ -40,125 +39,8 @@ struct Subtree {
     std::uint32_t node, first, count;
 };
 
-namespace stdx = std::experimental;
-using Lanes = stdx::simd<float, stdx::simd_abi::deduce_t<float, 4>>;
-
-// A box as two rows of four lanes, x, y, z and one unused, so that growing it is one min and one
-// max (Bounds grows a coordinate at a time).
-struct LaneBox {
-    Lanes lo = 1e30f, hi = -1e30f;
-    [[gnu::always_inline]] void grow(const Lanes& l, const Lanes& h) {
-        lo = stdx::min(lo, l);
-        hi = stdx::max(hi, h);
-    }
-    [[gnu::always_inline]] void grow(const LaneBox& b) { grow(b.lo, b.hi); }
-    // Bounds::area()'s equation.
-    [[gnu::always_inline]] float area() const {
-        const Lanes d = stdx::max(hi - lo, Lanes(0));
-        return 2 * (d[0] * d[1] + d[1] * d[2] + d[2] * d[0]);
-    }
-};
-
-// A reference's box as lanes: lo from its own x, y, z and hi's x; hi from hi's x, y, z and the
-// centroid's x (Reference lays them out one after the other); the fourth lanes are never read.
-LaneBox laneBoxOf(const Reference& r) {
-    return {Lanes(&r.box.lo.x, stdx::element_aligned), Lanes(&r.box.hi.x, stdx::element_aligned)};
-}
-
-// The references of a range in kBins bins along each axis by their centroids: each bin's box and
-// count.
-struct Bins {
-    std::array<std::array<LaneBox, kBins>, 3> box;
-    std::array<std::array<std::uint32_t, kBins>, 3> count{};
-};
-
-// Where a centroid falls: bin = floor((c - lo) x scale) along each axis, kBins - 1 at most.
-struct Binning {
-    Point3 lo;
-    Vector3 scale; // kBins / the centroids' extent; 0 along an axis where it is 0
-    int binOf(const Reference& r, int axis) const {
-        return std::min(kBins - 1, int((r.centroid[axis] - lo[axis]) * scale[axis]));
-    }
-};
-
-// Adds `r` to the bins its centroid falls in, one along each axis.
-[[gnu::always_inline]] inline void binInto(Bins& bins, const Reference& r, const Binning& binning) {
-    const LaneBox box = laneBoxOf(r);
-    for (int axis = 0; axis < 3; ++axis) {
-        const int bin = binning.binOf(r, axis);
-        ++bins.count[axis][bin];
-        bins.box[axis][bin].grow(box);
-    }
-}
-
-// refs[first, first + count) in bins along each axis. From 64 references on, two sets of bins,
-// for even and odd references, merged after: neighbouring references mostly fall in the same bin,
-// and one set would make each grow wait on the last one's store; below, the second set's
-// clearing and merging would cost more than that wait.
-Bins binReferences(const LargeVector<Reference>& refs, std::uint32_t first, std::uint32_t count,
-                   const Binning& binning) {
-    const std::uint32_t end = first + count;
-    Bins bins;
-    if (count < 64) {
-        for (std::uint32_t i = first; i < end; ++i)
-            binInto(bins, refs[i], binning);
-        return bins;
-    }
-    Bins odd;
-    std::uint32_t i = first;
-    for (; i + 1 < end; i += 2) {
-        binInto(bins, refs[i], binning);
-        binInto(odd, refs[i + 1], binning);
-    }
-    if (i < end)
-        binInto(bins, refs[i], binning);
-    for (int axis = 0; axis < 3; ++axis)
-        for (int b = 0; b < kBins; ++b) {
-            bins.box[axis][b].grow(odd.box[axis][b]);
-            bins.count[axis][b] += odd.count[axis][b];
-        }
-    return bins;
-}
-
-// The cheapest plane between bins: its axis, the first bin on its right (-1: none) and its cost,
-// area(left) packs(left) + area(right) packs(right), a pack being the four triangles a leaf tests
-// at once. Axes along which the centroids do not spread are not split.
-struct Plane {
-    int axis = 0, bin = -1;
-    float cost = 1e30f;
-};
-
-float packsOf(std::uint32_t triangles) {
-    return float((triangles + 3) / 4);
-}
-
-Plane cheapestPlane(const Bins& bins, const Vector3& extent) {
-    Plane best;
-    for (int axis = 0; axis < 3; ++axis) {
-        if (!(extent[axis] > 0))
-            continue;
-        std::array<float, kBins - 1> leftCost{};
-        LaneBox left, right;
-        std::uint32_t n = 0;
-        for (int b = 0; b < kBins - 1; ++b) {
-            left.grow(bins.box[axis][b]);
-            n += bins.count[axis][b];
-            leftCost[b] = left.area() * packsOf(n);
-        }
-        n = 0;
-        for (int b = kBins - 1; b > 0; --b) {
-            right.grow(bins.box[axis][b]);
-            n += bins.count[axis][b];
-            const float cost = leftCost[b - 1] + right.area() * packsOf(n);
-            if (cost < best.cost)
-                best = {axis, b, cost};
-        }
-    }
-    return best;
-}
-
 // Binned SAH (Wald 2007) over refs[first, first + count): partitions the range at the cheapest
-// of the kBins - 1 planes along each axis, binned by centroid, and answers where the right half
+// of the kBins - 1 planes along its centroids' longest axis and answers where the right half
 // starts, or 0 where the range stays a leaf. `bounds` gets the range's box, padded by a hair so
 // that rays grazing a box face, where 0 * inf is NaN, stay inside it.
 std::uint32_t split(LargeVector<Reference>& refs, std::uint32_t first, std::uint32_t count,
@@ -174,25 +56,52 @@ std::uint32_t split(LargeVector<Reference>& refs, std::uint32_t first, std::uint
         return 0;
 
     const Vector3 extent = centroidBounds.hi - centroidBounds.lo;
+    const int axis =
+        extent.x > extent.y ? (extent.x > extent.z ? 0 : 2) : (extent.y > extent.z ? 1 : 2);
     const std::uint32_t median = first + count / 2;
     // Near the depth limit, halves: then no leaf there holds more than 2^32 / 2^kHalvings
     // triangles, however lopsided the splits above it were.
-    if (!(extent.x > 0 || extent.y > 0 || extent.z > 0) || depth >= kMaxDepth - kHalvings)
+    if (!(extent[axis] > 0) || depth >= kMaxDepth - kHalvings)
         return median;
-    Binning binning{centroidBounds.lo, Vector3(0)};
-    for (int axis = 0; axis < 3; ++axis)
-        if (extent[axis] > 0)
-            binning.scale[axis] = kBins / extent[axis];
-    const Plane plane = cheapestPlane(binReferences(refs, first, count, binning), extent);
+    // Cost of a split = area(left) packs(left) + area(right) packs(right), a pack being the
+    // four triangles a leaf tests at once.
+    auto packs = [](std::uint32_t n) { return float((n + 3) / 4); };
+    std::array<Bounds, kBins> binBounds;
+    std::array<std::uint32_t, kBins> binCount{};
+    const float lo = centroidBounds.lo[axis], scale = kBins / extent[axis];
+    auto binOf = [&](const Reference& r) {
+        return std::min(kBins - 1, int((r.centroid[axis] - lo) * scale));
+    };
+    for (std::uint32_t i = first; i < first + count; ++i) {
+        const int b = binOf(refs[i]);
+        ++binCount[b];
+        binBounds[b].grow(refs[i].box);
+    }
+    std::array<float, kBins - 1> leftCost{};
+    Bounds left, right;
+    std::uint32_t n = 0;
+    for (int b = 0; b < kBins - 1; ++b) {
+        left.grow(binBounds[b]);
+        n += binCount[b];
+        leftCost[b] = left.area() * packs(n);
+    }
+    float bestCost = 1e30f;
+    int bestSplit = -1;
+    n = 0;
+    for (int b = kBins - 1; b > 0; --b) {
+        right.grow(binBounds[b]);
+        n += binCount[b];
+        const float cost = leftCost[b - 1] + right.area() * packs(n);
+        if (cost < bestCost) {
+            bestCost = cost;
+            bestSplit = b;
+        }
+    }
     // Splitting costs one more box test; a leaf costs a pack test per pack.
-    if (plane.cost >= box.area() * packsOf(count) && count <= 4 * kLeafSize)
+    if (bestCost >= box.area() * packs(count) && count <= 4 * kLeafSize)
         return 0;
-    if (plane.bin < 0)
-        return median;
-    const auto middle =
-        std::partition(refs.begin() + first, refs.begin() + first + count, [&](const Reference& r) {
-            return binning.binOf(r, plane.axis) < plane.bin;
-        });
+    const auto middle = std::partition(refs.begin() + first, refs.begin() + first + count,
+                                       [&](const Reference& r) { return binOf(r) < bestSplit; });
     const auto i = std::uint32_t(middle - refs.begin());
     return i != first && i != first + count ? i : median;
 }

@@ -17,10 +17,10 @@ namespace illum {
 /// than one (docs/performance.md, stop 24).
 inline constexpr std::size_t kBvhParallelFrom = 32768;
 
-/// Wald 2007 binned SAH (16 bins on each axis, a leaf's cost counted in packs of four), then
-/// collapsed into W-wide nodes, W = 4 or 8 (Wald, Benthin & Boulos 2008), cut where the nodes'
-/// summed area is least (Ylitie, Karras & Laine 2017); subtrees below the top levels are built on
-/// `threads` threads from `parallelFrom` triangles up, the same tree for any count.
+/// Wald 2007 binned SAH (16 bins, a leaf's cost counted in packs of four), then collapsed into
+/// W-wide nodes, W = 4 or 8 (Wald, Benthin & Boulos 2008), cut where the nodes' summed area is
+/// least (Ylitie, Karras & Laine 2017); subtrees below the top levels are built on `threads`
+/// threads from `parallelFrom` triangles up, the same tree for any count.
 template <int W>
 BvhTree<W> buildBvh(const Scene& scene, int threads, std::size_t parallelFrom = kBvhParallelFrom);
 
