@@ -53,8 +53,9 @@ std::vector<std::uint32_t> subdivisions(const Mesh& mesh, float patchSize);
 std::uint64_t patchCount(const Scene& scene, float patchSize);
 
 /// At least the heap bytes of the patch meshes makePatches() would make, with a radiosity per
-/// vertex (as the solution is shown): every grid point of every triangle counted, shared or
-/// not, so at most 3 vertices a patch.
+/// vertex (as Gouraud shading shows the solution): every grid point of every triangle counted,
+/// shared or not. Flat shading's display unwelds them, 3 vertices a patch, which can be more;
+/// it is made after the form factors' rows (radiosityBytes, far larger) are freed.
 std::uint64_t patchMeshBytes(const Scene& scene, float patchSize);
 
 /// The patches of `scene`, each mesh cut by subdivisions(); a reflectance channel above 1 is
