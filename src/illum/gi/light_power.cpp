@@ -36,23 +36,18 @@ struct Arrival {
     float tMax;
 };
 
+// By light evaluation's incidence() (shade/lighting.h), the one the local model lights by.
 Arrival arrivalAt(const Light& light, Point3 x, Normal3 normal, float offset) {
-    const Point3 origin = x + offset * normal;
-    if (light.type == LightType::Directional) {
-        const Vector3 toLight = -light.direction;
-        const float cosine = glm::dot(normal, toLight);
-        return {cosine > 0 ? light.colour * cosine : Colour(0), Ray{origin, toLight}, 1e30f};
-    }
-    const Vector3 d = light.position - x;
-    const float distance = glm::length(d);
-    const Vector3 toLight = d / distance;
-    const float cosine = glm::dot(normal, toLight);
+    const std::optional<Incidence> in = incidence(light, x);
+    const float cosine = in ? glm::dot(normal, in->toLight) : 0.0f;
     if (!(cosine > 0))
-        return {Colour(0), Ray{origin, toLight}, 0};
-    const float spot = light.type == LightType::Spot ? spotFactor(light, -toLight) : 1.0f;
+        return {Colour(0), Ray{x, normal}, 0};
+    const Point3 origin = x + offset * normal;
+    const Colour irradiance = light.colour * (in->falloff * cosine);
+    if (std::isinf(in->distance))
+        return {irradiance, Ray{origin, in->toLight}, 1e30f};
     // The segment to the light, t in (0, 1), stopping just short of it (as shadow rays do).
-    return {light.colour * (attenuation(light.attenuation, distance) * spot * cosine),
-            Ray{origin, light.position - origin}, 1 - 1e-4f};
+    return {irradiance, Ray{origin, in->source - origin}, 1 - 1e-4f};
 }
 
 } // namespace
