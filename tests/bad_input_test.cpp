@@ -193,6 +193,11 @@ std::vector<BadInput> badInputs() {
          "scenes/patches-beyond-the-limit.json:2:46: radiosity: patches of size 0.01 would be "
          "16006482, more than the limit of 16384; raise render.patch_size or --max-patches "
          "(render.patch_size)"},
+        // Past 2^16 cuts a side a triangle's count is clamped: a lower bound, said so.
+        {"FilePatchesClampedAtTheMostCuts", "scenes/patches-clamped.json",
+         "scenes/patches-clamped.json:2:46: radiosity: patches of size 1e-09 would be at least "
+         "8589934592, more than the limit of 16384; raise render.patch_size or --max-patches "
+         "(render.patch_size)"},
         {"ExplainUnderPath", "explain scenes/sphere.json 0 0 --gi path",
          "illum explain shows the local model's equation; it does not take --gi path"},
         // Radiosity's settings (docs/global-illumination.md).

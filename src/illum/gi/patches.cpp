@@ -167,10 +167,9 @@ std::vector<std::uint32_t> subdivisions(const Mesh& mesh, float patchSize) {
         }
     std::vector<std::uint32_t> cuts;
     cuts.reserve(mesh.triangles.size());
-    // Past 2^16 a side the count overflows any limit anyway; the caller checks patchCount().
     for (const auto& t : mesh.triangles)
-        cuts.push_back(std::uint32_t(
-            std::clamp(std::ceil(double(longest[root(t[0])]) / patchSize), 1.0, 65536.0)));
+        cuts.push_back(std::uint32_t(std::clamp(std::ceil(double(longest[root(t[0])]) / patchSize),
+                                                1.0, double(kMostCutsPerSide))));
     return cuts;
 }
 

@@ -45,11 +45,15 @@ bool variesWithinPatches(const Mesh& mesh, const Material& material);
 /// diagonal.
 float automaticPatchSize(const Scene& scene);
 
+/// The most pieces a side of a triangle is cut into: past it the count passes any limit anyway.
+inline constexpr std::uint32_t kMostCutsPerSide = 1u << 16;
+
 /// How many pieces a side of each of `mesh`'s triangles is cut into, triangle by triangle: the
-/// same for every triangle of a connected piece.
+/// same for every triangle of a connected piece, at most kMostCutsPerSide.
 std::vector<std::uint32_t> subdivisions(const Mesh& mesh, float patchSize);
 
-/// How many patches makePatches() would make, counted without making them (for the limit).
+/// How many patches makePatches() would make, counted without making them (for the limit). From
+/// kMostCutsPerSide^2 on, a triangle's cuts may have been clamped: the count is a lower bound.
 std::uint64_t patchCount(const Scene& scene, float patchSize);
 
 /// At least the heap bytes of the patch meshes makePatches() would make, with a radiosity per

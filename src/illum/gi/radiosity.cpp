@@ -248,8 +248,10 @@ Scene radiosityScene(const Scene& scene, const RenderOptions& options, Stats& st
                          " triangles are a patch each at least, more than the limit of " +
                          std::to_string(limits.maxPatches) + "; raise --max-patches");
     if (count > limits.maxPatches) {
+        const std::uint64_t clampedFrom = std::uint64_t(kMostCutsPerSide) * kMostCutsPerSide;
+        const char* atLeast = count >= clampedFrom ? "at least " : "";
         const std::string message =
-            "radiosity: patches of size " + std::string(size) + " would be " +
+            "radiosity: patches of size " + std::string(size) + " would be " + atLeast +
             std::to_string(count) + ", more than the limit of " +
             std::to_string(limits.maxPatches) + "; raise render.patch_size or --max-patches";
         if (options.patchSize > 0 && options.patchSizeAt.line > 0)
