@@ -229,8 +229,8 @@ std::uint64_t rasterBytes(const Counts& c, std::uint64_t binEntries, std::uint64
                           std::uint64_t height, std::uint64_t samples, std::uint64_t threads) {
     const std::uint64_t chunks = (c.triangles + kChunkTriangles - 1) / kChunkTriangles;
     return c.vertices * (sizeof(Point4) + sizeof(unsigned) + sizeof(ScreenVertex)) +
-           c.triangles * (2 * sizeof(ScreenTriangle) + sizeof(PieceCorners)) +
-           binEntries * kBinEntryBytes + chunks * tilesOf(width, height) * kTileListBytes +
+           c.triangles * kScreenBytesPerTriangle + binEntries * kBinEntryBytes +
+           chunks * tilesOf(width, height) * kTileListBytes +
            threads * kTileSize * kTileSize * samples * (sizeof(VisibilitySample) + sizeof(Colour));
 }
 

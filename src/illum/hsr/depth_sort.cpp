@@ -312,7 +312,7 @@ public:
 
 private:
     // A piece is listed in its cells, queued by its depth, and charged what it will take to draw:
-    // two screen triangles (as render_memory.cpp counts one) and 4 bytes a tile for its bins.
+    // what the limit allows a triangle on screen and 4 bytes a tile for its bins.
     void addPiece(std::uint32_t id) {
         Bounds& b = m_bounds[id];
         b.cells = m_grid->range(b);
@@ -323,7 +323,7 @@ private:
         m_memory.roomForOne(m_pieces);
         m_pieces.push_back({b.maxZ, id});
         std::push_heap(m_pieces.begin(), m_pieces.end());
-        m_memory.take(2 * sizeof(ScreenTriangle) + 4 * tilesUnder(b));
+        m_memory.take(kScreenBytesPerTriangle + 4 * tilesUnder(b));
     }
     // The screen tiles the box touches, one pixel wider on each side.
     std::uint64_t tilesUnder(const Bounds& b) const {

@@ -61,6 +61,11 @@ static_assert(sizeof(ScreenTriangle) == 64, "one cache line");
 /// Where a chunk keeps its pieces' corners: their addresses stay while it grows or moves.
 using PieceStore = std::deque<PieceCorners>;
 
+/// What the memory limit allows a triangle on screen: two screen triangles (clipping cuts some
+/// into several, most into none) and a piece's corners.
+inline constexpr std::size_t kScreenBytesPerTriangle =
+    2 * sizeof(ScreenTriangle) + sizeof(PieceCorners);
+
 struct Viewport {
     int width, height;
 };
