@@ -294,7 +294,6 @@ Scene radiosityScene(const Scene& scene, const RenderOptions& options, Stats& st
     }
     const std::vector<Colour> values = shownValues(patches, solution);
     std::vector<std::vector<Colour>> atVertices = vertexValues(patches, values);
-    const std::vector<std::uint32_t> firstPatch = patches.firstPatch;
     Scene shown = std::move(patches.scene);
     const std::vector<Material> sources = shown.materials;
     for (std::size_t m = 0; m < shown.meshes.size(); ++m) {
@@ -306,7 +305,7 @@ Scene radiosityScene(const Scene& scene, const RenderOptions& options, Stats& st
             unweldWithFaceNormals(mesh);
             for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
                 for (const std::uint32_t corner : mesh.triangles[t])
-                    mesh.radiosity[corner] = values[firstPatch[m] + t];
+                    mesh.radiosity[corner] = values[patches.firstPatch[m] + t];
         }
     }
     for (Material& material : shown.materials) {
