@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
+#include <experimental/simd>
 #include <limits>
 
 #include "core/bounds.h"
@@ -33,28 +35,107 @@ struct Reference {
     Point3 centroid;
     std::uint32_t triangle;
 };
+static_assert(offsetof(Reference, centroid) == sizeof(Bounds) &&
+                  offsetof(Reference, triangle) == sizeof(Bounds) + sizeof(Point3),
+              "RangeBounds::grow reads a reference's rows four floats at a time");
 
-// A subtree left for the parallel phase: the placeholder node it replaces and its range.
-struct Subtree {
-    std::uint32_t node, first, count;
+namespace stdx = std::experimental;
+using Lanes = stdx::simd<float, stdx::simd_abi::deduce_t<float, 4>>;
+
+// A box as two rows of four lanes, x, y, z and one never read, so that growing it is one min and
+// one max (Bounds grows a coordinate at a time). The same values as Bounds: min and max are exact.
+struct LaneBox {
+    Lanes lo = 1e30f, hi = -1e30f;
+    [[gnu::always_inline]] void grow(const Lanes& l, const Lanes& h) {
+        lo = stdx::min(lo, l);
+        hi = stdx::max(hi, h);
+    }
+    [[gnu::always_inline]] void grow(const LaneBox& b) { grow(b.lo, b.hi); }
+    // Bounds::area()'s equation, in its order.
+    [[gnu::always_inline]] float area() const {
+        const Lanes d = stdx::max(hi - lo, Lanes(0));
+        return 2 * (d[0] * d[1] + d[1] * d[2] + d[2] * d[0]);
+    }
+    Bounds bounds() const { return {Point3(lo[0], lo[1], lo[2]), Point3(hi[0], hi[1], hi[2])}; }
 };
 
-// Binned SAH (Wald 2007) over refs[first, first + count): partitions the range at the cheapest
-// of the kBins - 1 planes along its centroids' longest axis and answers where the right half
-// starts, or 0 where the range stays a leaf. `bounds` gets the range's box, padded by a hair so
-// that rays grazing a box face, where 0 * inf is NaN, stay inside it.
-std::uint32_t split(LargeVector<Reference>& refs, std::uint32_t first, std::uint32_t count,
-                    int depth, Bounds& bounds) {
-    Bounds box, centroidBounds;
-    for (std::uint32_t i = first; i < first + count; ++i) {
-        box.grow(refs[i].box);
-        centroidBounds.grow(refs[i].centroid);
+// A range of references' boxes: of their triangles' boxes, and of their centroids.
+struct RangeBounds {
+    LaneBox box, centroids;
+    // Grows both by r's. Its box's rows are read as lanes: lo from its own x, y, z and hi's x; hi
+    // from hi's x, y, z and the centroid's x; the centroid from its x, y, z and the triangle's
+    // number (Reference lays them out one after the other); the fourth lanes are never read.
+    [[gnu::always_inline]] void grow(const Reference& r) {
+        box.grow(Lanes(&r.box.lo.x, stdx::element_aligned),
+                 Lanes(&r.box.hi.x, stdx::element_aligned));
+        const Lanes centroid(&r.centroid.x, stdx::element_aligned);
+        centroids.grow(centroid, centroid);
     }
-    const Vector3 pad = 1e-6f * (glm::max(glm::abs(box.lo), glm::abs(box.hi)) + Vector3(1e-6f));
-    bounds = {box.lo - pad, box.hi + pad};
-    if (count <= kLeafSize || depth >= kMaxDepth)
-        return 0;
+    [[gnu::always_inline]] void grow(const RangeBounds& b) {
+        box.grow(b.box);
+        centroids.grow(b.centroids);
+    }
+};
 
+// The bounds of refs[first, first + count).
+RangeBounds boundsOf(const LargeVector<Reference>& refs, std::uint32_t first, std::uint32_t count) {
+    RangeBounds bounds;
+    for (std::uint32_t i = first; i < first + count; ++i)
+        bounds.grow(refs[i]);
+    return bounds;
+}
+
+// A subtree left for the parallel phase: the placeholder node it replaces, its range and the
+// range's bounds.
+struct Subtree {
+    std::uint32_t node, first, count;
+    RangeBounds bounds;
+};
+
+// How a range splits: where its right half starts (0: it stays a leaf) and each half's bounds.
+struct Split {
+    std::uint32_t middle = 0;
+    std::array<RangeBounds, 2> halves;
+};
+
+// The split of refs[first, first + count) at `middle`, its halves' bounds measured.
+Split splitAt(const LargeVector<Reference>& refs, std::uint32_t first, std::uint32_t count,
+              std::uint32_t middle) {
+    return {
+        middle,
+        {boundsOf(refs, first, middle - first), boundsOf(refs, middle, first + count - middle)}};
+}
+
+// Moves the references of refs[first, last) for which `left` holds, `middle - first` of them,
+// before the others, in the order that std::partition (libstdc++'s, for random access) leaves:
+// the k-th reference before `middle` that belongs after it swaps with the k-th from the end of
+// those after it that belong before. Both lists are found without a branch on `left`, whose
+// outcome std::partition's branches mispredicted. `misplaced` has a slot for each reference.
+template <class Left>
+void partitionAt(LargeVector<Reference>& refs, std::uint32_t first, std::uint32_t middle,
+                 std::uint32_t last, const Left& left, std::uint32_t* misplaced) {
+    std::uint32_t before = 0, after = 0;
+    for (std::uint32_t i = first; i < middle; ++i) {
+        misplaced[first + before] = i;
+        before += left(refs[i]) ? 0 : 1;
+    }
+    for (std::uint32_t i = last; i-- > middle;) {
+        misplaced[middle + after] = i;
+        after += left(refs[i]) ? 1 : 0;
+    }
+    for (std::uint32_t k = 0; k < before; ++k)
+        std::swap(refs[misplaced[first + k]], refs[misplaced[middle + k]]);
+}
+
+// Binned SAH (Wald 2007) over refs[first, first + count), whose bounds are `range`: partitions
+// the range at the cheapest of the kBins - 1 planes along its centroids' longest axis and
+// answers where the right half starts, with each half's bounds from its bins, or 0 where the
+// range stays a leaf. `misplaced`: partitionAt's.
+Split split(LargeVector<Reference>& refs, std::uint32_t first, std::uint32_t count, int depth,
+            const RangeBounds& range, std::uint32_t* misplaced) {
+    if (count <= kLeafSize || depth >= kMaxDepth)
+        return {};
+    const Bounds centroidBounds = range.centroids.bounds();
     const Vector3 extent = centroidBounds.hi - centroidBounds.lo;
     const int axis =
         extent.x > extent.y ? (extent.x > extent.z ? 0 : 2) : (extent.y > extent.z ? 1 : 2);
@@ -62,74 +143,106 @@ std::uint32_t split(LargeVector<Reference>& refs, std::uint32_t first, std::uint
     // Near the depth limit, halves: then no leaf there holds more than 2^32 / 2^kHalvings
     // triangles, however lopsided the splits above it were.
     if (!(extent[axis] > 0) || depth >= kMaxDepth - kHalvings)
-        return median;
+        return splitAt(refs, first, count, median);
     // Cost of a split = area(left) packs(left) + area(right) packs(right), a pack being the
     // four triangles a leaf tests at once.
     auto packs = [](std::uint32_t n) { return float((n + 3) / 4); };
-    std::array<Bounds, kBins> binBounds;
+    std::array<RangeBounds, kBins> binBounds;
     std::array<std::uint32_t, kBins> binCount{};
     const float lo = centroidBounds.lo[axis], scale = kBins / extent[axis];
+    // (&x)[axis], not Point3's operator[], which GLM answers with a switch.
     auto binOf = [&](const Reference& r) {
-        return std::min(kBins - 1, int((r.centroid[axis] - lo) * scale));
+        return std::min(kBins - 1, int(((&r.centroid.x)[axis] - lo) * scale));
     };
     for (std::uint32_t i = first; i < first + count; ++i) {
         const int b = binOf(refs[i]);
         ++binCount[b];
-        binBounds[b].grow(refs[i].box);
+        binBounds[b].grow(refs[i]);
     }
+    // An empty bin changes neither the box nor the count swept so far: its plane costs what the
+    // last one's side did, with no area to take.
     std::array<float, kBins - 1> leftCost{};
-    Bounds left, right;
+    LaneBox left, right;
     std::uint32_t n = 0;
+    float leftSide = 0;
     for (int b = 0; b < kBins - 1; ++b) {
-        left.grow(binBounds[b]);
-        n += binCount[b];
-        leftCost[b] = left.area() * packs(n);
+        if (binCount[b] > 0) {
+            left.grow(binBounds[b].box);
+            n += binCount[b];
+            leftSide = left.area() * packs(n);
+        }
+        leftCost[b] = leftSide;
     }
     float bestCost = 1e30f;
     int bestSplit = -1;
     n = 0;
+    float rightSide = 0;
     for (int b = kBins - 1; b > 0; --b) {
-        right.grow(binBounds[b]);
-        n += binCount[b];
-        const float cost = leftCost[b - 1] + right.area() * packs(n);
+        if (binCount[b] > 0) {
+            right.grow(binBounds[b].box);
+            n += binCount[b];
+            rightSide = right.area() * packs(n);
+        }
+        const float cost = leftCost[b - 1] + rightSide;
         if (cost < bestCost) {
             bestCost = cost;
             bestSplit = b;
         }
     }
     // Splitting costs one more box test; a leaf costs a pack test per pack.
-    if (bestCost >= box.area() * packs(count) && count <= 4 * kLeafSize)
-        return 0;
-    const auto middle = std::partition(refs.begin() + first, refs.begin() + first + count,
-                                       [&](const Reference& r) { return binOf(r) < bestSplit; });
-    const auto i = std::uint32_t(middle - refs.begin());
-    return i != first && i != first + count ? i : median;
+    if (bestCost >= range.box.area() * packs(count) && count <= 4 * kLeafSize)
+        return {};
+    std::uint32_t i = first;
+    for (int b = 0; b < bestSplit; ++b)
+        i += binCount[b];
+    if (i == first || i == first + count)
+        return splitAt(refs, first, count, median);
+    partitionAt(
+        refs, first, i, first + count, [&](const Reference& r) { return binOf(r) < bestSplit; },
+        misplaced);
+    Split halves{i, {}};
+    for (int b = 0; b < kBins; ++b)
+        if (binCount[b] > 0)
+            halves.halves[b < bestSplit ? 0 : 1].grow(binBounds[b]);
+    return halves;
 }
 
-// Builds refs[first, first + count) into `nodes` as node `index` and its descendants. With
-// `subtrees`, a node at kParallelDepth is left as a placeholder and recorded there instead.
-void buildBinary(LargeVector<Reference>& refs, LargeVector<BinaryNode>& nodes, std::uint32_t index,
-                 std::uint32_t first, std::uint32_t count, int depth,
+// The box a node of references `range` keeps, padded by a hair so that rays grazing a box face,
+// where 0 * inf is NaN, stay inside it.
+Bounds paddedBox(const RangeBounds& range) {
+    const Bounds box = range.box.bounds();
+    const Vector3 pad = 1e-6f * (glm::max(glm::abs(box.lo), glm::abs(box.hi)) + Vector3(1e-6f));
+    return {box.lo - pad, box.hi + pad};
+}
+
+// Builds refs[first, first + count), whose bounds are `range`, into `nodes` as node `index` and
+// its descendants (`misplaced`: partitionAt's). With `subtrees`, a node at kParallelDepth is
+// left as a placeholder and recorded there instead.
+void buildBinary(LargeVector<Reference>& refs, std::uint32_t* misplaced,
+                 LargeVector<BinaryNode>& nodes, std::uint32_t index, std::uint32_t first,
+                 std::uint32_t count, int depth, const RangeBounds& range,
                  std::vector<Subtree>* subtrees) {
     if (subtrees && depth == kParallelDepth) {
-        subtrees->push_back({index, first, count});
+        subtrees->push_back({index, first, count, range});
         return;
     }
-    Bounds bounds;
-    const std::uint32_t middle = split(refs, first, count, depth, bounds);
-    nodes[index].bounds = bounds;
-    if (middle == 0) {
+    nodes[index].bounds = paddedBox(range);
+    const Split halves = split(refs, first, count, depth, range, misplaced);
+    if (halves.middle == 0) {
         nodes[index].first = first;
         nodes[index].count = count;
         return;
     }
+    const std::uint32_t middle = halves.middle;
     const auto left = std::uint32_t(nodes.size());
     nodes.emplace_back();
     nodes.emplace_back();
     nodes[index].first = left;
     nodes[index].right = left + 1;
-    buildBinary(refs, nodes, left, first, middle - first, depth + 1, subtrees);
-    buildBinary(refs, nodes, left + 1, middle, first + count - middle, depth + 1, subtrees);
+    buildBinary(refs, misplaced, nodes, left, first, middle - first, depth + 1, halves.halves[0],
+                subtrees);
+    buildBinary(refs, misplaced, nodes, left + 1, middle, first + count - middle, depth + 1,
+                halves.halves[1], subtrees);
 }
 
 // The binary tree over `refs`: the top levels on this thread, the subtrees below them on
@@ -139,14 +252,16 @@ LargeVector<BinaryNode> buildBinary(LargeVector<Reference>& refs, int threads,
                                     std::size_t parallelFrom) {
     LargeVector<BinaryNode> nodes(1);
     std::vector<Subtree> subtrees;
-    buildBinary(refs, nodes, 0, 0, std::uint32_t(refs.size()), 0, &subtrees);
+    LargeVector<std::uint32_t> misplaced(refs.size()); // each subtree's range of it its own
+    buildBinary(refs, misplaced.data(), nodes, 0, 0, std::uint32_t(refs.size()), 0,
+                boundsOf(refs, 0, std::uint32_t(refs.size())), &subtrees);
     std::vector<LargeVector<BinaryNode>> built(subtrees.size());
     const int workers = refs.size() < parallelFrom ? 1 : threads;
     parallelFor(int(subtrees.size()), workers, [&](int s) {
         built[s].reserve(subtrees[s].count); // about 0.8 nodes a triangle
         built[s].resize(1);
-        buildBinary(refs, built[s], 0, subtrees[s].first, subtrees[s].count, kParallelDepth,
-                    nullptr);
+        buildBinary(refs, misplaced.data(), built[s], 0, subtrees[s].first, subtrees[s].count,
+                    kParallelDepth, subtrees[s].bounds, nullptr);
     });
     std::size_t total = nodes.size();
     for (const auto& b : built)
@@ -172,7 +287,8 @@ LargeVector<BinaryNode> buildBinary(LargeVector<Reference>& refs, int threads,
 }
 
 // Each triangle's box, centroid and scene-wide number (meshes in order, then their triangles;
-// meshStart[m] is mesh m's first).
+// meshStart[m] is mesh m's first). In lanes, each lane the arithmetic of Bounds::grow and of
+// (a + b + c) / 3 on its coordinate.
 LargeVector<Reference> referencesOf(const Scene& scene, const std::vector<std::uint32_t>& meshStart,
                                     std::uint32_t count) {
     LargeVector<Reference> refs(count);
@@ -180,13 +296,19 @@ LargeVector<Reference> referencesOf(const Scene& scene, const std::vector<std::u
         const Mesh& mesh = scene.meshes[m];
         for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
             const auto& t = mesh.triangles[f];
-            const Point3 a = mesh.positions[t[0]], b = mesh.positions[t[1]],
-                         c = mesh.positions[t[2]];
+            auto corner = [&](int v) {
+                const Point3& p = mesh.positions[t[v]];
+                return Lanes([&](int i) { return i < 3 ? p[i] : 0.0f; });
+            };
+            const Lanes a = corner(0), b = corner(1), c = corner(2);
+            LaneBox box;
+            box.grow(a, a);
+            box.grow(b, b);
+            box.grow(c, c);
+            const Lanes centroid = (a + b + c) / 3.0f;
             Reference& r = refs[meshStart[m] + f];
-            r.box.grow(a);
-            r.box.grow(b);
-            r.box.grow(c);
-            r.centroid = (a + b + c) / 3.0f;
+            r.box = box.bounds();
+            r.centroid = Point3(centroid[0], centroid[1], centroid[2]);
             r.triangle = meshStart[m] + std::uint32_t(f);
         }
     }
