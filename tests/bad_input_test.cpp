@@ -712,6 +712,12 @@ std::vector<BadInput> badInputs() {
          "scenes/sphere.json --width 4096 --height 4096 --threads 1 --max-memory 64",
          "the render would take at least 195 MiB, more than the limit of 64 MiB; raise it with "
          "--max-memory"},
+        // Checked before the passes' buffers are made: they alone would be 65536^2 pixels of
+        // 12 bytes a pass, so the render ran out of memory before the limit was asked.
+        {"PassesBeyondTheDefaultMemory",
+         "scenes/sphere.json --hsr scanline --width 65536 --height 65536 --passes all",
+         "the render would take at least 1310730 MiB, more than the limit of 8192 MiB; raise it "
+         "with --max-memory"},
         // Counted before the shape or the copy is made: 4097 x 4097 vertices of 32 bytes (a
         // position, a normal, a texture coordinate) and 2 x 4096 x 4096 triangles of 12 are
         // 896.2 MiB (it peaked at 1.5 GB before the check).

@@ -29,6 +29,10 @@ inline constexpr const char* kVersion = "0.1.0";
 Image render(const Scene& scene, const RenderOptions& options, Stats& stats,
              const Limits& limits = {});
 
+/// Throws what render() throws for options or a scene beyond `limits`, allocating nothing: for
+/// a caller that allocates for the render before it starts (the passes' buffers).
+void checkLimits(const Scene& scene, const RenderOptions& options, const Limits& limits = {});
+
 /// render()'s image as 8-bit codes for `options.display`, the bytes a PNG of it holds, into
 /// `picture`, reshaped to the options' size: a caller who renders frame after frame into one
 /// picture keeps its memory. A clamped z-buffer render writes the codes from its tiles, with no

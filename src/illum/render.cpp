@@ -285,6 +285,10 @@ auto throughRadiosity(const Scene& scene, const RenderOptions& options, Stats& s
 
 } // namespace
 
+void checkLimits(const Scene& scene, const RenderOptions& options, const Limits& limits) {
+    checkOptions(scene, resolved(options), limits, false);
+}
+
 Image render(const Scene& scene, const RenderOptions& options, Stats& stats, const Limits& limits) {
     if (options.gi == Gi::Radiosity)
         return throughRadiosity(scene, options, stats, limits,

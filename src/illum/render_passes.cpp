@@ -266,6 +266,7 @@ PassRender renderPasses(const Scene& scene, const RenderOptions& options, Stats&
     for (const Pass& pass : passes)
         if (const std::string problem = passLightProblem(pass, scene.lights); !problem.empty())
             throw UsageError(problem);
+    checkLimits(scene, options, limits); // the estimate counts the buffers, made next
     const PassBuffers buffers(passes, options.width, options.height);
     RenderOptions watched = options;
     watched.observer = &buffers;
