@@ -664,13 +664,19 @@ void SurfaceShader::shadeLanes(const SampleLanes& lanes, Colour* out) const {
             out[i] = lanes.frontFacing[i] ? s.faceColours[lanes.triangle[i]] : s.unlit;
         break;
     case Shading::Gouraud:
-        for (int i = 0; i < lanes.count; ++i) {
-            const auto& t = m.triangles[lanes.triangle[i]];
-            const float b[3] = {lanes.bary[0][i], lanes.bary[1][i], lanes.bary[2][i]};
-            out[i] = lanes.frontFacing[i]
-                         ? b[0] * s.vertexColours[t[0]] + b[1] * s.vertexColours[t[1]] +
-                               b[2] * s.vertexColours[t[2]]
-                         : s.unlit;
+        // Neighbouring lanes mostly hold one triangle: its corners' colours are looked up once a
+        // run of them.
+        for (int i = 0; i < lanes.count;) {
+            const std::uint32_t triangle = lanes.triangle[i];
+            const auto& t = m.triangles[triangle];
+            const Colour c0 = s.vertexColours[t[0]], c1 = s.vertexColours[t[1]],
+                         c2 = s.vertexColours[t[2]];
+            for (; i < lanes.count && lanes.triangle[i] == triangle; ++i) {
+                const float b0 = lanes.bary[0][i], b1 = lanes.bary[1][i], b2 = lanes.bary[2][i];
+                out[i] = b0 * c0 + b1 * c1 + b2 * c2;
+                if (!lanes.frontFacing[i])
+                    out[i] = s.unlit;
+            }
         }
         break;
     case Shading::Phong: phongLanes(lanes, out); break;
