@@ -149,11 +149,39 @@ std::vector<Expected> bruteForce(const std::vector<ClipTriangle>& triangles, Vie
     return samples;
 }
 
+// A box of at most 4 x 4 pixels set up at one sample a pixel (at `sample`) is tight: its first
+// and last columns and rows each hold a pixel whose sample `t` covers.
+void expectTightBox(const ScreenTriangle& t, SampleOffset sample) {
+    if (t.maxX - t.minX >= 4 || t.maxY - t.minY >= 4)
+        return;
+    auto covers = [&](int x, int y) {
+        std::int64_t e[3];
+        edgesAt(t, x, y, sample, e);
+        return e[0] >= t.bias[0] && e[1] >= t.bias[1] && e[2] >= t.bias[2];
+    };
+    auto column = [&](int x) {
+        for (int y = t.minY; y <= t.maxY; ++y)
+            if (covers(x, y))
+                return true;
+        return false;
+    };
+    auto row = [&](int y) {
+        for (int x = t.minX; x <= t.maxX; ++x)
+            if (covers(x, y))
+                return true;
+        return false;
+    };
+    EXPECT_TRUE(column(t.minX) && column(t.maxX) && row(t.minY) && row(t.maxY))
+        << "triangle " << t.triangle << ": box " << t.minX << ".." << t.maxX << " x " << t.minY
+        << ".." << t.maxY;
+}
+
 // Six hundred triangles from a fifth of a pixel to three pixels across, their corners at
 // random depths, overlapping, over several tiles and past the screen's sides: assembled (at one
-// sample a pixel setup shrinks a box of up to 2 x 2 pixels to the pixels whose sample it covers,
+// sample a pixel setup shrinks a box of up to 4 x 4 pixels to the pixels whose sample it covers,
 // or culls it) and rasterised (a one-pixel box takes the pixel's samples directly), every sample
-// holds what the edge functions say.
+// holds what the edge functions say, and at one sample a pixel each such box's outer columns and
+// rows hold a covered sample.
 TEST(Assemble, SmallTrianglesTakeTheSamplesTheirEdgeFunctionsCover) {
     const Viewport viewport{24, 16};
     const TileGrid grid(viewport, 8);
@@ -190,6 +218,10 @@ TEST(Assemble, SmallTrianglesTakeTheSamplesTheirEdgeFunctionsCover) {
                 onePixel += chunk.triangles[i].minX == chunk.triangles[i].maxX &&
                             chunk.triangles[i].minY == chunk.triangles[i].maxY;
         EXPECT_GT(onePixel, 50) << samples << " samples";
+        if (samples == 1)
+            for (const BinnedTriangles::Chunk& chunk : binned.chunks)
+                for (std::size_t i = 0; i < chunk.triangles.size(); ++i)
+                    expectTightBox(chunk.triangles[i], pattern[0]);
         std::int64_t fragments = 0, covered = 0;
         for (int index = 0; index < grid.count(); ++index) {
             TileBuffer tile = TileBuffer::of(grid, index, viewport, samples);

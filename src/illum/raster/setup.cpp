@@ -28,42 +28,46 @@ struct PixelBox {
     int minX, minY, maxX, maxY;
 };
 
-// One sample a pixel, at `sample`: where the triangle's pixel box is at most 2 x 2 pixels (as
-// most of a fine mesh's are), the box shrunk to the columns and rows of the pixels whose sample
-// the triangle covers (edge i at least its bias, as the rasteriser tests it); false if it covers
-// none, so that a triangle between the samples is never binned or rasterised. A larger box is
-// left as it is. Edge values step exactly: e(x + 1 pixel) = e(x) + stepX * kSubpixel.
+// The largest pixel box, a side, whose samples setup tests at one sample a pixel.
+constexpr int kSmallBoxSide = 4;
+
+// One sample a pixel, at `sample`: where the triangle's pixel box is at most kSmallBoxSide pixels
+// a side (as all of a fine mesh's are), the box shrunk to the columns and rows of the pixels
+// whose sample the triangle covers (edge i at least its bias, as the rasteriser tests it); false
+// if it covers none, so that a triangle between the samples is never binned or rasterised. A
+// larger box is left as it is. Edge values step exactly: e(x + 1 pixel) = e(x) + stepX *
+// kSubpixel.
 bool coverSampleOfSmallBox(const ScreenTriangle& t, SampleBox sample, PixelBox& box) {
     const int columns = box.maxX - box.minX + 1, rows = box.maxY - box.minY + 1;
-    if (columns > 2 || rows > 2)
+    if (columns > kSmallBoxSide || rows > kSmallBoxSide)
         return true;
     const std::int64_t px = std::int64_t(box.minX) * kSubpixel + sample.minX,
                        py = std::int64_t(box.minY) * kSubpixel + sample.minY;
-    std::int64_t first[3], right[3], down[3];
+    std::int64_t rowStart[3], right[3], down[3];
     for (int i = 0; i < 3; ++i) {
-        first[i] = t.edge(i, px, py) - t.bias[i];
+        rowStart[i] = t.edge(i, px, py) - t.bias[i];
         right[i] = t.stepX(i) * kSubpixel;
         down[i] = t.stepY(i) * kSubpixel;
     }
-    unsigned covered = 0; // bit row * 2 + column
-    for (int row = 0; row < rows; ++row)
+    unsigned coveredColumns = 0, coveredRows = 0; // bit c: column (row) c holds a covered sample
+    for (int row = 0; row < rows; ++row) {
+        std::int64_t e0 = rowStart[0], e1 = rowStart[1], e2 = rowStart[2];
+        unsigned covered = 0;
         for (int column = 0; column < columns; ++column) {
-            const std::int64_t e0 = first[0] + column * right[0] + row * down[0],
-                               e1 = first[1] + column * right[1] + row * down[1],
-                               e2 = first[2] + column * right[2] + row * down[2];
-            if ((e0 | e1 | e2) >= 0)
-                covered |= 1u << (row * 2 + column);
+            covered |= unsigned((e0 | e1 | e2) >= 0) << column;
+            e0 += right[0], e1 += right[1], e2 += right[2];
         }
-    if (covered == 0)
+        coveredColumns |= covered;
+        coveredRows |= unsigned(covered != 0) << row;
+        for (int i = 0; i < 3; ++i)
+            rowStart[i] += down[i];
+    }
+    if (coveredRows == 0)
         return false;
-    if (!(covered & 0b0101)) // nothing in the first column: the box is the second
-        ++box.minX;
-    else if (!(covered & 0b1010))
-        box.maxX = box.minX;
-    if (!(covered & 0b0011))
-        ++box.minY;
-    else if (!(covered & 0b1100))
-        box.maxY = box.minY;
+    box.maxX = box.minX + std::bit_width(coveredColumns) - 1;
+    box.minX += std::countr_zero(coveredColumns);
+    box.maxY = box.minY + std::bit_width(coveredRows) - 1;
+    box.minY += std::countr_zero(coveredRows);
     return true;
 }
 
