@@ -179,9 +179,10 @@ void expectTightBox(const ScreenTriangle& t, SampleOffset sample) {
 // Six hundred triangles from a fifth of a pixel to three pixels across, their corners at
 // random depths, overlapping, over several tiles and past the screen's sides: assembled (at one
 // sample a pixel setup shrinks a box of up to 4 x 4 pixels to the pixels whose sample it covers,
-// or culls it) and rasterised (a one-pixel box takes the pixel's samples directly), every sample
-// holds what the edge functions say, and at one sample a pixel each such box's outer columns and
-// rows hold a covered sample.
+// or culls it) and rasterised (a one-pixel box takes the pixel's samples directly, and at one
+// sample a pixel a box of up to 4 x 4 is tested pixel by pixel), every sample holds what the edge
+// functions say, and at one sample a pixel each such box's outer columns and rows hold a covered
+// sample.
 TEST(Assemble, SmallTrianglesTakeTheSamplesTheirEdgeFunctionsCover) {
     const Viewport viewport{24, 16};
     const TileGrid grid(viewport, 8);
@@ -213,11 +214,16 @@ TEST(Assemble, SmallTrianglesTakeTheSamplesTheirEdgeFunctionsCover) {
             assembleTriangles(triangles, viewport, planes, grid, 1, stats, SampleBox::of(pattern));
         const std::vector<Expected> expected = bruteForce(triangles, viewport, pattern);
         int onePixel = 0; // boxes of one pixel, which the rasteriser takes sample by sample
+        int small = 0;    // boxes of 2 to 16 pixels within 4 x 4
         for (const BinnedTriangles::Chunk& chunk : binned.chunks)
-            for (std::size_t i = 0; i < chunk.triangles.size(); ++i)
-                onePixel += chunk.triangles[i].minX == chunk.triangles[i].maxX &&
-                            chunk.triangles[i].minY == chunk.triangles[i].maxY;
+            for (std::size_t i = 0; i < chunk.triangles.size(); ++i) {
+                const ScreenTriangle& t = chunk.triangles[i];
+                const int columns = t.maxX - t.minX + 1, rows = t.maxY - t.minY + 1;
+                onePixel += columns * rows == 1;
+                small += columns * rows > 1 && columns <= 4 && rows <= 4;
+            }
         EXPECT_GT(onePixel, 50) << samples << " samples";
+        EXPECT_GT(small, 50) << samples << " samples";
         if (samples == 1)
             for (const BinnedTriangles::Chunk& chunk : binned.chunks)
                 for (std::size_t i = 0; i < chunk.triangles.size(); ++i)

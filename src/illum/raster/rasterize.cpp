@@ -187,6 +187,42 @@ void rasterizePixel(const ScreenTriangle& t, std::uint32_t id,
     }
 }
 
+// At one sample a pixel (at `sample`), a box of at most kSmallBoxSide pixels a side (as a fine
+// mesh's are, setup having shrunk them to the pixels they cover): each pixel's edge values stepped
+// exactly from the box's first sample within the tile, and each covered sample's depth, as
+// rasterizeSampleBySample computes them, without the per-sample terms and the lanes' set-up a
+// larger box or a pattern of several samples needs.
+template <DepthTest test, bool cutOut>
+void rasterizeSmallBox(const ScreenTriangle& t, std::uint32_t id, SampleOffset sample,
+                       TileBuffer& tile, RasterCounters& counters, const CutOuts* cutOuts) {
+    const int x0 = std::max(int(t.minX), tile.x0), x1 = std::min(int(t.maxX), tile.x1 - 1);
+    const int y0 = std::max(int(t.minY), tile.y0), y1 = std::min(int(t.maxY), tile.y1 - 1);
+    if (x0 > x1 || y0 > y1)
+        return;
+    tile.open(x0, x1, y0, y1);
+    float weight[3];
+    depthWeights(t, weight);
+    std::int64_t rowStart[3], right[3], down[3];
+    edgesAt(t, x0, y0, sample, rowStart);
+    for (int i = 0; i < 3; ++i) {
+        rowStart[i] -= t.bias[i];
+        right[i] = t.stepX(i) * kSubpixel;
+        down[i] = t.stepY(i) * kSubpixel;
+    }
+    for (int y = y0; y <= y1; ++y) {
+        std::int64_t e0 = rowStart[0], e1 = rowStart[1], e2 = rowStart[2];
+        VisibilitySample* out = &tile.samples[tile.index(x0, y, 0)];
+        for (int x = x0; x <= x1; ++x, ++out) {
+            if ((e0 | e1 | e2) >= 0)
+                coverSample<test, cutOut>(t, id, depthAt(t, weight, e0, e1, e2), e0, e1, e2, *out,
+                                          counters, cutOuts);
+            e0 += right[0], e1 += right[1], e2 += right[2];
+        }
+        for (int i = 0; i < 3; ++i)
+            rowStart[i] += down[i];
+    }
+}
+
 // What a triangle's box needs besides the triangle: the sample pattern, the lanes, and room for
 // the per-sample edge terms (3 a sample each).
 struct TriangleScratch {
@@ -201,6 +237,9 @@ void rasterizeTriangle(const ScreenTriangle& t, std::uint32_t id, TriangleScratc
                        TileBuffer& tile, RasterCounters& counters, const CutOuts* cutOuts) {
     if (t.minX == t.maxX && t.minY == t.maxY)
         return rasterizePixel<test, cutOut>(t, id, scratch.pattern, tile, counters, cutOuts);
+    if (scratch.pattern.size() == 1 && t.maxX - t.minX < kSmallBoxSide &&
+        t.maxY - t.minY < kSmallBoxSide)
+        return rasterizeSmallBox<test, cutOut>(t, id, scratch.pattern[0], tile, counters, cutOuts);
     BoxInTile box;
     if (!boxInTile(t, tile, scratch.pattern, scratch.offsets, box))
         return;

@@ -83,7 +83,8 @@ struct RasterCounters {
 /// chunk's under its own depth test. A sample on a hole of `cutOuts` (null: none; tested where it
 /// would pass the depth test, at its perspective-correct barycentrics) is left as it was. Boxes
 /// of more than two pixels whose edge values fit 32 bits go through `isa`'s lanes
-/// (raster/box_lanes.h; the same samples whatever the set).
+/// (raster/box_lanes.h; the same samples whatever the set), except at one sample a pixel those of
+/// at most kSmallBoxSide pixels a side, which are tested pixel by pixel.
 void rasterizeTile(const BinnedTriangles& binned, int tileIndex,
                    const std::vector<SampleOffset>& pattern, TileBuffer& tile,
                    RasterCounters& counters, const CutOuts* cutOuts = nullptr, Isa isa = hostIsa());

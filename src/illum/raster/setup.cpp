@@ -28,9 +28,6 @@ struct PixelBox {
     int minX, minY, maxX, maxY;
 };
 
-// The largest pixel box, a side, whose samples setup tests at one sample a pixel.
-constexpr int kSmallBoxSide = 4;
-
 // One sample a pixel, at `sample`: where the triangle's pixel box is at most kSmallBoxSide pixels
 // a side (as all of a fine mesh's are), the box shrunk to the columns and rows of the pixels
 // whose sample the triangle covers (edge i at least its bias, as the rasteriser tests it); false

@@ -96,6 +96,11 @@ struct SampleBox {
     static SampleBox of(const std::vector<SampleOffset>& pattern);
 };
 
+/// At one sample a pixel, setup tests the sample of every pixel of a box of at most this many
+/// pixels a side, and shrinks the box to the columns and rows holding a covered one (or drops the
+/// triangle): such a box is tight, and the rasteriser takes it pixel by pixel.
+inline constexpr int kSmallBoxSide = 4;
+
 /// Sets up the triangle of three projected corners, each with its barycentrics in the scene
 /// triangle; nullopt if it has no area after snapping, or its box holds no sample of `samples`.
 /// A piece's corners (attachPiece) go into `pieces`, which must be given unless the triangle is
