@@ -112,9 +112,11 @@ TEST(Radiosity, ClosedBoxRowsSumToOneAndAreReciprocal) {
     ASSERT_EQ(n, 6u * 18);
     std::vector<std::vector<float>> f(n, std::vector<float>(n, 0.0f));
     for (std::uint32_t i = 0; i < n; ++i) {
-        hemicube.formFactors(p, nullptr, p.centre[i], p.normal[i], i, f[i].data());
+        const float sky =
+            hemicube.formFactors(p, nullptr, p.centre[i], p.normal[i], i, f[i].data());
         // Nothing leaks out of a closed box through its edges or corners.
         EXPECT_NEAR(std::accumulate(f[i].begin(), f[i].end(), 0.0), 1.0, 1e-4) << i;
+        EXPECT_EQ(sky, 0.0f) << i;
         EXPECT_EQ(f[i][i], 0.0f);
     }
     // Reciprocity A_I F_IJ = A_J F_JI, wall by wall (each F by 18 hemicubes), and the walls'
@@ -135,6 +137,36 @@ TEST(Radiosity, ClosedBoxRowsSumToOneAndAreReciprocal) {
             EXPECT_NEAR(wallToWall(a, b), wallToWall(b, a), 0.02 * expected) << a << " " << b;
             EXPECT_NEAR(wallToWall(a, b), expected, 0.03 * expected) << a << " " << b;
         }
+}
+
+// The sky (image.background, L from every direction where no surface is, the path tracer's) is
+// received as L F_sky: a plane alone under it takes all of it, B = rho L; the floor of a box open
+// at the top, its walls black, takes what its opening's form factor lets in, the mean B = rho L
+// F(floor -> opening) = rho L 0.1998 (Howell C-11, unit squares a unit apart).
+TEST(Radiosity, TheSkyLightsWhatSeesIt) {
+    const Colour sky(1.0f, 0.5f, 0.25f);
+    RadiositySettings settings;
+    settings.sky = sky;
+    Scene open;
+    open.materials = {diffuse(Colour(0.8f))};
+    open.meshes = {quad({-1, 0, -1}, {0, 0, 2}, {2, 0, 0}, 0)};
+    const Patches plane = makePatches(open, 0.5f);
+    const RadiositySolution lit = solveRadiosity(plane, settings);
+    for (std::size_t i = 0; i < plane.count(); ++i)
+        for (int c = 0; c < 3; ++c)
+            ASSERT_NEAR(lit.radiosity[i][c], 0.8f * sky[c], 1e-5f) << i;
+    Scene box = closedBox([](int wall) { return wall == 0 ? 0 : 1; },
+                          {diffuse(Colour(0.5f)), diffuse(Colour(0))});
+    box.meshes.erase(box.meshes.begin() + 1); // the ceiling
+    const Patches p = makePatches(box, 0.5f);
+    const RadiositySolution s = solveRadiosity(p, settings);
+    double weighted = 0, area = 0;
+    for (std::uint32_t i = p.firstPatch[0]; i < p.endOf(0); ++i) {
+        weighted += p.area[i] * s.radiosity[i].r;
+        area += p.area[i];
+    }
+    const double exact = 0.5 * parallelRectangles(1, 1, 1);
+    EXPECT_NEAR(weighted / area, exact, 0.02 * exact);
 }
 
 // A sphere seen from inside: its triangles wound to face the centre.
@@ -736,6 +768,25 @@ TEST(Radiosity, ALightNearerThanThePatchesAreLongIsWarnedOf) {
     Stats centred;
     (void)radiosityScene(scene, options, centred, {});
     EXPECT_TRUE(centred.warnings.empty()) << centred.warnings[0];
+}
+
+// A patch is one-sided: a two-sided surface's back, which the local model lights, is said to be
+// black under radiosity, once for the object.
+TEST(Radiosity, ATwoSidedSurfaceIsWarnedOf) {
+    Scene scene;
+    scene.materials = {diffuse(Colour(0.5f))};
+    scene.materials[0].twoSided = true;
+    scene.meshes = {quad({-1, 0, -1}, {0, 0, 2}, {2, 0, 0}, 0)};
+    scene.meshes[0].object = 3;
+    scene.lights = {Light{}};
+    scene.lights[0].position = {0, 5, 0};
+    RenderOptions options = smallRender();
+    options.patchSize = 1;
+    Stats stats;
+    (void)radiosityScene(scene, options, stats, {});
+    ASSERT_EQ(stats.warnings.size(), 1u);
+    EXPECT_NE(stats.warnings[0].find("radiosity: objects[3] is two-sided"), std::string::npos)
+        << stats.warnings[0];
 }
 
 TEST(Radiosity, HighlightsOnlyWhereAsked) {

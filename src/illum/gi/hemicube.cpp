@@ -19,8 +19,11 @@ namespace {
 
 constexpr int kTile = 64;
 
+// A pixel of an item buffer that sees no surface: the sky.
+constexpr std::uint32_t kSky = kNoPatch - 1;
+
 // What one view of the patches shows: per pixel, row-major, the patch whose front is nearest
-// (kNoPatch: nothing, or a back face).
+// (kNoPatch: a back face; kSky: nothing).
 struct ItemBuffer {
     Viewport viewport;
     std::vector<std::uint32_t> patch;
@@ -30,8 +33,8 @@ struct ItemBuffer {
 // one sample per pixel at its centre, each tile on its own thread.
 ItemBuffer drawPatches(const Patches& patches, const CutOuts* cutOuts, const Matrix4& clipFromWorld,
                        const DepthPlanes& planes, Viewport viewport, int threads) {
-    ItemBuffer out{viewport, std::vector<std::uint32_t>(
-                                 std::size_t(viewport.width) * viewport.height, kNoPatch)};
+    ItemBuffer out{viewport,
+                   std::vector<std::uint32_t>(std::size_t(viewport.width) * viewport.height, kSky)};
     const TileGrid grid(viewport, kTile);
     Stats ignored;
     const auto clip = transformVertices(patches.scene, clipFromWorld, threads);
@@ -48,10 +51,8 @@ ItemBuffer drawPatches(const Patches& patches, const CutOuts* cutOuts, const Mat
                 if (s.triangle == kNoTriangle)
                     continue;
                 const ScreenTriangle& t = binned[s.triangle];
-                if (!t.frontFacing)
-                    continue;
                 const std::size_t pixel = std::size_t(y) * viewport.width + x;
-                out.patch[pixel] = patches.of(t.mesh, t.triangle);
+                out.patch[pixel] = t.frontFacing ? patches.of(t.mesh, t.triangle) : kNoPatch;
             }
     });
     return out;
@@ -115,8 +116,8 @@ Hemicube::Hemicube(int side) : m_side(side) {
         f = float(f / sum);
 }
 
-void Hemicube::formFactors(const Patches& patches, const CutOuts* cutOuts, Point3 origin,
-                           Normal3 normal, std::uint32_t self, float* row) const {
+float Hemicube::formFactors(const Patches& patches, const CutOuts* cutOuts, Point3 origin,
+                            Normal3 normal, std::uint32_t self, float* row) const {
     Vector3 t, b;
     orthonormalFrame(normal, t, b);
     // Lifted off the surface a little, so that the patch's coplanar neighbours lie below the
@@ -126,10 +127,13 @@ void Hemicube::formFactors(const Patches& patches, const CutOuts* cutOuts, Point
     const Point3 eye = origin + near * normal;
     const float far = farPlane(patches, eye, size);
     const DepthPlanes planes = DepthPlanes::perspective(near, far);
+    float sky = 0;
     auto add = [&](const ItemBuffer& seen, const std::vector<float>& factors) {
         for (std::size_t i = 0; i < seen.patch.size(); ++i) {
             const std::uint32_t j = seen.patch[i];
-            if (j != kNoPatch && j != self)
+            if (j == kSky)
+                sky += factors[i];
+            else if (j != kNoPatch && j != self)
                 row[j] += factors[i];
         }
     };
@@ -141,6 +145,7 @@ void Hemicube::formFactors(const Patches& patches, const CutOuts* cutOuts, Point
         add(drawPatches(patches, cutOuts, wall * lookAlong(eye, axis, normal), planes,
                         {m_side, m_side / 2}, 1),
             m_wall);
+    return sky;
 }
 
 } // namespace illum

@@ -29,10 +29,11 @@ public:
     /// Adds to row[j] the form factor F from a differential area at `origin`, facing the unit
     /// `normal`, to every patch j whose front it sees; `self` (a patch, or kNoPatch) is not seen.
     /// A pixel that sees nothing or the back of a surface adds to no patch. `cutOuts` (of the
-    /// patches' scene, or null) lets light through holes. One thread; the sum runs in pixel
-    /// order, so a row is the same bytes however many hemicubes run at once.
-    void formFactors(const Patches& patches, const CutOuts* cutOuts, Point3 origin, Normal3 normal,
-                     std::uint32_t self, float* row) const;
+    /// patches' scene, or null) lets light through holes. Returns the form factor to the sky:
+    /// the pixels that see nothing. One thread; the sums run in pixel order, so a row is the
+    /// same bytes however many hemicubes run at once.
+    float formFactors(const Patches& patches, const CutOuts* cutOuts, Point3 origin, Normal3 normal,
+                      std::uint32_t self, float* row) const;
 
 private:
     int m_side;

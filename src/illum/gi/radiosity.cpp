@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <set>
 
 #include <glm/gtc/constants.hpp>
 
@@ -121,6 +122,21 @@ std::vector<std::string> nearLightWarnings(const std::vector<Light>& lights, con
     return out;
 }
 
+// A patch is one-sided: a two-sided surface's back receives and gives nothing, which the local
+// model and the path tracer light. Said once per object.
+std::vector<std::string> twoSidedWarnings(const Scene& scene) {
+    std::set<int> told;
+    std::vector<std::string> out;
+    for (const Mesh& mesh : scene.meshes)
+        if (scene.materials[std::size_t(mesh.material)].twoSided && told.insert(mesh.object).second)
+            out.push_back("radiosity: " +
+                          (mesh.object >= 0 ? "objects[" + std::to_string(mesh.object) + "]"
+                                            : std::string("a mesh")) +
+                          " is two-sided, but a patch receives and gives light on its front "
+                          "only: its back is black (the local model and --gi path light both)");
+    return out;
+}
+
 // Where shownValues() gave a mesh the arriving light, the mesh's surface: its material of
 // `sources` (the display scene's before they were cleared) with just what makes E and rho, ke,
 // kd, Od and their maps, added to the display scene once per material.
@@ -160,7 +176,22 @@ RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings
     out.radiosity.assign(n, Colour(0));
     out.arriving.assign(n, Colour(0));
     std::vector<Colour> unshot(n, Colour(0));
-    const std::vector<Colour> power = receivedFromLights(patches, cutOuts, hemicube, sized);
+    std::vector<Colour> power = receivedFromLights(patches, cutOuts, hemicube, sized);
+    // Each patch's row of form factors, drawn where it is first needed and kept.
+    std::vector<std::vector<float>> rows(n);
+    std::vector<float> skyShare(n, 0.0f);
+    auto drawRow = [&](std::size_t i) {
+        rows[i].assign(n, 0.0f);
+        skyShare[i] = hemicube.formFactors(patches, &cutOuts, patches.centre[i], patches.normal[i],
+                                           std::uint32_t(i), rows[i].data());
+    };
+    if (settings.sky != Colour(0)) {
+        // Every row first: a patch receives L_sky F_sky, F_sky its hemicube's pixels that see
+        // nothing, the radiance a path that leaves the scene sees (the path tracer's sky).
+        parallelFor(int(n), threads, [&](int i) { drawRow(std::size_t(i)); });
+        for (std::size_t i = 0; i < n; ++i)
+            power[i] += settings.sky * (skyShare[i] * patches.area[i]);
+    }
     double putIn = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const float area = patches.area[i];
@@ -171,9 +202,8 @@ RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings
         out.arriving[i] = power[i] / area;
         putIn += double(area) * channelSum(unshot[i]);
     }
-    // Each patch's row of form factors, drawn the first time it is to shoot, together with the
-    // rows of the next patches likely to shoot after it (the most unshot energy without a row).
-    std::vector<std::vector<float>> rows(n);
+    // A shooter's row, where not yet drawn, is drawn with the rows of the next patches likely to
+    // shoot after it (the most unshot energy without a row).
     const std::size_t batch = std::size_t(std::max(1, 2 * threads));
     auto drawRows = [&](std::size_t shooter) {
         std::vector<std::size_t> todo{shooter};
@@ -189,13 +219,7 @@ RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings
                               return ea != eb ? ea > eb : a < b;
                           });
         todo.insert(todo.end(), waiting.begin(), waiting.begin() + std::ptrdiff_t(more));
-        parallelFor(int(todo.size()), threads, [&](int k) {
-            const std::size_t i = todo[std::size_t(k)];
-            std::vector<float> row(n, 0.0f);
-            hemicube.formFactors(patches, &cutOuts, patches.centre[i], patches.normal[i],
-                                 std::uint32_t(i), row.data());
-            rows[i] = std::move(row);
-        });
+        parallelFor(int(todo.size()), threads, [&](int k) { drawRow(todo[std::size_t(k)]); });
     };
     const std::int64_t maxIterations =
         settings.maxIterations > 0 ? settings.maxIterations : std::int64_t(100 * n + 100);
@@ -267,8 +291,11 @@ Scene radiosityScene(const Scene& scene, const RenderOptions& options, Stats& st
     RadiositySettings settings;
     settings.tolerance = options.radiosityTolerance;
     settings.threads = options.threads;
+    settings.sky = options.background;
     const RadiositySolution solution = solveRadiosity(patches, settings);
     for (std::string& warning : nearLightWarnings(scene.lights, patches, patchSize))
+        stats.warnings.push_back(std::move(warning));
+    for (std::string& warning : twoSidedWarnings(scene))
         stats.warnings.push_back(std::move(warning));
     for (const Light& light : scene.lights)
         if (light.type == LightType::Ambient) {

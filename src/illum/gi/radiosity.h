@@ -21,6 +21,7 @@ struct RadiositySettings {
     int hemicubeSide = 0;    // pixels across a hemicube's top face; 0: 6 sqrt(patches), 32 .. 128
     int threads = 0;         // 0: one per core
     std::int64_t maxIterations = 0; // 0: 100 shots per patch
+    Colour sky{0.0f}; // the radiance from every direction where no surface is (image.background)
 };
 
 struct RadiositySolution {
@@ -35,7 +36,8 @@ struct RadiositySolution {
 /// ke > 0 has E = ke unshot; an area light shoots from each of its `samples` points (its
 /// lattice, as the local model takes them) with exitance pi L over a 1/samples share of its area
 /// through a hemicube; point, spot and directional lights by shadow rays from points on each
-/// patch (gi/light_power.h); a patch j receiving power P_j gets rho_j P_j / A_j unshot. Then, until
+/// patch (gi/light_power.h); the sky L_sky F_sky A_j, F_sky the share of j's hemicube that sees
+/// no surface; a patch j receiving power P_j gets rho_j P_j / A_j unshot. Then, until
 /// the unshot energy sum_i A_i dB_i (channels summed) is at most `tolerance` of what was put in:
 /// the patch i with most unshot energy shoots, dB_j += rho_j dB_i F_ij A_i / A_j into every j
 /// its hemicube sees (B_j likewise), and dB_i = 0. Ambient lights put nothing in. The shots are
