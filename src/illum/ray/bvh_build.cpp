@@ -154,10 +154,35 @@ Split split(LargeVector<Reference>& refs, std::uint32_t first, std::uint32_t cou
     auto binOf = [&](const Reference& r) {
         return std::min(kBins - 1, int(((&r.centroid.x)[axis] - lo) * scale));
     };
-    for (std::uint32_t i = first; i < first + count; ++i) {
-        const int b = binOf(refs[i]);
-        ++binCount[b];
-        binBounds[b].grow(refs[i]);
+    // From 64 references, two sets of bins, for even and odd references, merged after:
+    // neighbouring references mostly fall in the same bin, and one set makes each grow wait on
+    // the last one's store. Below, clearing and merging the second set costs more.
+    if (count < 64) {
+        for (std::uint32_t i = first; i < first + count; ++i) {
+            const int b = binOf(refs[i]);
+            ++binCount[b];
+            binBounds[b].grow(refs[i]);
+        }
+    } else {
+        std::array<RangeBounds, kBins> oddBounds;
+        std::array<std::uint32_t, kBins> oddCount{};
+        std::uint32_t i = first;
+        for (; i + 1 < first + count; i += 2) {
+            const int b = binOf(refs[i]), c = binOf(refs[i + 1]);
+            ++binCount[b];
+            binBounds[b].grow(refs[i]);
+            ++oddCount[c];
+            oddBounds[c].grow(refs[i + 1]);
+        }
+        if (i < first + count) {
+            const int b = binOf(refs[i]);
+            ++binCount[b];
+            binBounds[b].grow(refs[i]);
+        }
+        for (int b = 0; b < kBins; ++b) {
+            binCount[b] += oddCount[b];
+            binBounds[b].grow(oddBounds[b]);
+        }
     }
     // An empty bin changes neither the box nor the count swept so far: its plane costs what the
     // last one's side did, with no area to take.
