@@ -11,10 +11,11 @@
 
 namespace illum {
 
-/// Below this many triangles a build runs on the calling thread whatever its `threads`: starting
-/// a thread costs about half a millisecond on the development machine, the bunny's whole build
-/// (3,674 triangles) 0.7 ms, and at 16k triangles (a 6 ms build) two threads were still no faster
-/// than one (docs/performance.md, stop 24).
+/// Below this many triangles a build runs on the calling thread whatever its `threads`: the
+/// bunny's whole build (3,674 triangles) takes 0.45 ms, of which the top levels, the collapse and
+/// the packs stay on one thread, and on two threads it was no faster even at its best (starting
+/// a thread costs about 23 us, waiting for a busy second core far more); at 16k triangles (a 6 ms
+/// build) two threads were still no faster than one (docs/performance.md, stops 24 and 26).
 inline constexpr std::size_t kBvhParallelFrom = 32768;
 
 /// Wald 2007 binned SAH (16 bins, a leaf's cost counted in packs of four), then collapsed into
