@@ -689,6 +689,19 @@ TEST_F(Cli, BenchRefusesAnEmptyOrRepeatedAlgorithmAndOneFileForPlotAndTable) {
     }
 }
 
+// A study whose every run timed out (a microsecond: not even a process starts in it) is written,
+// each row saying so, but the status says so too.
+TEST_F(Cli, BenchFailsWhereEveryRunFailed) {
+    const CliResult r =
+        run("bench --hsr zbuffer --max-triangles 1000 --max-side 256 --timeout 0.000001 --table " +
+            quote(m_output));
+    EXPECT_EQ(r.status, 1);
+    EXPECT_TRUE(fs::exists(m_output));
+    EXPECT_NE(r.err.find("illum: error: every run failed (above); each took more than --timeout\n"),
+              std::string::npos)
+        << r.err;
+}
+
 // bench's plot is an image as render's -o is: a name of another extension is warned of before the
 // study (it overwrote l1c.json with a PNG without a word); here a later mistake stops it.
 TEST_F(Cli, BenchWarnsOfAPlotNamedAsAnotherFormat) {

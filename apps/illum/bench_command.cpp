@@ -68,6 +68,17 @@ int benchCommand(const ScalingOptions& options, const std::string& hsrList, cons
     }
     if (!plot.empty())
         writeImage(scalingPlot(study), plot);
+    // As compare's sheet: written whatever failed, and a study of no measurement is a failure.
+    if (std::none_of(study.runs.begin(), study.runs.end(),
+                     [](const ScalingRun& run) { return run.ok; })) {
+        std::fflush(stdout);
+        const bool timedOut =
+            !study.runs.empty() && std::all_of(study.runs.begin(), study.runs.end(),
+                                               [](const ScalingRun& run) { return run.timedOut; });
+        std::fprintf(stderr, "illum: error: every run failed (above)%s\n",
+                     timedOut ? "; each took more than --timeout" : "");
+        return 1;
+    }
     return 0;
 }
 
