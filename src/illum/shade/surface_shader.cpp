@@ -1,5 +1,6 @@
 #include "shade/surface_shader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -687,40 +688,45 @@ void SurfaceShader::shadeLanes(const SampleLanes& lanes, Colour* out) const {
 }
 
 void SurfaceShader::phongLanes(const SampleLanes& lanes, Colour* out) const {
+    using V = Vec3<Floats>;
     const Mesh& m = m_scene.meshes[std::size_t(lanes.mesh)];
-    // The corners' positions and normals and the barycentrics, one lane per sample, up to whole
-    // registers (an unused lane is a sample with no normal, so unlit); lanes past those are
-    // never read.
-    alignas(32) LaneCorners corner;
-    alignas(32) LaneBary bary;
-    alignas(32) float front[kLanes];
-    const int width = int(Floats::size()), used = (lanes.count + width - 1) / width * width;
-    // Neighbouring lanes mostly hold one triangle: its corners are looked up once a run of them.
-    for (int i = 0; i < used;) {
-        const bool sample = i < lanes.count;
-        int end = sample ? i + 1 : used;
-        while (end < lanes.count && lanes.triangle[end] == lanes.triangle[i])
-            ++end;
-        Point3 p[3];
-        Normal3 n[3];
-        const auto& t = m.triangles[lanes.triangle[sample ? i : 0]];
-        for (int k = 0; k < 3; ++k) {
-            p[k] = sample ? m.positions[t[k]] : Point3(0);
-            n[k] = sample ? m.normals[t[k]] : Normal3(0);
-        }
-        for (; i < end; ++i) {
+    constexpr int width = int(Floats::size());
+    for (int g = 0; g < lanes.count; g += width) {
+        const int used = std::min(width, lanes.count - g);
+        const std::uint32_t* triangle = lanes.triangle + g;
+        // The group's corners' positions and normals, [position or normal][corner]. Neighbouring
+        // lanes mostly hold one triangle: where the group's all do, its corners in every lane;
+        // else each lane's own (an unused lane none).
+        V corner[2][3];
+        if (std::all_of(triangle + 1, triangle + used, [&](auto t) { return t == triangle[0]; })) {
+            const auto& t = m.triangles[triangle[0]];
             for (int k = 0; k < 3; ++k) {
-                for (int c = 0; c < 3; ++c) {
-                    corner[0][k][c][i] = p[k][c];
-                    corner[1][k][c][i] = n[k][c];
-                }
-                bary[k][i] = sample ? lanes.bary[k][i] : 0.0f;
+                corner[0][k] = V(m.positions[t[k]]);
+                corner[1][k] = V(m.normals[t[k]]);
             }
-            front[i] = sample && lanes.frontFacing[i] ? 1.0f : 0.0f;
+        } else {
+            alignas(32) float lane[2][3][3][width] = {};
+            for (int i = 0; i < used; ++i) {
+                const auto& t = m.triangles[triangle[i]];
+                for (int k = 0; k < 3; ++k)
+                    for (int c = 0; c < 3; ++c) {
+                        lane[0][k][c][i] = m.positions[t[k]][c];
+                        lane[1][k][c][i] = m.normals[t[k]][c];
+                    }
+            }
+            auto load = [](const float* at) { return Floats(at, stdx::element_aligned); };
+            for (int which = 0; which < 2; ++which)
+                for (int k = 0; k < 3; ++k)
+                    corner[which][k] = V(load(lane[which][k][0]), load(lane[which][k][1]),
+                                         load(lane[which][k][2]));
         }
+        // An unused lane is unlit, whatever its barycentrics hold.
+        const FloatMask front =
+            Floats([&](auto i) {
+                return int(i) < used && lanes.frontFacing[g + int(i)] ? 1.0f : 0.0f;
+            }) != Floats(0);
+        phongGroup(lanes, g, corner, front, out);
     }
-    for (int g = 0; g < lanes.count; g += width)
-        phongGroup(lanes, g, corner, bary, front, out);
 }
 
 // Flattened: the equation's small templates inlined into the one loop over the lights (GCC
@@ -788,27 +794,24 @@ void SurfaceShader::vertexColourLanes(int mesh, std::size_t first, std::size_t e
     }
 }
 
-void SurfaceShader::phongGroup(const SampleLanes& lanes, int g, const LaneCorners& corner,
-                               const LaneBary& bary, const float* front, Colour* out) const {
+void SurfaceShader::phongGroup(const SampleLanes& lanes, int g, const Vec3<Floats> (&corner)[2][3],
+                               const FloatMask& front, Colour* out) const {
     using V = Vec3<Floats>;
     const MeshShading& s = m_meshes[std::size_t(lanes.mesh)];
     const Mesh& m = m_scene.meshes[std::size_t(lanes.mesh)];
     const Material& material = m_scene.materials[std::size_t(m.material)];
-    auto load = [g](const float* lane) { return Floats(lane + g, stdx::element_aligned); };
+    auto bary = [&](int k) { return Floats(lanes.bary[k] + g, stdx::element_aligned); };
     auto interpolated = [&](int which) {
-        V sum{};
-        for (int k = 0; k < 3; ++k) {
-            const V v{load(corner[which][k][0]), load(corner[which][k][1]),
-                      load(corner[which][k][2])};
-            sum = k == 0 ? load(bary[0]) * v : sum + load(bary[k]) * v;
-        }
+        V sum = bary(0) * corner[which][0];
+        for (int k = 1; k < 3; ++k)
+            sum = sum + bary(k) * corner[which][k];
         return sum;
     };
     // interpolatedPoint(): P and N from the corners; no normal where they cancel.
     const V position = interpolated(0), n = interpolated(1);
     const Floats size = length(n);
     const V normal = n / size;
-    const FloatMask lit = load(front) != Floats(0) && size != Floats(0);
+    const FloatMask lit = front && size != Floats(0);
     Floats intensity[3];
     illuminateLanes(position, normal, lit, material, s.specular, m_scene.camera.eye, s.unlit,
                     intensity);

@@ -147,9 +147,6 @@ private:
     // Lights a point with the shadow query counting each of its shadow rays into `rays`.
     // Phong at kLanes samples of one mesh, side by side: shadeLanes()' local colour.
     void phongLanes(const SampleLanes& lanes, Colour* out) const;
-    // [position or normal][corner][x, y, z][lane], and [corner][lane].
-    using LaneCorners = float[2][3][3][kLanes];
-    using LaneBary = float[3][kLanes];
     // illuminateInto() with the BeautySink at Floats::size() points side by side, one-sided,
     // unshadowed, no area light; `lit` the lanes lit (the others get only `unlit`, the
     // material's ke + ka Ia Od: emissiveAndAmbient()).
@@ -159,9 +156,10 @@ private:
     // vertexColour<Colour>() of vertices [first, end) of `mesh` seen from the eye, front side.
     void vertexColourLanes(int mesh, std::size_t first, std::size_t end, const Material& material,
                            Colour* out) const;
-    // Lanes [g, g + Floats::size()) of a batch, one register wide.
-    void phongGroup(const SampleLanes& lanes, int g, const LaneCorners& corner,
-                    const LaneBary& bary, const float* front, Colour* out) const;
+    // Lanes [g, g + Floats::size()) of a batch, one register wide: their triangles' corners
+    // [position or normal][corner], `front` the lanes lit from the front.
+    void phongGroup(const SampleLanes& lanes, int g, const Vec3<Floats> (&corner)[2][3],
+                    const FloatMask& front, Colour* out) const;
     template <class V>
     V illuminateCounted(const SurfacePoint& point, const Material& material, SpecularModel model,
                         Point3 viewer, RayCounts& rays) const;
