@@ -687,7 +687,8 @@ void SurfaceShader::shadeLanes(const SampleLanes& lanes, Colour* out) const {
             out[i] = depthCue(out[i], lanes.zEye[i], *m_scene.fog);
 }
 
-void SurfaceShader::phongLanes(const SampleLanes& lanes, Colour* out) const {
+// Flattened: each group's corners go to its lighting in registers, not through memory.
+[[gnu::flatten]] void SurfaceShader::phongLanes(const SampleLanes& lanes, Colour* out) const {
     using V = Vec3<Floats>;
     const Mesh& m = m_scene.meshes[std::size_t(lanes.mesh)];
     constexpr int width = int(Floats::size());
