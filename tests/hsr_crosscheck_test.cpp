@@ -207,6 +207,29 @@ INSTANTIATE_TEST_SUITE_P(CrossCheck, FarPlane, ::testing::Values("1e-5", "1e-12"
                              return std::string(param.index == 0 ? "Near1e5" : "Near1e12");
                          });
 
+// Two walls turned upright by a quarter turn, abutting at x = 0 under the image's centre
+// column, where sample 12 of the 16 lies (offset -8/16): every algorithm draws one wall or the
+// other there, never the background between (the stop-26 user's D-c: the walls were 2^-21
+// apart, and the ray caster and the scan-line, which sample exactly, saw the blue through).
+TEST(CrossCheck, AbuttingWallsLeaveNoCrack) {
+    SceneFile file = sceneFileFromJson(R"({
+      "image": {"width": 8, "height": 2, "background": [0, 0, 1]},
+      "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+      "materials": {"r": {"color": [1, 0, 0], "ka": 1, "kd": 0}, "g": {"color": [0, 1, 0], "ka": 1, "kd": 0}},
+      "lights": [{"type": "ambient", "color": [1, 1, 1]}],
+      "objects": [{"plane": {"size": 10}, "material": "g", "rotate": [90, 0, 0], "translate": [5, 0, 0]},
+                  {"plane": {"size": 10}, "material": "r", "rotate": [90, 0, 0], "translate": [-5, 0, 0]}]
+    })");
+    file.options.samples = 16;
+    for (const auto& [name, hsr] : kHsrNames) {
+        file.options.hsr = hsr;
+        const Image image = renderScene(file.scene, file.options);
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x)
+                EXPECT_EQ(image.at(x, y).b, 0) << name << ": " << x << ", " << y;
+    }
+}
+
 TEST(CrossCheck, ThreadCountDoesNotChangeAnyAlgorithm) {
     for (Hsr hsr : {Hsr::Painter, Hsr::PainterNaive, Hsr::Scanline, Hsr::Raycast}) {
         const auto [scene, options] = crossCheckScene(4);

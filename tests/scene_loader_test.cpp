@@ -311,6 +311,23 @@ TEST(SceneLoader, TransformRotatesAboutXBeforeY) {
     expectNear(mesh.normals[0], Normal3(1, 0, 0));
 }
 
+// A quarter turn maps the axes onto the axes exactly, so that two walls turned upright side by
+// side share their edge to the bit: glm::rotate's float cos(radians(90)) left them 2^-21 apart,
+// a crack the ray caster and the scan-line saw a sample through (the stop-26 user's D-c).
+TEST(SceneLoader, QuarterTurnsAreExact) {
+    const Scene scene = test::sceneFromJson(R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+        "objects": [{"plane": {"size": 10}, "rotate": [90, 0, 0], "translate": [5, 0, 0]},
+                    {"plane": {"size": 10}, "rotate": [90, 0, 0], "translate": [-5, 0, 0]},
+                    {"plane": {"size": 2}, "rotate": [-270, 180, 450]}]})");
+    ASSERT_EQ(makePlane(10, 1).positions[0], Point3(-5, 0, -5));
+    // Rx(90) takes (x, y, z) to (x, -z, y).
+    EXPECT_EQ(scene.meshes.at(0).positions[0], Point3(0, 5, 0));
+    EXPECT_EQ(scene.meshes.at(1).positions[1], Point3(0, 5, 0));
+    // (-1, 0, -1): Rx(-270) = Rx(90) -> (-1, 1, 0); Ry(180) -> (1, 1, 0); Rz(450) = Rz(90) -> (-1,
+    // 1, 0).
+    EXPECT_EQ(scene.meshes.at(2).positions[0], Point3(-1, 1, 0));
+}
+
 TEST(SceneLoader, TransformIsTRzRyRxSWithNormalsByInverseTranspose) {
     Scene scene = sceneWithObject(R"({"sphere": {"radius": 1, "segments": 12},
         "translate": [1, -2, 3], "rotate": [30, 45, 60], "scale": [1, 2, 3]})");
