@@ -14,10 +14,10 @@ TEST(Compare, AnAlgorithmsCaptionCountsItsPixelsAndGivesAFailuresReason) {
     run.ok = true;
     run.ms = 12.4;
     run.peakBytes = 3 << 20;
-    run.fromZBuffer.differingPixels = 1;
+    run.fromZBuffer = {1, 3};
     EXPECT_EQ(algorithmCaption(run, true),
               (std::vector<std::string>{"12 ms, 3.0 MiB peak", "1 pixel differs from zbuffer"}));
-    run.fromZBuffer.differingPixels = 23041;
+    run.fromZBuffer = {23041, 1};
     EXPECT_EQ(algorithmCaption(run, true).at(1), "23041 pixels differ from zbuffer");
     EXPECT_EQ(algorithmCaption(run, false).at(1), "no zbuffer render to compare");
     AlgorithmRun failed;
@@ -42,9 +42,29 @@ TEST(Compare, TheTableSaysWhereThereIsNoZBufferRenderToCompare) {
             "zbuffer        failed: the image is 20000 x 2; too wide",
             "scanline              1.5 ms        1.0 MiB peak  no zbuffer render to compare"}));
     runs[0].ok = true;
-    runs[1].fromZBuffer.differingPixels = 3;
+    runs[1].fromZBuffer = {3, 2};
+    EXPECT_EQ(compareTable(runs).at(1), "scanline              1.5 ms        1.0 MiB peak  3 "
+                                        "pixels differ from zbuffer, by up to 2 codes");
+    runs[1].fromZBuffer = {0, 0};
     EXPECT_EQ(compareTable(runs).at(1),
-              "scanline              1.5 ms        1.0 MiB peak  3 pixels differ from zbuffer");
+              "scanline              1.5 ms        1.0 MiB peak  0 pixels differ from zbuffer");
+}
+
+// What compare counts: every pixel whose 8-bit codes differ, as the PNGs would hold them (the
+// stop-26 user's D-b: 76 pixels of scene 10 differed by a code while the sheet said "0 pixels
+// differ", under an unstated threshold of 1.5/255), each display's codes its own.
+TEST(Compare, CountsEveryPixelWhoseCodesDiffer) {
+    const Image a(2, 1, Colour(0));
+    Image b = a;
+    b.at(0, 0).g = 1.0f / 255; // one code more, within 1.5/255; sRGB: 12.92 codes
+    b.at(1, 0).b = 0.1f / 255; // the same code; sRGB: 1.29, one code
+    EXPECT_EQ(compareImages(a, b, 1.5f / 255).differingPixels, 0);
+    const CodeDifference linear = compareCodes(a, b, Display::Linear);
+    EXPECT_EQ(linear.differingPixels, 1);
+    EXPECT_EQ(linear.largestCodes, 1);
+    const CodeDifference srgb = compareCodes(a, b, Display::Srgb);
+    EXPECT_EQ(srgb.differingPixels, 2);
+    EXPECT_EQ(srgb.largestCodes, 13);
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "image/picture.h"
 
 namespace illum {
 
@@ -16,6 +17,19 @@ ImageDifference compareImages(const Image& a, const Image& b, float threshold) {
         float largest = std::max({e.r, e.g, e.b});
         d.largestError = std::max(d.largestError, largest);
         d.differingPixels += largest > threshold;
+    }
+    return d;
+}
+
+CodeDifference compareCodes(const Image& a, const Image& b, Display display) {
+    ILLUM_CHECK(a.width == b.width && a.height == b.height);
+    CodeDifference d;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        const Rgb8 p = encoded(a.pixels[i], display), q = encoded(b.pixels[i], display);
+        const int largest =
+            std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+        d.largestCodes = std::max(d.largestCodes, largest);
+        d.differingPixels += largest > 0;
     }
     return d;
 }

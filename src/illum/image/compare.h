@@ -3,6 +3,7 @@
 #pragma once
 
 #include "image/image.h"
+#include "image/tone.h"
 
 namespace illum {
 
@@ -13,6 +14,15 @@ struct ImageDifference {
 
 /// Counts pixels whose channels differ by more than `threshold`.
 ImageDifference compareImages(const Image& a, const Image& b, float threshold);
+
+/// How two pictures differ in the 8-bit codes their PNGs hold.
+struct CodeDifference {
+    long differingPixels = 0; // pixels with any channel's code different
+    int largestCodes = 0;     // the largest difference between a channel's two codes
+};
+
+/// Compares the codes encode() gives each channel of two toned images for `display`.
+CodeDifference compareCodes(const Image& a, const Image& b, Display display);
 
 /// The peak signal-to-noise ratio 10 log10(1 / MSE) in dB, the mean squared error taken over
 /// every channel of the linear values clamped to [0, 1] (peak 1); infinite where they are equal.

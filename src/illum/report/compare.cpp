@@ -63,13 +63,19 @@ const AlgorithmRun* zbufferReference(const std::vector<AlgorithmRun>& runs) {
     return reference;
 }
 
-// How many of a render's pixels differ from the z-buffer's, or, where there is none to compare
-// with (`compared` false), that there is none.
+// How many of a render's pixels differ from the z-buffer's in their 8-bit codes, every code
+// counted, or, where there is none to compare with (`compared` false), that there is none.
 std::string differenceFromZBuffer(const AlgorithmRun& run, bool compared) {
     const long differing = run.fromZBuffer.differingPixels;
     return !compared        ? "no zbuffer render to compare"
            : differing == 1 ? "1 pixel differs from zbuffer"
                             : std::to_string(differing) + " pixels differ from zbuffer";
+}
+
+// By how many codes a render differs from the z-buffer's at most (1 is rounding).
+std::string largestCodes(const AlgorithmRun& run) {
+    const int codes = run.fromZBuffer.largestCodes;
+    return codes == 1 ? "1 code" : std::to_string(codes) + " codes";
 }
 
 } // namespace
@@ -83,8 +89,13 @@ AlgorithmRun runOnce(const Scene& scene, const RenderOptions& options, double ti
             return serialize(image, stats);
         },
         timeoutSeconds);
-    AlgorithmRun run{
-        options.hsr, m.ok, m.ok ? "" : m.result, m.inputError, m.ms, m.peakBytes, {}, {}, {}, {}};
+    AlgorithmRun run;
+    run.hsr = options.hsr;
+    run.ok = m.ok;
+    run.error = m.ok ? "" : m.result;
+    run.usersMistake = m.inputError;
+    run.ms = m.ms;
+    run.peakBytes = m.peakBytes;
     if (m.ok)
         deserialize(m.result, run);
     return run;
@@ -101,8 +112,10 @@ std::vector<AlgorithmRun> runAlgorithms(const Scene& scene, const RenderOptions&
     }
     const AlgorithmRun* reference = zbufferReference(runs);
     for (AlgorithmRun& run : runs)
-        if (run.ok && reference)
-            run.fromZBuffer = compareImages(run.image, reference->image, 1.5f / 255);
+        if (run.ok && reference) {
+            run.fromZBuffer = compareCodes(run.image, reference->image, options.display);
+            run.largestError = compareImages(run.image, reference->image, 0).largestError;
+        }
     return runs;
 }
 
@@ -130,7 +143,10 @@ std::vector<std::string> compareTable(const std::vector<AlgorithmRun>& runs) {
         std::snprintf(name, sizeof name, "%-14s", nameOf(kHsrNames, run.hsr).c_str());
         lines.push_back(name + (run.ok ? format(" %10.1f ms %10.1f MiB peak  ", run.ms,
                                                 run.peakBytes / (1 << 20)) +
-                                             differenceFromZBuffer(run, compared)
+                                             differenceFromZBuffer(run, compared) +
+                                             (compared && run.fromZBuffer.differingPixels > 0
+                                                  ? ", by up to " + largestCodes(run)
+                                                  : "")
                                        : " failed: " + run.error));
     }
     return lines;
@@ -155,8 +171,8 @@ Image compareSheet(const std::vector<AlgorithmRun>& runs) {
         Captioned cell{Image(width, height), {"difference x8"}};
         if (run.ok && reference)
             cell.image = differenceImage(run.image, reference->image, 8);
-        cell.lines.push_back(run.ok && reference ? format("largest channel error %.3f",
-                                                          double(run.fromZBuffer.largestError))
+        cell.lines.push_back(run.ok && reference ? "largest error " + largestCodes(run) +
+                                                       format(" (%.3f)", double(run.largestError))
                                                  : "");
         cells.push_back(std::move(cell));
     }

@@ -17,12 +17,13 @@ namespace illum {
 struct AlgorithmRun {
     Hsr hsr = Hsr::ZBuffer;
     bool ok = false;
-    std::string error;         // why it did not run, if !ok
-    bool usersMistake = false; // it failed on an InputError or UsageError (a limit refused it)
-    double ms = 0;             // render time, tone included
-    double peakBytes = 0;      // peak memory of the render above the loaded scene
-    Image image;               // toned
-    ImageDifference fromZBuffer;
+    std::string error;          // why it did not run, if !ok
+    bool usersMistake = false;  // it failed on an InputError or UsageError (a limit refused it)
+    double ms = 0;              // render time, tone included
+    double peakBytes = 0;       // peak memory of the render above the loaded scene
+    Image image;                // toned
+    CodeDifference fromZBuffer; // its 8-bit codes against the z-buffer render's, as PNGs hold them
+    float largestError = 0;     // its largest channel difference from the z-buffer render (toned)
     std::vector<std::string> warnings; // what the render warned of (Stats::warnings)
     std::vector<std::string> notes;    // what it reported of its work (Stats::notes)
 };
@@ -42,8 +43,9 @@ std::vector<AlgorithmRun> runAlgorithms(const Scene& scene, const RenderOptions&
                                         const Limits& limits = {});
 
 /// compare's table on standard output, a line per render: its algorithm, time, peak memory and
-/// how many pixels differ from the z-buffer's render, as its cell on the sheet says (or that
-/// there is no z-buffer render to compare, where that one failed), or why it failed.
+/// how many pixels' 8-bit codes differ from the z-buffer render's and by how many codes at most,
+/// as its cell on the sheet says (or that there is no z-buffer render to compare, where that one
+/// failed), or why it failed.
 std::vector<std::string> compareTable(const std::vector<AlgorithmRun>& runs);
 
 /// The lines under a render on the sheet: its time and peak memory and how many pixels differ
