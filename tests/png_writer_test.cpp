@@ -179,6 +179,23 @@ TEST(PngWriter, CommitWithoutAPreviousFileCreatesTheTarget) {
     EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
 }
 
+// The file replaced keeps its mode: the new one was the umask's, so a render kept private (0600)
+// or read-only (0444) became 0644 when written again (the stop-26 user's D-g).
+TEST(PngWriter, AReplacedFileKeepsItsPermissions) {
+    test::TempDir dir;
+    const std::string path = dir.write("out.png", "previous");
+    const Colour row[1] = {Colour(1)};
+    for (const fs::perms mode : {fs::perms::owner_read | fs::perms::owner_write,
+                                 fs::perms::owner_read | fs::perms::group_read}) {
+        fs::permissions(path, mode);
+        PngWriter writer(path, 1, 1, Display::Linear);
+        writer.writeRow(row);
+        writer.commit();
+        EXPECT_EQ(fs::status(path).permissions(), mode);
+        EXPECT_EQ(readPng(path).rgb, (std::vector<unsigned char>{255, 255, 255}));
+    }
+}
+
 TEST(PngWriter, DestroyedUncommittedWriterLeavesNoFile) {
     test::TempDir dir;
     std::string path = (dir / "out.png").string();

@@ -12,7 +12,8 @@ namespace illum {
 /// path's folder (O_TMPFILE) that commit() links in, so work that fails or is killed (even by
 /// SIGKILL) leaves no partial file and the path as it was. Where the file system has no
 /// O_TMPFILE, a named "OUT.tmp-PID" beside OUT is used, and removed on failure. A path that is a
-/// symbolic link keeps it: the file it points to is the one replaced.
+/// symbolic link keeps it: the file it points to is the one replaced. A file replaced keeps its
+/// permissions (0600 stays 0600); a new one has the umask's.
 class OutputFile {
 public:
     /// Opens the file, so that an output that cannot be written fails before any work: throws
