@@ -200,6 +200,14 @@ std::vector<BadInput> badInputs() {
          "(render.patch_size)"},
         {"ExplainUnderPath", "explain scenes/sphere.json 0 0 --gi path",
          "illum explain shows the local model's equation; it does not take --gi path"},
+        // The scene's own gi, no flag: said at the file's render.gi, with the flag that helps
+        // (it named --gi, never given).
+        {"ExplainUnderTheFilesPath", "explain scenes/gi-path.json 0 0",
+         "scenes/gi-path.json:2:19: illum explain shows the local model's equation, not path's; "
+         "pass --gi none to explain it (render.gi)"},
+        {"PassesUnderTheFilesPath", "scenes/gi-path.json --passes diffuse",
+         "scenes/gi-path.json:2:19: --passes are the local model's terms; they are not drawn "
+         "when gi is path; pass --gi none to draw them (render.gi)"},
         // Radiosity's settings (docs/global-illumination.md).
         {"PatchSizeZero", "scenes/patch-size-zero.json",
          "scenes/patch-size-zero.json:2:27: value 0 is out of range [1e-12, 1e+12] "

@@ -244,6 +244,8 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision) {
         options.threads = *flags.threads;
     override(flags.hsr, kHsrNames, options.hsr);
     override(flags.gi, kGiNames, options.gi);
+    if (flags.gi)
+        options.giAt = {};
     if (flags.timeLimit)
         options.timeLimit = *flags.timeLimit;
     // A flag is for the whole scene: it wins over the file's defaults and over what an object

@@ -73,17 +73,24 @@ void checkOptions(const Scene& scene, const RenderOptions& options, const Limits
         throw UsageError("--time-limit is for --gi path, which stops at a whole number of samples "
                          "per pixel; --timeout bounds any render");
     if (options.gi != Gi::None && (!options.passes.empty() || options.allPasses)) {
-        // gi may be the file's or --gi's: neither is named.
         const std::string why = " are the local model's terms; they are not drawn when gi is " +
                                 nameOf(kGiNames, options.gi);
-        // At the scene file's render.passes, where they are the file's (not --passes').
+        // At the scene file's render.passes, where they are the file's (not --passes'); else at
+        // its render.gi, where that is the file's (not --gi's), with the way out.
         if (options.passesAt.line > 0)
             throw InputError(options.passesAt, "the passes" + why);
+        if (options.giAt.line > 0)
+            throw InputError(options.giAt, "--passes" + why + "; pass --gi none to draw them");
         throw UsageError("--passes" + why);
     }
-    if (options.gi != Gi::None && options.observer)
+    if (options.gi != Gi::None && options.observer) {
+        const std::string gi = nameOf(kGiNames, options.gi);
+        if (options.giAt.line > 0) // the scene's gi, not a flag: said where, with the way out
+            throw InputError(options.giAt, "illum explain shows the local model's equation, not " +
+                                               gi + "'s; pass --gi none to explain it");
         throw UsageError("illum explain shows the local model's equation; it does not take --gi " +
-                         nameOf(kGiNames, options.gi));
+                         gi);
+    }
     if (scene.lights.size() > limits.maxLights)
         throw UsageError("the scene has more than " + std::to_string(limits.maxLights) +
                          " lights; raise the limit with --max-lights");

@@ -127,6 +127,9 @@ struct RenderOptions {
     // Where the scene file set render.samples (line 0: not from the file, or --samples has
     // overridden it): how many are allowed depends on gi, which a flag may still change.
     SourceLocation samplesAt;
+    // Where the scene file set render.gi (line 0: not from the file, or --gi has overridden it),
+    // so that what that gi refuses (--passes, explain) is reported there.
+    SourceLocation giAt;
     // Where the scene file set render.passes and render.patch_size (line 0: not from the file,
     // or a flag has overridden it): whether they may be used depends on gi and the limits.
     SourceLocation passesAt, patchSizeAt;

@@ -177,8 +177,10 @@ private:
             o.shadows = pick(render["shadows"], kShadowNames);
         if (render.has("tone"))
             o.tone = pick(render["tone"], kToneNames);
-        if (render.has("gi"))
+        if (render.has("gi")) {
             o.gi = pick(render["gi"], kGiNames);
+            o.giAt = render["gi"].where();
+        }
         // Path tracing accumulates its samples one at a time, so it may take many more: which
         // limit applies is checked by render(), once --gi has had its say.
         if (render.has("samples")) {
