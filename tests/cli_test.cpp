@@ -362,6 +362,29 @@ TEST_F(Cli, OutOfRangeFlagsExitTwo) {
     }
 }
 
+// An integer flag is decimal digits, as the scene file's integers: CLI11's strtoll of base 0
+// took 0x10 as 16, 010 as 8 (now 10) and +100 as 100, and called 1e2 "not in range".
+TEST_F(Cli, IntegerFlagsAreDecimalDigits) {
+    for (const auto& [flag, why] : std::vector<std::pair<std::string, std::string>>{
+             {"--width 0x10", "--width: expected a whole number, found \"0x10\""},
+             {"--width +100", "--width: expected a whole number, found \"+100\""},
+             {"--width 1e2", "--width: expected a whole number, found \"1e2\""},
+             {"--threads 0x2", "--threads: expected a whole number, found \"0x2\""},
+             {"--width 99999999999999999999", "--width: Value 99999999999999999999 not in range "
+                                              "1 to 65536"},
+             {"--eye-filter 0x1,1,1",
+              "--eye-filter: expected R,G,B, three numbers from 0 to 1, found \"0x1,1,1\""}}) {
+        SCOPED_TRACE(flag);
+        const CliResult r = render(m_scene, flag);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_TRUE(startsWith(r.err, "illum: error: " + why)) << r.err;
+        EXPECT_FALSE(fs::exists(m_output));
+    }
+    const CliResult r = render(m_scene, "--width 010 --eye-filter 1,0.5,1e-1");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(bigEndian(readFile(m_output), 16), 10u);
+}
+
 TEST_F(Cli, OutputThatIsTheSceneExitsTwoAndKeepsTheScene) {
     const std::string before = readFile(m_scene);
     // The same file however it is spelled: as given, through "." and through a link.
@@ -646,7 +669,7 @@ TEST_F(Cli, CompareVisionShowsOneRenderAsEachVisionSeesIt) {
     const std::string all = readFile(m_output);
     EXPECT_EQ(all.substr(0, 8), kPngSignature);
     r = run("compare " + quote(m_scene) + " -o " + quote(m_output) +
-            " --vision normal,deuteranomaly:0.4 --vision-model brettel");
+            " --vision normal,deuteranopia --vision-model brettel");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(contains(r.out, "seen by 2 visions")) << r.out;
     // Two cells in a row are narrower than four.
@@ -656,6 +679,33 @@ TEST_F(Cli, CompareVisionShowsOneRenderAsEachVisionSeesIt) {
     EXPECT_TRUE(contains(r.err, "only protanomaly, deuteranomaly and tritanomaly take a "
                                 "severity"))
         << r.err;
+}
+
+// compare's lists are checked as render's: an empty --passes, an entry twice (bench's --hsr
+// refused one; compare drew "depth,depth" once and "normal,normal" twice) and a model that does
+// not simulate a listed vision (compare used Machado's instead, without a word) are refused.
+TEST_F(Cli, CompareChecksItsListsAsRenderDoes) {
+    const std::string compare = "compare " + quote(m_scene) + " -o " + quote(m_output);
+    for (const auto& [args, why] : std::vector<std::pair<std::string, std::string>>{
+             {"--passes ''", "--passes: expected all, or a comma-separated list of passes\n"},
+             {"--passes depth,normal,depth",
+              "--passes: depth named twice in \"depth,normal,depth\"; expected all, or a "
+              "comma-separated list of passes\n"},
+             {"--vision normal,normal",
+              "--vision: normal named twice in \"normal,normal\"; expected all, or a "
+              "comma-separated list of visions\n"},
+             {"--vision normal,protanomaly:0.5 --vision-model brettel",
+              "--vision-model: the brettel model simulates the dichromacies only (protanopia, "
+              "deuteranopia, tritanopia); use machado for the others\n"}}) {
+        SCOPED_TRACE(args);
+        const CliResult r = run(compare + " " + args);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_EQ(r.err, "illum: error: " + why);
+        EXPECT_FALSE(fs::exists(m_output));
+    }
+    const CliResult r = run(compare + " --passes");
+    EXPECT_EQ(r.status, 0) << r.err; // no value: all
+    EXPECT_TRUE(contains(r.out, " passes")) << r.out;
 }
 
 // Every flag's comma list is split alike: an empty entry is refused, as --passes did and

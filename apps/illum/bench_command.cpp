@@ -11,7 +11,7 @@ namespace illum::cli {
 
 namespace {
 
-// --hsr's list other than "all": algorithm names separated by commas, each once.
+// --hsr's list other than "all": algorithm names separated by commas, each once (commaList).
 std::vector<Hsr> algorithmList(const std::string& text) {
     std::string names;
     for (const auto& [name, hsr] : kHsrNames)
@@ -26,8 +26,6 @@ std::vector<Hsr> algorithmList(const std::string& text) {
                                         [&](const auto& entry) { return entry.first == name; });
         if (known == kHsrNames.end())
             throw refuse("unknown algorithm \"" + excerpt(name) + "\"");
-        if (std::find(out.begin(), out.end(), known->second) != out.end())
-            throw refuse(name + " named twice");
         out.push_back(known->second);
     }
     return out;

@@ -41,10 +41,8 @@ int compareVisions(const SceneFlags& flags, double timeout) {
         eyes = everyVision(options.eye);
     } else {
         for (const std::string& entry : commaList("--vision", *flags.vision, "visions")) {
-            Eye eye = parseVision(entry, options.eye);
-            if (!brettelSimulates(eye.vision))
-                eye.model = VisionModel::Machado; // --vision-model is for the dichromacies
-            checkEye(eye);
+            const Eye eye = parseVision(entry, options.eye);
+            checkEye(eye); // as render checks its --vision, the model included
             eyes.push_back(eye);
         }
     }

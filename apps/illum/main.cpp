@@ -85,13 +85,13 @@ int main(int argc, char** argv) {
     bench->add_option("--plot", plot, "Write the plot to this PNG");
     bench->add_option("--table", table, "Write the table (Markdown) to this file");
     bench->add_option("--max-triangles", scaling.maxTriangles, "Largest triangle count")
-        ->check(CLI::Range(1000, 10000000));
+        ->transform(wholeNumber(1000, 10000000));
     bench->add_option("--max-side", scaling.maxSide, "Largest image side")
-        ->check(CLI::Range(256, 16384));
+        ->transform(wholeNumber(256, 16384));
     bench->add_option("--timeout", scaling.timeoutSeconds, "Seconds one run may take")
         ->check(positiveSeconds());
     bench->add_option("--threads", scaling.threads, "Threads (0: one per core)")
-        ->check(CLI::Range(0, 1024));
+        ->transform(wholeNumber(0, 1024));
 
     // CLI11 would call a word that names no subcommand a missing one.
     const std::string first = argc > 1 ? argv[1] : "-";

@@ -1,6 +1,7 @@
 #include "scene_flags.h"
 
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -26,17 +27,29 @@ void override(const std::optional<std::string>& flag, const Names<Enum>& names, 
             field = e;
 }
 
+// A number as JSON writes one, in decimal: strtod's hexadecimal (0x1), leading + and leading
+// space are not, nor is anything after it. Nothing where `text` is not one.
+std::optional<double> decimalNumber(std::string_view text) {
+    double value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+        return std::nullopt;
+    return value;
+}
+
 // --eye-filter's R,G,B: three numbers from 0 to 1.
 Colour parseFilter(const std::string& text) {
     Colour filter;
-    const char* at = text.c_str();
+    std::size_t at = 0;
     for (int c = 0; c < 3; ++c) {
-        char* end = nullptr;
-        const double value = std::strtod(at, &end);
-        if (end == at || !(value >= 0 && value <= 1) || *end != (c < 2 ? ',' : '\0'))
+        const std::size_t end = c < 2 ? text.find(',', at) : text.size();
+        const std::optional<double> value =
+            end == std::string::npos ? std::nullopt
+                                     : decimalNumber(std::string_view(text).substr(at, end - at));
+        if (!value || !(*value >= 0 && *value <= 1))
             throw UsageError("--eye-filter: expected R,G,B, three numbers from 0 to 1, found \"" +
                              excerpt(text) + "\"");
-        filter[c] = float(value);
+        filter[c] = float(*value);
         at = end + 1;
     }
     return filter;
@@ -54,13 +67,34 @@ std::vector<std::string> outputNameWarnings(const std::string& output) {
 CLI::Validator positiveSeconds() {
     return CLI::Validator(
         [](std::string& text) {
-            char* end = nullptr;
-            const double seconds = std::strtod(text.c_str(), &end);
-            return end != text.c_str() && *end == '\0' && seconds > 0 && std::isfinite(seconds)
+            const std::optional<double> seconds = decimalNumber(text);
+            return seconds && *seconds > 0
                        ? std::string()
                        : std::string("expected a positive, finite number of seconds");
         },
         "SECONDS");
+}
+
+// An integer flag's value from min to max, in decimal digits alone (a leading - where negative),
+// as a scene file's integers: CLI11's own conversion (strtoll of base 0) took 0x10 as 16, 010 as
+// 8 and +100 as 100, and its Range said a non-integer such as 1e2 was "not in range".
+CLI::Validator wholeNumber(std::int64_t min, std::int64_t max) {
+    return CLI::Validator(
+        [min, max](std::string& text) {
+            const std::size_t sign = !text.empty() && text[0] == '-' ? 1 : 0;
+            if (text.size() == sign ||
+                text.find_first_not_of("0123456789", sign) != std::string::npos)
+                return "expected a whole number, found \"" + excerpt(text) + "\"";
+            std::int64_t value = 0;
+            const auto [end, error] =
+                std::from_chars(text.data(), text.data() + text.size(), value);
+            if (error != std::errc() || value < min || value > max)
+                return "Value " + excerpt(text) + " not in range " + std::to_string(min) + " to " +
+                       std::to_string(max);
+            text = std::to_string(value); // without leading zeros, which strtoll reads as octal
+            return std::string();
+        },
+        "INT in [" + std::to_string(min) + " - " + std::to_string(max) + "]");
 }
 
 void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr, bool withOutput) {
@@ -77,9 +111,9 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr, bool with
                               std::to_string(defaults.maxStreamedImageSide) +
                               (withHsr ? " with --hsr scanline)" : " by the scanline algorithm)");
     command->add_option("--width", flags.width, "Image width in pixels" + sides)
-        ->check(CLI::Range(1, defaults.maxStreamedImageSide));
+        ->transform(wholeNumber(1, defaults.maxStreamedImageSide));
     command->add_option("--height", flags.height, "Image height in pixels" + sides)
-        ->check(CLI::Range(1, defaults.maxStreamedImageSide));
+        ->transform(wholeNumber(1, defaults.maxStreamedImageSide));
     if (withHsr)
         command->add_option("--hsr", flags.hsr, "Hidden-surface algorithm")
             ->check(CLI::IsMember(keys(kHsrNames)));
@@ -122,10 +156,7 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr, bool with
                          "EXR): all, or a list of emissive, ambient, diffuse[:LIGHT], "
                          "specular[:LIGHT], reflection, refraction, background, fog_light, "
                          "shadow[:LIGHT], fog, depth, normal, albedo, object")
-            ->type_name("all|LIST")
-            ->check([](const std::string& list) {
-                return list.empty() ? std::string("expected all, or a list of passes") : "";
-            });
+            ->type_name("all|LIST");
     else if (!withHsr)
         command
             ->add_option("--passes", flags.passes,
@@ -159,31 +190,31 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr, bool with
                      withHsr ? "Samples per pixel (up to " + most + ", or " +
                                    std::to_string(defaults.maxPathSamples) + " with --gi path)"
                              : "Samples per pixel (up to " + most + ")")
-        ->check(CLI::Range(1, withHsr ? defaults.maxPathSamples : defaults.maxSamples));
+        ->transform(wholeNumber(1, withHsr ? defaults.maxPathSamples : defaults.maxSamples));
     command->add_option("--threads", flags.threads, "Threads (0: one per core)")
-        ->check(CLI::Range(0, 1024));
+        ->transform(wholeNumber(0, 1024));
     command->add_flag("--stats", flags.stats,
                       "Print what the pipeline did and how long each stage took");
     // The limits (docs/robustness.md). Upper ends: triangle ids hold 65536 chunks of 8192 in 32
     // bits; nlohmann and the duplicate-key scan recurse once per nesting level.
     command->add_option("--max-memory", flags.maxMemoryMiB, "Largest estimated memory, MiB")
         ->default_str(std::to_string(defaults.maxMemoryBytes / kMiB))
-        ->check(CLI::Range(1, 1 << 24));
+        ->transform(wholeNumber(1, 1 << 24));
     command->add_option("--max-triangles", flags.limits.maxTriangles, "Most triangles in a scene")
         ->capture_default_str()
-        ->check(CLI::Range(1, 500'000'000));
+        ->transform(wholeNumber(1, 500'000'000));
     command->add_option("--max-lights", flags.limits.maxLights, "Most lights in a scene")
         ->capture_default_str()
-        ->check(CLI::Range(1, 1'000'000));
+        ->transform(wholeNumber(1, 1'000'000));
     command
         ->add_option("--max-patches", flags.limits.maxPatches,
                      "Most radiosity patches (each draws a hemicube and holds a row of form "
                      "factors)")
         ->capture_default_str()
-        ->check(CLI::Range(1, 1'000'000));
+        ->transform(wholeNumber(1, 1'000'000));
     command->add_option("--max-file-size", flags.maxFileMiB, "Largest scene or OBJ file, MiB")
         ->default_str(std::to_string(defaults.maxFileBytes / kMiB))
-        ->check(CLI::Range(1, 1 << 20));
+        ->transform(wholeNumber(1, 1 << 20));
     // One folder an occurrence, so that the scene after it is not taken for a second.
     command
         ->add_option("--allow-path", flags.limits.allowedFolders,
@@ -193,7 +224,7 @@ void addSceneFlags(CLI::App* command, SceneFlags& flags, bool withHsr, bool with
         ->allow_extra_args(false);
     command->add_option("--max-json-depth", flags.limits.maxJsonDepth, "Deepest nesting in a scene")
         ->capture_default_str()
-        ->check(CLI::Range(1, 4096));
+        ->transform(wholeNumber(1, 4096));
 }
 
 Limits limitsOf(const SceneFlags& flags) {
@@ -221,6 +252,10 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision) {
         throw UsageError("--vision all is for illum compare; render takes one vision, "
                          "NAME[:SEVERITY]");
     const Eye vision = visionFlag ? parseVision(*flags.vision) : Eye();
+    // render's list and compare's alike (compare's bare --passes is "all"): '' is refused.
+    bool allPasses = false;
+    const std::vector<Pass> passes =
+        flags.passes ? parsePassList(*flags.passes, allPasses) : std::vector<Pass>();
     SceneFile file = loadScene(flags.scene, limitsOf(flags));
     if (output)
         checkNotAnInput(file.scene.inputs, flags.output, "the output");
@@ -272,8 +307,8 @@ SceneFile loadFor(const SceneFlags& flags, bool oneVision) {
     }
     override(flags.visionModel, kVisionModelNames, eye.model);
     if (flags.passes) {
-        options.passes =
-            parsePassList(flags.passes->empty() ? "all" : *flags.passes, options.allPasses);
+        options.passes = passes;
+        options.allPasses = allPasses;
         options.passesAt = {};
         for (const Pass& pass : options.passes)
             if (const std::string problem = passLightProblem(pass, file.scene.lights);
@@ -305,12 +340,11 @@ Eye parseVision(const std::string& entry, Eye eye) {
     eye.severity.reset();
     if (colon != std::string::npos) {
         const std::string text = entry.substr(colon + 1);
-        char* end = nullptr;
-        const double severity = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || !(severity >= 0 && severity <= 1))
+        const std::optional<double> severity = decimalNumber(text);
+        if (!severity || !(*severity >= 0 && *severity <= 1))
             throw UsageError("--vision: the severity \"" + excerpt(text) +
                              "\" is not a number from 0 to 1");
-        eye.severity = float(severity);
+        eye.severity = float(*severity);
     }
     return eye;
 }

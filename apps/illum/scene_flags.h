@@ -29,8 +29,12 @@ struct SceneFlags {
     Limits limits;
 };
 
-/// A flag's value in seconds: a positive, finite number.
+/// A flag's value in seconds: a positive, finite number, in decimal.
 CLI::Validator positiveSeconds();
+
+/// An integer flag's value: decimal digits (a leading - where negative) from min to max, leading
+/// zeros dropped; a transform (CLI::Option::transform), for it rewrites the text.
+CLI::Validator wholeNumber(std::int64_t min, std::int64_t max);
 
 /// Adds the scene flags to `command`: --hsr where `withHsr` (compare runs every algorithm), -o
 /// where `withOutput` (explain writes nothing); compare's --vision and --passes take lists.

@@ -17,6 +17,9 @@ std::vector<std::string> commaList(const std::string& flag, const std::string& t
         entries.push_back(text.substr(start, end - start));
         if (entries.back().empty())
             throw UsageError(flag + ": \"" + excerpt(text) + "\" has an empty entry; " + expected);
+        if (std::find(entries.begin(), entries.end() - 1, entries.back()) != entries.end() - 1)
+            throw UsageError(flag + ": " + excerpt(entries.back()) + " named twice in \"" +
+                             excerpt(text) + "\"; " + expected);
     }
     return entries;
 }

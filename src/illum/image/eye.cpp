@@ -195,7 +195,9 @@ EyeProblem eyeProblem(const Eye& eye) {
     if (!takesSeverity(eye.vision) && eye.severity)
         return {"severity", "only protanomaly, deuteranomaly and tritanomaly take a severity "
                             "(protanopia, deuteranopia and tritanopia are their severity 1)"};
-    if (eye.model == VisionModel::Brettel && !brettelSimulates(eye.vision))
+    // Normal vision is the render itself under either model.
+    if (eye.model == VisionModel::Brettel && eye.vision != Vision::Normal &&
+        !brettelSimulates(eye.vision))
         return {"model", "the brettel model simulates the dichromacies only (protanopia, "
                          "deuteranopia, tritanopia); use machado for the others"};
     return {};
