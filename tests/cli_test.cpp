@@ -739,6 +739,20 @@ TEST_F(Cli, BenchRefusesAnEmptyOrRepeatedAlgorithmAndOneFileForPlotAndTable) {
     }
 }
 
+// compare --vision and --passes are stopped by --timeout as render is, with its message (a
+// microsecond: not even the child starts in it).
+TEST_F(Cli, CompareOfOneRenderIsStoppedByTheTimeoutAsRenderIs) {
+    for (const std::string list : {"--vision all", "--passes diffuse"}) {
+        const CliResult r = run("compare " + quote(m_scene) + " -o " + quote(m_output) + " " +
+                                list + " --timeout 0.000001");
+        EXPECT_EQ(r.status, 1) << list;
+        EXPECT_EQ(r.err, "illum: error: the render took more than --timeout 1e-06 seconds and was "
+                         "stopped; " +
+                             m_output + " was not written\n");
+        EXPECT_FALSE(fs::exists(m_output)) << list;
+    }
+}
+
 // A study whose every run timed out (a microsecond: not even a process starts in it) is written,
 // each row saying so, but the status says so too.
 TEST_F(Cli, BenchFailsWhereEveryRunFailed) {

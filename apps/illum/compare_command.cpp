@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/comma_list.h"
+#include "core/measure.h"
 #include "render_passes.h"
 #include "report/compare.h"
 #include "report/passes_sheet.h"
@@ -54,7 +55,8 @@ int compareVisions(const SceneFlags& flags, double timeout) {
     if (!run.ok && run.usersMistake)
         throw UsageError(run.error);
     if (!run.ok)
-        throw std::runtime_error(run.error);
+        throw std::runtime_error(run.timedOut ? stoppedByTimeout(timeout, flags.output)
+                                              : run.error);
     printWarnings(run.warnings);
     std::printf("%-14s %10.1f ms, seen by %zu visions\n", nameOf(kHsrNames, run.hsr).c_str(),
                 run.ms, eyes.size());
@@ -62,14 +64,29 @@ int compareVisions(const SceneFlags& flags, double timeout) {
     return 0;
 }
 
-// compare --passes: one render (the scene's algorithm) beside each of its terms, labelled.
-int comparePasses(const SceneFlags& flags) {
-    const auto [scene, options] = loadFor(flags);
-    Stats stats;
-    const PassRender render = renderPasses(scene, options, stats, limitsOf(flags));
-    printWarnings(stats.warnings);
-    std::printf("%-14s %zu passes\n", nameOf(kHsrNames, options.hsr).c_str(), render.passes.size());
-    writeImage(passesSheet(render, options), flags.output, options.display);
+// compare --passes: one render (the scene's algorithm) beside each of its terms, labelled; in a
+// child process killed after `timeout`, as render --timeout runs.
+int comparePasses(const SceneFlags& flags, double timeout) {
+    const Measured run = measureInChild(
+        [&] {
+            const auto [scene, options] = loadFor(flags);
+            Stats stats;
+            const PassRender render = renderPasses(scene, options, stats, limitsOf(flags));
+            printWarnings(stats.warnings);
+            writeImage(passesSheet(render, options), flags.output, options.display);
+            char line[64];
+            std::snprintf(line, sizeof line, "%-14s %zu passes\n",
+                          nameOf(kHsrNames, options.hsr).c_str(), render.passes.size());
+            return std::string(line);
+        },
+        timeout);
+    if (run.timedOut)
+        throw std::runtime_error(stoppedByTimeout(timeout, flags.output));
+    if (run.inputError)
+        throw UsageError(run.result); // the child's message, location and all
+    if (!run.ok)
+        throw std::runtime_error(run.result);
+    std::printf("%s", run.result.c_str());
     return 0;
 }
 
@@ -115,7 +132,7 @@ int compareCommand(const SceneFlags& flags, double timeout) {
     if (flags.vision)
         return compareVisions(flags, timeout);
     if (flags.passes)
-        return comparePasses(flags);
+        return comparePasses(flags, timeout);
     const auto [scene, options] = loadFor(flags);
     std::vector<Hsr> all;
     for (const auto& [name, hsr] : kHsrNames)

@@ -43,12 +43,8 @@ int renderCommand(const SceneFlags& flags, std::optional<double> timeout) {
     Measured run = measureInChild([&] { return renderNow(flags); }, *timeout);
     if (!run.ok && showsProgress(flags))
         std::fputs("\r\x1b[K", stderr); // the killed child's line, never finished, erased
-    if (run.timedOut) {
-        char seconds[32];
-        std::snprintf(seconds, sizeof seconds, "%g", *timeout);
-        throw std::runtime_error("the render took more than --timeout " + std::string(seconds) +
-                                 " seconds and was stopped; " + flags.output + " was not written");
-    }
+    if (run.timedOut)
+        throw std::runtime_error(stoppedByTimeout(*timeout, flags.output));
     if (run.inputError)
         throw UsageError(run.result); // the child's message, location and all
     if (!run.ok)

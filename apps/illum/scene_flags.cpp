@@ -355,6 +355,13 @@ void checkEye(const Eye& eye) {
                          ": " + problem.message);
 }
 
+std::string stoppedByTimeout(double timeout, const std::string& output) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%g", timeout);
+    return "the render took more than --timeout " + std::string(seconds) +
+           " seconds and was stopped; " + output + " was not written";
+}
+
 void printWarnings(const std::vector<std::string>& warnings) {
     for (const std::string& warning : warnings)
         std::fprintf(stderr, "illum: warning: %s\n", warning.c_str());

@@ -56,6 +56,10 @@ void checkEye(const Eye& eye);
 /// Each warning on its own line on stderr.
 void printWarnings(const std::vector<std::string>& warnings);
 
+/// What a command killed by --timeout says: "the render took more than --timeout T seconds and was
+/// stopped; OUTPUT was not written".
+std::string stoppedByTimeout(double timeout, const std::string& output);
+
 /// An image output whose name ends in neither .png nor .exr is written as a PNG (formatOf): a
 /// warning where the name has some other extension (.jpg, .json), which a reader would take for
 /// the file's format.

@@ -94,6 +94,7 @@ AlgorithmRun runOnce(const Scene& scene, const RenderOptions& options, double ti
     run.ok = m.ok;
     run.error = m.ok ? "" : m.result;
     run.usersMistake = m.inputError;
+    run.timedOut = m.timedOut;
     run.ms = m.ms;
     run.peakBytes = m.peakBytes;
     if (m.ok)

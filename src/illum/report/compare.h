@@ -19,6 +19,7 @@ struct AlgorithmRun {
     bool ok = false;
     std::string error;          // why it did not run, if !ok
     bool usersMistake = false;  // it failed on an InputError or UsageError (a limit refused it)
+    bool timedOut = false;      // it was stopped after the timeout
     double ms = 0;              // render time, tone included
     double peakBytes = 0;       // peak memory of the render above the loaded scene
     Image image;                // toned
