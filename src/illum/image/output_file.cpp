@@ -117,10 +117,11 @@ void OutputFile::commit() {
         discard();
         throw std::runtime_error("cannot write " + excerpt(m_path, kQuotedPath) + ": " + reason);
     }
-    // The file it replaces keeps its mode (a render kept private at 0600 stays so), as an
-    // editor's save does; a new one has the umask's.
+    // The file it replaces keeps its permissions (a render kept private at 0600 stays so), as
+    // an editor's save does, but not setuid, setgid or sticky, as cp leaves them; a new one has
+    // the umask's.
     if (struct stat previous{}; ::stat(m_target.c_str(), &previous) == 0)
-        ::fchmod(fileno(m_file), previous.st_mode & 07777);
+        ::fchmod(fileno(m_file), previous.st_mode & 0777);
     bool placed;
     if (m_tempPath.empty()) {
         // Give the unnamed file a name: OUT itself if there is none yet; otherwise a temporary
