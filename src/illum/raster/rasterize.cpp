@@ -202,25 +202,13 @@ void rasterizeSmallBox(const ScreenTriangle& t, std::uint32_t id, SampleOffset s
     tile.open(x0, x1, y0, y1);
     float weight[3];
     depthWeights(t, weight);
-    std::int64_t rowStart[3], right[3], down[3];
-    edgesAt(t, x0, y0, sample, rowStart);
-    for (int i = 0; i < 3; ++i) {
-        rowStart[i] -= t.bias[i];
-        right[i] = t.stepX(i) * kSubpixel;
-        down[i] = t.stepY(i) * kSubpixel;
-    }
-    for (int y = y0; y <= y1; ++y) {
-        std::int64_t e0 = rowStart[0], e1 = rowStart[1], e2 = rowStart[2];
-        VisibilitySample* out = &tile.samples[tile.index(x0, y, 0)];
-        for (int x = x0; x <= x1; ++x, ++out) {
-            if ((e0 | e1 | e2) >= 0)
-                coverSample<test, cutOut>(t, id, depthAt(t, weight, e0, e1, e2), e0, e1, e2, *out,
-                                          counters, cutOuts);
-            e0 += right[0], e1 += right[1], e2 += right[2];
-        }
-        for (int i = 0; i < 3; ++i)
-            rowStart[i] += down[i];
-    }
+    forEachPixelsEdges(t, x0, x1, y0, y1, sample.x, sample.y,
+                       [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+                           if ((e0 | e1 | e2) >= 0)
+                               coverSample<test, cutOut>(t, id, depthAt(t, weight, e0, e1, e2), e0,
+                                                         e1, e2, tile.samples[tile.index(x, y, 0)],
+                                                         counters, cutOuts);
+                       });
 }
 
 // What a triangle's box needs besides the triangle: the sample pattern, the lanes, and room for

@@ -32,39 +32,24 @@ struct PixelBox {
 // a side (as all of a fine mesh's are), the box shrunk to the columns and rows of the pixels
 // whose sample the triangle covers (edge i at least its bias, as the rasteriser tests it); false
 // if it covers none, so that a triangle between the samples is never binned or rasterised. A
-// larger box is left as it is. Edge values step exactly: e(x + 1 pixel) = e(x) + stepX *
-// kSubpixel.
+// larger box is left as it is.
 bool coverSampleOfSmallBox(const ScreenTriangle& t, SampleBox sample, PixelBox& box) {
-    const int columns = box.maxX - box.minX + 1, rows = box.maxY - box.minY + 1;
-    if (columns > kSmallBoxSide || rows > kSmallBoxSide)
+    if (box.maxX - box.minX >= kSmallBoxSide || box.maxY - box.minY >= kSmallBoxSide)
         return true;
-    const std::int64_t px = std::int64_t(box.minX) * kSubpixel + sample.minX,
-                       py = std::int64_t(box.minY) * kSubpixel + sample.minY;
-    std::int64_t rowStart[3], right[3], down[3];
-    for (int i = 0; i < 3; ++i) {
-        rowStart[i] = t.edge(i, px, py) - t.bias[i];
-        right[i] = t.stepX(i) * kSubpixel;
-        down[i] = t.stepY(i) * kSubpixel;
-    }
-    unsigned coveredColumns = 0, coveredRows = 0; // bit c: column (row) c holds a covered sample
-    for (int row = 0; row < rows; ++row) {
-        std::int64_t e0 = rowStart[0], e1 = rowStart[1], e2 = rowStart[2];
-        unsigned covered = 0;
-        for (int column = 0; column < columns; ++column) {
-            covered |= unsigned((e0 | e1 | e2) >= 0) << column;
-            e0 += right[0], e1 += right[1], e2 += right[2];
-        }
-        coveredColumns |= covered;
-        coveredRows |= unsigned(covered != 0) << row;
-        for (int i = 0; i < 3; ++i)
-            rowStart[i] += down[i];
-    }
-    if (coveredRows == 0)
+    unsigned columns = 0, rows = 0; // bit c: column (row) c holds a covered sample
+    forEachPixelsEdges(t, box.minX, box.maxX, box.minY, box.maxY, sample.minX, sample.minY,
+                       [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+                           const unsigned covered = (e0 | e1 | e2) >= 0;
+                           columns |= covered << (x - box.minX);
+                           rows |= covered << (y - box.minY);
+                       });
+    if (rows == 0)
         return false;
-    box.maxX = box.minX + std::bit_width(coveredColumns) - 1;
-    box.minX += std::countr_zero(coveredColumns);
-    box.maxY = box.minY + std::bit_width(coveredRows) - 1;
-    box.minY += std::countr_zero(coveredRows);
+    const int minX = box.minX, minY = box.minY;
+    box.maxX = minX + std::bit_width(columns) - 1;
+    box.minX = minX + std::countr_zero(columns);
+    box.maxY = minY + std::bit_width(rows) - 1;
+    box.minY = minY + std::countr_zero(rows);
     return true;
 }
 

@@ -58,6 +58,32 @@ struct ScreenTriangle {
 };
 static_assert(sizeof(ScreenTriangle) == 64, "one cache line");
 
+/// Calls visit(x, y, e0, e1, e2) for each pixel of [x0, x1] x [y0, y1], row by row, with the edge
+/// values at its sample (sub-pixel offset (sx, sy) in every pixel) less each edge's bias: the
+/// sample is covered where all three are >= 0. They step exactly from the first pixel's:
+/// e(x + 1 pixel) = e(x) + stepX * kSubpixel (the functions are linear with integer steps).
+template <class Visit>
+void forEachPixelsEdges(const ScreenTriangle& t, int x0, int x1, int y0, int y1, int sx, int sy,
+                        Visit&& visit) {
+    const std::int64_t px = std::int64_t(x0) * kSubpixel + sx,
+                       py = std::int64_t(y0) * kSubpixel + sy;
+    std::int64_t rowStart[3], right[3], down[3];
+    for (int i = 0; i < 3; ++i) {
+        rowStart[i] = t.edge(i, px, py) - t.bias[i];
+        right[i] = t.stepX(i) * kSubpixel;
+        down[i] = t.stepY(i) * kSubpixel;
+    }
+    for (int y = y0; y <= y1; ++y) {
+        std::int64_t e0 = rowStart[0], e1 = rowStart[1], e2 = rowStart[2];
+        for (int x = x0; x <= x1; ++x) {
+            visit(x, y, e0, e1, e2);
+            e0 += right[0], e1 += right[1], e2 += right[2];
+        }
+        for (int i = 0; i < 3; ++i)
+            rowStart[i] += down[i];
+    }
+}
+
 /// Where a chunk keeps its pieces' corners: their addresses stay while it grows or moves.
 using PieceStore = std::deque<PieceCorners>;
 
