@@ -80,13 +80,7 @@ int comparePasses(const SceneFlags& flags, double timeout) {
             return std::string(line);
         },
         timeout);
-    if (run.timedOut)
-        throw std::runtime_error(stoppedByTimeout(timeout, flags.output));
-    if (run.inputError)
-        throw UsageError(run.result); // the child's message, location and all
-    if (!run.ok)
-        throw std::runtime_error(run.result);
-    std::printf("%s", run.result.c_str());
+    std::printf("%s", resultOf(run, timeout, flags.output).c_str());
     return 0;
 }
 

@@ -43,13 +43,7 @@ int renderCommand(const SceneFlags& flags, std::optional<double> timeout) {
     Measured run = measureInChild([&] { return renderNow(flags); }, *timeout);
     if (!run.ok && showsProgress(flags))
         std::fputs("\r\x1b[K", stderr); // the killed child's line, never finished, erased
-    if (run.timedOut)
-        throw std::runtime_error(stoppedByTimeout(*timeout, flags.output));
-    if (run.inputError)
-        throw UsageError(run.result); // the child's message, location and all
-    if (!run.ok)
-        throw std::runtime_error(run.result);
-    std::printf("%s", run.result.c_str());
+    std::printf("%s", resultOf(run, *timeout, flags.output).c_str());
     return 0;
 }
 

@@ -362,6 +362,16 @@ std::string stoppedByTimeout(double timeout, const std::string& output) {
            " seconds and was stopped; " + output + " was not written";
 }
 
+std::string resultOf(const Measured& run, double timeout, const std::string& output) {
+    if (run.timedOut)
+        throw std::runtime_error(stoppedByTimeout(timeout, output));
+    if (run.inputError)
+        throw UsageError(run.result);
+    if (!run.ok)
+        throw std::runtime_error(run.result);
+    return run.result;
+}
+
 void printWarnings(const std::vector<std::string>& warnings) {
     for (const std::string& warning : warnings)
         std::fprintf(stderr, "illum: warning: %s\n", warning.c_str());

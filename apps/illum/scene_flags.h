@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/measure.h"
 #include "illum.h"
 
 namespace CLI {
@@ -59,6 +60,11 @@ void printWarnings(const std::vector<std::string>& warnings);
 /// What a command killed by --timeout says: "the render took more than --timeout T seconds and was
 /// stopped; OUTPUT was not written".
 std::string stoppedByTimeout(double timeout, const std::string& output);
+
+/// What a command run in a child killed after `timeout` (measureInChild) returned; throws what it
+/// threw (UsageError for the user's mistake, its message, location and all), or
+/// stoppedByTimeout's message.
+std::string resultOf(const Measured& run, double timeout, const std::string& output);
 
 /// An image output whose name ends in neither .png nor .exr is written as a PNG (formatOf): a
 /// warning where the name has some other extension (.jpg, .json), which a reader would take for
