@@ -162,7 +162,8 @@ void addSurfaces(Scene& shown, const std::vector<Material>& sources) {
 
 std::uint64_t radiosityBytes(std::uint64_t patches) {
     return patches * patches * sizeof(float) +
-           patches * (sizeof(std::vector<float>) + 6 * sizeof(Colour) + 1 + kBvhBytesPerTriangle);
+           patches * (sizeof(std::vector<float>) + sizeof(float) + 6 * sizeof(Colour) + 1 +
+                      kBvhBytesPerTriangle); // a row, its sky share, the colours, the light's BVH
 }
 
 RadiositySolution solveRadiosity(const Patches& patches, const RadiositySettings& settings) {
